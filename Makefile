@@ -1,0 +1,32 @@
+# make setup: bootstrap only (SWI-Prolog if missing, a .venv, an editable install)
+# make test:  bootstrap, then the whole suite (pytest, which also runs the plunit files)
+# make run:   bootstrap, then the thesis's baseline episode
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: setup swipl test run clean
+
+setup: swipl $(STAMP)
+
+swipl:
+	@command -v swipl >/dev/null 2>&1 || { \
+	    echo "SWI-Prolog not found: installing Debian's swi-prolog-nox"; \
+	    $(SUDO) apt-get update -qq && \
+	    DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq swi-prolog-nox; }
+
+$(STAMP): pyproject.toml
+	@[ -x $(PY) ] || python3 -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e '.[dev]'
+	@touch $@
+
+test: setup
+	$(PY) -m pytest -q
+
+run: setup
+	$(VENV)/bin/eos run --plot out/baseline
+
+clean:
+	rm -rf $(VENV) out build *.egg-info

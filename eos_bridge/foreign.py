@@ -1,0 +1,484 @@
+"""The one adapter between Prolog and Python: term conversion and foreign predicates.
+
+Everything that crosses the boundary goes through this module, in both directions:
+
+* :func:`read_term` turns a Prolog term into Python values (numbers, ``str`` for atoms,
+  lists, :class:`Compound`), and :func:`put_term` builds a Prolog term from Python
+  values.  Both talk to ``libswipl`` directly through :mod:`ctypes`, one C call per
+  cell, instead of through pyswip's generic conversion (``getTerm``), which builds
+  Python wrapper objects and costs many times as much.
+* :func:`register` makes a Python function a foreign predicate.  The wrapper converts
+  the input arguments, calls the function, converts the result into the output
+  arguments and unifies them; any Python exception becomes the Prolog exception
+  ``error(python_error(Name/Arity, Class, Message), _)``.
+
+The traps of pyswip 0.3.x that this module absorbs, each with a test in
+``tests/test_bridge.py``:
+
+* an exception inside a foreign predicate is printed to ``sys.unraisablehook`` and the
+  call merely fails: here it is raised in Prolog, naming the predicate;
+* a numpy float (``numpy.float64``) in an output makes the call fail silently: here
+  every ``numbers.Real`` becomes a Prolog float, and numpy arrays become lists;
+* a Python ``str`` becomes a Prolog string, not an atom: here it becomes an atom
+  (use :class:`PlString` for a string);
+* generic list conversion costs about 15 empty calls for 9 floats in and out: here a
+  float list costs one C call per cell.
+
+A foreign predicate cannot open a nested Prolog query; the numeric core never needs
+to, so no foreign predicate here calls back into Prolog.
+
+Importing this module starts the embedded SWI-Prolog (pyswip does so on import).
+"""
+
+from __future__ import annotations
+
+import ctypes as C
+import numbers
+from dataclasses import dataclass
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+import pyswip  # noqa: F401  (initialises the embedded SWI-Prolog)
+from pyswip import core as _core
+
+__all__ = [
+    "Compound",
+    "PlString",
+    "Var",
+    "read_term",
+    "put_term",
+    "register",
+    "registered",
+    "call",
+    "PrologError",
+    "FOREIGN_MODULE",
+]
+
+#: The Prolog module that holds the foreign predicates (see ``prolog/foreign.pl``).
+FOREIGN_MODULE = "foreign"
+
+# Our own handle on libswipl, so that the argument types declared here never
+# change those pyswip declared on its handle.
+_lib = C.CDLL(_core._path, mode=C.RTLD_GLOBAL)
+
+term_t = C.c_size_t
+atom_t = C.c_size_t
+functor_t = C.c_size_t
+foreign_t = C.c_size_t
+
+_PL_VARIABLE, _PL_ATOM, _PL_INTEGER, _PL_RATIONAL, _PL_FLOAT = 1, 2, 3, 4, 5
+_PL_STRING, _PL_TERM, _PL_NIL, _PL_BLOB, _PL_LIST_PAIR = 6, 7, 8, 9, 10
+
+
+def _c(name: str, restype, *argtypes):
+    function = getattr(_lib, name)
+    function.restype = restype
+    function.argtypes = list(argtypes)
+    return function
+
+
+_new_term_ref = _c("PL_new_term_ref", term_t)
+_new_term_refs = _c("PL_new_term_refs", term_t, C.c_int)
+_copy_term_ref = _c("PL_copy_term_ref", term_t, term_t)
+_term_type = _c("PL_term_type", C.c_int, term_t)
+_get_float = _c("PL_get_float", C.c_int, term_t, C.POINTER(C.c_double))
+_get_int64 = _c("PL_get_int64", C.c_int, term_t, C.POINTER(C.c_int64))
+_get_atom = _c("PL_get_atom", C.c_int, term_t, C.POINTER(atom_t))
+_atom_chars = _c("PL_atom_chars", C.c_char_p, atom_t)
+_get_string = _c("PL_get_string", C.c_int, term_t, C.POINTER(C.c_char_p), C.POINTER(C.c_size_t))
+_get_list = _c("PL_get_list", C.c_int, term_t, term_t, term_t)
+_get_name_arity = _c("PL_get_name_arity", C.c_int, term_t, C.POINTER(atom_t), C.POINTER(C.c_size_t))
+_get_arg = _c("PL_get_arg", C.c_int, C.c_size_t, term_t, term_t)
+_put_float = _c("PL_put_float", C.c_int, term_t, C.c_double)
+_put_int64 = _c("PL_put_int64", C.c_int, term_t, C.c_int64)
+_put_atom = _c("PL_put_atom", C.c_int, term_t, atom_t)
+_put_nil = _c("PL_put_nil", C.c_int, term_t)
+_put_variable = _c("PL_put_variable", C.c_int, term_t)
+_put_string_nchars = _c("PL_put_string_nchars", C.c_int, term_t, C.c_size_t, C.c_char_p)
+_cons_list = _c("PL_cons_list", C.c_int, term_t, term_t, term_t)
+_cons_functor_v = _c("PL_cons_functor_v", C.c_int, term_t, functor_t, term_t)
+_new_atom = _c("PL_new_atom", atom_t, C.c_char_p)
+_new_functor = _c("PL_new_functor", functor_t, atom_t, C.c_size_t)
+_unify = _c("PL_unify", C.c_int, term_t, term_t)
+_raise_exception = _c("PL_raise_exception", C.c_int, term_t)
+_open_foreign_frame = _c("PL_open_foreign_frame", C.c_size_t)
+_discard_foreign_frame = _c("PL_discard_foreign_frame", None, C.c_size_t)
+_predicate = _c("PL_predicate", C.c_void_p, C.c_char_p, C.c_int, C.c_char_p)
+_call_predicate = _c("PL_call_predicate", C.c_int, C.c_void_p, C.c_int, C.c_void_p, term_t)
+_PL_Q_NODEBUG, _PL_Q_CATCH_EXCEPTION = 0x04, 0x08
+_register_foreign_in_module = _c(
+    "PL_register_foreign_in_module", C.c_int, C.c_char_p, C.c_char_p, C.c_int, C.c_void_p, C.c_int
+)
+
+
+# ----------------------------------------------------------------------------------
+# Python images of Prolog terms
+
+
+@dataclass(frozen=True)
+class Compound:
+    """A compound Prolog term ``name(arg1, ...)`` that is not a list."""
+
+    name: str
+    args: tuple
+
+    def __repr__(self) -> str:
+        return f"{self.name}({', '.join(map(repr, self.args))})"
+
+
+class PlString(str):
+    """A ``str`` that :func:`put_term` makes a Prolog string instead of an atom."""
+
+
+class Var:
+    """A fresh Prolog variable, for an output argument."""
+
+    def __repr__(self) -> str:
+        return "_"
+
+
+_atom_cache: dict[str, int] = {}
+_functor_cache: dict[tuple[str, int], int] = {}
+_name_cache: dict[int, str] = {}
+
+
+def _atom(name: str) -> int:
+    handle = _atom_cache.get(name)
+    if handle is None:
+        handle = _new_atom(name.encode("utf-8"))  # registered: kept for the process
+        _atom_cache[name] = handle
+        _name_cache[handle] = name
+    return handle
+
+
+def _functor(name: str, arity: int) -> int:
+    key = (name, arity)
+    handle = _functor_cache.get(key)
+    if handle is None:
+        handle = _new_functor(_atom(name), arity)
+        _functor_cache[key] = handle
+    return handle
+
+
+def _atom_name(handle: int) -> str:
+    name = _name_cache.get(handle)
+    if name is None:  # not one of ours: it may be garbage-collected, so not cached
+        name = _atom_chars(handle).decode("utf-8")
+    return name
+
+
+# ----------------------------------------------------------------------------------
+# Prolog -> Python
+
+
+def read_term(t: int) -> Any:
+    """Convert the Prolog term at handle ``t`` into Python values.
+
+    Integers become ``int``, floats ``float``, atoms ``str`` (``[]`` is the empty
+    list), strings :class:`PlString`, proper lists ``list``, other compounds
+    :class:`Compound` and unbound variables :class:`Var`.  A partial list ends in a
+    ``Var`` element-less tail and is read as far as it is bound.
+    """
+    kind = _term_type(t)
+    if kind == _PL_FLOAT:
+        value = C.c_double()
+        _get_float(t, C.byref(value))
+        return value.value
+    if kind == _PL_INTEGER:
+        value = C.c_int64()
+        if _get_int64(t, C.byref(value)):
+            return value.value
+        raise OverflowError("a Prolog integer does not fit in 64 bits")
+    if kind == _PL_LIST_PAIR:
+        items = []
+        head = _new_term_ref()
+        rest = _copy_term_ref(t)
+        while _get_list(rest, head, rest):
+            items.append(read_term(head))
+        return items
+    if kind == _PL_NIL:
+        return []
+    if kind == _PL_ATOM:
+        handle = atom_t()
+        _get_atom(t, C.byref(handle))
+        return _atom_name(handle.value)
+    if kind == _PL_STRING:
+        chars = C.c_char_p()
+        length = C.c_size_t()
+        _get_string(t, C.byref(chars), C.byref(length))
+        return PlString(C.string_at(chars, length.value).decode("utf-8"))
+    if kind == _PL_TERM:
+        name = atom_t()
+        arity = C.c_size_t()
+        _get_name_arity(t, C.byref(name), C.byref(arity))
+        arg = _new_term_ref()
+        args = []
+        for index in range(1, arity.value + 1):
+            _get_arg(index, t, arg)
+            args.append(read_term(arg))
+        return Compound(_atom_name(name.value), tuple(args))
+    if kind == _PL_VARIABLE:
+        return Var()
+    if kind == _PL_RATIONAL:
+        value = C.c_double()
+        _get_float(t, C.byref(value))
+        return value.value
+    raise TypeError(f"cannot convert a Prolog term of type {kind}")
+
+
+def read_floats(t: int) -> list[float]:
+    """Read a proper Prolog list of numbers at ``t`` as a list of floats (the lean path).
+
+    Raises ``TypeError`` naming the first element that is not a number.
+    """
+    values = []
+    head = _new_term_ref()
+    rest = _copy_term_ref(t)
+    value = C.c_double()
+    while _get_list(rest, head, rest):
+        if not _get_float(head, C.byref(value)):
+            raise TypeError(f"element {len(values) + 1} of a number list is {read_term(head)!r}")
+        values.append(value.value)
+    if _term_type(rest) != _PL_NIL:
+        raise TypeError("expected a proper list of numbers")
+    return values
+
+
+# ----------------------------------------------------------------------------------
+# Python -> Prolog
+
+
+def put_term(t: int, value: Any) -> None:
+    """Make the term handle ``t`` refer to the Prolog image of ``value``.
+
+    ``bool`` becomes the atom ``true``/``false``; integers (numpy's too) Prolog
+    integers; other reals (numpy's too) floats; ``str`` atoms (:class:`PlString`
+    strings); lists, tuples and numpy arrays lists (nested by shape);
+    :class:`Compound` compound terms; ``None`` the atom ``none``; :class:`Var` a fresh
+    variable.
+    """
+    if isinstance(value, bool) or isinstance(value, np.bool_):
+        _put_atom(t, _atom("true" if value else "false"))
+    elif isinstance(value, (int, np.integer)):
+        _put_int64(t, int(value))
+    elif isinstance(value, numbers.Real):
+        _put_float(t, float(value))
+    elif isinstance(value, PlString):
+        data = value.encode("utf-8")
+        _put_string_nchars(t, len(data), data)
+    elif isinstance(value, str):
+        _put_atom(t, _atom(value))
+    elif isinstance(value, np.ndarray):
+        put_term(t, value.tolist())
+    elif isinstance(value, (list, tuple)):
+        _put_nil(t)
+        head = _new_term_ref()
+        for item in reversed(value):
+            put_term(head, item)
+            _cons_list(t, head, t)
+    elif isinstance(value, Compound):
+        args = _new_term_refs(len(value.args))
+        for index, arg in enumerate(value.args):
+            put_term(args + index, arg)
+        _cons_functor_v(t, _functor(value.name, len(value.args)), args)
+    elif value is None:
+        _put_atom(t, _atom("none"))
+    elif isinstance(value, Var):
+        _put_variable(t)
+    else:
+        raise TypeError(f"cannot convert {type(value).__name__} to a Prolog term")
+
+
+def unify_value(t: int, value: Any) -> bool:
+    """Unify the term at ``t`` with the Prolog image of ``value``."""
+    fresh = _new_term_ref()
+    put_term(fresh, value)
+    return bool(_unify(t, fresh))
+
+
+# ----------------------------------------------------------------------------------
+# Foreign predicates
+
+
+_FOREIGN_TYPES: dict[int, Any] = {}
+_KEEP_ALIVE: list[Any] = []
+_REGISTERED: dict[tuple[str, int], Callable] = {}
+
+
+def _raise_in_prolog(indicator: str, arity: int, error: BaseException) -> None:
+    exception = _new_term_ref()
+    put_term(
+        exception,
+        Compound(
+            "error",
+            (
+                Compound(
+                    "python_error",
+                    (Compound("/", (indicator, arity)), type(error).__name__, PlString(str(error))),
+                ),
+                Var(),
+            ),
+        ),
+    )
+    _raise_exception(exception)
+
+
+def register(
+    name: str,
+    function: Callable,
+    inputs: Sequence[str],
+    outputs: Sequence[str] = (),
+    *,
+    semidet: bool = False,
+    module: str = FOREIGN_MODULE,
+) -> None:
+    """Register ``function`` as the foreign predicate ``module:name/arity``.
+
+    Parameters
+    ----------
+    name : str
+        The predicate's name.
+    function : callable
+        Called with one Python value per input argument.  Its result fills the output
+        arguments: the value itself for one output, a tuple for several, ignored for
+        none.  With ``semidet=True`` a result of ``None`` (one output) or ``False``
+        (no output) makes the predicate fail instead.
+    inputs : sequence of str
+        One converter name per input argument, in order: ``"floats"`` (a flat list of
+        numbers, the lean path), ``"float"``, ``"int"`` or ``"term"`` (anything, by
+        :func:`read_term`).
+    outputs : sequence of str
+        One name per output argument (documentation only: every output is converted
+        by :func:`put_term`).
+    semidet : bool
+        Whether a ``None``/``False`` result means failure.
+    module : str
+        The Prolog module the predicate lives in.
+
+    Notes
+    -----
+    The arity is ``len(inputs) + len(outputs)``; inputs come first.  A Python
+    exception raised by ``function`` or by a conversion becomes the Prolog exception
+    ``error(python_error(Name/Arity, ExceptionClass, Message), _)``.
+    """
+    readers = [_READERS[kind] for kind in inputs]
+    n_in = len(readers)
+    n_out = len(outputs)
+    arity = n_in + n_out
+
+    def callback(*handles):
+        try:
+            args = [reader(handle) for reader, handle in zip(readers, handles)]
+            result = function(*args)
+            if n_out == 0:
+                return 0 if (semidet and result is False) else 1
+            if n_out == 1:
+                if semidet and result is None:
+                    return 0
+                return 1 if unify_value(handles[n_in], result) else 0
+            if semidet and result is None:
+                return 0
+            if len(result) != n_out:
+                raise ValueError(f"returned {len(result)} values for {n_out} outputs")
+            for handle, value in zip(handles[n_in:], result):
+                if not unify_value(handle, value):
+                    return 0
+            return 1
+        except BaseException as error:  # noqa: BLE001 - every error must reach Prolog
+            try:
+                _raise_in_prolog(name, arity, error)
+            except BaseException:  # pragma: no cover - conversion of the error failed
+                pass
+            return 0
+
+    ctype = _FOREIGN_TYPES.get(arity)
+    if ctype is None:
+        ctype = C.CFUNCTYPE(foreign_t, *([term_t] * arity))
+        _FOREIGN_TYPES[arity] = ctype
+    c_callback = ctype(callback)
+    _KEEP_ALIVE.append(c_callback)
+    ok = _register_foreign_in_module(
+        module.encode(), name.encode(), arity, C.cast(c_callback, C.c_void_p), 0
+    )
+    if not ok:
+        raise RuntimeError(f"could not register foreign predicate {module}:{name}/{arity}")
+    _REGISTERED[(name, arity)] = function
+
+
+def registered() -> list[tuple[str, int]]:
+    """The ``(name, arity)`` of every foreign predicate registered so far."""
+    return sorted(_REGISTERED)
+
+
+def _read_float(t: int) -> float:
+    value = C.c_double()
+    if not _get_float(t, C.byref(value)):
+        raise TypeError(f"expected a number, got {read_term(t)!r}")
+    return value.value
+
+
+def _read_int(t: int) -> int:
+    value = C.c_int64()
+    if not _get_int64(t, C.byref(value)):
+        raise TypeError(f"expected an integer, got {read_term(t)!r}")
+    return value.value
+
+
+_READERS: dict[str, Callable[[int], Any]] = {
+    "floats": read_floats,
+    "float": _read_float,
+    "int": _read_int,
+    "term": read_term,
+}
+
+
+# ----------------------------------------------------------------------------------
+# Python -> Prolog queries
+
+
+class PrologError(RuntimeError):
+    """A Prolog goal called from Python raised an exception.
+
+    ``str(error)`` is the message SWI-Prolog prints for it; ``error.term`` is the
+    exception term as read by :func:`read_term`.
+    """
+
+    def __init__(self, message: str, term: Any = None):
+        super().__init__(message)
+        self.term = term
+
+
+_PYCALL: list[int] = []
+
+
+def call(module: str, name: str, *args: Any) -> tuple | None:
+    """Call the goal ``module:name(args...)`` once, as ``eos:pycall/2`` does.
+
+    Every argument is converted by :func:`put_term`; pass :class:`Var` for an output.
+    Returns the arguments as the goal left them, read by :func:`read_term` (so the
+    outputs are at the positions of the ``Var`` arguments), or ``None`` if the goal
+    failed.  The goal is built from bound values, never from text.
+
+    Raises
+    ------
+    PrologError
+        If the goal raised an exception; the message is SWI-Prolog's own.
+    """
+    if not _PYCALL:
+        _PYCALL.append(_predicate(b"pycall", 2, b"eos"))
+    frame = _open_foreign_frame()
+    try:
+        refs = _new_term_refs(2)
+        put_term(refs, Compound(":", (module, Compound(name, tuple(args)) if args else name)))
+        if not _call_predicate(None, _PL_Q_NODEBUG | _PL_Q_CATCH_EXCEPTION, _PYCALL[0], refs):
+            raise PrologError(f"eos:pycall/2 failed for {module}:{name}/{len(args)}")
+        status = read_term(refs + 1)
+        if status == "true":
+            goal = read_term(refs)
+            return goal.args[1].args if args else ()
+        if status == "false":
+            return None
+        raise PrologError(str(status.args[0]), status.args[1])
+    finally:
+        _discard_foreign_frame(frame)

@@ -1,0 +1,94 @@
+/*  Tests of the information board (prolog/ib.pl), design.md section 3.
+    Run inside the embedded engine by tests/test_plunit.py, or by hand:
+    swipl -g "consult('prolog/load.pl'), load_test_files([]), run_tests" -t halt
+*/
+
+:- use_module('../ib').
+
+:- begin_tests(ib, [setup(ib_reset), cleanup(ib_reset)]).
+
+test(put_get, V == info) :-
+    bb_put(stage, info),
+    bb_get(stage, V).
+
+test(one_clause_per_variable, V == grasp) :-
+    bb_put(stage, info),
+    bb_put(stage, grasp),
+    bb_get(stage, V),
+    findall(X, bb_get(stage, X), Xs),
+    Xs == [grasp].
+
+test(thesis_examples) :-                % Section 2.3.1, seed line 1015
+    bb_put(pi, 3.1415926541),
+    bb_put(stage, info),
+    bb_put(weight, [0.30, 0.70]),
+    bb_put(wrist:iterations, 5),
+    bb_get(pi, Pi), Pi =:= 3.1415926541,
+    bb_get(weight, [Wd, Wo]), Wd =:= 0.30, Wo =:= 0.70,
+    bb_get(wrist:iterations, 5),
+    ib_labels(Labels),
+    Labels == [pi, stage, weight, wrist:iterations].
+
+test(agent_labels_are_separate) :-
+    bb_put(finger1:opportunistic, 0.2),
+    bb_put(finger2:opportunistic, 0.9),
+    bb_put(opportunistic, 0.5),
+    bb_get(finger1:opportunistic, F1), F1 =:= 0.2,
+    bb_get(finger2:opportunistic, F2), F2 =:= 0.9,
+    bb_get(opportunistic, G), G =:= 0.5.
+
+test(missing_label_fails, [fail]) :-
+    bb_get(no_such_label, _).
+
+test(delete, [fail]) :-
+    bb_put(stage, info),
+    bb_del(stage),
+    bb_get(stage, _).
+
+test(reset_empties, Labels == []) :-
+    bb_put(stage, info),
+    ib_reset,
+    ib_labels(Labels).
+
+test(unbound_label, [error(instantiation_error)]) :-
+    bb_put(_, 1).
+
+test(bad_label, [error(type_error(ib_label, f(x)))]) :-
+    bb_put(f(x), 1).
+
+test(bad_agent_label, [error(type_error(ib_label, 1:x))]) :-
+    bb_get(1:x, _).
+
+% The access rule of Section 2.3.1: agents see perceived state only.
+
+test(agent_reading_env_gets_exception,
+     [ setup(assertz(spy_agent:(body :- bb_get(env, _)))),
+       cleanup(abolish(spy_agent:body/0)),
+       error(permission_error(access, actual_state, env))
+     ]) :-
+    eos:bb_put(env, [[sphere, [0, 0, 0, 30]]]),
+    spy_agent:body.
+
+test(agent_writing_env_gets_exception,
+     [ setup(assertz(spy_agent:(body :- bb_put(env, [])))),
+       cleanup(abolish(spy_agent:body/0)),
+       error(permission_error(modify, actual_state, env))
+     ]) :-
+    spy_agent:body.
+
+test(controller_reading_env_gets_exception,
+     [error(permission_error(access, actual_state, env))]) :-
+    eos:bb_put(env, []),
+    controller:bb_get(env, _).
+
+test(simulation_reads_env, Env == [[sphere, [0, 0, 0, 30]]]) :-
+    eos:bb_put(env, [[sphere, [0, 0, 0, 30]]]),
+    sim:bb_get(env, Env).
+
+test(agent_reads_perceived_state, S == info) :-
+    bb_put(stage, info),
+    assertz(spy_agent:(stage(S0) :- bb_get(stage, S0))),
+    spy_agent:stage(S),
+    abolish(spy_agent:stage/1).
+
+:- end_tests(ib).
