@@ -33,7 +33,7 @@ class Engine:
 
         predicates.register_all()
         self.prolog_dir = prolog_dir()
-        self.consult(self.prolog_dir / "load.pl")
+        foreign.consult(str(self.prolog_dir / "load.pl"))
 
     def consult(self, path: Path | str) -> None:
         """Load a Prolog file into module ``user``."""

@@ -51,6 +51,7 @@ __all__ = [
     "register",
     "registered",
     "call",
+    "consult",
     "PrologError",
     "FOREIGN_MODULE",
 ]
@@ -95,6 +96,7 @@ _put_int64 = _c("PL_put_int64", C.c_int, term_t, C.c_int64)
 _put_atom = _c("PL_put_atom", C.c_int, term_t, atom_t)
 _put_nil = _c("PL_put_nil", C.c_int, term_t)
 _put_variable = _c("PL_put_variable", C.c_int, term_t)
+_put_term = _c("PL_put_term", C.c_int, term_t, term_t)
 _put_string_nchars = _c("PL_put_string_nchars", C.c_int, term_t, C.c_size_t, C.c_char_p)
 _cons_list = _c("PL_cons_list", C.c_int, term_t, term_t, term_t)
 _cons_functor_v = _c("PL_cons_functor_v", C.c_int, term_t, functor_t, term_t)
@@ -255,9 +257,13 @@ def put_term(t: int, value: Any) -> None:
     ``bool`` becomes the atom ``true``/``false``; integers (numpy's too) Prolog
     integers; other reals (numpy's too) floats; ``str`` atoms (:class:`PlString`
     strings); lists, tuples and numpy arrays lists (nested by shape);
-    :class:`Compound` compound terms; ``None`` the atom ``none``; :class:`Var` a fresh
-    variable.
+    :class:`Compound` compound terms; ``None`` the atom ``none``; a :class:`Var` a
+    variable, the same one wherever the same ``Var`` object occurs in ``value``.
     """
+    _put(t, value, {})
+
+
+def _put(t: int, value: Any, variables: dict) -> None:
     if isinstance(value, bool) or isinstance(value, np.bool_):
         _put_atom(t, _atom("true" if value else "false"))
     elif isinstance(value, (int, np.integer)):
@@ -270,22 +276,27 @@ def put_term(t: int, value: Any) -> None:
     elif isinstance(value, str):
         _put_atom(t, _atom(value))
     elif isinstance(value, np.ndarray):
-        put_term(t, value.tolist())
+        _put(t, value.tolist(), variables)
     elif isinstance(value, (list, tuple)):
         _put_nil(t)
         head = _new_term_ref()
         for item in reversed(value):
-            put_term(head, item)
+            _put(head, item, variables)
             _cons_list(t, head, t)
     elif isinstance(value, Compound):
         args = _new_term_refs(len(value.args))
         for index, arg in enumerate(value.args):
-            put_term(args + index, arg)
+            _put(args + index, arg, variables)
         _cons_functor_v(t, _functor(value.name, len(value.args)), args)
     elif value is None:
         _put_atom(t, _atom("none"))
     elif isinstance(value, Var):
-        _put_variable(t)
+        known = variables.get(id(value))
+        if known is None:
+            _put_variable(t)
+            variables[id(value)] = _copy_term_ref(t)
+        else:
+            _put_term(t, known)
     else:
         raise TypeError(f"cannot convert {type(value).__name__} to a Prolog term")
 
@@ -450,6 +461,25 @@ class PrologError(RuntimeError):
 
 
 _PYCALL: list[int] = []
+
+
+def consult(path: str) -> None:
+    """Load a Prolog file into module ``user``, by ``consult/1`` itself.
+
+    The bootstrap: it needs nothing loaded, so the engine loads ``prolog/load.pl``
+    (which defines ``eos:pycall/2``) with it.  A file that does not load raises
+    :class:`PrologError`; the details are on standard error, where SWI-Prolog
+    prints them.
+    """
+    frame = _open_foreign_frame()
+    try:
+        ref = _new_term_ref()
+        put_term(ref, path)
+        predicate = _predicate(b"consult", 1, b"user")
+        if not _call_predicate(None, _PL_Q_NODEBUG | _PL_Q_CATCH_EXCEPTION, predicate, ref):
+            raise PrologError(f"could not load {path}")
+    finally:
+        _discard_foreign_frame(frame)
 
 
 def call(module: str, name: str, *args: Any) -> tuple | None:

@@ -34,7 +34,7 @@ error_status(Error, error(Message, Error)) :-
     message_text(Error, Message).
 
 message_text(Error, Message) :-
-    (   catch(translate_message(Error, Lines, []), _, fail)
+    (   catch('$messages':translate_message(Error, Lines, []), _, fail)
     ->  with_output_to(string(Message0),
                        print_message_lines(current_output, '', Lines)),
         split_string(Message0, "", "\n ", [Message])

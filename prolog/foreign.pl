@@ -1,17 +1,45 @@
 :- module(foreign, []).
 
+%   Nothing is exported: the predicates are registered into this module by
+%   Python, and callers name them `foreign:Name(...)`.  (Exporting them
+%   would make a plain `swipl` complain that they are undefined.)
+
 /** <module> The foreign predicates of the numeric core
 
-The predicates of this module are defined in Python
-(`eos_bridge/foreign.py` registers `eos_bridge/sim.py`'s functions into
-it) and exist only inside a process that has started the engine from
-Python.  They are pure and deterministic: the same arguments give the same
-answer.  A Python exception inside one arrives here as
+The predicates of this module are defined in Python: `eos_bridge/predicates.py`
+registers `eos_bridge/sim.py`'s functions into it, so they exist only inside
+a process that started the engine from Python (`eos prolog` is one).  They
+are pure and deterministic: the same arguments give the same answer.
+Points are `[X, Y, Z]`, angles degrees, objects the thesis's terms
+`[sphere, [Xc, Yc, Zc, R]]` and `[cyl, [...]]` (Section 3.2).
+
+A Python exception inside one arrives here as the exception
 
     error(python_error(Name/Arity, ExceptionClass, Message), _)
 
 Callers name them module-qualified, `foreign:fingertip(...)`, so that a
 reader sees at the call which goals leave Prolog.
+
+The modes, documented here for PlDoc; the definitions are Python's:
+
+  - fingertip(+Finger, +Wrist, +Angles, -Joints) is det:
+    Joints = [J1, J2, J3, Tip], the link-1 origin, joints 2 and 3 and the
+    fingertip (Equations I-1 to I-7).
+  - inverse_kinematics(+Finger, +Target, -Angles) is det: the joint angles
+    reaching Target in the finger's frame (I-8 to I-19); a Python
+    ValueError naming the violated constraint (I-20 to I-25) outside the
+    workspace.
+  - segment_contact(+P1, +P2, +Object, -Point) is semidet: the contact of
+    the segment with Object nearest P1 (Section 3.3.1); fails if none.
+  - wrist_contact(+Wrist, +Radius, +Object) is semidet: Equation (9).
+  - ep1_probe(+Point, +Object, +Seed, +Roll, +Noise, -Ku, -Kv) is det: a
+    simulated EP1 roll (Section 4.1), seeded.
+  - classify_curvature(+Ku, +Kv, +RMax, +Ratio, -Class) is det: Equations
+    (10) to (15); Class is sphere, flat, cylinder, paraboloid or hyperboloid.
+  - grasp_triangle(+P1, +P2, +P3, -Angles) is det: the angles in degrees.
+  - active_closure(+Contacts, +Centre, +Radius, +Mu, +Axis, -Closure) is
+    det: Closure = closure(D, DMax, Angles, AnglesOk, OffsetOk, Verdict),
+    Equations (18) to (22); Axis is `none` for a sphere, else x, y or z.
 */
 
 :- multifile prolog:error_message//1.
