@@ -26,7 +26,7 @@ test: setup
 	$(PY) -m pytest -q
 
 run: setup
-	$(VENV)/bin/eos run --plot out/baseline
+	$(VENV)/bin/eos info
 
 clean:
 	rm -rf $(VENV) out build *.egg-info
