@@ -49,3 +49,15 @@ constant(f3_links, [20, 50, 50],
 % --- The rating system (Section 2.4) ---------------------------------------
 constant(weight, [0.30, 0.70],
          "Chapter 5 (Section 5.1): the weights of every experiment unless varied").
+
+% --- EP1 (Section 4.1) ------------------------------------------------------
+constant(probe_radius, 1.0,
+         "Section 4.1.1, seed line 2235: hard hemispherical fingertip of radius 1").
+constant(ep1_roll, 0.5,
+         "assumed: arc length of each EP1 roll; a short local roll (the fingertip turns about 30 degrees), the thesis gives none").
+constant(ep1_noise, 0.001,
+         "assumed: sigma of the measured arc length and rolling angle, 'constant, low' (Section 4.1.1); about 0.003 curvature error, so R=30 reads sphere 99.9% of probes, R=100 62%").
+constant(r_max, 150.0,
+         "assumed: the 'max' of Equations (11)-(15); about 4x the largest graspable radius (Section 5.5), 1/150 about 2.3 sigma of the EP1 error").
+constant(sphere_ratio, 1.5,
+         "assumed: the 'approximately equal' of Equation (11), larger/smaller radius at most 1.5").

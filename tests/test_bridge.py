@@ -227,6 +227,29 @@ def test_hand_constants_agree(eng):
         assert param(f"f{finger}_links") == list(sim.LINK_LENGTHS)
 
 
+def test_ep1_constants_agree(eng):
+    """sim.py's defaults are params.pl's values, so Python and Prolog runs agree."""
+
+    def param(name):
+        return eng.once("params", "param", name, Var())[1]
+
+    assert param("probe_radius") == sim.PROBE_RADIUS
+    assert param("ep1_roll") == sim.EP1_ROLL_LENGTH
+    assert param("ep1_noise") == sim.EP1_NOISE
+    assert param("r_max") == sim.R_MAX
+    assert param("sphere_ratio") == sim.SPHERE_RATIO
+
+
+def test_every_constant_in_the_ledger(eng):
+    ledger = (Path(__file__).parents[1] / "docs" / "fidelity.md").read_text()
+    section = ledger.split("## Constants (prolog/params.pl)")[1]
+    names = [row.split("|")[1].strip().strip("`") for row in section.splitlines() if row.startswith("| `")]
+    name = Var()
+    (_, _, constants) = eng.once("user", "findall", name, Compound(":", ("params", Compound("param", (name, Var())))), Var())
+    assert constants, "params.pl has no constants"
+    assert sorted(set(constants)) == sorted(set(names))
+
+
 # --- the engine -----------------------------------------------------------------------
 
 

@@ -1,0 +1,1047 @@
+"""Numeric core of the EOS rebuild: kinematics, contact, EP1 and grasp quality.
+
+This module holds the geometry and physics that the thesis (A. Ordean, 1997,
+*Enhanced Opportunistic System for Grasping*) computes for its simulated
+three-fingered hand, as pure functions: numpy in, numpy out, no hidden state and
+no mutable module state.  The Prolog side (``prolog/``) owns control; it reaches
+these functions through ``eos_bridge/foreign.py``.
+
+Contents, by thesis section (line numbers refer to the seed
+``seeds/000_d9b90850dc172b64.txt``):
+
+* :func:`fingertip`, :func:`inverse_kinematics` -- Appendix I, Equations (I-1)
+  to (I-25) (lines 4615-4872), with the hand of Listings 16-17 (lines 1798-1822).
+* :func:`segment_contact`, :func:`wrist_contact`, :func:`object_bounds`,
+  :func:`surface_distance`, :func:`surface_normal`, :func:`finger_contacts` --
+  objects of Section 3.2 and contact detection of Section 3.3, Equations (5)-(9)
+  (lines 2005-2183).
+* :func:`ep1_probe`, :func:`classify_curvature` -- EP1 shape description of
+  Section 4.1, Equations (10)-(15) (lines 2222-2400), and Appendix III
+  (lines 4924-4956).
+* :func:`grasp_triangle`, :func:`active_closure` -- grasp quality of Section 4.4,
+  Equations (17)-(22) (lines 2505-2645).
+
+Conventions
+-----------
+* **Angles in the API are degrees** (as on the thesis's information board);
+  radians are used only inside this module.
+* Lengths are the thesis's units (the wrist half-side is 40, links 20/50/50).
+* Objects are the thesis's own terms of Section 3.2, as Python sequences:
+  ``["sphere", [Xc, Yc, Zc, R]]``, ``["cyl", [Xc, Yc, 0, R, Min, Max]]`` (axis
+  along z: the zero in an axis slot marks the axis), ``["cyl", [0, Yc, Zc, R,
+  Min, Max]]`` (along x), ``["cyl", [Xc, 0, Zc, R, Min, Max]]`` (along y).  A
+  cylinder whose term has zeros in two or three of those slots (e.g. a z-axis
+  cylinder centred at Yc = 0) cannot be read; such a term is a ``ValueError``
+  unless it carries an explicit axis tag as a third element, ``["cyl",
+  params, "z"]`` (fidelity: adapted -- an extension; the thesis has no tag).
+* Every public function validates its arguments and raises ``ValueError``
+  naming the bad argument.
+"""
+
+from __future__ import annotations
+
+import math
+from types import MappingProxyType
+from typing import NamedTuple, Optional, Sequence
+
+import numpy as np
+
+__all__ = [
+    "LINK_LENGTHS",
+    "FINGER_ORIGINS",
+    "WRIST_RADIUS",
+    "THETA1_RANGE",
+    "ELBOW_UP_FINGERS",
+    "PROBE_RADIUS",
+    "EP1_ROLL_LENGTH",
+    "EP1_NOISE",
+    "R_MAX",
+    "SPHERE_RATIO",
+    "SURFACE_TOL",
+    "fingertip",
+    "inverse_kinematics",
+    "object_bounds",
+    "surface_distance",
+    "surface_normal",
+    "segment_contact",
+    "finger_contacts",
+    "FingerContacts",
+    "wrist_contact",
+    "ep1_probe",
+    "classify_curvature",
+    "grasp_triangle",
+    "active_closure",
+    "ActiveClosure",
+]
+
+# ---------------------------------------------------------------------------
+# Constants (immutable).  Sources: thesis listing/equation, or "assumed: why".
+# ---------------------------------------------------------------------------
+
+#: Link lengths [l1, l2, l3] of every finger (Listing 17, seed lines 1819-1821).
+LINK_LENGTHS = (20.0, 50.0, 50.0)
+
+#: Link-1 origins relative to the wrist centre (Listing 16, seed lines 1798-1800).
+FINGER_ORIGINS = MappingProxyType(
+    {1: (0.0, -15.0, 40.0), 2: (0.0, 15.0, 40.0), 3: (0.0, 0.0, -40.0)}
+)
+
+#: Half-side of the square wrist, ``wrist_radius`` (Section 3.1, seed line 1777).
+WRIST_RADIUS = 40.0
+
+#: Fingers whose joints 2 and 3 are elbow up, theta2, theta3 in [180, 360]
+#: (Appendix I, seed lines 4643-4647); finger 3 is elbow down, in [0, 180].
+ELBOW_UP_FINGERS = frozenset({1, 2})
+
+#: theta1 range in degrees per finger ((I-8) and (I-18), seed lines 4750-4757,
+#: 4791).
+THETA1_RANGE = MappingProxyType({1: (-90.0, 0.0), 2: (0.0, 90.0), 3: (-90.0, 90.0)})
+
+#: Radius of the hard hemispherical fingertip (Section 4.1.1, seed line 2235).
+PROBE_RADIUS = 1.0
+
+#: Assumed: arc length rolled on the object per EP1 direction.  Half a probe
+#: radius (the fingertip turns about 30 degrees) -- a short local roll, as EP1
+#: is local; the thesis gives no value.
+EP1_ROLL_LENGTH = 0.5
+
+#: Assumed: standard deviation of the measured arc length (length units) and
+#: of the measured rolling angle (radians), "constant and low" (Section 4.1.1).
+#: With EP1_ROLL_LENGTH it gives an absolute curvature error of about 0.003,
+#: i.e. ~9 % relative error for R = 30 (still a sphere by SPHERE_RATIO almost
+#: always) and ~30 % for R = 100 (often misread), Charlebois's finding (i).
+EP1_NOISE = 0.001
+
+#: Assumed: the "max" of Equations (11)-(15): a radius of curvature beyond it
+#: counts as flat.  About four times the largest graspable radius (objects under
+#: 80 units tall, Section 5.5), and 1/R_MAX is ~2.3 standard deviations of the
+#: default EP1 error, so a flat direction reads flat ~98 % of the time.
+R_MAX = 150.0
+
+#: Assumed: the "approximately equal" of Equation (11): two radii of the same
+#: sign whose ratio (larger / smaller magnitude) is at most this are equal.
+SPHERE_RATIO = 1.5
+
+#: Assumed: how far (length units) a point may lie from an object's surface and
+#: still count as on it (floating-point slack for computed contact points).
+SURFACE_TOL = 1e-6
+
+_ANGLE_TOL_DEG = 1e-7  # slack on the joint-range boundaries of the IK
+_LENGTH_TOL = 1e-9  # slack on workspace sign and reach constraints
+_AXES = "xyz"
+
+
+# ---------------------------------------------------------------------------
+# Validation helpers
+# ---------------------------------------------------------------------------
+
+
+def _array(value, name: str, shape: tuple) -> np.ndarray:
+    """Return ``value`` as a finite float array of ``shape`` or raise naming it."""
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be numeric, got {value!r}") from exc
+    if arr.shape != shape:
+        raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return arr
+
+
+def _scalar(value, name: str, *, positive=False, nonneg=False) -> float:
+    """Return ``value`` as a finite float, optionally > 0 or >= 0."""
+    if isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be a number, got {value!r}")
+    try:
+        x = float(value)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be a number, got {value!r}") from exc
+    if not math.isfinite(x):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if positive and not x > 0:
+        raise ValueError(f"{name} must be > 0, got {value!r}")
+    if nonneg and not x >= 0:
+        raise ValueError(f"{name} must be >= 0, got {value!r}")
+    return x
+
+
+def _finger(finger) -> int:
+    """Return ``finger`` as 1, 2 or 3, or raise naming it."""
+    if isinstance(finger, (bool, np.bool_)) or not isinstance(finger, (int, np.integer)):
+        raise ValueError(f"finger must be the integer 1, 2 or 3, got {finger!r}")
+    if int(finger) not in FINGER_ORIGINS:
+        raise ValueError(f"finger must be 1, 2 or 3, got {finger!r}")
+    return int(finger)
+
+
+class _Shape(NamedTuple):
+    """An object term, parsed: ``axis`` is -1 for a sphere, else 0, 1 or 2."""
+
+    kind: str
+    centre: np.ndarray  # (3,); for a cylinder the axis slot holds 0
+    radius: float
+    axis: int
+    lo: float  # cylinder Min along its axis (sphere: unused)
+    hi: float  # cylinder Max along its axis (sphere: unused)
+
+
+def _parse_object(obj, name: str = "obj") -> _Shape:
+    """Parse a Section 3.2 object term, raising ``ValueError`` naming ``name``."""
+    if isinstance(obj, (str, bytes)) or not isinstance(obj, (Sequence, np.ndarray)):
+        raise ValueError(f"{name} must be a term [shape, params], got {obj!r}")
+    if len(obj) not in (2, 3):
+        raise ValueError(f"{name} must be [shape, params] or [\"cyl\", params, axis], got {obj!r}")
+    kind = obj[0]
+    if not isinstance(kind, str) or kind not in ("sphere", "cyl"):
+        raise ValueError(f"{name}: shape must be \"sphere\" or \"cyl\", got {kind!r}")
+    try:
+        params = np.array(obj[1], dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name}: parameters must be numeric, got {obj[1]!r}") from exc
+    if params.ndim != 1 or not np.all(np.isfinite(params)):
+        raise ValueError(f"{name}: parameters must be a flat list of finite numbers")
+    if kind == "sphere":
+        if len(obj) != 2 or params.shape != (4,):
+            raise ValueError(f"{name}: a sphere is [\"sphere\", [Xc, Yc, Zc, R]], got {obj!r}")
+        if not params[3] > 0:
+            raise ValueError(f"{name}: sphere radius must be > 0, got {params[3]}")
+        return _Shape("sphere", params[:3], float(params[3]), -1, -math.inf, math.inf)
+    if params.shape != (6,):
+        raise ValueError(f"{name}: a cylinder is [\"cyl\", [Xc, Yc, Zc, R, Min, Max]] with "
+                         f"a zero marking the axis, got {obj!r}")
+    radius, lo, hi = (float(v) for v in params[3:])
+    if not radius > 0:
+        raise ValueError(f"{name}: cylinder radius must be > 0, got {radius}")
+    if not lo < hi:
+        raise ValueError(f"{name}: cylinder needs Min < Max, got Min={lo}, Max={hi}")
+    axis = _cylinder_axis(obj, params, name)
+    centre = params[:3].copy()
+    centre[axis] = 0.0
+    return _Shape("cyl", centre, radius, axis, lo, hi)
+
+
+def _cylinder_axis(obj, params: np.ndarray, name: str) -> int:
+    """The axis index of a cylinder term: its zero marker or its explicit tag."""
+    zeros = [i for i in range(3) if params[i] == 0.0]
+    if len(obj) == 3:
+        tag = obj[2]
+        if not isinstance(tag, str) or tag not in ("x", "y", "z"):
+            raise ValueError(f"{name}: axis tag must be \"x\", \"y\" or \"z\", got {tag!r}")
+        axis = _AXES.index(tag)
+        if axis not in zeros:
+            raise ValueError(f"{name}: axis tag {tag!r} but the {tag} slot is "
+                             f"{params[axis]}, not the zero marker")
+        return axis
+    if len(zeros) != 1:
+        raise ValueError(
+            f"{name}: cylinder axis is ambiguous: the term {params[:3].tolist()} has "
+            f"{len(zeros)} zero markers in the (X, Y, Z) slots; exactly one marks the "
+            f"axis (Section 3.2); add an axis tag: [\"cyl\", params, \"x\"|\"y\"|\"z\"]")
+    return zeros[0]
+
+
+# ---------------------------------------------------------------------------
+# Kinematics (Appendix I)
+# ---------------------------------------------------------------------------
+
+
+def _fk_kernel(theta: np.ndarray, links: Sequence[float]) -> np.ndarray:
+    """Joint positions in the finger frame, Equations (I-1)-(I-3), (I-5)-(I-6).
+
+    ``theta`` has shape (N, 3) in radians; returns shape (N, 4, 3): the link-1
+    origin, joint 2, joint 3 and the fingertip.  The elbow-up forms of (I-2)
+    and (I-3), written with cos(2pi - t2), -sin(2pi - t2), cos(4pi - t2 - t3)
+    and -sin(4pi - t2 - t3), are identically the elbow-down forms (I-5), (I-6).
+    """
+    l1, l2, l3 = links
+    t1, t2, t3 = theta[:, 0], theta[:, 1], theta[:, 2]
+    c1, s1 = np.cos(t1), np.sin(t1)
+    rho2 = l1 + l2 * np.cos(t2)
+    rho3 = rho2 + l3 * np.cos(t2 + t3)
+    z2 = l2 * np.sin(t2)
+    z3 = z2 + l3 * np.sin(t2 + t3)
+    out = np.zeros(theta.shape[:1] + (4, 3))
+    out[:, 1] = np.stack([l1 * c1, l1 * s1, np.zeros_like(t1)], axis=-1)
+    out[:, 2] = np.stack([rho2 * c1, rho2 * s1, z2], axis=-1)
+    out[:, 3] = np.stack([rho3 * c1, rho3 * s1, z3], axis=-1)
+    return out
+
+
+def fingertip(finger, wrist, angles_deg) -> np.ndarray:
+    """Global joint coordinates of one finger, Equations (I-1)-(I-7).
+
+    Parameters
+    ----------
+    finger : int
+        1, 2 or 3.  Finger origins relative to the wrist centre are those of
+        Listing 16 (:data:`FINGER_ORIGINS`), link lengths those of Listing 17.
+    wrist : array_like, shape (3,)
+        Wrist centre ``[Wx, Wy, Wz]`` in the global frame.
+    angles_deg : array_like, shape (3,)
+        Joint angles ``[theta1, theta2, theta3]`` in degrees.  Link 1 turns in
+        the x-y plane by theta1; links 2 and 3 move in the vertical plane
+        through it.  Any finite angles are accepted: the elbow branch (fingers
+        1, 2 up, theta2, theta3 in [180, 360]; finger 3 down, in [0, 180]) is a
+        constraint of the inverse kinematics, not of this formula.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 3)
+        Rows: the link-1 origin, joint 2, joint 3 and the fingertip, global
+        coordinates (finger frame + wrist + finger origin, (I-4), (I-7)).
+
+    Examples
+    --------
+    A straight finger 3 points along +x: its tip is 120 ahead of its origin.
+
+    >>> fingertip(3, [0, 0, 0], [0, 0, 0])[3]
+    array([120.,   0., -40.])
+    """
+    f = _finger(finger)
+    w = _array(wrist, "wrist", (3,))
+    a = _array(angles_deg, "angles_deg", (3,))
+    local = _fk_kernel(np.radians(a)[None, :], LINK_LENGTHS)[0]
+    return local + w + np.asarray(FINGER_ORIGINS[f])
+
+
+def _wrap_to_branch(deg: float, elbow_up: bool) -> float:
+    """Reduce an angle to [0, 360), then pick 0 or 360 at the seam by branch."""
+    w = deg % 360.0
+    if elbow_up and w < _ANGLE_TOL_DEG:
+        return 360.0
+    if not elbow_up and w > 360.0 - _ANGLE_TOL_DEG:
+        return 0.0
+    return w
+
+
+def _workspace_violation(f: int, p: np.ndarray) -> Optional[str]:
+    """The first Section I.3 constraint ``p`` violates for finger ``f``, or None."""
+    l1, l2, l3 = LINK_LENGTHS
+    px, py, pz = p
+    if px < -_LENGTH_TOL:
+        return f"px >= 0 ((I-20), Section I.3) is violated: px = {px:g}"
+    if f in ELBOW_UP_FINGERS and pz > _LENGTH_TOL:
+        return f"pz <= 0 ((I-21), elbow up, Section I.3.1) is violated: pz = {pz:g}"
+    if f not in ELBOW_UP_FINGERS and pz < -_LENGTH_TOL:
+        return f"pz >= 0 (Section I.3.2, elbow down) is violated: pz = {pz:g}"
+    if f == 1 and py > _LENGTH_TOL:
+        return f"theta1 in [-90, 0] ((I-8)) needs py <= 0: py = {py:g}"
+    if f == 2 and py < -_LENGTH_TOL:
+        return f"theta1 in [0, 90] ((I-8)) needs py >= 0: py = {py:g}"
+    c = math.hypot(math.hypot(px, py) - l1, pz)
+    if c > l2 + l3 + _LENGTH_TOL:
+        return (f"reach c = sqrt((sqrt(px^2+py^2) - l1)^2 + pz^2) <= l2 + l3 "
+                f"((I-22)-(I-25), cosine law) is violated: c = {c:g} > {l2 + l3:g}")
+    if c < abs(l2 - l3) - _LENGTH_TOL:
+        return (f"reach c >= |l2 - l3| ((I-22)-(I-25), cosine law) is violated: "
+                f"c = {c:g} < {abs(l2 - l3):g}")
+    return None
+
+
+def inverse_kinematics(finger, target) -> np.ndarray:
+    """Joint angles reaching a fingertip target, Equations (I-8)-(I-19).
+
+    Parameters
+    ----------
+    finger : int
+        1, 2 (elbow up) or 3 (elbow down).
+    target : array_like, shape (3,)
+        Fingertip target ``[px, py, pz]`` in the finger's own frame (origin at
+        its link-1 origin, axes parallel to the global ones).
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        ``[theta1, theta2, theta3]`` in degrees, in the finger's branch:
+        theta1 in [-90, 0] (finger 1), [0, 90] (finger 2), [-90, 90] (finger
+        3); theta2, theta3 in [180, 360] (elbow up) or [0, 180] (elbow down).
+        The thesis writes these ranges open; the closed ends are the straight
+        finger (theta3 = 360 or 0) and a horizontal link 2, so a target at full
+        reach is reachable (fidelity: adapted).
+
+    Raises
+    ------
+    ValueError
+        For a bad ``finger`` or ``target``, or a target outside the workspace;
+        the message names the violated constraint of Section I.3: ``px >= 0``
+        (I-20); ``pz <= 0`` for fingers 1, 2 (I-21, assumed mirror of finger
+        3's) or ``pz >= 0`` for finger 3 (I.3.2); the theta1 range (I-8);
+        the reach of the cosine law (I-22)-(I-25); or the theta2 range of
+        Section I.2.1 / (I-19) when the branch cannot reach the target.
+
+    Notes
+    -----
+    The printed derivation (seed lines 4748-4797) is damaged; this is the
+    solution it outlines.  theta1 = atan2(py, px) (I-8); with a = sqrt(px^2 +
+    py^2) - l1, b = pz and c^2 = a^2 + b^2, the cosine law gives cos(theta3) =
+    (c^2 - l2^2 - l3^2) / (2 l2 l3), theta3 = acos(.) elbow down (I-18) or
+    360 - acos(.) elbow up (I-17); then theta2 = atan2(b, a) - atan2(l3 sin
+    theta3, l2 + l3 cos theta3), written with atan2 so that every quadrant is
+    handled (the thesis's acos form of (I-19) is not legible).  The equation
+    numbers (I-20), (I-21) of the lost fingers-1/2 sign constraints (seed line
+    4823) are assumed.
+    """
+    f = _finger(finger)
+    p = _array(target, "target", (3,))
+    problem = _workspace_violation(f, p)
+    if problem is not None:
+        raise ValueError(f"target {p.tolist()} is outside the workspace of finger {f}: {problem}")
+    l1, l2, l3 = LINK_LENGTHS
+    px, py, pz = p
+    up = f in ELBOW_UP_FINGERS
+    t1 = math.atan2(py, px) if math.hypot(px, py) > _LENGTH_TOL else 0.0
+    a = math.hypot(px, py) - l1
+    cos3 = (a * a + pz * pz - l2 * l2 - l3 * l3) / (2.0 * l2 * l3)
+    t3 = math.acos(min(1.0, max(-1.0, cos3)))
+    if up:
+        t3 = 2.0 * math.pi - t3
+    t2 = math.atan2(pz, a) - math.atan2(l3 * math.sin(t3), l2 + l3 * math.cos(t3))
+    d1 = math.degrees(t1)
+    d2 = _wrap_to_branch(math.degrees(t2), up)
+    d3 = _wrap_to_branch(math.degrees(t3), up)
+    lo, hi = (180.0, 360.0) if up else (0.0, 180.0)
+    if not lo - _ANGLE_TOL_DEG <= d2 <= hi + _ANGLE_TOL_DEG:
+        eq = "(Section I.2.1)" if up else "(I-19)"
+        signed = (math.degrees(t2) + 180.0) % 360.0 - 180.0
+        raise ValueError(
+            f"target {p.tolist()} is outside the workspace of finger {f}: theta2 in "
+            f"[{lo:g}, {hi:g}] {eq} is violated: the elbow-{'up' if up else 'down'} "
+            f"branch needs theta2 = {signed:.6g} (mod 360)")
+    lo1, hi1 = THETA1_RANGE[f]
+    d1 = min(hi1, max(lo1, d1))  # only rounding can leave the range here
+    return np.array([d1, d2, d3])
+
+
+# ---------------------------------------------------------------------------
+# Objects and contact (Sections 3.2, 3.3)
+# ---------------------------------------------------------------------------
+
+
+def object_bounds(obj) -> np.ndarray:
+    """Axis-aligned bounding box of an object term (Section 3.3.2).
+
+    Parameters
+    ----------
+    obj : sequence
+        A Section 3.2 object term (see the module docstring).
+
+    Returns
+    -------
+    numpy.ndarray, shape (2, 3)
+        ``[[MinX, MinY, MinZ], [MaxX, MaxY, MaxZ]]``.
+    """
+    s = _parse_object(obj)
+    lo = s.centre - s.radius
+    hi = s.centre + s.radius
+    if s.axis >= 0:
+        lo[s.axis], hi[s.axis] = s.lo, s.hi
+    return np.stack([lo, hi])
+
+
+def _radial(s: _Shape, v: np.ndarray) -> np.ndarray:
+    """``v`` (..., 3) with the cylinder-axis component removed (sphere: as is)."""
+    if s.axis < 0:
+        return v
+    out = np.array(v, dtype=float, copy=True)
+    out[..., s.axis] = 0.0
+    return out
+
+
+def surface_distance(point, obj) -> float:
+    """Signed distance from a point to an object's modelled surface.
+
+    Parameters
+    ----------
+    point : array_like, shape (3,)
+    obj : sequence
+        A Section 3.2 object term.
+
+    Returns
+    -------
+    float
+        Negative inside the solid.  For a sphere ``|p - c| - R`` (7).  For a
+        cylinder, the distance to its lateral surface with ``Min <= axis <=
+        Max`` (8), the only surface the thesis models: ``rho - R`` within the
+        axial range, ``sqrt((rho - R)^2 + excess^2)`` beyond it.
+    """
+    s = _parse_object(obj)
+    p = _array(point, "point", (3,))
+    rho = float(np.linalg.norm(_radial(s, p - s.centre)))
+    if s.axis < 0:
+        return rho - s.radius
+    z = p[s.axis]
+    excess = max(s.lo - z, 0.0, z - s.hi)
+    if excess == 0.0:
+        return rho - s.radius
+    return math.hypot(rho - s.radius, excess)
+
+
+def surface_normal(point, obj) -> np.ndarray:
+    """Outward unit normal of an object at (or nearest to) a point.
+
+    Parameters
+    ----------
+    point : array_like, shape (3,)
+    obj : sequence
+        A Section 3.2 object term.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        Sphere: ``(p - c) / |p - c|``.  Cylinder: the radial direction from the
+        axis.
+
+    Raises
+    ------
+    ValueError
+        If ``point`` is the sphere's centre or on the cylinder's axis.
+    """
+    s = _parse_object(obj)
+    p = _array(point, "point", (3,))
+    r = _radial(s, p - s.centre)
+    norm = float(np.linalg.norm(r))
+    if norm <= 1e-12 * max(1.0, s.radius):
+        raise ValueError(f"point {p.tolist()} is at the centre/axis of obj: no normal")
+    return r / norm
+
+
+def _segment_kernel(p1: np.ndarray, p2: np.ndarray, s: _Shape) -> np.ndarray:
+    """Contact parameter t in [0, 1] of segments p1 -> p2 with one object.
+
+    ``p1``, ``p2`` have shape (N, 3); returns shape (N,), NaN where there is no
+    contact.  Solves |w + t d|^2 = R^2 over the radial components (all three for
+    a sphere (7), the two off-axis ones for a cylinder (8)), a vector form that
+    covers the seven special directions of (6) without case analysis; a
+    cylinder root counts only with Min <= axis coordinate <= Max.  A segment
+    whose start is inside (or on) the solid gets t = 0.
+    """
+    d = p2 - p1
+    w = p1 - s.centre
+    dr, wr = _radial(s, d), _radial(s, w)
+    a = np.einsum("ij,ij->i", dr, dr)
+    b = np.einsum("ij,ij->i", dr, wr)
+    c = np.einsum("ij,ij->i", wr, wr) - s.radius ** 2
+    eps = 1e-12 * (1.0 + abs(s.lo if s.axis >= 0 else 0.0) + abs(s.hi if s.axis >= 0 else 0.0))
+
+    def axial_ok(t):
+        if s.axis < 0:
+            return np.ones_like(t, dtype=bool)
+        z = p1[:, s.axis] + t * d[:, s.axis]
+        return (z >= s.lo - eps) & (z <= s.hi + eps)
+
+    t_out = np.full(len(p1), np.nan)
+    inside = (c <= 0.0) & axial_ok(np.zeros(len(p1)))
+    t_out[inside] = 0.0
+    if s.axis >= 0:  # parallel to the axis, lying in the lateral surface: the entry
+        lying = ~inside & (a == 0.0) & (np.abs(c) <= 1e-12 * s.radius ** 2)
+        dz = d[:, s.axis]
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            t_in = np.where(dz > 0.0, s.lo - p1[:, s.axis], s.hi - p1[:, s.axis]) / dz
+        lying &= (dz != 0.0) & (t_in >= 0.0) & (t_in <= 1.0)
+        t_out[lying] = t_in[lying]
+    disc = b * b - a * c
+    disc_tol = 1e-12 * (b * b + np.abs(a * c))
+    live = ~inside & (a > 0.0) & (disc >= -disc_tol)
+    if not np.any(live):
+        return t_out
+    sq = np.sqrt(np.maximum(disc[live], 0.0))
+    bl, al, cl = b[live], a[live], c[live]
+    q = -(bl + np.copysign(sq, bl))
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        r1 = q / al
+        r2 = np.where(q != 0.0, cl / q, r1)
+    roots = np.sort(np.stack([r1, r2], axis=-1), axis=-1)
+    idx = np.flatnonzero(live)
+    pl1, dl = p1[live], d[live]
+    chosen = np.full(len(idx), np.nan)
+    for k in (1, 0):  # the smaller root last, so it wins when both qualify
+        t = roots[:, k]
+        ok = (t >= -1e-12) & (t <= 1.0 + 1e-12)
+        if s.axis >= 0:
+            z = pl1[:, s.axis] + t * dl[:, s.axis]
+            ok &= (z >= s.lo - eps) & (z <= s.hi + eps)
+        chosen[ok] = np.clip(t[ok], 0.0, 1.0)
+    t_out[idx] = chosen
+    return t_out
+
+
+def segment_contact(p1, p2, obj) -> Optional[np.ndarray]:
+    """Contact point of a link segment with an object (Section 3.3.1).
+
+    Parameters
+    ----------
+    p1 : array_like, shape (3,)
+        Start of the segment: the preceding joint of the link.
+    p2 : array_like, shape (3,)
+        End of the segment (the next joint or the fingertip).
+    obj : sequence
+        A Section 3.2 object term: ``["sphere", [Xc, Yc, Zc, R]]`` or
+        ``["cyl", [...six numbers...]]`` with one zero marking the axis (or an
+        explicit axis tag, see the module docstring).
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,), or None
+        Of the (up to two) points where the segment meets the surface, the one
+        nearest ``p1`` ("the one which is nearest to the preceding joint",
+        seed line 2150); None if the segment misses the object.
+
+    Notes
+    -----
+    * A segment starting inside (or on) the solid returns ``p1`` itself: the
+      overlap stands for the force the link applies (seed lines 2144-2150),
+      and its deepest end is the preceding joint.  The thesis does not say what
+      happens in this case (fidelity: assumed).
+    * Cylinders: only the lateral surface with ``Min <= axis <= Max`` is tested,
+      as in Equations (8); the flat end caps are not modelled, so a segment
+      entering through a cap alone gives None (fidelity: faithful).
+    * Zero-length segments and segments parallel to a cylinder's axis (the
+      special cases of (6)) are handled: they touch only if ``p1`` is inside
+      or on the solid, or (parallel to the axis) if the segment lies in the
+      lateral surface, where the contact is its entry into ``[Min, Max]``.
+    """
+    s = _parse_object(obj)
+    a = _array(p1, "p1", (3,))
+    b = _array(p2, "p2", (3,))
+    t = _segment_kernel(a[None, :], b[None, :], s)[0]
+    if np.isnan(t):
+        return None
+    return a + t * (b - a)
+
+
+class FingerContacts(NamedTuple):
+    """Joints and per-link contacts of one finger (the data of Listing 19).
+
+    Attributes
+    ----------
+    joints : numpy.ndarray, shape (4, 3)
+        Link-1 origin, joint 2, joint 3, fingertip (as :func:`fingertip`).
+    links : tuple of three lists
+        For links 1, 2, 3 (segments J1-J2, J2-J3, J3-tip): a list of
+        ``(object_index, point)`` pairs, ``point`` a (3,) array, one for every
+        object the link touches, in the order of ``objects``.
+    """
+
+    joints: np.ndarray
+    links: tuple
+
+
+def finger_contacts(finger, wrist, angles_deg, objects) -> FingerContacts:
+    """Joint coordinates and link contacts of one finger in one call.
+
+    Parameters
+    ----------
+    finger : int
+        1, 2 or 3.
+    wrist : array_like, shape (3,)
+        Wrist centre, global frame.
+    angles_deg : array_like, shape (3,)
+        Joint angles in degrees.
+    objects : sequence of object terms
+        The environment ``env`` (Section 3.2), possibly empty.
+
+    Returns
+    -------
+    FingerContacts
+        ``joints`` (4, 3) and ``links``, the contacts of each link with each
+        object, found as by :func:`segment_contact`.
+    """
+    joints = fingertip(finger, wrist, angles_deg)
+    if isinstance(objects, (str, bytes)) or not isinstance(objects, (Sequence, np.ndarray)):
+        raise ValueError(f"objects must be a list of object terms, got {objects!r}")
+    shapes = [_parse_object(o, f"objects[{i}]") for i, o in enumerate(objects)]
+    starts, ends = joints[:3], joints[1:]
+    links = ([], [], [])
+    for i, s in enumerate(shapes):
+        t = _segment_kernel(starts, ends, s)
+        for k in range(3):
+            if not np.isnan(t[k]):
+                links[k].append((i, starts[k] + t[k] * (ends[k] - starts[k])))
+    return FingerContacts(joints, links)
+
+
+def wrist_contact(wrist, radius, obj, *, literal: bool = False) -> bool:
+    """Whether the square wrist touches an object, Equation (9) (Section 3.3.2).
+
+    Parameters
+    ----------
+    wrist : array_like, shape (3,)
+        Wrist centre ``[Wx, Wy, Wz]``; the wrist is the square of half-side
+        ``radius`` in the plane x = Wx (Figure 12).
+    radius : float
+        Wrist half-side (``wrist_radius``, 40 in the thesis).
+    obj : sequence
+        A Section 3.2 object term; its bounding box stands for it.
+    literal : bool, optional
+        If True, apply (9) as printed: ``MinX <= Wx <= MaxX`` and
+        (``Wymin <= MinY <= Wymax`` or ``Wymin <= MaxY <= Wymax``) and the same
+        in z.  Default False: interval overlap (see Notes).
+
+    Returns
+    -------
+    bool
+
+    Notes
+    -----
+    fidelity: adapted -- as printed, (9) asks that an edge of the box (MinY or
+    MaxY) fall within the wrist's y range, so it misses an object wider than
+    the wrist that covers it completely (MinY < Wymin and MaxY > Wymax), which
+    the text ("compares the wrist coordinates with each object") plainly means
+    to count.  The default reads (9) as interval overlap, ``MinY <= Wymax and
+    MaxY >= Wymin`` (likewise in z), which contains the literal reading.  The
+    scan's ``Wzmin = wrist Z maximum`` and ``Wyzmax`` (seed lines 2164, 2183)
+    are read as ``Wzmax``.
+    """
+    w = _array(wrist, "wrist", (3,))
+    r = _scalar(radius, "radius", positive=True)
+    (minx, miny, minz), (maxx, maxy, maxz) = object_bounds(obj)
+    wx, wy, wz = w
+    in_x = minx <= wx <= maxx
+
+    def hits(lo, hi, c):
+        wlo, whi = c - r, c + r
+        if literal:
+            return (wlo <= lo <= whi) or (wlo <= hi <= whi)
+        return lo <= whi and hi >= wlo
+
+    return bool(in_x and hits(miny, maxy, wy) and hits(minz, maxz, wz))
+
+
+# ---------------------------------------------------------------------------
+# EP1 (Section 4.1, Appendix III)
+# ---------------------------------------------------------------------------
+
+
+def _normal_curvature(s: _Shape, direction: np.ndarray) -> float:
+    """Normal curvature of the object along a unit tangent (convex positive)."""
+    if s.axis < 0:
+        return 1.0 / s.radius
+    return (1.0 - direction[s.axis] ** 2) / s.radius
+
+
+def _tangent_frame(normal: np.ndarray) -> tuple:
+    """EP1 roll directions: u = z x n (horizontal), or y if n is vertical; v = n x u."""
+    u = np.cross([0.0, 0.0, 1.0], normal)
+    norm = float(np.linalg.norm(u))
+    u = u / norm if norm > 1e-9 else np.array([0.0, 1.0, 0.0])
+    return u, np.cross(normal, u)
+
+
+def _noise_pair(noise) -> tuple:
+    """(sigma_s, sigma_theta) from a scalar or a pair, each finite and >= 0."""
+    message = f"noise must be a number >= 0 or a pair (sigma_s, sigma_theta), got {noise!r}"
+    if isinstance(noise, (bool, np.bool_)):
+        raise ValueError(message)
+    try:
+        arr = np.array(noise, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(message) from exc
+    if arr.shape not in ((), (2,)) or not np.all(np.isfinite(arr)) or np.any(arr < 0):
+        raise ValueError(message)
+    return (float(arr), float(arr)) if arr.shape == () else (float(arr[0]), float(arr[1]))
+
+
+def ep1_probe(point, obj, seed, *, rolls=EP1_ROLL_LENGTH, noise=EP1_NOISE,
+              probe_radius=PROBE_RADIUS, tol=SURFACE_TOL) -> tuple:
+    """Simulated EP1: curvatures from two rolls of the fingertip (Section 4.1).
+
+    The hard hemispherical fingertip of radius ``probe_radius`` rolls without
+    slip in the cross-hair pattern of Figure 17: once along ``u``, the unit
+    tangent perpendicular to the surface normal ``n`` and to the global z axis
+    (``u = z x n / |z x n|``, or the global y axis when ``n`` is vertical), and
+    once along ``v = n x u``.  Rolling through arc length ``s`` on a surface of
+    normal curvature ``k`` turns the fingertip by ``theta = s (k + 1/rf)``
+    (rolling contact, Appendix III).  The sensor measures ``s`` and ``theta``
+    with constant Gaussian noise and EP1 returns ``k = theta_m / s_m - 1/rf``.
+
+    Parameters
+    ----------
+    point : array_like, shape (3,)
+        The contact point; it must lie on the object's surface within ``tol``.
+    obj : sequence
+        The object term touched (Section 3.2).
+    seed : int
+        Seed (>= 0) of ``numpy.random.default_rng``: the same seed gives the
+        same readings.  Four normal draws are taken, (s_u, theta_u, s_v,
+        theta_v), whatever ``noise`` is.
+    rolls : float, optional
+        Arc length rolled on the object in each direction (assumed default
+        :data:`EP1_ROLL_LENGTH` = 0.5).
+    noise : float or (float, float), optional
+        Standard deviations (sigma_s, sigma_theta) of the measured arc length
+        (length units) and rolling angle (radians); a scalar sets both (assumed
+        default :data:`EP1_NOISE` = 0.001).  ``noise=0`` gives the exact
+        curvatures up to rounding.
+    probe_radius : float, optional
+        Fingertip radius rf (1, Section 4.1.1).
+    tol : float, optional
+        Allowed distance of ``point`` from the surface.
+
+    Returns
+    -------
+    (float, float)
+        ``(ku, kv)``: estimated normal curvatures along u and v, convex
+        positive (sphere 1/R; cylinder (1/R)(1 - (t . axis)^2); plane 0).
+
+    Raises
+    ------
+    ValueError
+        Naming ``point`` if it is off the surface, or the bad argument.
+
+    Notes
+    -----
+    The absolute error of k is roughly constant (about
+    sqrt(sigma_theta^2 + sigma_s^2)/s), so the relative error grows with the
+    object's radius relative to the probe, as Charlebois found (Section 4.1.3,
+    seed lines 2386-2390: accuracy decreases as "the relative curvature radius
+    of the object w.r.t. the probe increases", as the arc length decreases and
+    as the rolling angle decreases).  The roll is idealised: the normal
+    curvature at the contact point holds along the whole roll, and the
+    cylinder's rims are ignored (fidelity: assumed -- the thesis calls
+    Charlebois's C routine, which is not available).
+    """
+    s = _parse_object(obj)
+    p = _array(point, "point", (3,))
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be an integer >= 0, got {seed!r}")
+    length = _scalar(rolls, "rolls", positive=True)
+    sig_s, sig_t = _noise_pair(noise)
+    rf = _scalar(probe_radius, "probe_radius", positive=True)
+    tol = _scalar(tol, "tol", nonneg=True)
+    gap = surface_distance(p, obj)
+    if abs(gap) > tol:
+        raise ValueError(f"point {p.tolist()} is not on the surface of obj "
+                         f"(distance {gap:.3g} > tol {tol:g})")
+    u, v = _tangent_frame(surface_normal(p, obj))
+    k_true = np.array([_normal_curvature(s, u), _normal_curvature(s, v)])
+    theta = length * (k_true + 1.0 / rf)
+    draws = np.random.default_rng(int(seed)).standard_normal(4)
+    s_meas = length + sig_s * draws[[0, 2]]
+    theta_meas = theta + sig_t * draws[[1, 3]]
+    if np.any(s_meas <= 0.0):
+        raise ValueError(f"noise {noise!r} is too large for rolls {length:g}: "
+                         f"a measured arc length came out <= 0")
+    k = theta_meas / s_meas - 1.0 / rf
+    return float(k[0]), float(k[1])
+
+
+def classify_curvature(ku, kv, *, r_max=R_MAX, ratio=SPHERE_RATIO) -> str:
+    """Local shape class from two curvatures, Equations (10)-(15).
+
+    With ru = 1/ku, rv = 1/kv (10) (k = 0 is an infinite radius), a direction
+    is *flat* when ``|r| > r_max``.  Then, exhaustively and disjointly:
+
+    ============================================  ===============  =========
+    condition                                     class            thesis
+    ============================================  ===============  =========
+    both directions flat                          ``"flat"``       (12)
+    exactly one direction flat                    ``"cylinder"``   (13)
+    neither flat, opposite signs                  ``"hyperboloid"``  (15)
+    neither flat, same sign, max/min <= ratio     ``"sphere"``     (11)
+    neither flat, same sign, max/min > ratio      ``"paraboloid"`` (14)
+    ============================================  ===============  =========
+
+    (max/min is the larger radius magnitude over the smaller.)
+
+    Parameters
+    ----------
+    ku, kv : float
+        Curvatures along u and v (convex positive), as from :func:`ep1_probe`.
+    r_max : float, optional
+        The "max" of (11)-(15) (assumed default :data:`R_MAX` = 150).
+    ratio : float, optional
+        Tolerance of the "approximately equal" of (11), >= 1 (assumed default
+        :data:`SPHERE_RATIO` = 1.5).
+
+    Returns
+    -------
+    str
+        One of ``"sphere"``, ``"flat"``, ``"cylinder"``, ``"paraboloid"``,
+        ``"hyperboloid"``.
+
+    Notes
+    -----
+    fidelity: adapted -- (11)-(15) as printed overlap and leave gaps: (12)
+    asks ru ~ rv beyond max, (13) "one >> the other" with the larger beyond
+    max, (15) also "one much larger".  Here the "much larger" of (13) is the
+    r_max threshold itself (a radius within r_max beside one beyond it differs
+    by the gap between a graspable radius, <= 40, and r_max), any two radii
+    beyond r_max are flat, and (15)'s "one much larger" is dropped.  The
+    thesis's classes assume convex objects (positive radii); a concave reading
+    (both negative, or one negative beside a flat one) is classed by the same
+    magnitude rules -- the geometric type of the point (umbilic, planar,
+    parabolic, elliptic, hyperbolic) does not depend on the normal's sign.
+    """
+    k1 = _scalar(ku, "ku")
+    k2 = _scalar(kv, "kv")
+    r_max = _scalar(r_max, "r_max", positive=True)
+    ratio = _scalar(ratio, "ratio")
+    if ratio < 1.0:
+        raise ValueError(f"ratio must be >= 1, got {ratio!r}")
+    flat1 = abs(k1) * r_max < 1.0  # |1/k| > r_max, with k = 0 an infinite radius
+    flat2 = abs(k2) * r_max < 1.0
+    if flat1 and flat2:
+        return "flat"
+    if flat1 or flat2:
+        return "cylinder"
+    if k1 * k2 < 0.0:
+        return "hyperboloid"
+    big, small = max(abs(k1), abs(k2)), min(abs(k1), abs(k2))  # curvatures: radii inverted
+    return "sphere" if big <= ratio * small else "paraboloid"
+
+
+# ---------------------------------------------------------------------------
+# Grasp quality (Section 4.4)
+# ---------------------------------------------------------------------------
+
+
+def _triangle_kernel(pts: np.ndarray) -> np.ndarray:
+    """Interior angles (radians) at each vertex of triangles, shape (N, 3, 3) -> (N, 3)."""
+    out = np.empty(pts.shape[:2])
+    for i in range(3):
+        a = pts[:, (i + 1) % 3] - pts[:, i]
+        b = pts[:, (i + 2) % 3] - pts[:, i]
+        out[:, i] = np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1),
+                               np.einsum("ij,ij->i", a, b))
+    return out
+
+
+def _collinearity(pts: np.ndarray) -> Optional[str]:
+    """Why three points (3, 3) make no triangle, or None."""
+    edges = [pts[1] - pts[0], pts[2] - pts[1], pts[0] - pts[2]]
+    lengths = [float(np.linalg.norm(e)) for e in edges]
+    scale = max(1.0, float(np.max(np.abs(pts))))
+    if min(lengths) <= 1e-12 * scale:
+        return "two of the points coincide"
+    area2 = float(np.linalg.norm(np.cross(edges[0], -edges[2])))
+    if area2 <= 1e-9 * lengths[0] * lengths[2]:
+        return "the points lie on one straight line"
+    return None
+
+
+def grasp_triangle(p1, p2, p3) -> np.ndarray:
+    """Interior angles of the grasp triangle of three contacts (Section 4.4).
+
+    Parameters
+    ----------
+    p1, p2, p3 : array_like, shape (3,)
+        Contact points (fingertips of fingers 1, 2, 3).
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        Angles in degrees at ``p1``, ``p2`` and ``p3``; they sum to 180.
+
+    Raises
+    ------
+    ValueError
+        If two points coincide or the three are collinear (no grasp plane;
+        condition (i) of active closure, Section 4.4).
+    """
+    pts = np.stack([_array(p, n, (3,)) for p, n in ((p1, "p1"), (p2, "p2"), (p3, "p3"))])
+    problem = _collinearity(pts)
+    if problem is not None:
+        raise ValueError(f"p1, p2, p3 make no grasp triangle: {problem}")
+    return np.degrees(_triangle_kernel(pts[None])[0])
+
+
+class ActiveClosure(NamedTuple):
+    """Result of :func:`active_closure`.
+
+    Attributes
+    ----------
+    angles : numpy.ndarray, shape (3,)
+        Grasp-triangle angles (degrees) at contacts 1, 2, 3; NaN if collinear.
+    angles_ok : bool
+        Equation (19): every angle <= 90 degrees.
+    plane_offset : float
+        d of (20): distance between the grasp plane and the centre of the
+        circular grasp profile (NaN if collinear).
+    plane_offset_max : float
+        r sin(atan mu), the bound of (22).
+    offset_ok : bool
+        Equation (22): d < r sin(atan mu).
+    non_collinear : bool
+        Condition (i): three contacts, not on one line.
+    closure : bool
+        The verdict: non_collinear and angles_ok and offset_ok.
+    """
+
+    angles: np.ndarray
+    angles_ok: bool
+    plane_offset: float
+    plane_offset_max: float
+    offset_ok: bool
+    non_collinear: bool
+    closure: bool
+
+
+def active_closure(contacts, center, radius, mu, *, axis=None) -> ActiveClosure:
+    """Geometric active-closure test of a three-finger tip grasp (Section 4.4).
+
+    Parameters
+    ----------
+    contacts : array_like, shape (3, 3)
+        The three fingertip contacts (rows: fingers 1, 2, 3).
+    center : array_like, shape (3,)
+        The object's centre (sphere) or a point of its axis (cylinder).
+    radius : float
+        r, the object's radius: the radius of the circle of Figure 23.
+    mu : float
+        Coefficient of friction, >= 0; theta_max = atan(mu) (18).
+    axis : {None, "x", "y", "z"}, optional
+        None for a sphere; the axis of a cylinder.
+
+    Returns
+    -------
+    ActiveClosure
+        See its attributes.
+
+    Notes
+    -----
+    Reading of Section 4.4 (seed lines 2505-2645; fidelity: adapted where
+    Figure 23 is lost).  The grasp plane passes through the three contacts;
+    internal forces lie in it, and at a contact they make the angle alpha with
+    the object's normal, where ``d = r sin(alpha)`` (20).  They stay inside
+    the friction cone when alpha < theta_max = atan(mu) (21), i.e.
+    ``d < r sin(atan mu)`` (22) (strict, as printed; so mu = 0 never passes).
+
+    * Sphere: d is the perpendicular distance from the grasp plane to the
+      sphere's centre (the centre of the great circle that is the grasp
+      profile when d = 0), r the sphere's radius.
+    * Cylinder: the grasp profile is the circular cross-section; at contact i
+      the angle between the radial normal n_i and the plane is
+      ``asin|g . n_i|`` (g the plane's unit normal), and ``d = r max_i |g .
+      n_i|``.  For a grasp plane parallel to the axis this is the distance
+      from the plane to the axis; for one perpendicular to it, 0.
+
+    Condition (ii) is then the conjunction of (19) (every grasp-triangle angle
+    <= 90 degrees, the frictionless optimum) and (22).
+    """
+    pts = _array(contacts, "contacts", (3, 3))
+    c = _array(center, "center", (3,))
+    r = _scalar(radius, "radius", positive=True)
+    mu = _scalar(mu, "mu", nonneg=True)
+    if axis is not None and (not isinstance(axis, str) or axis not in ("x", "y", "z")):
+        raise ValueError(f"axis must be None, \"x\", \"y\" or \"z\", got {axis!r}")
+    limit = r * math.sin(math.atan(mu))
+    if _collinearity(pts) is not None:
+        nan3 = np.full(3, np.nan)
+        return ActiveClosure(nan3, False, math.nan, limit, False, False, False)
+    angles = np.degrees(_triangle_kernel(pts[None])[0])
+    angles_ok = bool(np.all(angles <= 90.0 + 1e-9))
+    g = np.cross(pts[1] - pts[0], pts[2] - pts[0])
+    g /= np.linalg.norm(g)
+    if axis is None:
+        d = abs(float(g @ (c - pts[0])))
+    else:
+        radial = pts - c
+        radial[:, _AXES.index(axis)] = 0.0
+        norms = np.linalg.norm(radial, axis=1)
+        if np.any(norms <= 1e-12 * r):
+            raise ValueError("contacts: a contact lies on the cylinder's axis: no normal")
+        d = r * float(np.max(np.abs(radial @ g) / norms))
+    offset_ok = d < limit
+    return ActiveClosure(angles, angles_ok, d, limit, offset_ok, True,
+                         bool(angles_ok and offset_ok))
