@@ -22,6 +22,12 @@ Prolog                                                 Python (``eos_bridge.sim`
 ``active_closure(+Contacts, +Centre, +Radius, +Mu,     :func:`~eos_bridge.sim.active_closure`
 +Axis, -Closure)``                                     ``Closure = closure(D, DMax, Angles,
                                                        AnglesOk, OffsetOk, Verdict)``
+``hand_state(+Wrist, +Angles, +Env, +WristRadius,      :func:`~eos_bridge.sim.hand_state`
++Grasp, +MaxOverlap, -State)``                         (the per-cycle batched call)
+``ep1_reading(+Point, +Env, +Seed, +Roll, +Noise,      :func:`~eos_bridge.sim.ep1_reading`
+-Reading)``
+``next_contact(+Point, +Env, +Direction, +Step,        :func:`~eos_bridge.sim.next_contact`
+-Point)``                                              (fails off the object)
 =====================================================  ==================================
 
 Points and angles are flat lists of numbers; objects are the thesis's terms,
@@ -67,6 +73,14 @@ def _active_closure(contacts, centre, radius, mu, axis):
     )
 
 
+def _hand_state(wrist, angles, env, wrist_radius, grasp, max_overlap):
+    return sim.hand_state(wrist, angles, env, wrist_radius, grasp=grasp == "true", max_overlap=max_overlap)
+
+
+def _ep1_reading(point, env, seed, roll, noise):
+    return sim.ep1_reading(point, env, seed, rolls=roll, noise=noise)
+
+
 #: (name, function, input kinds, output names, semidet)
 PREDICATES = (
     ("fingertip", _fingertip, ("int", "floats", "floats"), ("Joints",), False),
@@ -77,6 +91,9 @@ PREDICATES = (
     ("classify_curvature", _classify_curvature, ("float", "float", "float", "float"), ("Class",), False),
     ("grasp_triangle", sim.grasp_triangle, ("floats", "floats", "floats"), ("Angles",), False),
     ("active_closure", _active_closure, ("term", "floats", "float", "float", "term"), ("Closure",), False),
+    ("hand_state", _hand_state, ("floats", "term", "term", "float", "term", "float"), ("State",), False),
+    ("ep1_reading", _ep1_reading, ("floats", "term", "int", "float", "float"), ("Reading",), False),
+    ("next_contact", sim.next_contact, ("floats", "term", "floats", "float"), ("Point",), True),
 )
 
 _DONE: list[bool] = []

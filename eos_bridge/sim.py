@@ -1045,3 +1045,183 @@ def active_closure(contacts, center, radius, mu, *, axis=None) -> ActiveClosure:
     offset_ok = d < limit
     return ActiveClosure(angles, angles_ok, d, limit, offset_ok, True,
                          bool(angles_ok and offset_ok))
+
+
+# ---------------------------------------------------------------------------
+# Hand-level queries: what the simulation modules ask once per cycle
+# ---------------------------------------------------------------------------
+
+
+def _parse_env(objects, name: str = "objects") -> list:
+    if isinstance(objects, (str, bytes)) or not isinstance(objects, (Sequence, np.ndarray)):
+        raise ValueError(f"{name} must be a list of object terms, got {objects!r}")
+    return [_parse_object(o, f"{name}[{i}]") for i, o in enumerate(objects)]
+
+
+def _surface_distance_shape(s: _Shape, p: np.ndarray) -> float:
+    rho = float(np.linalg.norm(_radial(s, p - s.centre)))
+    if s.axis < 0:
+        return rho - s.radius
+    z = p[s.axis]
+    excess = max(s.lo - z, 0.0, z - s.hi)
+    return rho - s.radius if excess == 0.0 else math.hypot(rho - s.radius, excess)
+
+
+def tip_status(tip, contact, objects, max_overlap, *, probe_radius=PROBE_RADIUS) -> int:
+    """The ``tipN`` value of Listing 19 for a link-3 contact.
+
+    Parameters
+    ----------
+    tip : array_like, shape (3,)
+        The fingertip (the far end of link 3).
+    contact : array_like, shape (3,)
+        The link-3 contact point (the entry nearest joint 3).
+    objects : sequence of object terms
+        The environment.
+    max_overlap : float
+        ``MaxDOverlap``: how far the link may reach into the object before the
+        fingertip contact counts as too deep.
+    probe_radius : float, optional
+        The hemispherical fingertip's radius.
+
+    Returns
+    -------
+    int
+        0 for a contact of the side of link 3 (the fingertip itself is clear of
+        every object by more than ``probe_radius``), 1 for a fingertip contact,
+        2 for a fingertip contact whose overlap (the distance from the contact
+        to the tip) exceeds ``max_overlap``.
+    """
+    t = _array(tip, "tip", (3,))
+    c = _array(contact, "contact", (3,))
+    limit = _scalar(max_overlap, "max_overlap", nonneg=True)
+    shapes = _parse_env(objects)
+    if not shapes or min(_surface_distance_shape(s, t) for s in shapes) > probe_radius:
+        return 0
+    return 2 if float(np.linalg.norm(t - c)) > limit else 1
+
+
+def hand_state(wrist, angles, objects, wrist_radius, *, grasp=False, max_overlap=2.0) -> list:
+    """Everything the simulation modules need for one cycle, in one call.
+
+    Parameters
+    ----------
+    wrist : array_like, shape (3,)
+        The wrist centre.
+    angles : array_like, shape (3, 3)
+        The joint angles (degrees) of fingers 1, 2, 3.
+    objects : sequence of object terms
+        The environment ``env``.
+    wrist_radius : float
+        The wrist's half-side (40).
+    grasp : bool, optional
+        Whether the stage is grasp (then link-3 contacts get a tip status).
+    max_overlap : float, optional
+        ``MaxDOverlap`` for :func:`tip_status`.
+
+    Returns
+    -------
+    list
+        ``[F1, F2, F3, WristContacts]``: each ``Fk = [Joints, [L1, L2, L3], Tip]``
+        with ``Joints`` the (4, 3) joints of :func:`fingertip` as a list, each
+        ``Li`` the list of ``[ShapeName, Point]`` contacts of link i (in the
+        order of ``objects``; Listing 19's ``ContactPt``) and ``Tip`` the
+        ``tipN`` value (0 unless ``grasp`` and link 3 touches);
+        ``WristContacts`` the list of ``[ShapeName, Index]`` of the objects the
+        wrist touches (Equation 9).
+    """
+    w = _array(wrist, "wrist", (3,))
+    a = _array(angles, "angles", (3, 3))
+    shapes = _parse_env(objects)
+    names = [s.kind for s in shapes]
+    fingers = []
+    for k in range(3):
+        joints = fingertip(k + 1, w, a[k])
+        starts, ends = joints[:3], joints[1:]
+        links = [[], [], []]
+        for i, s in enumerate(shapes):
+            t = _segment_kernel(starts, ends, s)
+            for j in range(3):
+                if not np.isnan(t[j]):
+                    links[j].append([names[i], (starts[j] + t[j] * (ends[j] - starts[j])).tolist()])
+        tip = 0
+        if grasp and links[2]:
+            tip = tip_status(joints[3], links[2][0][1], objects, max_overlap)
+        fingers.append([joints.tolist(), links, tip])
+    touched = [[names[i], i] for i, obj in enumerate(objects) if wrist_contact(w, wrist_radius, obj)]
+    return fingers + [touched]
+
+
+def _touched_shape(point: np.ndarray, objects) -> tuple:
+    shapes = _parse_env(objects)
+    if not shapes:
+        raise ValueError("objects is empty: there is nothing to touch")
+    distances = [abs(_surface_distance_shape(s, point)) for s in shapes]
+    i = int(np.argmin(distances))
+    return i, shapes[i], distances[i]
+
+
+def ep1_reading(point, objects, seed, *, rolls=EP1_ROLL_LENGTH, noise=EP1_NOISE, tol=10.0) -> list:
+    """A simulated EP1 at a contact point of the environment (Listing 21's ``do_ep1``).
+
+    The object touched is the one whose surface is nearest ``point``.  A contact
+    point may lie inside the object (a link that starts inside it touches at its
+    start, and overlap stands for force), so the roll is made at the surface point
+    radially nearest ``point``, which must lie within ``tol`` of it.  Besides the
+    curvatures of :func:`ep1_probe`, the reading holds the surface normal
+    (assumption (i) of Section 4.1.1: it can be derived) and the two rolling
+    directions.
+
+    Returns
+    -------
+    list
+        ``[Ku, Kv, Normal, U, V]``, the three vectors as lists.
+    """
+    p = _array(point, "point", (3,))
+    i, shape, distance = _touched_shape(p, objects)
+    if distance > tol:
+        raise ValueError(f"point {p.tolist()} is {distance:.3g} from the nearest object's surface")
+    normal = _radial(shape, p - shape.centre)
+    normal = normal / np.linalg.norm(normal)
+    on_surface = shape.centre + _radial(shape, p - shape.centre) / np.linalg.norm(
+        _radial(shape, p - shape.centre)) * shape.radius
+    if shape.axis >= 0:
+        on_surface[shape.axis] = p[shape.axis]
+    ku, kv = ep1_probe(on_surface, objects[i], seed, rolls=rolls, noise=noise, tol=1e-6)
+    u, v = _tangent_frame(normal)
+    return [float(ku), float(kv), normal.tolist(), u.tolist(), v.tolist()]
+
+
+def next_contact(point, objects, direction, step, *, depth=0.05) -> Optional[list]:
+    """The next EP1 contact: slide ``step`` from ``point`` along ``direction`` on the surface.
+
+    The probing fingertip slides over the object it touches (Listing 9, Figure
+    8): the new point is ``point + step * direction`` projected radially back
+    onto that object's surface, ``depth`` inside it so that the finger's link 3
+    registers the contact.  ``None`` when the move leaves the object (past a
+    cylinder's end, or a sphere's silhouette as seen from the hand, i.e. the
+    new normal no longer faces -x).
+
+    Returns
+    -------
+    list or None
+        The new point ``[X, Y, Z]``.
+    """
+    p = _array(point, "point", (3,))
+    d = _array(direction, "direction", (3,))
+    s_ = _scalar(step, "step", positive=True)
+    _, shape, _ = _touched_shape(p, objects)
+    target = p + s_ * d
+    radial = _radial(shape, target - shape.centre)
+    norm = float(np.linalg.norm(radial))
+    if norm == 0.0:
+        return None
+    normal = radial / norm
+    if normal[0] >= -1e-9:  # the hand approaches along +x: only the front face is reachable
+        return None
+    new = shape.centre + normal * (shape.radius - depth)
+    if shape.axis >= 0:
+        new[shape.axis] = target[shape.axis]
+        if not shape.lo <= new[shape.axis] <= shape.hi:
+            return None
+    return new.tolist()

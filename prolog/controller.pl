@@ -37,6 +37,8 @@ private here and read with trace_entries/1.
 
 :- use_module(ib).
 :- use_module(agents).
+:- use_module(params).
+:- use_module(hand).
 
 :- dynamic trace_entry/1.
 
@@ -48,6 +50,89 @@ private here and read with trace_entries/1.
 
 :- multifile plan/1.
 :- dynamic plan/1.
+
+%   The stage plan of the three-fingered hand (Figures 2 and 3).
+%
+%   Info stage (Listings 15 and 22): once the best estimated shape's
+%   confidence exceeds `confidence_goal` (0.75): if the object is too big
+%   for the hand (Section 5.5) end the run; if the shape has been verified
+%   by ep3, go to the grasp stage; else, if shape matching has not begun
+%   (ep3's sub-rating is not above 0, Listing 15), raise orientation's and
+%   ep3's sub-ratings.  The shape counts as verified once ep3 has verified
+%   it (`shape_verify`), ep1 has probed every foreign point and post_shape
+%   has read every reading.
+%
+%   Grasp stage (Section 4.4): every cycle in which every finger has a
+%   fingertip contact, check active closure on the estimated shape; when it
+%   holds, the goal is reached (`tip_grasp`) and end is raised.
+
+plan(info) :-
+    best_confidence(Prob),
+    param(confidence_goal, Goal),
+    Prob > Goal,
+    (   too_big
+    ->  param(end_trigger, End),
+        bb_put(end:opportunistic, End)
+    ;   shape_verified
+    ->  start_grasp_stage
+    ;   bb_get(ep3:opportunistic, Ep3RateO),
+        Ep3RateO > 0
+    ->  true
+    ;   bb_get(shape_matching, true)
+    ->  true
+    ;   param(orientation_start, OrientationO),
+        param(ep3_start, Ep3O),
+        bb_put(orientation:opportunistic, OrientationO),
+        bb_put(ep3:opportunistic, Ep3O)
+    ).
+plan(grasp) :-
+    forall(member(N, [1, 2, 3]),
+           ( atom_concat(tip, N, TipLabel),
+             bb_get(TipLabel, 1)
+           )),
+    findall(Point,
+            ( member(N, [1, 2, 3]),
+              finger_contact(N, [_, _, _, [[_, Point]|_]])
+            ),
+            Contacts),
+    best_shape([Class, Params, _, _]),
+    shape_profile(Class, Params, Centre, Radius, Axis),
+    param(mu, Mu),
+    foreign:active_closure(Contacts, Centre, Radius, Mu, Axis, Closure),
+    bb_put(closure, Closure),
+    Closure = closure(_, _, _, _, _, true),
+    bb_put(goal, tip_grasp),
+    param(end_trigger, End),
+    bb_put(end:opportunistic, End).
+
+%   Section 5.5: within graspable_margin of the opening, not graspable.
+
+too_big :-
+    best_shape([_, [_, _, _, R|_], _, _]),
+    param(max_opening, Opening),
+    param(graspable_margin, Margin),
+    2 * R >= (1 - Margin) * Opening.
+
+shape_verified :-
+    bb_get(shape_verify, true),
+    bb_get(foreign_pts, []),
+    bb_get(pshape, Pshape),
+    length(Pshape, N),
+    (   bb_get(post_shape:read, N)
+    ->  true
+    ;   N =:= 0
+    ).
+
+start_grasp_stage :-
+    bb_get(cycle, Cycle),
+    bb_put(info_cycles, Cycle),
+    bb_put(stage, grasp),
+    param(tip_start, TipO),
+    bb_put(tip:opportunistic, TipO).
+
+shape_profile(sphere, [X, Y, Z, R], [X, Y, Z], R, none) :- !.
+shape_profile(cylinder, [X, Y, Z, R, Axis], [X, Y, Z], R, Axis) :- !.
+shape_profile(_, [X, Y, Z, R|_], [X, Y, Z], R, none).
 
 %!  run(+MaxCycles, -Outcome) is det.
 %
@@ -91,6 +176,10 @@ stop_outcome(Outcome) :-
 %   passes its pre-condition executes `none`.
 
 cycle(Cycle) :-
+    (   bb_get(stage, Stage)
+    ->  true
+    ;   Stage = none
+    ),
     bb_get(agents, Agents),
     prune_agents(Agents, AgentsPre),
     bb_put(agents_pre, AgentsPre),
@@ -103,7 +192,7 @@ cycle(Cycle) :-
     bb_put(executed, ExecuteAgent),
     simulate,
     intervene,
-    record(Cycle, ExecuteAgent, Rating).
+    record(Cycle, Stage, ExecuteAgent, Rating).
 
 %!  prune_agents(+Agents, -AgentsPre) is det.
 %
@@ -146,16 +235,13 @@ intervene :-
     !.
 intervene.
 
-%   record(+Cycle, +Executed, +Rating): one trace entry.  Besides the
+%   record(+Cycle, +Stage, +Executed, +Rating): one trace entry.  Stage is
+%   the stage the cycle ran in (the stage at its start).  Besides the
 %   cycle, stage, executed agent and ratings, it holds the value of each
 %   label of the IB's `trace_labels`, as `[Label, Value]` (Value `none` if the
 %   label has no value).
 
-record(Cycle, Executed, Rating) :-
-    (   bb_get(stage, Stage)
-    ->  true
-    ;   Stage = none
-    ),
+record(Cycle, Stage, Executed, Rating) :-
     (   bb_get(trace_labels, Labels)
     ->  snapshot(Labels, Snapshot)
     ;   Snapshot = []

@@ -1,6 +1,9 @@
 :- module(eos,
           [ pycall/2,                   % :Goal, -Status
-            eos_reset/0
+            eos_reset/0,
+            episode/2,                  % +Setup, -Outcome
+            result_json/1,              % -Json
+            trace_json/1                % -Json
           ]).
 
 /** <module> The experiment driver's side of the bridge
@@ -9,10 +12,21 @@ Python calls every goal through pycall/2, so that a goal's failure and its
 exceptions come back as a value Python can read, with the exception's
 message as SWI-Prolog prints it.  eos_reset/0 empties the IB and the trace
 before a run, so that two runs in one process start from the same state.
+
+episode/2 writes the initial IB of one run of the three-fingered hand's EOS
+(Section 2.2.1: one finger touching the object) and runs the controller to
+its end; result_json/1 and trace_json/1 then read the run back as JSON
+(design.md section 6).  This module is the driver, not an agent: it may read
+the actual state (`env`) to report it.
 */
 
+:- use_module(library(http/json)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
 :- use_module(ib).
+:- use_module(params).
 :- use_module(controller).
+:- use_module(sim).
 
 :- meta_predicate pycall(0, -).
 
@@ -48,3 +62,194 @@ message_text(Error, Message) :-
 eos_reset :-
     ib_reset,
     trace_reset.
+
+%!  episode(+Setup, -Outcome) is det.
+%
+%   Run one episode.  Setup is a list of Key-Value pairs: `env` (the
+%   objects, Section 3.2), `wrist` ([Wx, Wy, Wz]), `angles` (the three
+%   fingers' [Theta1, Theta2, Theta3]), `finger` (the finger in contact),
+%   `contact` (its contact point), `weights` ([Wd, Wo]), `seed`,
+%   `max_cycles`.  Outcome is `tip_grasp`, `ended` or `cycle_limit`.
+%
+%   @error existence_error(setup_key, Key) for a missing key.
+
+episode(Setup, Outcome) :-
+    must_be(list, Setup),
+    eos_reset,
+    setup_value(env, Setup, Env),
+    setup_value(wrist, Setup, Wrist),
+    setup_value(angles, Setup, [A1, A2, A3]),
+    setup_value(finger, Setup, Finger),
+    setup_value(contact, Setup, Contact),
+    setup_value(weights, Setup, Weights),
+    setup_value(seed, Setup, Seed),
+    setup_value(max_cycles, Setup, MaxCycles),
+    bb_put(env, Env),
+    bb_put(env_history, [0-Env]),
+    bb_put(wrist_target, Wrist),
+    bb_put(wrist_coord, Wrist),
+    bb_put(f1_angles, A1),
+    bb_put(f2_angles, A2),
+    bb_put(f3_angles, A3),
+    bb_put(initial_contact, [Finger, Contact]),
+    bb_put(weight, Weights),
+    bb_put(seed, Seed),
+    param(agents, Agents),
+    bb_put(agents, Agents),
+    param(default_sub_rating, Defaults),
+    forall(member(Agent-D, Defaults), bb_put(Agent:default, D)),
+    param(initial_opportunistic, Opportunistic),
+    forall(member(Agent-O, Opportunistic), bb_put(Agent:opportunistic, O)),
+    bb_put(stage, info),
+    bb_put(est_shape, []),
+    bb_put(pshape, []),
+    bb_put(foreign_pts, []),
+    bb_put(simulation, [sim:simulate]),
+    bb_put(trace_labels,
+           [ wrist_coord, f1_angles, f2_angles, f3_angles,
+             f1_contact, f2_contact, f3_contact, tip1, tip2, tip3
+           ]),
+    bb_put(cycle, 0),
+    simulate,                                   % what the hand feels at the start
+    run(MaxCycles, Outcome),
+    bb_put(outcome, Outcome).
+
+setup_value(Key, Setup, Value) :-
+    (   memberchk(Key-Value0, Setup)
+    ->  Value = Value0
+    ;   existence_error(setup_key, Key)
+    ).
+
+%!  result_json(-Json) is det.
+%
+%   The result of the last episode as a JSON string: outcome, cycles per
+%   stage, executions per agent, the final contacts and grasp quality, the
+%   estimated shapes and every constant that decided the run (`config`).
+
+result_json(Json) :-
+    bb_get(outcome, Outcome),
+    trace_entries(Entries),
+    stage_cycles(Entries, Info, Grasp),
+    Total is Info + Grasp,
+    executions(Entries, Executions),
+    final_state(Final),
+    bb_get(est_shape, Shapes),
+    maplist(shape_json, Shapes, ShapesJson),
+    config(Config),
+    Dict = _{ outcome: Outcome,
+              cycles: _{info: Info, grasp: Grasp, total: Total},
+              executions: Executions,
+              final: Final,
+              estimated_shapes: ShapesJson,
+              config: Config },
+    with_output_to(string(Json), json_write_dict(current_output, Dict, [width(0)])).
+
+stage_cycles(Entries, Info, Grasp) :-
+    aggregate_all(count, member(trace(_, info, _, _, _), Entries), Info),
+    aggregate_all(count, member(trace(_, grasp, _, _, _), Entries), Grasp).
+
+executions(Entries, Dict) :-
+    param(agents, Agents),
+    findall(Agent-N,
+            ( member(Agent, Agents),
+              aggregate_all(count, member(trace(_, _, Agent, _, _), Entries), N)
+            ),
+            Pairs),
+    dict_pairs(Dict, _, Pairs).
+
+final_state(_{ contacts: Contacts,
+               grasp_triangle_deg: Angles,
+               plane_offset: D,
+               plane_offset_max: DMax,
+               active_closure: Verdict }) :-
+    findall(_{finger: N, link: Link, point: Point, tip: Tip},
+            ( member(N, [1, 2, 3]),
+              finger_label(N, contact, Label),
+              bb_get(Label, [_ | Links]),
+              nth1(Link, Links, LinkContacts),
+              member([_, Point], LinkContacts),
+              atom_concat(tip, N, TipLabel),
+              (   Link =:= 3, bb_get(TipLabel, 1)
+              ->  Tip = true
+              ;   Tip = false
+              )
+            ),
+            Contacts),
+    (   bb_get(closure, closure(D0, DMax0, Angles0, _, _, Verdict0))
+    ->  D = D0, DMax = DMax0, Angles = Angles0, Verdict = Verdict0
+    ;   D = null, DMax = null, Angles = null, Verdict = false
+    ).
+
+finger_label(N, Name, Label) :-
+    format(atom(Label), 'f~w_~w', [N, Name]).
+
+shape_json([Class, Params, Confidence, _], _{shape: Class, params: Params, confidence: Confidence}).
+
+config(Config) :-
+    findall(Name-Json,
+            ( param(Name, Value),
+              json_value(Value, Json)
+            ),
+            Pairs0),
+    bb_get(weight, Weights),
+    bb_get(seed, Seed),
+    Pairs = [weights-Weights, seed-Seed | Pairs0],
+    dict_pairs(Config, _, Pairs).
+
+%   Constants as JSON: a list of Key-Value pairs becomes an object.
+
+json_value(Value, Json) :-
+    (   is_list(Value), Value = [_-_|_]
+    ->  dict_pairs(Json, _, Value)
+    ;   Json = Value
+    ).
+
+%!  trace_json(-Json) is det.
+%
+%   The trace of the last episode as a JSON string: a list with one object
+%   per cycle, `cycle`, `stage`, `agent` (the agent executed), `ratings`
+%   (of every agent that passed its pre-condition), `wrist`, `angles`,
+%   `contacts`, `tips` and `objects` (the environment as the orientation
+%   agent had moved it by the end of that cycle).
+
+trace_json(Json) :-
+    trace_entries(Entries),
+    bb_get(env_history, History),
+    maplist(entry_json(History), Entries, Dicts),
+    with_output_to(string(Json), json_write_dict(current_output, Dicts, [width(0)])).
+
+entry_json(History, trace(Cycle, Stage, Agent, Rating, Snapshot), Dict) :-
+    findall(A-R, member([A, R], Rating), RatingPairs),
+    dict_pairs(Ratings, _, RatingPairs),
+    snap(wrist_coord, Snapshot, Wrist),
+    snap(f1_angles, Snapshot, A1),
+    snap(f2_angles, Snapshot, A2),
+    snap(f3_angles, Snapshot, A3),
+    snap(f1_contact, Snapshot, C1),
+    snap(f2_contact, Snapshot, C2),
+    snap(f3_contact, Snapshot, C3),
+    snap(tip1, Snapshot, T1),
+    snap(tip2, Snapshot, T2),
+    snap(tip3, Snapshot, T3),
+    objects_at(History, Cycle, Objects),
+    Dict = _{ cycle: Cycle, stage: Stage, agent: Agent, ratings: Ratings,
+              wrist: Wrist,
+              angles: _{'1': A1, '2': A2, '3': A3},
+              contacts: _{'1': C1, '2': C2, '3': C3},
+              tips: _{'1': T1, '2': T2, '3': T3},
+              objects: Objects }.
+
+snap(Label, Snapshot, Value) :-
+    (   memberchk([Label, Value0], Snapshot)
+    ->  Value = Value0
+    ;   Value = null
+    ).
+
+objects_at(History, Cycle, Objects) :-
+    foldl(latest(Cycle), History, [], Objects).
+
+latest(Cycle, C-Env, Objects0, Objects) :-
+    (   C =< Cycle
+    ->  Objects = Env
+    ;   Objects = Objects0
+    ).

@@ -38,9 +38,11 @@ A call from the top level (module `user`) is not a simulation module either.
 
 %!  actual_label(?Label) is nondet.
 %
-%   Label names actual state (Section 2.3.1): the simulated world itself.
+%   Label names actual state (Section 2.3.1): the simulated world itself
+%   (`env`) and its record over the run (`env_history`, for the plots).
 
 actual_label(env).
+actual_label(env_history).
 
 %!  actual_reader(?Module) is nondet.
 %

@@ -1,12 +1,20 @@
 /*  Load the whole EOS: the information board, the constants, the agent
-    registry and agents, the controller, the foreign predicates' module
-    and the experiment driver.  The engine loads this file once per
-    process; `eos prolog` loads it into an interactive top level.
+    registry and the agents of the three-fingered hand, the simulation
+    modules, the controller, the foreign predicates' module and the
+    experiment driver.  The engine loads this file once per process;
+    `eos prolog` loads it into an interactive top level.
 */
 
 :- use_module(ib).
 :- use_module(params).
+:- use_module(geometry).
 :- use_module(agents).
+:- use_module(hand).
+:- use_module(sim).
 :- use_module(controller).
 :- use_module(foreign).
 :- use_module(eos).
+
+:- prolog_load_context(directory, Dir),
+   directory_file_path(Dir, agents, AgentDir),
+   load_agents(AgentDir).

@@ -61,3 +61,87 @@ constant(r_max, 150.0,
          "assumed: the 'max' of Equations (11)-(15); about 4x the largest graspable radius (Section 5.5), 1/150 about 2.3 sigma of the EP1 error").
 constant(sphere_ratio, 1.5,
          "assumed: the 'approximately equal' of Equation (11), larger/smaller radius at most 1.5").
+
+% --- The agents (Chapter 2) --------------------------------------------------
+constant(agents,
+         [end, finger1, finger2, finger3, wrist, ep3, tip, ep1_set, ep1,
+          post_shape, orientation],
+         "assumed: the eleven agents of Table 2; the order (which breaks ties, Listing 13) extends the grasp-stage agents_pre of seed line 1565, [end, finger1, finger2, finger3, wrist, tip], with the info-stage agents in the order of Table 2").
+constant(default_sub_rating,
+         [end-0.10, finger1-0.60, finger2-0.60, finger3-0.60, wrist-0.70,
+          ep3-0.50, tip-0.50, ep1_set-0.50, ep1-0.70, post_shape-0.60,
+          orientation-0.60],
+         "assumed: Table 7's cells are lost except finger1's 0.60 (seed line 1642); calibrated on the baseline episode (design.md section 8)").
+constant(initial_opportunistic,
+         [end-0.0, finger1-0.0, finger2-0.0, finger3-0.0, wrist-0.0,
+          ep3-0.0, tip-0.0, ep1_set-0.0, ep1-1.0, post_shape-0.0,
+          orientation-0.0],
+         "assumed: the run starts with EP1 at the initial contact (Section 2.2.1, Figure 27: shape description begins with ep1)").
+constant(finger_keep_going, 0.85,
+         "Listing 4, seed line 1241: ep3 resets the finger agents' opportunistic sub-ratings to 0.85").
+constant(finger_decay, 0.90,
+         "assumed: decrease(FingerO) of Listings 2-3 is a factor, as ep1's Listing 21 decay of 0.90").
+constant(wrist_raise, 0.30,
+         "assumed: increase(WristO) of Listings 2-3, added and capped at 1.0").
+constant(wrist_decay, 0.50,
+         "assumed: the wrist lowers its own opportunistic sub-rating by this factor after a move").
+constant(ep1_decay, 0.90,
+         "Listing 21, seed line 2363: eval(Ep1RateO * 0.90, NewEp1RateO)").
+constant(ep3_stimulate, [wrist-1.0, ep3-0.20, ep1_set-0.0],
+         "Listing 5, seed lines 1262-1266").
+constant(ep3_start, 0.50,
+         "assumed: NewEP3OppRate of Listing 22 (seed line 2375), the sub-rating the controller gives ep3 when shape matching starts").
+constant(orientation_start, 1.0,
+         "Listing 15, seed line 1716: the orientation sub-rating is set to maximum, 1.0").
+constant(end_trigger, 1.0,
+         "Section 2.3.2 end agent, seed line 1542: the opportunistic sub-rating of end is set to 1.00").
+
+% --- The hand's motions -----------------------------------------------------
+constant(joint_step, 5.0,
+         "assumed: degrees per increase/decrease of a joint angle (Listings 2-3); calibrated on the baseline").
+constant(grasp_joint_step, 2.0,
+         "assumed: degrees per increase of joints 2 and 3 in the grasp stage (Listing 3), finer than the info stage's so that a fingertip contact can be found; calibrated on the baseline").
+constant(joint_back_step, 1.0,
+         "assumed: degrees per decrease of joint 2 when link 3 touches without the fingertip (Listing 3); smaller than joint_step so that the finger settles").
+constant(joint_limit, 110.0,
+         "assumed: largest actuation of joints 2 and 3 from straight, degrees").
+constant(wrist_step, 4.0,
+         "assumed: wrist move per execution in the info stage (Table 3); calibrated on the baseline").
+constant(grasp_wrist_step, 2.0,
+         "assumed: wrist move per execution in the grasp stage (Table 4); calibrated on the baseline").
+constant(much_more, 20.0,
+         "assumed: 'much more actuated' of Table 3, a difference of summed joint actuation in degrees").
+constant(centre_tolerance, 2.0,
+         "assumed: how far off-centre (Table 4) or off the object's centre (the grasp plane, task (i) of tip) the hand may be, in units").
+constant(ep1_step, 5.0,
+         "assumed: arc length from one EP1 contact point to the next (Listing 9, Figure 8)").
+constant(max_overlap, 10.0,
+         "assumed: MaxDOverlap of Listing 19, how deep a fingertip contact may reach").
+constant(centre_offset, 120,
+         "assumed: [Xc, Yc, Zc] of Listing 11 is the wrist centre moved to the open fingertips, 120 units ahead (links 20 + 50 + 50)").
+constant(wrist_push, 13,
+         "Listing 11, seed line 1465: eval(Wx + Radius - 13, NewWx)").
+
+% --- Shape estimation (Section 4.1.3, 4.2) ---------------------------------
+constant(confidence_contact, 0.25,
+         "assumed: c_d of Equation (16), the constant confidence of having touched a shape").
+constant(confidence_reading,
+         [sphere-0.80, cylinder-0.60, paraboloid-0.40, flat-0.20,
+          hyperboloid-0.20],
+         "assumed: c_i of Equation (16) by the class EP1 predicts; a sphere above a cylinder or paraboloid (Section 4.1.3, seed lines 2395-2400)").
+constant(confidence_goal, 0.75,
+         "Section 2.2.1, seed line 858, and Listing 22: the minimum confidence, 0.75").
+constant(radius_match, 0.25,
+         "assumed: translate matches an EP1 reading to an estimated shape of the same class whose radius differs by at most this fraction (Section 2.3.2 post_shape)").
+constant(foreign_tolerance, 0.15,
+         "assumed: a contact point satisfies an estimated shape's equation (Listing 24) when its distance from the surface is at most this fraction of the radius").
+
+% --- Grasp quality and graspability (Sections 4.4, 5.5) -----------------------
+constant(mu, 0.5,
+         "assumed: the coefficient of friction of a hard fingertip with a thin rubber skin (Section 1, seed line 461); the thesis gives no value").
+constant(max_opening, 80,
+         "Section 5.5: the hand can grasp objects under 80 units tall").
+constant(graspable_margin, 0.05,
+         "Section 5.5: within 5% of the opening the object is deemed not graspable").
+constant(tip_start, 0.50,
+         "assumed: the opportunistic sub-rating the controller gives tip when the grasp stage begins (Listing 22's stage change), so that tip takes part in Pattern B (Figure 29)").

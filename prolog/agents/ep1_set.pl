@@ -1,0 +1,88 @@
+:- module(ep1_set_agent, []).
+
+/** <module> The ep1_set agent: the next EP1 contact point (Listing 9)
+
+A task agent of the info stage.  Unless the number of EP1 probes is a
+multiple of 3 the next contact point is sought in the horizontal direction
+(+y or -y), else in the vertical direction (+z or -z), on whichever side the
+next contact can be found (Figure 8):
+
+    remainder = remainder_of(#EP1_probes / 3),
+    if remainder = 0
+    then <find new point above/below - vertical move>
+    else <find new point in z-plane - horizontal move>
+
+The probing finger's fingertip slides to the new point (the simulated sensor
+sim:probe_slide/4 says where it touches) and the wrist follows it, so that the
+finger touches there at the end of the cycle.  The agent keeps going in the
+same direction along each axis until the object ends, then turns back.
+*/
+
+:- use_module('../ib').
+:- use_module('../params').
+:- use_module('../agents').
+:- use_module('../hand').
+:- use_module('../sim').
+
+ep1_set:pre :-
+    bb_get(stage, info).
+
+ep1_set:rating(Rating) :-
+    agent_rating(ep1_set, Rating).
+
+ep1_set:body :-
+    (   bb_get(ep1:probes, Probes)
+    ->  true
+    ;   Probes = 0
+    ),
+    Remainder is Probes mod 3,
+    (   Remainder =:= 0
+    ->  Axis = z                                % vertical move
+    ;   Axis = y                                % horizontal move
+    ),
+    (   ep1_set_agent:probing_tip(N, Tip, Contact),
+        ep1_set_agent:next_point(Axis, Contact, NewPoint)
+    ->  ep1_set_agent:follow(N, Tip, Contact, NewPoint)
+    ;   true                                    % nothing to slide on
+    ),
+    bb_put(ep1_set:opportunistic, 0.0).
+
+%   The probing finger: the first finger whose link 3 touches.
+
+probing_tip(N, Tip, Contact) :-
+    member(N, [1, 2, 3]),
+    finger_contact(N, [_, _, _, [[_, Contact]|_]]),
+    finger_label(N, coord, Label),
+    bb_get(Label, Tip),
+    !.
+
+next_point(Axis, Contact, NewPoint) :-
+    param(ep1_step, Step),
+    direction_label(Axis, Label),
+    (   bb_get(Label, Sign0)
+    ->  true
+    ;   Sign0 = 1
+    ),
+    (   try_slide(Axis, Sign0, Contact, Step, NewPoint)
+    ->  true
+    ;   Sign is -Sign0,
+        bb_put(Label, Sign),
+        try_slide(Axis, Sign, Contact, Step, NewPoint)
+    ).
+
+direction_label(y, ep1_set:direction_y).
+direction_label(z, ep1_set:direction_z).
+
+try_slide(y, Sign, Contact, Step, NewPoint) :-
+    probe_slide(Contact, [0, Sign, 0], Step, NewPoint).
+try_slide(z, Sign, Contact, Step, NewPoint) :-
+    probe_slide(Contact, [0, 0, Sign], Step, NewPoint).
+
+%   Move the wrist with the fingertip from Contact to NewPoint.
+
+follow(_N, _Tip, [X0, Y0, Z0], [X1, Y1, Z1]) :-
+    bb_get(wrist_target, [Wx, Wy, Wz]),
+    Wx1 is Wx + X1 - X0,
+    Wy1 is Wy + Y1 - Y0,
+    Wz1 is Wz + Z1 - Z0,
+    bb_put(wrist_target, [Wx1, Wy1, Wz1]).

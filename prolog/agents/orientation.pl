@@ -1,0 +1,153 @@
+:- module(orientation_agent, [secondary_location/3, grasp_choice/3]).
+
+/** <module> The orientation agent: centring and orienting (Listing 11, Tables 5-6)
+
+A task agent of the info stage.  Once a shape is known well enough (the
+controller raises this agent's sub-rating, Listing 15) it centres the hand on
+the primary feature, the estimated shape of highest confidence, and orients
+it for the grasp; in fact it moves the objects, not the hand, "due to ease of
+computation" (Section 2.3.2).  The move is recorded in `env_mod`
+`[Transition, [Xo, Yo, Zo], RotAngle, RotationAxis]` (Section 3.2) and
+applied to `env` by the simulation module; the agent moves its own
+estimated shapes the same way.  Listing 11 for a sphere:
+
+    member([sphere, [Xo, Yo, Zo, Radius]], Objects),
+    eval(Xc + Radius, NewXc),
+    add([NewXc, Yc, Zc], [-Xo, -Yo, -Zo], Transition),
+    orientation:move(Transition, Objects, [], NewObjects),
+    bb_put(env_mod, [Transition, [Xo, Yo, Zo], 0, x]),
+    eval(Wx + Radius - 13, NewWx),
+    bb_put(wrist_target, [NewWx, Yc, Zc])
+
+`[Xc, Yc, Zc]` is read as the wrist centre moved forward to the open
+fingertips (`centre_offset`, 120 units).  The orientation: a simple sphere
+gets a Front Grasp (no rotation); a simple cylinder a Front Side Grasp, the
+object turned by 90 degrees so that its axis lies along y, across the
+fingers (Section 5.2.2: "cylinders are grasped by default head-on and by
+rotating the wrist, or in this case the object, by 90"); with secondary
+features the location classes of Table 5 pick a grasp of Table 6.  Ends the
+shape description period: `shape_matching` becomes true.
+*/
+
+:- use_module('../ib').
+:- use_module('../params').
+:- use_module('../agents').
+:- use_module('../hand').
+:- use_module('../geometry').
+
+orientation:pre :-
+    bb_get(stage, info),
+    \+ bb_get(shape_matching, true),
+    bb_get(est_shape, [_|_]).
+
+orientation:rating(Rating) :-
+    agent_rating(orientation, Rating).
+
+orientation:body :-
+    best_shape(Primary),
+    Primary = [Class, [Xo, Yo, Zo, Radius|_], _, _],
+    bb_get(est_shape, Shapes),
+    exclude(==(Primary), Shapes, Secondaries),
+    maplist(orientation_agent:secondary_location([Xo, Yo, Zo]), Secondaries, Locations),
+    orientation_agent:grasp_choice(Primary, Locations, grasp(Grasp, RotAngle, RotAxis)),
+    bb_get(wrist_coord, [Wx, Wy, Wz]),
+    param(centre_offset, Offset),
+    Xc is Wx + Offset,
+    NewXc is Xc + Radius,
+    add([NewXc, Wy, Wz], [-Xo, -Yo, -Zo], Transition),
+    bb_put(env_mod, [Transition, [Xo, Yo, Zo], RotAngle, RotAxis]),
+    bb_put(env_mod_pending, true),
+    maplist(orientation_agent:move_shape(Transition, [Xo, Yo, Zo], RotAngle, RotAxis),
+            Shapes, Moved),
+    bb_put(est_shape, Moved),
+    param(wrist_push, Push),
+    NewWx is Wx + Radius - Push,
+    bb_put(wrist_target, [NewWx, Wy, Wz]),
+    forall(finger_agent(N, _), reset_finger(N)),
+    bb_put(orientation:grasp, Grasp),
+    bb_put(orientation:class, Class),
+    bb_put(shape_matching, true),
+    bb_put(orientation:opportunistic, 0.0).
+
+%!  secondary_location(+PrimaryCentre, +Shape, -Class) is det.
+%
+%   Table 5: where a secondary feature lies, by the box around it
+%   `{Xmin..Zmax}` and the primary's centre `{Xo, Yo, Zo}`; the first class
+%   whose condition holds (the scan's "Zmax >= Zo" for `above` is read as
+%   Zmin >= Zo, the mirror of `below`).
+
+secondary_location([Xo, Yo, Zo], Shape, Class) :-
+    shape_box(Shape, [Xmin, Ymin, Zmin], [Xmax, Ymax, Zmax]),
+    (   Zmin >= Zo -> Class = above
+    ;   Zmax < Zo -> Class = below
+    ;   Xmax < Xo -> Class = in_front
+    ;   Xmin > Xo -> Class = behind
+    ;   Ymax < Yo -> Class = right
+    ;   Ymin > Yo -> Class = left
+    ;   Class = other
+    ).
+
+shape_box([cylinder, [X, Y, Z, R, Axis], _, Points], Min, Max) :-
+    !,
+    maplist(axis_value(Axis), Points, Along),
+    min_list(Along, Lo),
+    max_list(Along, Hi),
+    box_about([X, Y, Z], R, Min0, Max0),
+    axis_put(Axis, Min0, Lo, Min),
+    axis_put(Axis, Max0, Hi, Max).
+shape_box([_, [X, Y, Z, R|_], _, _], Min, Max) :-
+    box_about([X, Y, Z], R, Min, Max).
+
+box_about([X, Y, Z], R, [X0, Y0, Z0], [X1, Y1, Z1]) :-
+    X0 is X - R, Y0 is Y - R, Z0 is Z - R,
+    X1 is X + R, Y1 is Y + R, Z1 is Z + R.
+
+%!  grasp_choice(+Primary, +Locations, -Choice) is det.
+%
+%   Choice is `grasp(Grasp, RotAngle, RotAxis)`.  Simple objects: a sphere
+%   gets the Front Grasp; a cylinder the Front Side Grasp, turned so that
+%   its axis lies along y.  Complex objects: the grasps of Table 6 in its
+%   order of preference, the first whose secondary-feature class occurs;
+%   `below` is never chosen ("can't be done"); the Front Side variants turn
+%   the objects about z.
+
+grasp_choice([sphere|_], [], grasp(front, 0, x)) :- !.
+grasp_choice([cylinder, [_, _, _, _, Axis]|_], [], grasp(front_side, Angle, RotAxis)) :-
+    !,
+    axis_to_y(Axis, Angle, RotAxis).
+grasp_choice(_, [], grasp(front, 0, x)) :- !.
+grasp_choice(_, Locations, Choice) :-
+    table6(Class, Choice),
+    memberchk(Class, Locations),
+    !.
+grasp_choice(_, _, grasp(front_side, 0, z)).
+
+axis_to_y(y, 0, x).
+axis_to_y(z, 90, x).
+axis_to_y(x, 90, z).
+
+table6(above,    grasp(top, -90, y)).
+table6(in_front, grasp(front_side, 0, z)).
+table6(behind,   grasp(front_side, 180, z)).
+table6(right,    grasp(front_side, -90, z)).
+table6(left,     grasp(front_side, 90, z)).
+table6(other,    grasp(front_side, 0, z)).
+
+%   Move an estimated shape as the objects are moved.
+
+move_shape(Transition, Centre, RotAngle, RotAxis, [Class, Params, C, Points],
+           [Class, Moved, C, MovedPoints]) :-
+    Params = [X, Y, Z, R|Rest],
+    add([X, Y, Z], Transition, P1),
+    add(Centre, Transition, C1),
+    rotate(P1, C1, RotAngle, RotAxis, [X2, Y2, Z2]),
+    (   Rest = [Axis]
+    ->  rotate_axis(Axis, RotAngle, RotAxis, Axis2),
+        Moved = [X2, Y2, Z2, R, Axis2]
+    ;   Moved = [X2, Y2, Z2, R|Rest]
+    ),
+    maplist(move_point(Transition, C1, RotAngle, RotAxis), Points, MovedPoints).
+
+move_point(Transition, C1, RotAngle, RotAxis, P, P2) :-
+    add(P, Transition, P1),
+    rotate(P1, C1, RotAngle, RotAxis, P2).

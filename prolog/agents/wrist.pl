@@ -1,0 +1,159 @@
+:- module(wrist_agent, []).
+
+/** <module> The wrist agent (Tables 3 and 4)
+
+The physical agent that moves the wrist up/down, forward/backward and
+left/right (Section 2.3.2).  It writes `wrist_target`; the wrist simulation
+module (Listing 20) moves the wrist there at the end of the cycle.
+
+Directions, in the hand's frame: forward is +x (toward the object, the
+approach vector (x, 0, 0) of Figure 9), up is +z, left is -y (the side of
+finger 1).
+
+Info stage (Table 3), the first rule that holds:
+  backward if the wrist touches the object;
+  up if finger 3 is much more actuated than finger 1 or finger 2;
+  down if finger 1 or finger 2 is much more actuated than finger 3;
+  left if finger 2 is much more actuated than finger 1;
+  right if finger 1 is much more actuated than finger 2;
+  forward otherwise: the wrist propels the hand toward the object so that
+  the fingers can wrap around it (Section 4.5; see docs/fidelity.md,
+  Table 3, for the reading of the forward row).
+Actuation is compared only between fingers whose contact status is true.
+
+Grasp stage (Table 4), about the estimated centre of the grasped object:
+  backward if the wrist touches the object (as in the info stage);
+  up/down if the wrist is off-centre to the bottom/top;
+  forward/backward if the grasp plane (the y-z plane through the mean
+  fingertip x) is behind/in front of the object's centre;
+  left/right if the wrist is off-centre to the right/left.
+
+After a move the wrist lowers its own opportunistic sub-rating.
+*/
+
+:- use_module('../ib').
+:- use_module('../params').
+:- use_module('../agents').
+:- use_module('../hand').
+
+%   The wrist acts in the shape matching period of the info stage and in
+%   the grasp stage (Section 2.3.2: "in either stage"; Listing 12 prints
+%   only the form of a pre-condition, see docs/fidelity.md).
+
+wrist:pre :-
+    bb_get(stage, S),
+    (   S == grasp
+    ->  true
+    ;   S == info,
+        bb_get(shape_matching, true)
+    ).
+
+wrist:rating(Rating) :-
+    agent_rating(wrist, Rating).
+
+wrist:body :-
+    bb_get(stage, Stage),
+    wrist_agent:direction(Stage, Direction),
+    wrist_agent:move(Stage, Direction),
+    param(wrist_decay, Decay),
+    decay_opportunistic(wrist, Decay).
+
+direction(_, backward) :-
+    bb_get(wrist_contact, [true, _]),
+    !.
+direction(info, Direction) :-
+    !,
+    info_direction(Direction).
+direction(grasp, Direction) :-
+    grasp_direction(Direction).
+
+%   Table 3.
+
+info_direction(Direction) :-
+    param(much_more, Much),
+    (   much_more(3, 1, Much)
+    ;   much_more(3, 2, Much)
+    ),
+    !,
+    Direction = up.
+info_direction(down) :-
+    param(much_more, Much),
+    (   much_more(1, 3, Much)
+    ;   much_more(2, 3, Much)
+    ),
+    !.
+info_direction(left) :-
+    param(much_more, Much),
+    much_more(2, 1, Much),
+    !.
+info_direction(right) :-
+    param(much_more, Much),
+    much_more(1, 2, Much),
+    !.
+info_direction(forward).
+
+much_more(M, N, Much) :-
+    finger_contact(M, [true|_]),
+    finger_contact(N, [true|_]),
+    actuation(M, [A2m, A3m]),
+    actuation(N, [A2n, A3n]),
+    (A2m + A3m) - (A2n + A3n) > Much.
+
+%   Table 4.
+
+grasp_direction(Direction) :-
+    best_shape([_Class, [Xo, Yo, Zo|_], _, _]),
+    bb_get(wrist_coord, [_Wx, Wy, Wz]),
+    param(centre_tolerance, Tol),
+    grasp_plane(PlaneX),
+    (   Wz < Zo - Tol
+    ->  Direction = up
+    ;   Wz > Zo + Tol
+    ->  Direction = down
+    ;   PlaneX < Xo - Tol
+    ->  Direction = forward
+    ;   PlaneX > Xo + Tol
+    ->  Direction = backward
+    ;   Wy > Yo + Tol
+    ->  Direction = left
+    ;   Wy < Yo - Tol
+    ->  Direction = right
+    ;   Direction = none
+    ),
+    !.
+grasp_direction(none).
+
+%!  grasp_plane(-X) is det.
+%
+%   The grasp plane is kept parallel to the y-z plane (Section 2.3.2, tip
+%   agent); it lies at the mean x of the three fingertips.
+
+:- public grasp_plane/1.
+
+grasp_plane(X) :-
+    bb_get(f1_coord, [X1|_]),
+    bb_get(f2_coord, [X2|_]),
+    bb_get(f3_coord, [X3|_]),
+    X is (X1 + X2 + X3) / 3.
+
+move(Stage, Direction) :-
+    (   Stage == grasp
+    ->  param(grasp_wrist_step, Step)
+    ;   param(wrist_step, Step)
+    ),
+    step_vector(Direction, Step, Delta),
+    bb_get(wrist_target, [Wx, Wy, Wz]),
+    Delta = [Dx, Dy, Dz],
+    Wx1 is Wx + Dx,
+    Wy1 is Wy + Dy,
+    Wz1 is Wz + Dz,
+    bb_put(wrist_target, [Wx1, Wy1, Wz1]),
+    bb_put(wrist:direction, Direction).
+
+step_vector(forward, S, [S, 0, 0]).
+step_vector(backward, S, [M, 0, 0]) :- M is -S.
+step_vector(up, S, [0, 0, S]).
+step_vector(down, S, [0, 0, M]) :- M is -S.
+step_vector(left, S, [0, M, 0]) :- M is -S.
+step_vector(right, S, [0, S, 0]).
+step_vector(none, _, [0, 0, 0]).

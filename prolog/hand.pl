@@ -1,0 +1,184 @@
+:- module(hand,
+          [ finger_agent/2,             % ?N, ?Agent
+            finger_label/3,             % +N, +Name, -Label
+            open_angles/2,              % +N, -Angles
+            actuation/2,                % +N, -[A2, A3]
+            set_actuation/3,            % +N, +A2, +A3
+            reset_finger/1,             % +N
+            finger_contact/2,           % +N, -[Status, L1, L2, L3]
+            contact_points/1,           % -Points
+            raise_opportunistic/2,      % +Agent, +Amount
+            decay_opportunistic/2,      % +Agent, +Factor
+            set_opportunistic/2,        % +Agent, +Value
+            best_shape/1,               % -Shape
+            best_confidence/1,          % -Confidence
+            increment/1                 % +Label
+          ]).
+
+/** <module> What the hand's agents share
+
+Perceived state only: the fingers' angles and contacts as the simulation
+modules wrote them, and the agents' sub-ratings.  Joint angles are kept as
+the thesis's `fN_angles` `[Theta1, Theta2, Theta3]` in degrees (Listing 17);
+the agents reason in *actuation*, degrees of curl away from the open, straight
+finger: for the elbow-up fingers 1 and 2 `Theta = 360 - Actuation`, for the
+elbow-down finger 3 `Theta = Actuation` (Appendix I).  "Increase" a joint
+(Listings 2 and 3) means actuate it more.
+*/
+
+:- use_module(ib).
+:- use_module(params).
+
+%!  finger_agent(?N, ?Agent) is nondet.
+
+finger_agent(1, finger1).
+finger_agent(2, finger2).
+finger_agent(3, finger3).
+
+%!  finger_label(+N, +Name, -Label) is det.
+%
+%   The IB label `fN_Name` of finger N (Listings 17-19).
+
+finger_label(N, Name, Label) :-
+    format(atom(Label), 'f~w_~w', [N, Name]).
+
+%!  open_angles(+N, -Angles) is det.
+%
+%   The open, straight finger: the reset of Listings 2 and 3.
+
+open_angles(3, [0, 0, 0]) :- !.
+open_angles(_, [0, 360, 360]).
+
+%!  actuation(+N, -Actuation) is det.
+%
+%   Actuation is `[A2, A3]`, the curl of joints 2 and 3 in degrees.
+
+actuation(N, [A2, A3]) :-
+    finger_label(N, angles, Label),
+    bb_get(Label, [_, T2, T3]),
+    (   N =:= 3
+    ->  A2 = T2,
+        A3 = T3
+    ;   A2 is 360 - T2,
+        A3 is 360 - T3
+    ).
+
+%!  set_actuation(+N, +A2, +A3) is det.
+%
+%   Write finger N's angles for the actuation [A2, A3], clamped to
+%   [0, joint_limit].
+
+set_actuation(N, A2, A3) :-
+    param(joint_limit, Limit),
+    B2 is max(0, min(Limit, A2)),
+    B3 is max(0, min(Limit, A3)),
+    finger_label(N, angles, Label),
+    bb_get(Label, [T1, _, _]),
+    (   N =:= 3
+    ->  bb_put(Label, [T1, B2, B3])
+    ;   T2 is 360 - B2,
+        T3 is 360 - B3,
+        bb_put(Label, [T1, T2, T3])
+    ).
+
+%!  reset_finger(+N) is det.
+%
+%   Open finger N: `[Reset1, Reset2, Reset3]` of Listings 2 and 3.
+
+reset_finger(N) :-
+    open_angles(N, Angles),
+    finger_label(N, angles, Label),
+    bb_put(Label, Angles).
+
+%!  finger_contact(+N, -Contact) is det.
+%
+%   Contact is `fN_contact`: `[Status, Link1, Link2, Link3]` (Listing 19),
+%   `[fail, [], [], []]` before the first simulation.
+
+finger_contact(N, Contact) :-
+    finger_label(N, contact, Label),
+    (   bb_get(Label, Contact0)
+    ->  Contact = Contact0
+    ;   Contact = [fail, [], [], []]
+    ).
+
+%!  contact_points(-Points) is det.
+%
+%   Every point where a link of a finger touches an object, fingers 1 to 3
+%   and links 1 to 3 in order (contact_pts of Listing 21).
+
+contact_points(Points) :-
+    findall(Point,
+            ( member(N, [1, 2, 3]),
+              finger_contact(N, [_ | Links]),
+              member(Link, Links),
+              member([_Shape, Point], Link)
+            ),
+            Points).
+
+%!  raise_opportunistic(+Agent, +Amount) is det.
+%
+%   increase(...) of Listings 2 and 3: add Amount, at most 1.0.
+
+raise_opportunistic(Agent, Amount) :-
+    bb_get(Agent:opportunistic, O0),
+    O is min(1.0, O0 + Amount),
+    bb_put(Agent:opportunistic, O).
+
+%!  decay_opportunistic(+Agent, +Factor) is det.
+%
+%   decrease(...): multiply by Factor.
+
+decay_opportunistic(Agent, Factor) :-
+    bb_get(Agent:opportunistic, O0),
+    O is O0 * Factor,
+    bb_put(Agent:opportunistic, O).
+
+%!  set_opportunistic(+Agent, +Value) is det.
+
+set_opportunistic(Agent, Value) :-
+    bb_put(Agent:opportunistic, Value).
+
+%!  best_shape(-Shape) is semidet.
+%
+%   Shape is the estimated shape of highest confidence,
+%   `[Class, Params, Confidence, OldContactPoints]`; the first on a tie.
+%   Fails if there is none.
+
+best_shape(Shape) :-
+    bb_get(est_shape, Shapes),
+    Shapes \== [],
+    best_of(Shapes, Shape).
+
+best_of([Shape|Shapes], Best) :-
+    foldl(better, Shapes, Shape, Best).
+
+better(Shape, Best0, Best) :-
+    Shape = [_, _, C, _],
+    Best0 = [_, _, C0, _],
+    (   C > C0
+    ->  Best = Shape
+    ;   Best = Best0
+    ).
+
+%!  best_confidence(-Confidence) is det.
+%
+%   The highest confidence of the estimated shapes, 0 if there are none.
+
+best_confidence(Confidence) :-
+    (   best_shape([_, _, Confidence0, _])
+    ->  Confidence = Confidence0
+    ;   Confidence = 0
+    ).
+
+%!  increment(+Label) is det.
+%
+%   Add one to the counter Label (0 if it has no value).
+
+increment(Label) :-
+    (   bb_get(Label, N0)
+    ->  true
+    ;   N0 = 0
+    ),
+    N is N0 + 1,
+    bb_put(Label, N).

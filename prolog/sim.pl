@@ -1,0 +1,200 @@
+:- module(sim,
+          [ simulate/0,
+            ep1_measure/3,              % +Point, +Index, -Reading
+            probe_slide/4               % +Point, +Direction, +Step, -NewPoint
+          ]).
+
+/** <module> The simulated environment: the finger and wrist simulation modules
+
+The simulation modules of Listings 19 and 20 run at the end of every cycle
+(the IB's `simulation` list names simulate/0).  They alone read the actual
+state, `env`, and write what the hand perceives of it: joint and fingertip
+coordinates, the contacts of each link, the joint locks, the fingertip
+status and the wrist contact.  The geometry is one batched foreign call per
+cycle, `foreign:hand_state/7`.
+
+Two simulated sensors serve the EP1 agents, which may not read `env`
+themselves: ep1_measure/3 (the roll of Listing 21's `do_ep1`, seeded from the
+run's seed and the probe's index) and probe_slide/4 (the fingertip sliding
+to the next contact point, Listing 9).
+
+The orientation agent moves the objects rather than the hand (Listing 11);
+it records the move in `env_mod`, which simulate/0 applies to `env` once.
+
+IB labels written here (N = 1, 2, 3):
+
+  - `fN_coord`: `[TipX, TipY, TipZ]` (Listing 18)
+  - `fN_joint_coord`: `[J1, J2, J3, Tip]`
+  - `fN_contact`: `[Status, Link1, Link2, Link3]`, each link's contacts a
+    list of `[ShapeName, [X, Y, Z]]`
+  - `fN_locked`: `[Lock1, Lock2, Lock3]`, each `true` or `fail`
+  - `tipN`: 0 (link contact only), 1 (fingertip contact), 2 (fingertip
+    overlapping the object by more than `max_overlap`)
+  - `wrist_coord`, `wrist_contact`: `[fail, []]` or `[true, Contacts]`
+*/
+
+:- use_module(ib).
+:- use_module(params).
+:- use_module(geometry).
+
+%!  simulate is det.
+%
+%   One run of the simulation modules: apply a pending `env_mod`, then the
+%   wrist module (Listing 20) and the three finger modules (Listing 19).
+
+simulate :-
+    apply_env_mod,
+    wrist_module(Wrist),
+    bb_get(env, Objects),
+    bb_get(f1_angles, A1),
+    bb_get(f2_angles, A2),
+    bb_get(f3_angles, A3),
+    param(wrist_radius, WristRadius),
+    param(max_overlap, MaxOverlap),
+    bb_get(stage, Stage),
+    (   Stage == grasp
+    ->  Grasp = true
+    ;   Grasp = false
+    ),
+    foreign:hand_state(Wrist, [A1, A2, A3], Objects, WristRadius, Grasp,
+                       MaxOverlap, [F1, F2, F3, WristContacts]),
+    wrist_contact_status(WristContacts),
+    finger_module(1, F1, Stage),
+    finger_module(2, F2, Stage),
+    finger_module(3, F3, Stage).
+
+%   Listing 20: synchronise the wrist with its target, then its contact.
+
+wrist_module([Wx, Wy, Wz]) :-
+    bb_get(wrist_target, [Wx, Wy, Wz]),
+    bb_put(wrist_coord, [Wx, Wy, Wz]).
+
+wrist_contact_status([]) :-
+    !,
+    bb_put(wrist_contact, [fail, []]).
+wrist_contact_status(Wcontact) :-
+    bb_put(wrist_contact, [true, Wcontact]).
+
+%   Listing 19, for finger N: coordinates, link contacts, joint locks,
+%   contact status and the fingertip status.
+
+finger_module(N, [Joints, [Link1, Link2, Link3], Tip], Stage) :-
+    Joints = [_J1, _J2, _J3, FingerTip],
+    finger_label(N, coord, CoordLabel),
+    bb_put(CoordLabel, FingerTip),
+    finger_label(N, joint_coord, JointLabel),
+    bb_put(JointLabel, Joints),
+    truth(Link1, Lock1),
+    truth(Link2, Lock2),
+    truth(Link3, Lock3),
+    (   ( Stage == grasp ; start_of_info )
+    ->  LockJoint1 = Lock1,
+        LockJoint2 = fail,
+        LockJoint3 = fail,
+        (   ( Lock1 == true ; Lock2 == true ; Lock3 == true )
+        ->  Status = true
+        ;   Status = fail
+        )
+    ;   either(Lock1, Lock2, LockJoint1),
+        either(Lock2, Lock3, LockJoint2),
+        LockJoint3 = Lock3,
+        Status = LockJoint3
+    ),
+    finger_label(N, locked, LockedLabel),
+    bb_put(LockedLabel, [LockJoint1, LockJoint2, LockJoint3]),
+    finger_label(N, contact, ContactLabel),
+    bb_put(ContactLabel, [Status, Link1, Link2, Link3]),
+    atom_concat(tip, N, TipLabel),
+    bb_put(TipLabel, Tip).
+
+%   "At the start of info": the shape description period, before the
+%   orientation agent has started shape matching.
+
+start_of_info :-
+    bb_get(stage, info),
+    \+ bb_get(shape_matching, true).
+
+truth([], fail) :- !.
+truth(_, true).
+
+either(true, _, true) :- !.
+either(_, true, true) :- !.
+either(_, _, fail).
+
+finger_label(N, Name, Label) :-
+    format(atom(Label), 'f~w_~w', [N, Name]).
+
+%   Orientation's move of the objects (Listing 11), recorded in env_mod as
+%   [Transition, [Xo, Yo, Zo], RotAngle, RotationAxis] (Section 3.2): the
+%   objects are displaced by Transition, then rotated by RotAngle degrees
+%   about the axis RotationAxis through the displaced point [Xo, Yo, Zo].
+%   Rotations are multiples of 90 degrees (Table 6), so a cylinder stays
+%   aligned with a coordinate axis.  Applied once (env_mod_pending).
+
+apply_env_mod :-
+    (   bb_get(env_mod_pending, true)
+    ->  bb_get(env_mod, [Transition, Centre, RotAngle, Axis]),
+        bb_get(env, Objects),
+        maplist(move_object(Transition, Centre, RotAngle, Axis), Objects, Moved),
+        bb_put(env, Moved),
+        bb_put(env_mod_pending, false),
+        bb_get(cycle, Cycle),
+        bb_get(env_history, History),
+        append(History, [Cycle-Moved], NewHistory),
+        bb_put(env_history, NewHistory)
+    ;   true
+    ).
+
+move_object(Transition, Centre, RotAngle, Axis, [sphere, [X, Y, Z, R]],
+            [sphere, [X2, Y2, Z2, R]]) :-
+    add([X, Y, Z], Transition, P1),
+    add(Centre, Transition, C1),
+    rotate(P1, C1, RotAngle, Axis, [X2, Y2, Z2]).
+move_object(Transition, Centre, RotAngle, Axis, [cyl, Params|Tag],
+            [cyl, Moved, Axis2]) :-
+    Params = [X, Y, Z, R, Min, Max],
+    cyl_axis(Params, Tag, CylAxis),
+    Mid is (Min + Max) / 2,
+    Half is (Max - Min) / 2,
+    axis_put(CylAxis, [X, Y, Z], Mid, P0),
+    add(P0, Transition, P1),
+    add(Centre, Transition, C1),
+    rotate(P1, C1, RotAngle, Axis, P2),
+    rotate_axis(CylAxis, RotAngle, Axis, Axis2),
+    axis_value(Axis2, P2, Mid2),
+    Min2 is Mid2 - Half,
+    Max2 is Mid2 + Half,
+    axis_put(Axis2, P2, 0, [X2, Y2, Z2]),
+    Moved = [X2, Y2, Z2, R, Min2, Max2].
+
+%   The zero slot marks a cylinder's axis (Section 3.2) unless a tag says.
+
+cyl_axis(_, [Axis], Axis) :- !.
+cyl_axis([X, _, _|_], [], x) :- X =:= 0, !.
+cyl_axis([_, Y, _|_], [], y) :- Y =:= 0, !.
+cyl_axis(_, [], z).
+
+%!  ep1_measure(+Point, +Index, -Reading) is det.
+%
+%   The simulated EP1 roll at Point (Section 4.1): Reading is
+%   `[Ku, Kv, Normal, U, V]`.  The noise is seeded from the run's `seed`
+%   and the probe's Index, so a run is reproducible from its seed
+%   (design.md section 5).
+
+ep1_measure(Point, Index, Reading) :-
+    bb_get(env, Objects),
+    bb_get(seed, Seed),
+    ProbeSeed is Seed * 100003 + Index,
+    param(ep1_roll, Roll),
+    param(ep1_noise, Noise),
+    foreign:ep1_reading(Point, Objects, ProbeSeed, Roll, Noise, Reading).
+
+%!  probe_slide(+Point, +Direction, +Step, -NewPoint) is semidet.
+%
+%   The fingertip slides Step along Direction over the object it touches
+%   at Point; NewPoint is where it touches then.  Fails if that leaves the
+%   object's front face.
+
+probe_slide(Point, Direction, Step, NewPoint) :-
+    bb_get(env, Objects),
+    foreign:next_contact(Point, Objects, Direction, Step, NewPoint).
