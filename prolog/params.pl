@@ -28,7 +28,10 @@ param(Name, Value) :-
 param_source(Name, Source) :-
     constant(Name, _, Source).
 
-%   constant(Name, Value, Source)
+%   constant(Name, Value, Source).  Dynamic only so that a calibration
+%   script can try values (design.md section 8); runs never change it.
+
+:- dynamic constant/3.
 
 % --- The simulated hand (Chapter 3) ---------------------------------------
 constant(wrist_radius, 40,
@@ -105,9 +108,9 @@ constant(joint_back_step, 1.0,
          "assumed: degrees per decrease of joint 2 when link 3 touches without the fingertip (Listing 3); smaller than joint_step so that the finger settles").
 constant(joint_limit, 110.0,
          "assumed: largest actuation of joints 2 and 3 from straight, degrees").
-constant(wrist_step, 4.0,
+constant(wrist_step, 0.85,
          "assumed: wrist move per execution in the info stage (Table 3); calibrated on the baseline").
-constant(grasp_wrist_step, 2.0,
+constant(grasp_wrist_step, 2.6,
          "assumed: wrist move per execution in the grasp stage (Table 4); calibrated on the baseline").
 constant(much_more, 20.0,
          "assumed: 'much more actuated' of Table 3, a difference of summed joint actuation in degrees").
@@ -131,8 +134,8 @@ constant(confidence_reading,
          "assumed: c_i of Equation (16) by the class EP1 predicts; a sphere above a cylinder or paraboloid (Section 4.1.3, seed lines 2395-2400)").
 constant(confidence_goal, 0.75,
          "Section 2.2.1, seed line 858, and Listing 22: the minimum confidence, 0.75").
-constant(radius_match, 0.25,
-         "assumed: translate matches an EP1 reading to an estimated shape of the same class whose radius differs by at most this fraction (Section 2.3.2 post_shape)").
+constant(radius_match, 0.40,
+         "assumed: translate matches an EP1 reading to an estimated shape of the same class whose radius differs by at most this fraction (Section 2.3.2 post_shape); one reading's radius has a spread of about 14% at R = 30 with ep1_noise, so this is about 3 sigma").
 constant(foreign_tolerance, 0.15,
          "assumed: a contact point satisfies an estimated shape's equation (Listing 24) when its distance from the surface is at most this fraction of the radius").
 
@@ -143,5 +146,7 @@ constant(max_opening, 80,
          "Section 5.5: the hand can grasp objects under 80 units tall").
 constant(graspable_margin, 0.05,
          "Section 5.5: within 5% of the opening the object is deemed not graspable").
+constant(tip_decay, 0.90,
+         "assumed: tip lowers its own opportunistic sub-rating by this factor each time it acts, as ep1 does (Listing 21); without it a finger whose grasp-triangle angle is far from 60 degrees never acts (its rate of Listing 8 stays below tip's)").
 constant(tip_start, 0.50,
          "assumed: the opportunistic sub-rating the controller gives tip when the grasp stage begins (Listing 22's stage change), so that tip takes part in Pattern B (Figure 29)").

@@ -104,15 +104,16 @@ box_about([X, Y, Z], R, [X0, Y0, Z0], [X1, Y1, Z1]) :-
 
 %!  grasp_choice(+Primary, +Locations, -Choice) is det.
 %
-%   Choice is `grasp(Grasp, RotAngle, RotAxis)`.  Simple objects: a sphere
-%   gets the Front Grasp; a cylinder the Front Side Grasp, turned so that
-%   its axis lies along y.  Complex objects: the grasps of Table 6 in its
-%   order of preference, the first whose secondary-feature class occurs;
-%   `below` is never chosen ("can't be done"); the Front Side variants turn
-%   the objects about z.
+%   Choice is `grasp(Grasp, RotAngle, RotAxis)`.  A simple sphere gets the
+%   Front Grasp.  A cylinder gets the Front Side Grasp, turned so that its
+%   axis lies along y, whatever its secondary features (one rotation: the
+%   Table 6 turns about z would turn it away again).  A complex sphere: the
+%   grasps of Table 6 in its order of preference, the first whose
+%   secondary-feature class occurs; `below` is never chosen ("can't be
+%   done"); the Front Side variants turn the objects about z.
 
 grasp_choice([sphere|_], [], grasp(front, 0, x)) :- !.
-grasp_choice([cylinder, [_, _, _, _, Axis]|_], [], grasp(front_side, Angle, RotAxis)) :-
+grasp_choice([cylinder, [_, _, _, _, Axis]|_], _, grasp(front_side, Angle, RotAxis)) :-
     !,
     axis_to_y(Axis, Angle, RotAxis).
 grasp_choice(_, [], grasp(front, 0, x)) :- !.

@@ -27,7 +27,9 @@ tip:rating(Rating) :-
 
 tip:body :-
     tip_agent:grasp_plane_task,
-    tip_agent:grasp_triangle_task.
+    tip_agent:grasp_triangle_task,
+    param(tip_decay, Decay),
+    decay_opportunistic(tip, Decay).
 
 grasp_plane_task :-
     best_shape([_Class, [Xo|_], _, _]),
