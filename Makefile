@@ -26,7 +26,8 @@ test: setup
 	$(PY) -m pytest -q
 
 run: setup
-	$(VENV)/bin/eos info
+	mkdir -p out
+	$(VENV)/bin/eos run --plot out/baseline --trace out/baseline-trace.jsonl
 
 clean:
 	rm -rf $(VENV) out build *.egg-info

@@ -1,8 +1,10 @@
 """The ``eos`` command.
 
-``eos info`` starts the engine and reports what is loaded; ``eos prolog`` opens an
-interactive SWI-Prolog top level with the whole system and the foreign predicates
-loaded.  Bad usage gets one line on standard error and exit status 2.
+``eos run`` runs one episode (design.md §6); ``eos info`` starts the engine and
+reports what is loaded; ``eos prolog`` opens an interactive SWI-Prolog top level with
+the whole system and the foreign predicates loaded.  Bad usage gets one line on
+standard error naming the option, and exit status 2, before anything runs or is
+written.
 """
 
 from __future__ import annotations
@@ -30,6 +32,25 @@ def _parser() -> argparse.ArgumentParser:
     info = commands.add_parser("info", help="start the engine and report what is loaded")
     info.add_argument("--json", action="store_true", help="print the report as one JSON object")
     commands.add_parser("prolog", help="an interactive SWI-Prolog top level with the EOS loaded")
+    run = commands.add_parser("run", help="run one episode (default: the thesis's baseline)")
+    run.add_argument("--shape", metavar="sphere|cylinder", help="the object (default sphere)")
+    run.add_argument("--radius", metavar="R", help="its radius (default 30)")
+    run.add_argument("--axis", metavar="x|y|z", help="a cylinder's axis (default z)")
+    run.add_argument("--length", metavar="L", help="a cylinder's length (default 80)")
+    run.add_argument("--center", metavar="X,Y,Z",
+                     help="the object's centre (default: wrist at the origin)")
+    run.add_argument("--case", metavar="NAME",
+                     help="a composite object: sphere-I..sphere-V, cylinder-I..cylinder-V")
+    run.add_argument("--finger", metavar="1|2|3",
+                     help="the finger in initial contact (default 3; 2 for a case)")
+    run.add_argument("--position", metavar="P",
+                     help="its contact position: 1, 2a..5h (default 1)")
+    run.add_argument("--weights", metavar="WD,WO", help="rating weights (default 0.30,0.70)")
+    run.add_argument("--seed", metavar="N", help="seed of the EP1 noise (default 0)")
+    run.add_argument("--max-cycles", metavar="N", help="cycle limit (default 2000)")
+    run.add_argument("--json", action="store_true", help="print the result as one JSON object")
+    run.add_argument("--trace", metavar="FILE", help="write one JSON line per cycle")
+    run.add_argument("--plot", metavar="DIR", help="write the figures (PNG) into DIR")
     return parser
 
 
@@ -65,9 +86,138 @@ def _prolog() -> int:
     return 0
 
 
+class _BadOption(Exception):
+    """A bad ``eos run`` option: ``flag`` and the rest of the message."""
+
+    def __init__(self, flag: str, reason: str):
+        super().__init__(f"{flag} {reason}")
+        self.flag, self.reason = flag, reason
+
+
+def _flag(argument: str) -> str:
+    return "--" + argument.replace("_", "-")
+
+
+def _float(text: str | None, argument: str, what: str = "a number > 0"):
+    if text is None:
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise _BadOption(_flag(argument), f"must be {what}, got {text}") from None
+
+
+def _int(text: str | None, argument: str, what: str):
+    if text is None:
+        return None
+    try:
+        return int(text.strip())
+    except ValueError:
+        raise _BadOption(_flag(argument), f"must be {what}, got {text}") from None
+
+
+def _floats(text: str | None, argument: str, count: int, what: str):
+    if text is None:
+        return None
+    parts = text.split(",")
+    try:
+        values = [float(p) for p in parts]
+    except ValueError:
+        values = []
+    if len(values) != count:
+        raise _BadOption(_flag(argument), f"must be {what}, got {text}")
+    return values
+
+
+def _run_arguments(args) -> dict:
+    """The keywords of :func:`eos_bridge.api.run_episode` from the command line."""
+    kwargs = {
+        "shape": args.shape,
+        "radius": _float(args.radius, "radius"),
+        "axis": args.axis,
+        "length": _float(args.length, "length"),
+        "center": _floats(args.center, "center", 3, "three numbers X,Y,Z"),
+        "case": args.case,
+        "finger": _int(args.finger, "finger", "1, 2 or 3"),
+        "position": args.position,
+        "weights": _floats(args.weights, "weights", 2,
+                           "two numbers WD,WO, each >= 0, summing to 1"),
+        "seed": _int(args.seed, "seed", "an integer >= 0"),
+        "max_cycles": _int(args.max_cycles, "max_cycles", "an integer >= 1"),
+    }
+    return {k: v for k, v in kwargs.items() if v is not None}
+
+
+def _summary(episode) -> str:
+    c = episode.cycles
+    lines = [
+        f"outcome: {episode.outcome}" + (" (success)" if episode.success else ""),
+        f"cycles: info {c.get('info')}, grasp {c.get('grasp')}, total {c.get('total')}",
+        "executions: " + ", ".join(f"{agent} {n}" for agent, n in episode.executions.items()),
+    ]
+    cfg = episode.config
+    scene = f"{cfg.get('case') or cfg.get('shape')} r={cfg.get('radius'):g}, finger " \
+            f"{cfg.get('finger')} at position {cfg.get('position')}, weights " \
+            f"{'/'.join(f'{w:.2f}' for w in cfg.get('weights', []))}, seed {cfg.get('seed')}"
+    lines.insert(0, f"scene: {scene}")
+    lines.append(f"wall: {episode.wall_s:.2f} s")
+    return "\n".join(lines)
+
+
+def _run(args) -> int:
+    from pathlib import Path
+
+    from .api import run_episode, validate_run
+    from .scene import ArgumentError
+
+    try:
+        kwargs = _run_arguments(args)
+        validate_run(**kwargs)
+        for flag, value, kind in (("--trace", args.trace, "file"), ("--plot", args.plot, "dir")):
+            if value is None:
+                continue
+            target = Path(value)
+            if kind == "file" and target.is_dir():
+                raise _BadOption(flag, f"must name a file, got the directory {value}")
+            if kind == "dir" and target.exists() and not target.is_dir():
+                raise _BadOption(flag, f"must name a directory, got the file {value}")
+            parent = target.parent
+            if not parent.is_dir():
+                raise _BadOption(flag, f"needs an existing directory {parent}, got {value}")
+    except ArgumentError as error:
+        print(f"eos: error: {_flag(error.argument)} {error.reason}", file=sys.stderr)
+        return 2
+    except _BadOption as error:
+        print(f"eos: error: {error}", file=sys.stderr)
+        return 2
+
+    from .foreign import PrologError
+
+    try:
+        episode = run_episode(**kwargs)
+    except PrologError as error:
+        message = " ".join(str(error).split())
+        print(f"eos: error: the Prolog side failed: {message}", file=sys.stderr)
+        return 1
+    if args.trace:
+        episode.write_trace(args.trace)
+    figures = episode.plot(args.plot) if args.plot else []
+    if args.json:
+        print(json.dumps(episode.to_json()))
+    else:
+        print(_summary(episode))
+        if args.trace:
+            print(f"trace: {args.trace}")
+        for path in figures:
+            print(f"figure: {path}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the ``eos`` command with ``argv`` (default: ``sys.argv[1:]``)."""
     args = _parser().parse_args(argv)
+    if args.command == "run":
+        return _run(args)
     if args.command == "info":
         return _info(args.json)
     if args.command == "prolog":

@@ -1,0 +1,351 @@
+"""The Python API: run one EOS episode and read back its result and trace.
+
+:func:`run_episode` validates its arguments, builds the initial condition
+(:func:`eos_bridge.scene.initial_scene`), hands it to the Prolog side and returns an
+:class:`Episode`.  Python never decides which agent runs: the whole cycle loop is
+the Prolog goal ``eos:episode(Setup, Outcome)`` (design.md §1).
+
+The Prolog contract
+-------------------
+1. ``eos:eos_reset`` (through :meth:`Engine.reset`), then
+   ``eos:episode(Setup, Outcome)``.  ``Setup`` is a list of ``Key-Value`` pairs:
+   ``env`` (the object terms), ``wrist`` ``[X, Y, Z]``, ``angles``
+   ``[[f1], [f2], [f3]]``, ``finger``, ``contact`` ``[X, Y, Z]``, ``weights``
+   ``[Wd, Wo]``, ``seed``, ``max_cycles``.  ``Outcome`` is ``tip_grasp``,
+   ``ended`` or ``cycle_limit``.
+2. ``eos:result_json(Json)``: a string holding the result object (outcome,
+   cycles, executions, final, estimated_shapes, config).
+3. ``eos:trace_json(Json)``: a string holding the list of per-cycle entries.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import numbers
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Optional
+
+import numpy as np
+
+from .scene import ArgumentError, Scene, _show, initial_scene
+
+__all__ = ["run_episode", "Episode", "validate_run", "OUTCOMES", "AGENTS", "JSON_KEYS"]
+
+#: The three ends of a run (design.md §4, §6).
+OUTCOMES = ("tip_grasp", "ended", "cycle_limit")
+
+#: The eleven agents of Table 2 (seed line 1062).
+AGENTS = ("finger1", "finger2", "finger3", "wrist", "ep3", "tip",
+          "ep1_set", "ep1", "post_shape", "orientation", "end")
+
+#: The keys of the ``--json`` object, in order (design.md §6).
+JSON_KEYS = ("outcome", "success", "cycles", "executions", "final", "estimated_shapes",
+             "objects", "config", "seed", "wall_s")
+
+_RESULT_KEYS = ("outcome", "cycles", "executions", "final", "estimated_shapes", "config")
+
+
+def _engine():
+    """The process's embedded Prolog (started on first use); tests replace this."""
+    from .engine import engine
+
+    return engine()
+
+
+# ---------------------------------------------------------------------------
+# Validation
+# ---------------------------------------------------------------------------
+
+
+def _weights(weights) -> list:
+    message = f"must be two numbers (wd, wo), each >= 0, summing to 1, got {weights!r}"
+    if isinstance(weights, (str, bytes)):
+        raise ArgumentError("weights", message)
+    try:
+        items = list(weights)
+    except TypeError:
+        raise ArgumentError("weights", message) from None
+    if len(items) != 2 or any(isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real)
+                              for v in items):
+        raise ArgumentError("weights", message)
+    wd, wo = (float(v) for v in items)
+    if not (math.isfinite(wd) and math.isfinite(wo)) or wd < 0 or wo < 0:
+        raise ArgumentError("weights", message)
+    if abs(wd + wo - 1.0) > 1e-9:
+        raise ArgumentError("weights", f"must sum to 1, got {wd:g} + {wo:g} = {wd + wo:.12g}")
+    return [wd, wo]
+
+
+def _integer(value, name: str, minimum: int) -> int:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) \
+            or int(value) < minimum:
+        raise ArgumentError(name, f"must be an integer >= {minimum}, got {_show(value)}")
+    return int(value)
+
+
+def validate_run(shape=None, radius=30.0, axis="z", length=None, center=None, case=None,
+                 finger=None, position="1", weights=(0.30, 0.70), seed=0, max_cycles=2000,
+                 *, allow_other_contacts=False) -> tuple:
+    """Check every argument of :func:`run_episode` and build its scene; start no Prolog.
+
+    Returns
+    -------
+    (Scene, dict)
+        The initial condition and the run's parameters (``weights`` as a list,
+        ``seed`` and ``max_cycles`` as ints, and the scene's description).
+
+    Raises
+    ------
+    eos_bridge.scene.ArgumentError
+        (a ``ValueError``) naming the first bad argument.
+    """
+    w = _weights(weights)
+    s = _integer(seed, "seed", 0)
+    n = _integer(max_cycles, "max_cycles", 1)
+    scene = initial_scene(shape=shape, radius=radius, axis=axis, length=length, center=center,
+                          case=case, finger=finger, position=position,
+                          allow_other_contacts=allow_other_contacts)
+    params = {
+        "shape": scene.shape, "radius": scene.radius, "axis": scene.axis,
+        "length": scene.length, "center": None if center is None else [float(v) for v in center],
+        "case": scene.case, "finger": scene.finger, "position": scene.position,
+        "weights": w, "seed": s, "max_cycles": n,
+        "allow_other_contacts": bool(allow_other_contacts),
+    }
+    return scene, params
+
+
+def setup_terms(scene: Scene, weights, seed: int, max_cycles: int) -> list:
+    """The ``Setup`` argument of ``eos:episode/2``: a list of ``Key-Value`` pairs."""
+    from .foreign import Compound
+
+    pairs = [
+        ("env", scene.env),
+        ("wrist", list(scene.wrist)),
+        ("angles", [list(scene.angles[f]) for f in (1, 2, 3)]),
+        ("finger", int(scene.finger)),
+        ("contact", list(scene.contact)),
+        ("weights", [float(v) for v in weights]),
+        ("seed", int(seed)),
+        ("max_cycles", int(max_cycles)),
+    ]
+    return [Compound("-", (key, value)) for key, value in pairs]
+
+
+# ---------------------------------------------------------------------------
+# The episode
+# ---------------------------------------------------------------------------
+
+
+@dataclass
+class Episode:
+    """The result of one run: the ``--json`` fields as attributes, and the trace.
+
+    Attributes
+    ----------
+    outcome : str
+        ``"tip_grasp"``, ``"ended"`` or ``"cycle_limit"``.
+    cycles : dict
+        ``{"info": n, "grasp": n, "total": n}``.
+    executions : dict
+        How often each of the eleven agents executed.
+    final : dict
+        The final contacts (``finger``, ``link``, ``point``, ``tip``), the grasp
+        triangle's angles (degrees, or None), ``plane_offset``,
+        ``plane_offset_max`` and ``active_closure``.
+    estimated_shapes : list of dict
+        ``{"shape", "params", "confidence"}`` per estimated shape.
+    objects : list
+        The scene's objects (the initial ``env``).
+    config : dict
+        Every constant the Prolog side reported, plus the run's parameters
+        (shape, radius, axis, length, center, case, finger, position, weights,
+        seed, max_cycles).
+    seed : int
+    wall_s : float
+        Wall-clock seconds of the Prolog run (engine start-up excluded).
+    trace : list of dict
+        One entry per cycle (cycle, stage, agent, ratings, wrist, angles,
+        contacts, objects).
+    scene : Scene
+        The initial condition.
+    """
+
+    outcome: str
+    cycles: dict
+    executions: dict
+    final: dict
+    estimated_shapes: list
+    objects: list
+    config: dict
+    seed: int
+    wall_s: float
+    trace: list = field(default_factory=list, repr=False)
+    scene: Optional[Scene] = field(default=None, repr=False)
+
+    @property
+    def success(self) -> bool:
+        """True if the run ended in a tip grasp (a cycle limit is never a success)."""
+        return self.outcome == "tip_grasp"
+
+    def to_json(self) -> dict:
+        """The design.md §6 object, JSON-ready (``json.dumps`` it), keys in order."""
+        return {
+            "outcome": self.outcome,
+            "success": self.success,
+            "cycles": self.cycles,
+            "executions": self.executions,
+            "final": self.final,
+            "estimated_shapes": self.estimated_shapes,
+            "objects": self.objects,
+            "config": self.config,
+            "seed": self.seed,
+            "wall_s": self.wall_s,
+        }
+
+    def write_trace(self, path) -> Path:
+        """Write the trace as JSON lines, one per cycle; returns the path."""
+        path = Path(path)
+        with path.open("w", encoding="utf-8") as out:
+            for entry in self.trace:
+                out.write(json.dumps(entry, separators=(",", ":")) + "\n")
+        return path
+
+    def plot(self, directory) -> list:
+        """Write the execution profiles and the snapshots into ``directory``.
+
+        Returns
+        -------
+        list of pathlib.Path
+            The PNG files written (see :func:`eos_bridge.plot.plot_episode`).
+        """
+        from .plot import plot_episode
+
+        return plot_episode(self, directory)
+
+
+def _loads(text: Any, what: str) -> Any:
+    if not isinstance(text, str):
+        raise RuntimeError(f"eos:{what}/1 returned {type(text).__name__}, not a JSON string")
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise RuntimeError(f"eos:{what}/1 returned text that is not JSON: {exc}") from exc
+
+
+def episode_from_json(result: dict, trace: list, scene: Scene, params: dict,
+                      wall_s: float, outcome: Optional[str] = None) -> Episode:
+    """Assemble an :class:`Episode` from the Prolog side's two JSON documents.
+
+    Parameters
+    ----------
+    result : dict
+        The object of ``eos:result_json/1``.
+    trace : list
+        The list of ``eos:trace_json/1``.
+    scene : Scene
+    params : dict
+        The run's parameters (from :func:`validate_run`).
+    wall_s : float
+    outcome : str, optional
+        The outcome atom of ``eos:episode/2``; it must agree with ``result``.
+
+    Raises
+    ------
+    RuntimeError
+        If the documents break the contract (a missing key, an unknown outcome,
+        two outcomes that disagree).
+    """
+    if not isinstance(result, dict):
+        raise RuntimeError("eos:result_json/1 is not a JSON object")
+    missing = [k for k in _RESULT_KEYS if k not in result]
+    if missing:
+        raise RuntimeError(f"eos:result_json/1 lacks {', '.join(missing)}")
+    if result["outcome"] not in OUTCOMES:
+        raise RuntimeError(f"unknown outcome {result['outcome']!r}; expected one of {OUTCOMES}")
+    if outcome is not None and outcome != result["outcome"]:
+        raise RuntimeError(f"eos:episode/2 says {outcome!r} but eos:result_json/1 says "
+                           f"{result['outcome']!r}")
+    if not isinstance(trace, list):
+        raise RuntimeError("eos:trace_json/1 is not a JSON list")
+    config = dict(result["config"] or {})
+    config.update(params)
+    return Episode(
+        outcome=result["outcome"],
+        cycles=dict(result["cycles"]),
+        executions=dict(result["executions"]),
+        final=result["final"],
+        estimated_shapes=list(result["estimated_shapes"]),
+        objects=scene.env,
+        config=config,
+        seed=int(params["seed"]),
+        wall_s=float(wall_s),
+        trace=trace,
+        scene=scene,
+    )
+
+
+def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, case=None,
+                finger=None, position="1", weights=(0.30, 0.70), seed=0, max_cycles=2000,
+                *, allow_other_contacts=False) -> Episode:
+    """Run one EOS episode in the embedded Prolog.
+
+    Parameters
+    ----------
+    shape : {"sphere", "cylinder"}, optional
+        The object (default ``"sphere"``, or the case's primary).
+    radius : float, optional
+        Its radius, > 0 (default 30).
+    axis : {"z", "y", "x"}, optional
+        A cylinder's axis (default ``"z"``, standing; ``"x"`` has no contact
+        position, see :mod:`eos_bridge.scene`).
+    length : float, optional
+        A cylinder's length (default 80).
+    center : sequence of 3 numbers, optional
+        The object's centre (default: the wrist at the origin, the object placed
+        to touch the fingertip).
+    case : str, optional
+        A composite object, ``"sphere-I"`` ... ``"cylinder-V"`` (Figures 33, 36).
+    finger : {1, 2, 3}, optional
+        The finger in initial contact (default 3; 2 for a case).
+    position : str, optional
+        Its contact position on the map of Figure 39 (default ``"1"``).
+    weights : (float, float), optional
+        ``(wd, wo)``, each >= 0, summing to 1 (default ``(0.30, 0.70)``, Section 5).
+    seed : int, optional
+        Seed (>= 0) of the EP1 measurement noise.
+    max_cycles : int, optional
+        The cycle limit (>= 1); reaching it is the outcome ``"cycle_limit"``.
+    allow_other_contacts : bool, optional
+        Accept a start where the object also touches another finger (see
+        :func:`eos_bridge.scene.initial_scene`).
+
+    Returns
+    -------
+    Episode
+
+    Raises
+    ------
+    ValueError
+        (an :class:`eos_bridge.scene.ArgumentError`) naming the bad argument.
+    eos_bridge.foreign.PrologError
+        If the Prolog side raised an exception.
+    """
+    scene, params = validate_run(shape, radius, axis, length, center, case, finger, position,
+                                 weights, seed, max_cycles,
+                                 allow_other_contacts=allow_other_contacts)
+    from .foreign import Var
+
+    setup = setup_terms(scene, params["weights"], params["seed"], params["max_cycles"])
+    eng = _engine()
+    start = time.perf_counter()
+    eng.reset()
+    (_, outcome) = eng.once("eos", "episode", setup, Var())
+    wall_s = time.perf_counter() - start
+    (result_text,) = eng.once("eos", "result_json", Var())
+    (trace_text,) = eng.once("eos", "trace_json", Var())
+    return episode_from_json(_loads(result_text, "result_json"), _loads(trace_text, "trace_json"),
+                             scene, params, wall_s, outcome)

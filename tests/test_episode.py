@@ -1,0 +1,97 @@
+"""Real episodes through the Prolog side (eos:episode/2, result_json/1, trace_json/1).
+
+These need the lead's Prolog side (prolog/agents/*.pl, prolog/sim.pl, the
+controller's plan, eos:episode/2); they are the "How we will know" list of
+issue 3.  Line numbers refer to the seed seeds/000_d9b90850dc172b64.txt.
+"""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from eos_bridge import run_episode
+from eos_bridge.api import AGENTS, JSON_KEYS
+from eos_bridge.plot import SHAPE_DESCRIPTION_AGENTS
+
+
+@pytest.fixture(scope="module")
+def baseline():
+    """Sphere r 30, finger 3 at position 1, weights 0.30/0.70 (Section 5.1, lines 2714-2720)."""
+    return run_episode()
+
+
+def test_baseline_reaches_a_tip_grasp_near_the_thesis_counts(baseline):
+    assert baseline.outcome == "tip_grasp" and baseline.success
+    c = baseline.cycles
+    assert c["info"] + c["grasp"] == c["total"] == len(baseline.trace)
+    assert abs(c["info"] - 471) <= 0.15 * 471   # seed lines 2717-2720
+    assert abs(c["grasp"] - 208) <= 0.15 * 208
+
+
+def test_baseline_every_agent_executes(baseline):
+    assert set(baseline.executions) == set(AGENTS)
+    assert all(baseline.executions[a] >= 1 for a in AGENTS), baseline.executions
+    assert sum(baseline.executions.values()) == baseline.cycles["total"]
+
+
+def test_baseline_final_grasp(baseline):
+    final = baseline.final
+    tips = [c for c in final["contacts"] if c["tip"]]
+    assert sorted(c["finger"] for c in tips) == [1, 2, 3]
+    assert len(final["contacts"]) == 3
+    assert all(a <= 90.0 + 1e-9 for a in final["grasp_triangle_deg"])   # (19)
+    assert final["plane_offset"] < final["plane_offset_max"]             # (22)
+    assert final["active_closure"] is True
+
+
+def test_baseline_trace_shows_the_shape_description_pattern_then_the_stages(baseline):
+    trace = baseline.trace
+    assert [e["cycle"] for e in trace] == list(range(1, len(trace) + 1))
+    head = []
+    for entry in trace:
+        if entry["agent"] not in SHAPE_DESCRIPTION_AGENTS:
+            break
+        head.append(entry["agent"])
+    assert len(head) >= 6  # Figure 27: several ep1 -> post_shape -> ep1_set rounds
+    assert head[:3] == ["ep1", "post_shape", "ep1_set"]
+    stages = [e["stage"] for e in trace]
+    first_grasp = stages.index("grasp")
+    assert set(stages[:first_grasp]) == {"info"} and set(stages[first_grasp:]) == {"grasp"}
+    assert first_grasp == baseline.cycles["info"]
+
+
+def test_json_object_has_the_design_keys(baseline):
+    doc = baseline.to_json()
+    assert tuple(doc) == JSON_KEYS
+    json.dumps(doc)
+    assert "mu" in doc["config"] and doc["config"]["weights"] == [0.30, 0.70]
+
+
+def test_same_seed_same_trace(baseline):
+    again = run_episode()
+    assert again.trace == baseline.trace
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_other_seeds_still_grasp(seed):
+    assert run_episode(seed=seed).outcome == "tip_grasp"
+
+
+def test_cylinder_r30_reaches_a_tip_grasp():
+    # Section 5.2.2: a simple cylinder is grasped from the side.
+    assert run_episode(shape="cylinder", radius=30).outcome == "tip_grasp"
+
+
+def test_cli_run_json_trace_and_plot(tmp_path):
+    trace = tmp_path / "t.jsonl"
+    figs = tmp_path / "figs"
+    done = subprocess.run([sys.executable, "-m", "eos_bridge.cli", "run", "--json",
+                           "--trace", str(trace), "--plot", str(figs)],
+                          capture_output=True, text=True, timeout=900)
+    assert done.returncode == 0, done.stderr
+    doc = json.loads(done.stdout)
+    assert tuple(doc) == JSON_KEYS and doc["outcome"] in ("tip_grasp", "ended", "cycle_limit")
+    assert len(trace.read_text().splitlines()) == doc["cycles"]["total"]
+    assert (figs / "profile.png").is_file()
