@@ -1,0 +1,363 @@
+/*  Tests of the hand's agents, held beside their listings, and of the
+    controller's stage plan.  Each test writes the perceived state it needs
+    on the IB (setup), runs one body or plan, and checks what the listing
+    says should follow.  Run inside the embedded engine (tests/test_plunit.py):
+    post_shape and ep1 call foreign predicates.
+*/
+
+:- use_module('../ib').
+:- use_module('../params').
+:- use_module('../hand').
+:- use_module('../agents').
+:- use_module('../geometry').
+:- use_module('../agents/ep3').
+:- use_module('../agents/post_shape').
+:- use_module('../agents/orientation').
+
+close_to(X, Y) :- abs(X - Y) < 1.0e-9.
+
+%   A hand at rest: every agent's sub-ratings as at the start of a run.
+
+hand_ib :-
+    ib_reset,
+    bb_put(weight, [0.30, 0.70]),
+    param(default_sub_rating, Defaults),
+    forall(member(A-D, Defaults), bb_put(A:default, D)),
+    param(initial_opportunistic, Os),
+    forall(member(A-O, Os), bb_put(A:opportunistic, O)),
+    bb_put(f1_angles, [0, 360, 360]),
+    bb_put(f2_angles, [0, 360, 360]),
+    bb_put(f3_angles, [0, 0, 0]),
+    forall(member(N, [1, 2, 3]),
+           ( finger_label(N, contact, L), bb_put(L, [fail, [], [], []]) )),
+    bb_put(wrist_target, [0, 0, 0]),
+    bb_put(wrist_coord, [0, 0, 0]),
+    bb_put(wrist_contact, [fail, []]),
+    bb_put(est_shape, []),
+    bb_put(pshape, []),
+    bb_put(foreign_pts, []).
+
+touch(N, L1, L2, L3) :-
+    finger_label(N, contact, Label),
+    bb_put(Label, [true, L1, L2, L3]).
+
+pt(P, [[sphere, P]]).
+
+:- begin_tests(fingers, [cleanup(ib_reset)]).
+
+% Listing 2, info stage.
+
+test(nothing_touches_close_joint2, [setup(hand_ib), A == [5.0, 0]]) :-
+    bb_put(stage, info),
+    finger3:body,
+    actuation(3, A).
+
+test(only_link2_close_joint3, [setup(hand_ib), A == [20, 5.0]]) :-
+    bb_put(stage, info),
+    set_actuation(3, 20, 0),
+    pt([60, 0, -20], C),
+    touch(3, [], C, []),
+    finger3:body,
+    actuation(3, A).
+
+test(only_link3_start_over_wake_wrist, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    set_actuation(1, 30, 0),
+    pt([110, -15, 10], C),
+    touch(1, [], [], C),
+    finger1:body,
+    bb_get(f1_angles, [0, 360, 360]),
+    bb_get(wrist:opportunistic, W),
+    param(wrist_raise, Raise),
+    close_to(W, Raise).
+
+test(links2_and_3_done, [setup(hand_ib), A == [30, 20]]) :-
+    bb_put(stage, info),
+    set_actuation(2, 30, 20),
+    pt([60, 15, 20], C2),
+    pt([100, 15, 10], C3),
+    touch(2, [], C2, C3),
+    finger2:body,
+    actuation(2, A).
+
+test(body_decreases_own_sub_rating, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    bb_put(finger1:opportunistic, 0.85),
+    finger1:body,
+    bb_get(finger1:opportunistic, O),
+    param(finger_decay, D),
+    close_to(O, 0.85 * D).
+
+% Listing 3, grasp stage.
+
+test(grasp_link2_start_over, [setup(hand_ib)]) :-
+    bb_put(stage, grasp),
+    set_actuation(3, 30, 30),
+    pt([60, 0, -20], C),
+    touch(3, [], C, []),
+    finger3:body,
+    bb_get(f3_angles, [0, 0, 0]),
+    bb_get(wrist:opportunistic, W),
+    W > 0.
+
+test(grasp_fingertip_done, [setup(hand_ib), A == [10, 10]]) :-
+    bb_put(stage, grasp),
+    set_actuation(1, 10, 10),
+    pt([150, -15, 30], C),
+    touch(1, [], [], C),
+    bb_put(tip1, 1),
+    finger1:body,
+    actuation(1, A).
+
+test(grasp_link3_side_back_off_joint2, [setup(hand_ib), A == [9.0, 10]]) :-
+    bb_put(stage, grasp),
+    set_actuation(1, 10, 10),
+    pt([140, -15, 30], C),
+    touch(1, [], [], C),
+    bb_put(tip1, 0),
+    finger1:body,
+    actuation(1, A).
+
+test(grasp_overlap_too_big_backs_off_too, [setup(hand_ib), A == [9.0, 10]]) :-
+    bb_put(stage, grasp),
+    set_actuation(1, 10, 10),
+    pt([140, -15, 30], C),
+    touch(1, [], [], C),
+    bb_put(tip1, 2),
+    finger1:body,
+    actuation(1, A).
+
+test(grasp_no_contact_close_both, [setup(hand_ib), A == [12.0, 12.0]]) :-
+    bb_put(stage, grasp),
+    set_actuation(2, 10, 10),
+    finger2:body,
+    actuation(2, A).
+
+test(actuation_round_trip, [setup(hand_ib)]) :-
+    forall(member(N, [1, 2, 3]),
+           ( set_actuation(N, 25, 40), actuation(N, [25, 40]) )),
+    bb_get(f1_angles, [0, 335, 320]),
+    bb_get(f3_angles, [0, 25, 40]).
+
+:- end_tests(fingers).
+
+:- begin_tests(ep3, [cleanup(ib_reset)]).
+
+test(keep_going_listing4, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    bb_put(shape_matching, true),
+    ep3:body,
+    forall(member(F, [finger1, finger2, finger3]),
+           bb_get(F:opportunistic, 0.85)).
+
+test(just_started_does_nothing, [setup(hand_ib)]) :-
+    pt([100, 0, 0], C),
+    forall(member(N, [1, 2, 3]), touch(N, [], [], C)),
+    ep3:body,
+    bb_get(wrist:opportunistic, W),
+    close_to(W, 0.0),
+    bb_get(ep3:iterations, 1).
+
+test(stimulate_listing5, [setup(hand_ib)]) :-
+    bb_put(ep3:iterations, 3),
+    set_actuation(1, 30, 0),
+    pt([100, 0, 0], C),
+    forall(member(N, [1, 2, 3]), touch(N, [], [], C)),
+    ep3:body,
+    bb_get(wrist:opportunistic, W), close_to(W, 1.0),
+    bb_get(ep3:opportunistic, E), close_to(E, 0.20),
+    bb_get(ep1_set:opportunistic, S), close_to(S, 0.0),
+    bb_get(f1_angles, [0, 360, 360]).
+
+test(verify_listing6, [setup(hand_ib), Foreign == [[100, 0, 80]]]) :-
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 0.8, []]]),
+    pt([100, 0, 30], On),
+    pt([100, 0, 80], Off),
+    touch(1, [], On, On),
+    touch(2, [], On, On),
+    touch(3, [], On, Off),
+    ep3:body,
+    bb_get(foreign_pts, Foreign),
+    bb_get(ep1:opportunistic, 1.0),
+    bb_get(ep3:opportunistic, 0.0),
+    bb_get(finger1:opportunistic, 0.0),
+    bb_get(finger3:opportunistic, 0.0),
+    bb_get(shape_verify, true).
+
+test(find_foreign_no_shapes, F == [[1, 2, 3]]) :-       % case (i)
+    find_foreign([[1, 2, 3]], [], F).
+
+test(find_foreign_no_contacts, F == []) :-              % case (ii)
+    find_foreign([], [[sphere, [0, 0, 0, 10], 1, []]], F).
+
+test(find_foreign_two_shapes, F == [[0, 50, 0]]) :-
+    Shapes = [ [sphere, [0, 0, 0, 10], 1, []],
+               [cylinder, [40, 0, 0, 5, y], 1, []] ],
+    find_foreign([[10, 0, 0], [35, 7, 0], [0, 50, 0], [40, 100, 5]], Shapes, F).
+
+:- end_tests(ep3).
+
+:- begin_tests(post_shape, [cleanup(ib_reset)]).
+
+reading(R, [Ku, Ku, [-1, 0, 0], [0, -1, 0], [0, 0, 1]]) :-
+    Ku is 1 / R.
+
+test(first_reading_new_sphere, [setup(hand_ib)]) :-
+    reading(30, Reading),
+    translate([s, [120, 0, 0], Reading], [], [[sphere, [Xc, Yc, Zc, R], C, [[120, 0, 0]]]]),
+    close_to(R, 30), close_to(Xc, 150), close_to(Yc, 0), close_to(Zc, 0),
+    param(confidence_contact, Cd),
+    param(confidence_reading, Cs),
+    memberchk(sphere-Ci, Cs),
+    close_to(C, Cd * Ci).                              % Equation (16)
+
+test(matching_reading_adds_confidence, [setup(hand_ib)]) :-
+    reading(30, R1),
+    reading(32, R2),
+    translate([s, [120, 0, 0], R1], [], S1),
+    translate([s, [120, 0, 0], R2], S1, [[sphere, [_, _, _, R], C, Points]]),
+    close_to(R, 31),
+    close_to(C, 0.40),
+    length(Points, 2).
+
+test(other_radius_new_shape, [setup(hand_ib), N == 2]) :-
+    reading(30, R1),
+    reading(60, R2),
+    translate([s, [120, 0, 0], R1], [], S1),
+    translate([s, [120, 0, 0], R2], S1, S2),
+    length(S2, N).
+
+test(cylinder_axis_from_flat_roll, [setup(hand_ib), Axis == z]) :-
+    translate([c, [120, 0, 0], [0.0333333, 0.0, [-1, 0, 0], [0, -1, 0], [0, 0, 1]]], [],
+              [[cylinder, [_, _, _, R, Axis], _, _]]),
+    abs(R - 30) < 0.01.
+
+test(body_listing10, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    reading(30, Reading),
+    bb_put(pshape, [[s, [120, 0, 0], Reading]]),
+    bb_put(post_shape:opportunistic, 1.0),
+    post_shape:body,
+    bb_get(est_shape, [[sphere|_]]),
+    bb_get(ep1_set:opportunistic, 1.0),
+    bb_get(post_shape:opportunistic, 0.0),
+    post_shape:body,                                    % nothing new to read
+    bb_get(est_shape, [[sphere, _, C, _]]),
+    close_to(C, 0.2).
+
+:- end_tests(post_shape).
+
+:- begin_tests(orientation, [cleanup(ib_reset)]).
+
+test(table5, Classes == [above, below, in_front, behind, right, left, other]) :-
+    Shapes = [ [sphere, [0, 0, 50, 10], 1, []],
+               [sphere, [0, 0, -50, 10], 1, []],
+               [sphere, [-50, 0, 0, 10], 1, []],
+               [sphere, [50, 0, 0, 10], 1, []],
+               [sphere, [0, -50, 0, 10], 1, []],
+               [sphere, [0, 50, 0, 10], 1, []],
+               [sphere, [0, 0, 0, 10], 1, []] ],
+    maplist(secondary_location([0, 0, 0]), Shapes, Classes).
+
+test(simple_sphere_front_grasp, G == grasp(front, 0, x)) :-
+    grasp_choice([sphere, [0, 0, 0, 30], 1, []], [], G).
+
+test(standing_cylinder_turned_to_y, G == grasp(front_side, 90, x)) :-
+    grasp_choice([cylinder, [0, 0, 0, 30, z], 1, []], [], G).
+
+test(table6_behind, G == grasp(front_side, 180, z)) :-
+    grasp_choice([sphere, [0, 0, 0, 30], 1, []], [behind], G).
+
+test(table6_above_preferred, G == grasp(top, -90, y)) :-
+    grasp_choice([sphere, [0, 0, 0, 30], 1, []], [left, above], G).
+
+test(quarter_turns) :-
+    rotate([1, 0, 0], [0, 0, 0], 90, z, P1), P1 == [0.0, 1.0, 0.0],
+    rotate([0, 0, 1], [0, 0, 0], 90, x, P2), P2 == [0.0, -1.0, 0.0],
+    rotate_axis(z, 90, x, A), A == y,
+    rotate_axis(x, 90, z, B), B == y.
+
+test(centres_on_the_hand_listing11, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    bb_put(wrist_coord, [0, 0, 0]),
+    bb_put(est_shape, [[sphere, [150, 5, -40, 30], 0.8, [[120, 5, -40]]]]),
+    orientation:body,
+    bb_get(env_mod, [[Dx, Dy, Dz], [150, 5, -40], 0, x]),
+    close_to(Dx, 120 + 30 - 150), close_to(Dy, -5), close_to(Dz, 40),
+    bb_get(est_shape, [[sphere, [X, Y, Z, 30], _, _]]),
+    close_to(X, 150), close_to(Y, 0), close_to(Z, 0),
+    param(wrist_push, Push),
+    bb_get(wrist_target, [Wx, 0, 0]),
+    close_to(Wx, 30 - Push),
+    bb_get(shape_matching, true),
+    bb_get(env_mod_pending, true).
+
+:- end_tests(orientation).
+
+:- begin_tests(wrist, [cleanup(ib_reset)]).
+
+test(backward_on_wrist_contact, [setup(hand_ib), T == [-0.85, 0, 0]]) :-
+    bb_put(stage, info),
+    bb_put(wrist_contact, [true, [[sphere, 0]]]),
+    wrist:body,
+    bb_get(wrist_target, T0),
+    maplist([A, B]>>(B is round(A * 100) / 100), T0, T).
+
+test(forward_otherwise, [setup(hand_ib), D == forward]) :-
+    bb_put(stage, info),
+    wrist:body,
+    bb_get(wrist:direction, D).
+
+test(up_when_finger3_much_more_actuated, [setup(hand_ib), D == up]) :-
+    bb_put(stage, info),
+    set_actuation(3, 60, 30),
+    set_actuation(1, 10, 0),
+    pt([100, 0, 0], C),
+    touch(3, [], C, C),
+    touch(1, [], C, C),
+    wrist:body,
+    bb_get(wrist:direction, D).
+
+test(grasp_backward_when_plane_beyond_centre, [setup(hand_ib), D == backward]) :-
+    bb_put(stage, grasp),
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 1, []]]),
+    bb_put(f1_coord, [120, -15, 20]),
+    bb_put(f2_coord, [120, 15, 20]),
+    bb_put(f3_coord, [120, 0, -20]),
+    wrist:body,
+    bb_get(wrist:direction, D).
+
+:- end_tests(wrist).
+
+:- begin_tests(plan, [cleanup(ib_reset)]).
+
+test(confidence_starts_shape_matching, [setup(hand_ib)]) :-        % Listings 15, 22
+    bb_put(stage, info),
+    bb_put(est_shape, [[sphere, [150, 0, 0, 30], 0.8, []]]),
+    controller:plan(info),
+    bb_get(orientation:opportunistic, 1.0),
+    param(ep3_start, E),
+    bb_get(ep3:opportunistic, E).
+
+test(below_goal_no_intervention, [setup(hand_ib), fail]) :-
+    bb_put(stage, info),
+    bb_put(est_shape, [[sphere, [150, 0, 0, 30], 0.6, []]]),
+    controller:plan(info).
+
+test(verified_goes_to_grasp, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    bb_put(cycle, 42),
+    bb_put(shape_matching, true),
+    bb_put(shape_verify, true),
+    bb_put(est_shape, [[sphere, [150, 0, 0, 30], 0.8, []]]),
+    controller:plan(info),
+    bb_get(stage, grasp),
+    bb_get(info_cycles, 42).
+
+test(too_big_ends, [setup(hand_ib)]) :-                              % Section 5.5
+    bb_put(stage, info),
+    bb_put(est_shape, [[sphere, [150, 0, 0, 39], 0.8, []]]),
+    controller:plan(info),
+    bb_get(end:opportunistic, 1.0).
+
+:- end_tests(plan).
