@@ -51,6 +51,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--json", action="store_true", help="print the result as one JSON object")
     run.add_argument("--trace", metavar="FILE", help="write one JSON line per cycle")
     run.add_argument("--plot", metavar="DIR", help="write the figures (PNG) into DIR")
+    bench = commands.add_parser("bench", help="what a cycle costs, beside an empty foreign call")
+    bench.add_argument("--json", action="store_true", help="print the figures as one JSON object")
     return parser
 
 
@@ -222,6 +224,10 @@ def main(argv: list[str] | None = None) -> int:
         return _info(args.json)
     if args.command == "prolog":
         return _prolog()
+    if args.command == "bench":
+        from .bench import main_bench
+
+        return main_bench(args.json)
     _parser().print_usage(sys.stderr)
     return 2
 

@@ -264,6 +264,26 @@ def put_term(t: int, value: Any) -> None:
 
 
 def _put(t: int, value: Any, variables: dict) -> None:
+    kind = type(value)
+    if kind is float:  # the common cases first, by exact type (the per-cycle path)
+        _put_float(t, value)
+        return
+    if kind is list:
+        _put_nil(t)
+        head = _new_term_ref()
+        for item in reversed(value):
+            if type(item) is float:
+                _put_float(head, item)
+            else:
+                _put(head, item, variables)
+            _cons_list(t, head, t)
+        return
+    if kind is str:
+        _put_atom(t, _atom(value))
+        return
+    if kind is int:
+        _put_int64(t, value)
+        return
     if isinstance(value, bool) or isinstance(value, np.bool_):
         _put_atom(t, _atom("true" if value else "false"))
     elif isinstance(value, (int, np.integer)):

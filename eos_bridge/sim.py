@@ -1129,27 +1129,127 @@ def hand_state(wrist, angles, objects, wrist_radius, *, grasp=False, max_overlap
         ``tipN`` value (0 unless ``grasp`` and link 3 touches);
         ``WristContacts`` the list of ``[ShapeName, Index]`` of the objects the
         wrist touches (Equation 9).
+
+    Notes
+    -----
+    This is the per-cycle path, so it runs on plain floats
+    (:func:`_fk_scalar`, :func:`_segment_t_scalar`) rather than on numpy's
+    small arrays, whose per-call overhead would dominate; a test checks that it
+    agrees with :func:`fingertip`, :func:`segment_contact`, :func:`tip_status`
+    and :func:`wrist_contact`.
     """
     w = _array(wrist, "wrist", (3,))
     a = _array(angles, "angles", (3, 3))
+    r = _scalar(wrist_radius, "wrist_radius", positive=True)
+    limit = _scalar(max_overlap, "max_overlap", nonneg=True)
     shapes = _parse_env(objects)
-    names = [s.kind for s in shapes]
+    wx, wy, wz = (float(v) for v in w)
     fingers = []
     for k in range(3):
-        joints = fingertip(k + 1, w, a[k])
-        starts, ends = joints[:3], joints[1:]
+        joints = _fk_scalar(k + 1, wx, wy, wz, float(a[k, 0]), float(a[k, 1]), float(a[k, 2]))
         links = [[], [], []]
-        for i, s in enumerate(shapes):
-            t = _segment_kernel(starts, ends, s)
+        for s in shapes:
             for j in range(3):
-                if not np.isnan(t[j]):
-                    links[j].append([names[i], (starts[j] + t[j] * (ends[j] - starts[j])).tolist()])
+                p1, p2 = joints[j], joints[j + 1]
+                t = _segment_t_scalar(p1, p2, s)
+                if t is not None:
+                    links[j].append([s.kind, [p1[0] + t * (p2[0] - p1[0]),
+                                              p1[1] + t * (p2[1] - p1[1]),
+                                              p1[2] + t * (p2[2] - p1[2])]])
         tip = 0
         if grasp and links[2]:
-            tip = tip_status(joints[3], links[2][0][1], objects, max_overlap)
-        fingers.append([joints.tolist(), links, tip])
-    touched = [[names[i], i] for i, obj in enumerate(objects) if wrist_contact(w, wrist_radius, obj)]
+            tip = _tip_status_scalar(joints[3], links[2][0][1], shapes, limit)
+        fingers.append([joints, links, tip])
+    touched = [[s.kind, i] for i, s in enumerate(shapes) if _wrist_touches(wx, wy, wz, r, s)]
     return fingers + [touched]
+
+
+def _fk_scalar(finger: int, wx: float, wy: float, wz: float,
+               t1: float, t2: float, t3: float) -> list:
+    """:func:`fingertip` on plain floats: the four joints as ``[[x, y, z], ...]``."""
+    l1, l2, l3 = LINK_LENGTHS
+    ox, oy, oz = FINGER_ORIGINS[finger]
+    t1, t2, t3 = math.radians(t1), math.radians(t2), math.radians(t3)
+    c1, s1 = math.cos(t1), math.sin(t1)
+    rho2 = l1 + l2 * math.cos(t2)
+    rho3 = rho2 + l3 * math.cos(t2 + t3)
+    z2 = l2 * math.sin(t2)
+    z3 = z2 + l3 * math.sin(t2 + t3)
+    x0, y0, z0 = wx + ox, wy + oy, wz + oz
+    return [[x0, y0, z0],
+            [x0 + l1 * c1, y0 + l1 * s1, z0],
+            [x0 + rho2 * c1, y0 + rho2 * s1, z0 + z2],
+            [x0 + rho3 * c1, y0 + rho3 * s1, z0 + z3]]
+
+
+def _segment_t_scalar(p1: list, p2: list, s: _Shape) -> Optional[float]:
+    """:func:`_segment_kernel` for one segment on plain floats (None: no contact)."""
+    cx, cy, cz = float(s.centre[0]), float(s.centre[1]), float(s.centre[2])
+    d = [p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]]
+    w = [p1[0] - cx, p1[1] - cy, p1[2] - cz]
+    ax = s.axis
+    if ax >= 0:
+        d_ax, w_ax = d[ax], w[ax]
+        d = list(d)
+        w = list(w)
+        d[ax] = 0.0
+        w[ax] = 0.0
+    a = d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
+    b = d[0] * w[0] + d[1] * w[1] + d[2] * w[2]
+    c = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] - s.radius ** 2
+    if ax >= 0:
+        eps = 1e-12 * (1.0 + abs(s.lo) + abs(s.hi))
+        z1 = p1[ax]
+
+        def axial_ok(t):
+            z = z1 + t * (p2[ax] - z1)
+            return s.lo - eps <= z <= s.hi + eps
+
+        if c <= 0.0 and axial_ok(0.0):
+            return 0.0
+        if a == 0.0:  # parallel to the axis: the vector kernel knows the special cases
+            t = _segment_kernel(np.array([p1], float), np.array([p2], float), s)[0]
+            return None if np.isnan(t) else float(t)
+    else:
+        if c <= 0.0:
+            return 0.0
+        if a == 0.0:
+            return None
+
+        def axial_ok(t):
+            return True
+    disc = b * b - a * c
+    if disc < -1e-12 * (b * b + abs(a * c)):
+        return None
+    sq = math.sqrt(max(disc, 0.0))
+    q = -(b + math.copysign(sq, b))
+    r1 = q / a
+    r2 = c / q if q != 0.0 else r1
+    lo_root, hi_root = (r1, r2) if r1 <= r2 else (r2, r1)
+    for t in (lo_root, hi_root):  # the smaller qualifying root wins
+        if -1e-12 <= t <= 1.0 + 1e-12 and axial_ok(t):
+            return min(max(t, 0.0), 1.0)
+    return None
+
+
+def _tip_status_scalar(tip: list, contact: list, shapes: list, limit: float,
+                       probe_radius: float = PROBE_RADIUS) -> int:
+    """:func:`tip_status` on plain floats and parsed shapes."""
+    p = np.array(tip, dtype=float)
+    if min(_surface_distance_shape(s, p) for s in shapes) > probe_radius:
+        return 0
+    return 2 if math.dist(tip, contact) > limit else 1
+
+
+def _wrist_touches(wx: float, wy: float, wz: float, r: float, s: _Shape) -> bool:
+    """:func:`wrist_contact` (interval overlap reading) on a parsed shape."""
+    lo = [float(v) - s.radius for v in s.centre]
+    hi = [float(v) + s.radius for v in s.centre]
+    if s.axis >= 0:
+        lo[s.axis], hi[s.axis] = s.lo, s.hi
+    return (lo[0] <= wx <= hi[0]
+            and lo[1] <= wy + r and hi[1] >= wy - r
+            and lo[2] <= wz + r and hi[2] >= wz - r)
 
 
 def _touched_shape(point: np.ndarray, objects) -> tuple:

@@ -25,6 +25,7 @@ the actual state (`env`) to report it.
 :- use_module(library(pairs)).
 :- use_module(ib).
 :- use_module(params).
+:- use_module(hand).
 :- use_module(controller).
 :- use_module(sim).
 
@@ -180,8 +181,6 @@ final_state(_{ contacts: Contacts,
     ;   D = null, DMax = null, Angles = null, Verdict = false
     ).
 
-finger_label(N, Name, Label) :-
-    format(atom(Label), 'f~w_~w', [N, Name]).
 
 shape_json([Class, Params, Confidence, _], _{shape: Class, params: Params, confidence: Confidence}).
 

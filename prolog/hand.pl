@@ -40,7 +40,23 @@ finger_agent(3, finger3).
 %   The IB label `fN_Name` of finger N (Listings 17-19).
 
 finger_label(N, Name, Label) :-
-    format(atom(Label), 'f~w_~w', [N, Name]).
+    label(N, Name, Label).
+
+label(1, angles, f1_angles).
+label(2, angles, f2_angles).
+label(3, angles, f3_angles).
+label(1, contact, f1_contact).
+label(2, contact, f2_contact).
+label(3, contact, f3_contact).
+label(1, coord, f1_coord).
+label(2, coord, f2_coord).
+label(3, coord, f3_coord).
+label(1, joint_coord, f1_joint_coord).
+label(2, joint_coord, f2_joint_coord).
+label(3, joint_coord, f3_joint_coord).
+label(1, locked, f1_locked).
+label(2, locked, f2_locked).
+label(3, locked, f3_locked).
 
 %!  open_angles(+N, -Angles) is det.
 %

@@ -35,6 +35,7 @@ IB labels written here (N = 1, 2, 3):
 
 :- use_module(ib).
 :- use_module(params).
+:- use_module(hand).
 :- use_module(geometry).
 
 %!  simulate is det.
@@ -121,8 +122,6 @@ either(true, _, true) :- !.
 either(_, true, true) :- !.
 either(_, _, fail).
 
-finger_label(N, Name, Label) :-
-    format(atom(Label), 'f~w_~w', [N, Name]).
 
 %   Orientation's move of the objects (Listing 11), recorded in env_mod as
 %   [Transition, [Xo, Yo, Zo], RotAngle, RotationAxis] (Section 3.2): the
