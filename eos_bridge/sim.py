@@ -3,7 +3,8 @@
 This module holds the geometry and physics that the thesis (A. Ordean, 1997,
 *Enhanced Opportunistic System for Grasping*) computes for its simulated
 three-fingered hand, as pure functions: numpy in, numpy out, no hidden state and
-no mutable module state.  The Prolog side (``prolog/``) owns control; it reaches
+no mutable module state (the per-cycle path memoises the parsed environment, a
+pure function of its argument).  The Prolog side (``prolog/``) owns control; it reaches
 these functions through ``eos_bridge/foreign.py``.
 
 Contents, by thesis section (line numbers refer to the seed
@@ -41,6 +42,7 @@ Conventions
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from types import MappingProxyType
 from typing import NamedTuple, Optional, Sequence
 
@@ -1138,15 +1140,14 @@ def hand_state(wrist, angles, objects, wrist_radius, *, grasp=False, max_overlap
     agrees with :func:`fingertip`, :func:`segment_contact`, :func:`tip_status`
     and :func:`wrist_contact`.
     """
-    w = _array(wrist, "wrist", (3,))
-    a = _array(angles, "angles", (3, 3))
+    wx, wy, wz = _floats(wrist, "wrist", 3)
+    a = [_floats(row, f"angles[{k}]", 3) for k, row in enumerate(_rows(angles, "angles", 3))]
     r = _scalar(wrist_radius, "wrist_radius", positive=True)
     limit = _scalar(max_overlap, "max_overlap", nonneg=True)
-    shapes = _parse_env(objects)
-    wx, wy, wz = (float(v) for v in w)
+    shapes = _plain_env(objects)
     fingers = []
     for k in range(3):
-        joints = _fk_scalar(k + 1, wx, wy, wz, float(a[k, 0]), float(a[k, 1]), float(a[k, 2]))
+        joints = _fk_scalar(k + 1, wx, wy, wz, *a[k])
         links = [[], [], []]
         for s in shapes:
             for j in range(3):
@@ -1182,69 +1183,127 @@ def _fk_scalar(finger: int, wx: float, wy: float, wz: float,
             [x0 + rho3 * c1, y0 + rho3 * s1, z0 + z3]]
 
 
-def _segment_t_scalar(p1: list, p2: list, s: _Shape) -> Optional[float]:
+class _Plain(NamedTuple):
+    """A parsed object on plain floats, for the per-cycle path."""
+
+    kind: str
+    cx: float
+    cy: float
+    cz: float
+    radius: float
+    axis: int
+    lo: float
+    hi: float
+    shape: _Shape
+
+
+def _rows(value, name: str, n: int) -> list:
+    if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)) or len(value) != n:
+        raise ValueError(f"{name} must be a list of {n} rows, got {value!r}")
+    return list(value)
+
+
+def _floats(value, name: str, n: int) -> tuple:
+    """``value`` as ``n`` finite floats (the cheap check of the per-cycle path)."""
+    try:
+        out = tuple(float(v) for v in value)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be {n} numbers, got {value!r}") from exc
+    if len(out) != n or not all(math.isfinite(v) for v in out):
+        raise ValueError(f"{name} must be {n} finite numbers, got {value!r}")
+    return out
+
+
+def _freeze(value):
+    return tuple(_freeze(v) for v in value) if isinstance(value, (list, tuple)) else value
+
+
+@lru_cache(maxsize=64)
+def _plain_env_cached(frozen: tuple) -> tuple:
+    return tuple(_plain(s) for s in _parse_env(frozen))
+
+
+def _plain_env(objects) -> tuple:
+    """The parsed environment on plain floats; the env rarely changes, so it is memoised."""
+    try:
+        return _plain_env_cached(_freeze(objects))
+    except TypeError:  # unhashable: not a plain term; let the parser name the problem
+        return tuple(_plain(s) for s in _parse_env(objects))
+
+
+def _plain(s: _Shape) -> _Plain:
+    cx, cy, cz = (float(v) for v in s.centre)
+    return _Plain(s.kind, cx, cy, cz, float(s.radius), s.axis, float(s.lo), float(s.hi), s)
+
+
+def _segment_t_scalar(p1: list, p2: list, s: _Plain) -> Optional[float]:
     """:func:`_segment_kernel` for one segment on plain floats (None: no contact)."""
-    cx, cy, cz = float(s.centre[0]), float(s.centre[1]), float(s.centre[2])
-    d = [p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]]
-    w = [p1[0] - cx, p1[1] - cy, p1[2] - cz]
+    dx, dy, dz = p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]
+    wx, wy, wz = p1[0] - s.cx, p1[1] - s.cy, p1[2] - s.cz
     ax = s.axis
-    if ax >= 0:
-        d_ax, w_ax = d[ax], w[ax]
-        d = list(d)
-        w = list(w)
-        d[ax] = 0.0
-        w[ax] = 0.0
-    a = d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
-    b = d[0] * w[0] + d[1] * w[1] + d[2] * w[2]
-    c = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] - s.radius ** 2
+    if ax == 0:
+        dx = wx = 0.0
+    elif ax == 1:
+        dy = wy = 0.0
+    elif ax == 2:
+        dz = wz = 0.0
+    a = dx * dx + dy * dy + dz * dz
+    b = dx * wx + dy * wy + dz * wz
+    c = wx * wx + wy * wy + wz * wz - s.radius * s.radius
     if ax >= 0:
         eps = 1e-12 * (1.0 + abs(s.lo) + abs(s.hi))
         z1 = p1[ax]
-
-        def axial_ok(t):
-            z = z1 + t * (p2[ax] - z1)
-            return s.lo - eps <= z <= s.hi + eps
-
-        if c <= 0.0 and axial_ok(0.0):
+        dz_ax = p2[ax] - z1
+        lo, hi = s.lo - eps, s.hi + eps
+        if c <= 0.0 and lo <= z1 <= hi:
             return 0.0
         if a == 0.0:  # parallel to the axis: the vector kernel knows the special cases
-            t = _segment_kernel(np.array([p1], float), np.array([p2], float), s)[0]
+            t = _segment_kernel(np.array([p1], float), np.array([p2], float), s.shape)[0]
             return None if np.isnan(t) else float(t)
     else:
         if c <= 0.0:
             return 0.0
         if a == 0.0:
             return None
-
-        def axial_ok(t):
-            return True
     disc = b * b - a * c
     if disc < -1e-12 * (b * b + abs(a * c)):
         return None
-    sq = math.sqrt(max(disc, 0.0))
+    sq = math.sqrt(disc) if disc > 0.0 else 0.0
     q = -(b + math.copysign(sq, b))
     r1 = q / a
     r2 = c / q if q != 0.0 else r1
-    lo_root, hi_root = (r1, r2) if r1 <= r2 else (r2, r1)
-    for t in (lo_root, hi_root):  # the smaller qualifying root wins
-        if -1e-12 <= t <= 1.0 + 1e-12 and axial_ok(t):
+    if r2 < r1:
+        r1, r2 = r2, r1
+    for t in (r1, r2):  # the smaller qualifying root wins
+        if -1e-12 <= t <= 1.0 + 1e-12 and (ax < 0 or lo <= z1 + t * dz_ax <= hi):
             return min(max(t, 0.0), 1.0)
     return None
 
 
+def _surface_distance_plain(s: _Plain, p: list) -> float:
+    """:func:`surface_distance` on plain floats."""
+    v = [p[0] - s.cx, p[1] - s.cy, p[2] - s.cz]
+    if s.axis < 0:
+        return math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - s.radius
+    z = p[s.axis]
+    v[s.axis] = 0.0
+    rho = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    excess = max(s.lo - z, 0.0, z - s.hi)
+    return rho - s.radius if excess == 0.0 else math.hypot(rho - s.radius, excess)
+
+
 def _tip_status_scalar(tip: list, contact: list, shapes: list, limit: float,
                        probe_radius: float = PROBE_RADIUS) -> int:
-    """:func:`tip_status` on plain floats and parsed shapes."""
-    p = np.array(tip, dtype=float)
-    if min(_surface_distance_shape(s, p) for s in shapes) > probe_radius:
+    """:func:`tip_status` on plain floats and plain shapes."""
+    if min(_surface_distance_plain(s, tip) for s in shapes) > probe_radius:
         return 0
     return 2 if math.dist(tip, contact) > limit else 1
 
 
-def _wrist_touches(wx: float, wy: float, wz: float, r: float, s: _Shape) -> bool:
-    """:func:`wrist_contact` (interval overlap reading) on a parsed shape."""
-    lo = [float(v) - s.radius for v in s.centre]
-    hi = [float(v) + s.radius for v in s.centre]
+def _wrist_touches(wx: float, wy: float, wz: float, r: float, s: _Plain) -> bool:
+    """:func:`wrist_contact` (interval overlap reading) on a plain shape."""
+    lo = [s.cx - s.radius, s.cy - s.radius, s.cz - s.radius]
+    hi = [s.cx + s.radius, s.cy + s.radius, s.cz + s.radius]
     if s.axis >= 0:
         lo[s.axis], hi[s.axis] = s.lo, s.hi
     return (lo[0] <= wx <= hi[0]
