@@ -33,7 +33,10 @@ Importing this module starts the embedded SWI-Prolog (pyswip does so on import).
 from __future__ import annotations
 
 import ctypes as C
+import json
+import math
 import numbers
+import re
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
@@ -103,12 +106,16 @@ _cons_functor_v = _c("PL_cons_functor_v", C.c_int, term_t, functor_t, term_t)
 _new_atom = _c("PL_new_atom", atom_t, C.c_char_p)
 _new_functor = _c("PL_new_functor", functor_t, atom_t, C.c_size_t)
 _unify = _c("PL_unify", C.c_int, term_t, term_t)
+_compare = _c("PL_compare", C.c_int, term_t, term_t)
 _raise_exception = _c("PL_raise_exception", C.c_int, term_t)
 _open_foreign_frame = _c("PL_open_foreign_frame", C.c_size_t)
 _discard_foreign_frame = _c("PL_discard_foreign_frame", None, C.c_size_t)
 _predicate = _c("PL_predicate", C.c_void_p, C.c_char_p, C.c_int, C.c_char_p)
 _call_predicate = _c("PL_call_predicate", C.c_int, C.c_void_p, C.c_int, C.c_void_p, term_t)
 _PL_Q_NODEBUG, _PL_Q_CATCH_EXCEPTION = 0x04, 0x08
+_get_nchars = _c("PL_get_nchars", C.c_int, term_t, C.POINTER(C.c_size_t), C.POINTER(C.c_char_p), C.c_uint)
+_put_term_from_chars = _c("PL_put_term_from_chars", C.c_int, term_t, C.c_int, C.c_size_t, C.c_char_p)
+_CVT_WRITEQ, _BUF_DISCARDABLE, _REP_UTF8 = 0x200, 0x0, 0x100000
 _register_foreign_in_module = _c(
     "PL_register_foreign_in_module", C.c_int, C.c_char_p, C.c_char_p, C.c_int, C.c_void_p, C.c_int
 )
@@ -229,6 +236,76 @@ def read_term(t: int) -> Any:
     raise TypeError(f"cannot convert a Prolog term of type {kind}")
 
 
+_BARE_ATOM = re.compile(r"(?<![\w.\"])([a-z][A-Za-z0-9_]*)(?![\w(])")
+_TEXT_OK = re.compile(r"[^\[\]0-9eE.,+\-\"a-zA-Z_]")
+
+
+def read_text_term(t: int) -> Any:
+    """:func:`read_term` by way of the term's text, for large ground data (the lean path).
+
+    SWI-Prolog writes the term (one C call); numbers, proper lists and plain atoms
+    are then read by the JSON decoder, atoms becoming ``str`` as with
+    :func:`read_term`.  Anything else (compounds, quoted atoms, strings, special
+    floats, variables) falls back to :func:`read_term`, so the result is always the
+    same as :func:`read_term`'s.
+    """
+    length = C.c_size_t()
+    chars = C.c_char_p()
+    if _get_nchars(t, C.byref(length), C.byref(chars), _CVT_WRITEQ | _BUF_DISCARDABLE | _REP_UTF8):
+        text = C.string_at(chars, length.value).decode("utf-8")
+        if not _TEXT_OK.search(text) and "'" not in text:
+            try:
+                return json.loads(_BARE_ATOM.sub(r'"\1"', text))
+            except ValueError:
+                pass
+    return read_term(t)
+
+
+def _term_text(value: Any) -> str | None:
+    """The Prolog text of ``value`` if it is plain data (floats, ints, plain atoms, lists)."""
+    kind = type(value)
+    if kind is float:
+        return repr(value) if math.isfinite(value) else None
+    if kind is list or kind is tuple:
+        parts = []
+        for item in value:
+            text = _term_text(item)
+            if text is None:
+                return None
+            parts.append(text)
+        return "[" + ",".join(parts) + "]"
+    if kind is int:
+        return str(value)
+    if kind is str:
+        return value if _PLAIN_ATOM.fullmatch(value) else None
+    if kind is bool:
+        return "true" if value else "false"
+    if isinstance(value, np.ndarray):
+        return _term_text(value.tolist())
+    if isinstance(value, np.floating):
+        return _term_text(float(value))
+    if isinstance(value, np.integer):
+        return str(int(value))
+    return None
+
+
+_PLAIN_ATOM = re.compile(r"[a-z][A-Za-z0-9_]*")
+
+
+def put_text_term(t: int, value: Any) -> None:
+    """:func:`put_term` by way of text for plain data (one C call), else :func:`put_term`.
+
+    Floats are written by ``repr``, which SWI-Prolog reads back to the same double.
+    """
+    text = _term_text(value)
+    if text is None:
+        put_term(t, value)
+        return
+    data = text.encode("utf-8")
+    if not _put_term_from_chars(t, _REP_UTF8, len(data), data):
+        raise ValueError(f"SWI-Prolog could not read back {text[:80]!r}")
+
+
 def read_floats(t: int) -> list[float]:
     """Read a proper Prolog list of numbers at ``t`` as a list of floats (the lean path).
 
@@ -322,9 +399,12 @@ def _put(t: int, value: Any, variables: dict) -> None:
 
 
 def unify_value(t: int, value: Any) -> bool:
-    """Unify the term at ``t`` with the Prolog image of ``value``."""
+    """Unify the term at ``t`` with the Prolog image of ``value`` (the lean path for data)."""
     fresh = _new_term_ref()
-    put_term(fresh, value)
+    if type(value) is list:
+        put_text_term(fresh, value)
+    else:
+        put_term(fresh, value)
     return bool(_unify(t, fresh))
 
 
@@ -461,6 +541,7 @@ _READERS: dict[str, Callable[[int], Any]] = {
     "float": _read_float,
     "int": _read_int,
     "term": read_term,
+    "data": read_text_term,
 }
 
 

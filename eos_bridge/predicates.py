@@ -91,7 +91,7 @@ PREDICATES = (
     ("classify_curvature", _classify_curvature, ("float", "float", "float", "float"), ("Class",), False),
     ("grasp_triangle", sim.grasp_triangle, ("floats", "floats", "floats"), ("Angles",), False),
     ("active_closure", _active_closure, ("term", "floats", "float", "float", "term"), ("Closure",), False),
-    ("hand_state", _hand_state, ("floats", "term", "term", "float", "term", "float"), ("State",), False),
+    ("hand_state", _hand_state, ("floats", "data", "data", "float", "term", "float"), ("State",), False),
     ("ep1_reading", _ep1_reading, ("floats", "term", "int", "float", "float"), ("Reading",), False),
     ("next_contact", sim.next_contact, ("floats", "term", "floats", "float"), ("Point",), True),
 )

@@ -324,3 +324,48 @@ def test_failing_plunit_test_is_reported(eng, tmp_path, capfd):
     eng.consult(plt)
     assert eng.call("plunit", "run_tests", "deliberately_failing") is None
     assert "one_is_two" in capfd.readouterr().err
+
+
+# --- the lean text path gives the same terms as the cell-by-cell path -----------------
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_leaf = st.one_of(
+    st.floats(allow_nan=False, allow_infinity=False, width=64),
+    st.integers(-(2**62), 2**62),
+    st.sampled_from(["sphere", "cyl", "z", "true", "false", "aB_9"]),
+)
+_data = st.recursive(_leaf, lambda inner: st.lists(inner, max_size=5), max_leaves=30)
+
+
+@settings(max_examples=300, deadline=None)
+@given(value=_data)
+def test_text_path_round_trip_equals_cell_path(eng, value):
+    """put_text_term/read_text_term build and read exactly what put_term/read_term do."""
+    by_cells = eng.once("user", "=", value, Var())[1]
+    frame = foreign._open_foreign_frame()
+    try:
+        t = foreign._new_term_ref()
+        foreign.put_text_term(t, value)
+        assert foreign.read_term(t) == by_cells
+        assert foreign.read_text_term(t) == by_cells
+        u = foreign._new_term_ref()
+        foreign.put_term(u, value)
+        assert foreign._compare(t, u) == 0  # the same Prolog term (== also on float bits)
+    finally:
+        foreign._discard_foreign_frame(frame)
+
+
+def test_text_path_falls_back_for_other_terms(eng):
+    frame = foreign._open_foreign_frame()
+    try:
+        for value in ([1.5, Compound("f", (1,))], ["Quoted atom", 2], [float("inf")], [PlString("s")], [None]):
+            t = foreign._new_term_ref()
+            foreign.put_text_term(t, value)
+            u = foreign._new_term_ref()
+            foreign.put_term(u, value)
+            assert foreign._compare(t, u) == 0, value
+            assert foreign.read_text_term(t) == foreign.read_term(u)
+    finally:
+        foreign._discard_foreign_frame(frame)
