@@ -40,7 +40,8 @@ finger_agent(3, finger3).
 %   The IB label `fN_Name` of finger N (Listings 17-19).
 
 finger_label(N, Name, Label) :-
-    label(N, Name, Label).
+    label(N, Name, Label),
+    !.
 
 label(1, angles, f1_angles).
 label(2, angles, f2_angles).

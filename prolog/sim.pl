@@ -146,6 +146,7 @@ apply_env_mod :-
 
 move_object(Transition, Centre, RotAngle, Axis, [sphere, [X, Y, Z, R]],
             [sphere, [X2, Y2, Z2, R]]) :-
+    !,
     add([X, Y, Z], Transition, P1),
     add(Centre, Transition, C1),
     rotate(P1, C1, RotAngle, Axis, [X2, Y2, Z2]).

@@ -95,3 +95,18 @@ def test_cli_run_json_trace_and_plot(tmp_path):
     assert tuple(doc) == JSON_KEYS and doc["outcome"] in ("tip_grasp", "ended", "cycle_limit")
     assert len(trace.read_text().splitlines()) == doc["cycles"]["total"]
     assert (figs / "profile.png").is_file()
+
+
+def test_episode_is_deterministic_in_prolog():
+    """eos:episode/2 is det: it leaves no choice point (the top level would ask for more)."""
+    from eos_bridge.api import setup_terms
+    from eos_bridge.engine import engine
+    from eos_bridge.foreign import Compound, Var
+    from eos_bridge.scene import initial_scene
+
+    eng = engine()
+    det = Var()
+    goal = Compound(",", (Compound(":", ("eos", Compound("episode", (setup_terms(initial_scene(), (0.3, 0.7), 0, 2000), Var())))),
+                          Compound("deterministic", (det,))))
+    (done,) = eng.once("user", "call", goal)
+    assert done.args[1].args[0] == "true"
