@@ -60,6 +60,7 @@ __all__ = [
     "R_MAX",
     "SPHERE_RATIO",
     "SURFACE_TOL",
+    "MAX_OVERLAP",
     "fingertip",
     "inverse_kinematics",
     "object_bounds",
@@ -123,6 +124,11 @@ R_MAX = 150.0
 #: Assumed: the "approximately equal" of Equation (11): two radii of the same
 #: sign whose ratio (larger / smaller magnitude) is at most this are equal.
 SPHERE_RATIO = 1.5
+
+#: Assumed: ``MaxDOverlap`` of Listing 19, how far from the fingertip a link-3
+#: contact may lie and still be a fingertip contact (params.pl's ``max_overlap``,
+#: calibrated on the baseline; grazing contacts of a nearly straight link are long).
+MAX_OVERLAP = 10.0
 
 #: Assumed: how far (length units) a point may lie from an object's surface and
 #: still count as on it (floating-point slack for computed contact points).
@@ -1103,7 +1109,7 @@ def tip_status(tip, contact, objects, max_overlap, *, probe_radius=PROBE_RADIUS)
     return 2 if float(np.linalg.norm(t - c)) > limit else 1
 
 
-def hand_state(wrist, angles, objects, wrist_radius, *, grasp=False, max_overlap=2.0) -> list:
+def hand_state(wrist, angles, objects, wrist_radius, *, grasp=False, max_overlap=MAX_OVERLAP) -> list:
     """Everything the simulation modules need for one cycle, in one call.
 
     Parameters

@@ -81,7 +81,7 @@ constant(initial_opportunistic,
           orientation-0.0],
          "assumed: the run starts with EP1 at the initial contact (Section 2.2.1, Figure 27: shape description begins with ep1)").
 constant(finger_keep_going, 0.85,
-         "Listing 4, seed line 1241: ep3 resets the finger agents' opportunistic sub-ratings to 0.85").
+         "Listing 4, seed lines 1234-1236: ep3 resets the finger agents' opportunistic sub-ratings to 0.85").
 constant(finger_decay, 0.90,
          "assumed: decrease(FingerO) of Listings 2-3 is a factor, as ep1's Listing 21 decay of 0.90").
 constant(wrist_raise, 0.30,
@@ -89,13 +89,13 @@ constant(wrist_raise, 0.30,
 constant(wrist_decay, 0.50,
          "assumed: the wrist lowers its own opportunistic sub-rating by this factor after a move").
 constant(ep1_decay, 0.90,
-         "Listing 21, seed line 2363: eval(Ep1RateO * 0.90, NewEp1RateO)").
+         "Listing 21, seed line 2340: eval(Ep1RateO * 0.90, NewEp1RateO)").
 constant(ep3_stimulate, [wrist-1.0, ep3-0.20, ep1_set-0.0],
-         "Listing 5, seed lines 1262-1266").
+         "Listing 5, seed lines 1250-1254").
 constant(ep3_start, 0.50,
          "assumed: NewEP3OppRate of Listing 22 (seed line 2375), the sub-rating the controller gives ep3 when shape matching starts").
 constant(orientation_start, 1.0,
-         "Listing 15, seed line 1716: the orientation sub-rating is set to maximum, 1.0").
+         "Listing 15, seed line 1707: the orientation sub-rating is set to maximum, 1.0").
 constant(end_trigger, 1.0,
          "Section 2.3.2 end agent, seed line 1542: the opportunistic sub-rating of end is set to 1.00").
 
@@ -123,7 +123,7 @@ constant(max_overlap, 10.0,
 constant(centre_offset, 120,
          "assumed: [Xc, Yc, Zc] of Listing 11 is the wrist centre moved to the open fingertips, 120 units ahead (links 20 + 50 + 50)").
 constant(wrist_push, 13,
-         "Listing 11, seed line 1465: eval(Wx + Radius - 13, NewWx)").
+         "Listing 11, seed line 1451: eval(Wx + Radius - 13, NewWx)").
 
 % --- Shape estimation (Section 4.1.3, 4.2) ---------------------------------
 constant(confidence_contact, 0.25,
@@ -133,7 +133,7 @@ constant(confidence_reading,
           hyperboloid-0.20],
          "assumed: c_i of Equation (16) by the class EP1 predicts; a sphere above a cylinder or paraboloid (Section 4.1.3, seed lines 2395-2400)").
 constant(confidence_goal, 0.75,
-         "Section 2.2.1, seed line 858, and Listing 22: the minimum confidence, 0.75").
+         "Section 2.2.1, seed line 859, and Listing 22: the minimum confidence, 0.75").
 constant(radius_match, 0.40,
          "assumed: translate matches an EP1 reading to an estimated shape of the same class whose radius differs by at most this fraction (Section 2.3.2 post_shape); one reading's radius has a spread of about 14% at R = 30 with ep1_noise, so this is about 3 sigma").
 constant(foreign_tolerance, 0.15,

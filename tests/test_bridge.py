@@ -238,6 +238,7 @@ def test_ep1_constants_agree(eng):
     assert param("ep1_noise") == sim.EP1_NOISE
     assert param("r_max") == sim.R_MAX
     assert param("sphere_ratio") == sim.SPHERE_RATIO
+    assert param("max_overlap") == sim.MAX_OVERLAP
 
 
 def test_every_constant_in_the_ledger(eng):

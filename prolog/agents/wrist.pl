@@ -7,19 +7,25 @@ left/right (Section 2.3.2).  It writes `wrist_target`; the wrist simulation
 module (Listing 20) moves the wrist there at the end of the cycle.
 
 Directions, in the hand's frame: forward is +x (toward the object, the
-approach vector (x, 0, 0) of Figure 9), up is +z, left is -y (the side of
-finger 1).
+approach vector (x, 0, 0) of Figure 9), up is +z, right is -y (the side of
+finger 1): seen from the hand looking along +x with z up, -y is on the right,
+as in Table 5 ("right: Ymax < Yo") and Figure 39's "-Y axis".
 
 Info stage (Table 3), the first rule that holds:
   backward if the wrist touches the object;
   up if finger 3 is much more actuated than finger 1 or finger 2;
   down if finger 1 or finger 2 is much more actuated than finger 3;
-  left if finger 2 is much more actuated than finger 1;
-  right if finger 1 is much more actuated than finger 2;
+  right if finger 2 is much more actuated than finger 1;
+  left if finger 1 is much more actuated than finger 2;
   forward otherwise: the wrist propels the hand toward the object so that
   the fingers can wrap around it (Section 4.5; see docs/fidelity.md,
   Table 3, for the reading of the forward row).
 Actuation is compared only between fingers whose contact status is true.
+The left/right rows are swapped against Table 3 as printed: a finger curls
+further before it touches when the object lies farther from its plane, so
+finger 2 (+y) much more actuated means the object lies toward finger 1 (-y,
+right), and the printed "left" would move the hand away from it (see
+docs/fidelity.md, Table 3).
 
 Grasp stage (Table 4), about the estimated centre of the grasped object:
   backward if the wrist touches the object (as in the info stage);
@@ -82,11 +88,11 @@ info_direction(down) :-
     ;   much_more(2, 3, Much)
     ),
     !.
-info_direction(left) :-
+info_direction(right) :-
     param(much_more, Much),
     much_more(2, 1, Much),
     !.
-info_direction(right) :-
+info_direction(left) :-
     param(much_more, Much),
     much_more(1, 2, Much),
     !.
@@ -114,10 +120,10 @@ grasp_direction(Direction) :-
     ->  Direction = forward
     ;   PlaneX > Xo + Tol
     ->  Direction = backward
-    ;   Wy > Yo + Tol
-    ->  Direction = left
-    ;   Wy < Yo - Tol
+    ;   Wy > Yo + Tol                           % off-centre to the left
     ->  Direction = right
+    ;   Wy < Yo - Tol                           % off-centre to the right
+    ->  Direction = left
     ;   Direction = none
     ),
     !.
@@ -154,6 +160,6 @@ step_vector(forward, S, [S, 0, 0]).
 step_vector(backward, S, [M, 0, 0]) :- M is -S.
 step_vector(up, S, [0, 0, S]).
 step_vector(down, S, [0, 0, M]) :- M is -S.
-step_vector(left, S, [0, M, 0]) :- M is -S.
-step_vector(right, S, [0, S, 0]).
+step_vector(left, S, [0, S, 0]).
+step_vector(right, S, [0, M, 0]) :- M is -S.
 step_vector(none, _, [0, 0, 0]).
