@@ -53,6 +53,21 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--plot", metavar="DIR", help="write the figures (PNG) into DIR")
     bench = commands.add_parser("bench", help="what a cycle costs, beside an empty foreign call")
     bench.add_argument("--json", action="store_true", help="print the figures as one JSON object")
+    reproduce = commands.add_parser("reproduce", help="rerun every Chapter 5 experiment, "
+                                                      "compared with the thesis")
+    reproduce.add_argument("--out", metavar="DIR", default="out/reproduce",
+                           help="where to write results.json, findings.json, report.md "
+                                "(default out/reproduce)")
+    reproduce.add_argument("--only", metavar="NAME,...", help="only these experiments: "
+                           "behaviour, table8, complex, table9, positions, table12")
+    reproduce.add_argument("--jobs", metavar="N", help="worker processes (default: the cores)")
+    jaw = commands.add_parser("jaw", help="the jaw gripper's EOS (Chapter 6) on one object face")
+    jaw.add_argument("--face", metavar="NAME", required=True,
+                     help="triangle1..3, square1..3, pentagon1..3 (Section 6.3), or quad1")
+    jaw.add_argument("--dual", action="store_true",
+                     help="the dual EOS of Section 6.5.1: one EOS per disc, verified together")
+    jaw.add_argument("--json", action="store_true", help="print the result as one JSON object")
+    jaw.add_argument("--plot", metavar="DIR", help="write the figure (PNG) into DIR")
     return parser
 
 
@@ -224,6 +239,14 @@ def main(argv: list[str] | None = None) -> int:
         return _info(args.json)
     if args.command == "prolog":
         return _prolog()
+    if args.command == "reproduce":
+        from .reproduce import main_reproduce
+
+        return main_reproduce(args.out, args.only, args.jobs)
+    if args.command == "jaw":
+        from .jaw import jaw_command
+
+        return jaw_command(args)
     if args.command == "bench":
         from .bench import main_bench
 

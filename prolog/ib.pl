@@ -99,8 +99,12 @@ bb_del(Label) :-
 put_value(Caller, Label, Value) :-
     label_key(Label, Owner, Name),
     check_access(modify, Label, Caller),
-    retractall(value(Owner, Name, _)),
-    assertz(value(Owner, Name, Value)).
+    (   value(Owner, Name, Old),
+        Old == Value
+    ->  true                                    % the one clause holds it already
+    ;   retractall(value(Owner, Name, _)),
+        assertz(value(Owner, Name, Value))
+    ).
 
 get_value(Caller, Label, Value) :-
     label_key(Label, Owner, Name),
