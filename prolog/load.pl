@@ -18,3 +18,4 @@
 :- prolog_load_context(directory, Dir),
    directory_file_path(Dir, agents, AgentDir),
    load_agents(AgentDir).
+:- use_module(jaw/jaw).

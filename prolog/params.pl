@@ -150,3 +150,42 @@ constant(tip_decay, 0.90,
          "assumed: tip lowers its own opportunistic sub-rating by this factor each time it acts, as ep1 does (Listing 21); without it a finger whose grasp-triangle angle is far from 60 degrees never acts (its rate of Listing 8 stays below tip's)").
 constant(tip_start, 0.50,
          "assumed: the opportunistic sub-rating the controller gives tip when the grasp stage begins (Listing 22's stage change), so that tip takes part in Pattern B (Figure 29)").
+
+% --- The jaw gripper (Chapter 6) ----------------------------------------------
+%   Angles in degrees, lengths in the units of Figures 49 and 57-65 (axes of
+%   about +-3).  Pins are [Phi, D], polar on their disc (Listing 26).
+constant(jaw_agents, [configA, configB, configC, configD],
+         "Section 6.2.3, seed line 4040: the four agents configA, configB, configC, configD; the list order breaks rating ties (Listing 13)").
+constant(jaw_pins,
+         [ configA-[[90, 2], [210, 2], [330, 2]],
+           configB-[[0, 0], [60, 2], [180, 2], [240, 2]],
+           configC-[[0, 0.5], [60, 2.2], [150, 2.2], [250, 1.4]],
+           configD-[[30, 0.8], [100, 1.6], [170, 2.4], [240, 1.2], [310, 2.0]] ],
+         "configB: Listing 26, seed line 3831.  configA, configC, configD assumed from Section 6.2 and Table 13 (3 pins (semi-)regular; 4 pins varied; 5 pins varied) at disc B's scale: A an equilateral triangle of pins at B's radius 2; C a pin near the centre, two at radius 2.2 a quarter turn apart and one at 1.4; D five pins at five different radii 0.8-2.4, 70 degrees apart (docs/jaw.md)").
+constant(jaw_default_sub_rating,
+         [configA-0.8, configB-0.6, configC-0.7, configD-0.5],
+         "Table 13, seed lines 4101-4112").
+constant(jaw_weight, [0.4, 0.6],
+         "Section 6.2.4, seed line 4120: 0.4 for the default weight and 0.6 for the opportunistic weight").
+constant(jaw_opportunistic_sub_rating,
+         [ configA-[[semi_regular, odd, 0.60], [semi_regular, even, 0.55],
+                    [irregular, odd, 0.55], [irregular, even, 0.50]],
+           configB-[[semi_regular, odd, 0.55], [semi_regular, even, 0.60],
+                    [irregular, odd, 0.50], [irregular, even, 0.55]],
+           configC-[[semi_regular, odd, 0.50], [semi_regular, even, 0.55],
+                    [irregular, odd, 0.55], [irregular, even, 0.60]],
+           configD-[[semi_regular, odd, 0.55], [semi_regular, even, 0.50],
+                    [irregular, odd, 0.60], [irregular, even, 0.55]] ],
+         "assumed: Table 14 (seed line 4124) keeps its rows but not its values; 0.50 plus 0.05 when the disc's pin count has the face's edge parity and 0.05 when its arrangement ((semi-)regular A, B; varied C, D) matches the face's regularity; 0.05 is below 1/15, the largest step for which the (semi-)regular rows still try the discs in the order A, C, B, D of Tables 15-17 (docs/jaw.md)").
+constant(jaw_rstep, 2.3,
+         "assumed: Rstep of Listing 29 (seed line 4034), 'rotate rotary by a small amount' (Section 6.2.3, seed line 4049); a full turn is then 157 steps and, with the cycle that drops the disc, 158 cycles, the spacing of the four discs' snapshots in Figure 62 (cycles 1, 158, 316, 474; seed lines 4353-4368)").
+constant(jaw_rotary_max, 360.0,
+         "Section 6.2.3, seed line 3974: a disc that has rotated through 360 degrees without the goal is dropped (rotary_max of Listing 29)").
+constant(jaw_max_cycles, 631,
+         "Tables 15-17, seed line 4157: 631 is the maximum number of cycles of one program execution").
+constant(jaw_goal, [2, 1],
+         "Section 6.2, seed line 3711: a minimum of 2 edge contacts and 1 face contact for each disc (Listing 29)").
+constant(jaw_edge_band, 0.10,
+         "Listing 28, seed line 3911: abs(Diff) < 0.10 for an edge contact").
+constant(jaw_vertical, 0.01,
+         "Listing 28, seed line 3875: DeltaX < 0.01 is a vertical edge (read as abs(DeltaX) < 0.01, see docs/fidelity.md)").
