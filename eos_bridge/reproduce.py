@@ -64,7 +64,7 @@ __all__ = [
 ]
 
 #: The experiments, in the order of Chapter 5.
-EXPERIMENTS = ("behaviour", "table8", "complex", "table9", "positions", "table12")
+EXPERIMENTS = ("behaviour", "table8", "complex", "table9", "positions", "table12", "jaw")
 
 #: The cycle limit of every run: far above any grasp seen (the thesis's largest
 #: total is about 930), so a run that reaches it is one that never ends.
@@ -155,6 +155,10 @@ def _experiment_params(name: str) -> list:
         return [_params(finger=f, position=p) for f in (2, 3) for p in positions()]
     if name == "table12":
         return [_params(weights=[wd, round(1.0 - wd, 2)]) for wd in TABLE12_WD]
+    if name == "jaw":  # Chapter 6, Tables 15-17: the jaw gripper's EOS on each face
+        from .jaw import FACES
+
+        return [{"face": face, "weights": [0.4, 0.6], "max_cycles": 631} for face in FACES]
     raise ValueError(f"unknown experiment {name!r}")
 
 
@@ -175,7 +179,11 @@ def plan(only: Optional[Iterable[str]] = None) -> list:
 
 
 def run_kwargs(experiment: str, params: dict) -> dict:
-    """The keywords of :func:`eos_bridge.api.run_episode` for one run."""
+    """The keywords of :func:`eos_bridge.api.run_episode` (or, for ``jaw``,
+    :func:`eos_bridge.jaw.run_jaw`) for one run."""
+    if experiment == "jaw":
+        return {"face": params["face"], "weights": tuple(params["weights"]),
+                "max_cycles": params["max_cycles"]}
     return {
         "shape": params["shape"], "radius": params["radius"], "case": params["case"],
         "finger": params["finger"], "position": params["position"],
@@ -203,11 +211,20 @@ def record_key(record: dict) -> tuple:
     w = p.get("weights") or [0.0, 0.0]
     return (str(record.get("experiment")), str(p.get("shape")), str(p.get("case") or ""),
             int(p.get("finger") or 0), _position_index(p.get("position")),
-            float(p.get("radius") or 0.0), float(w[0]), int(p.get("seed") or 0))
+            float(p.get("radius") or 0.0), float(w[0]), int(p.get("seed") or 0),
+            _face_index(p.get("face")))
+
+
+def _face_index(face) -> int:
+    from .jaw import FACES
+
+    return FACES.index(face) if face in FACES else -1
 
 
 def describe(experiment: str, params: dict) -> str:
     """A short label of a run: what differs from the baseline."""
+    if experiment == "jaw":
+        return f"jaw face={params['face']}"
     parts = []
     for key in ("case", "shape", "radius", "finger", "position", "weights", "seed"):
         value = params.get(key)
@@ -247,6 +264,12 @@ def _run_task(task: tuple) -> tuple:
     from .scene import ArgumentError
 
     start, cpu = time.perf_counter(), time.process_time()
+    if experiment == "jaw":
+        from .jaw import run_jaw
+
+        result = run_jaw(**kwargs).to_json()
+        return index, result, {"seconds": time.perf_counter() - start,
+                               "cpu_seconds": time.process_time() - cpu, "pid": os.getpid()}
     try:
         episode = run_episode(**kwargs)
     except ArgumentError as error:
@@ -321,7 +344,7 @@ class Progress:
 
 
 #: The order runs are handed to the workers (not the order of the records).
-_SUBMIT_ORDER = ("behaviour", "table12", "table8", "complex", "table9", "positions")
+_SUBMIT_ORDER = ("behaviour", "table12", "table8", "complex", "table9", "positions", "jaw")
 
 
 def run_all(runs: list, jobs: int, out: Path, progress: Optional[Progress] = None) -> tuple:
@@ -345,7 +368,8 @@ def run_all(runs: list, jobs: int, out: Path, progress: Optional[Progress] = Non
     for i, (experiment, params) in enumerate(runs):
         kwargs = run_kwargs(experiment, params)
         try:
-            validate_run(**kwargs)  # pure Python: a refused scene never reaches a worker
+            if experiment != "jaw":
+                validate_run(**kwargs)  # pure Python: a refused scene never reaches a worker
         except ArgumentError as error:
             results[i] = {"outcome": "refused", "reason": str(error)}
             extras[i] = {"seconds": 0.0}
@@ -1028,12 +1052,62 @@ def _f22_influence(records):
                     {"ranges": known, "most": most, "least": least})
 
 
+def _jaw_runs(records) -> dict:
+    return {r["params"]["face"]: r["result"] for r in _runs(records, "jaw")}
+
+
+def _f23_jaw_success(records):
+    from .jaw import FACES, THESIS
+
+    fid, claim = "F23", "which faces the jaw gripper grasps (Tables 15-17, §6.3)"
+    thesis = ", ".join(f"{f} {'yes' if THESIS[f]['success'] else 'no'}" for f in FACES)
+    runs = _jaw_runs(records)
+    if set(runs) != set(FACES):
+        return _no_data(fid, claim, thesis, "the jaw runs")
+    differ = [f for f in FACES if bool(runs[f].get("success")) != THESIS[f]["success"]]
+    ours = (", ".join(f"{f} {'yes' if runs[f].get('success') else 'no'}" for f in FACES)
+            + (f"; differ: {', '.join(differ)}" if differ else "; all nine agree"))
+    return _finding(fid, claim, thesis, ours, _holds(not differ), {"differ": differ})
+
+
+def _f24_jaw_disc_order(records):
+    from .jaw import FACES, THESIS
+
+    fid, claim = "F24", "the discs tried and their order follow from the ratings (Tables 15-17)"
+    thesis = "; ".join(f"{f} {','.join(THESIS[f]['discs_tried'])}" for f in FACES)
+    runs = _jaw_runs(records)
+    if set(runs) != set(FACES):
+        return _no_data(fid, claim, thesis, "the jaw runs")
+    differ = [f for f in FACES if list(runs[f].get("discs_tried", [])) != THESIS[f]["discs_tried"]]
+    ours = ("; ".join(f"{f} {','.join(runs[f].get('discs_tried', []))}" for f in FACES)
+            + (f"; differ: {', '.join(differ)}" if differ else "; all nine agree"))
+    return _finding(fid, claim, thesis, ours, _holds(not differ), {"differ": differ})
+
+
+def _f25_jaw_cycles(records):
+    from .jaw import FACES, THESIS
+
+    fid = "F25"
+    claim = "the cycles each face takes (Tables 15-17; 631 is the cap)"
+    thesis = ", ".join(f"{f} {THESIS[f]['cycles']}" for f in FACES)
+    runs = _jaw_runs(records)
+    if set(runs) != set(FACES):
+        return _no_data(fid, claim, thesis, "the jaw runs")
+    off = {f: runs[f].get("cycles") - THESIS[f]["cycles"] for f in FACES}
+    far = [f for f in FACES if abs(off[f]) > NEAR_NUMBER * THESIS[f]["cycles"]]
+    ours = (", ".join(f"{f} {runs[f].get('cycles')} ({off[f]:+d})" for f in FACES)
+            + f"; {len(FACES) - len(far)} of {len(FACES)} within 10%"
+            + (f" (off: {', '.join(far)})" if far else ""))
+    return _finding(fid, claim, thesis, ours, _holds(not far), {"offsets": off, "far": far})
+
+
 _FINDINGS = (
     _f0_baseline, _f1_sphere_vs_cylinder, _f2_radius_trend, _f3_radius_ranges,
     _f4_initial_finger, _f5_info_longer, _f6_double_contact, _f7_3f_3g, _f8_finger3_uniform,
     _f9_instability, _f10_optimum, _f11_lowest_stable, _f12_monotonic_fall, _f13_sphere_iii,
     _f14_cylinder_iii, _f15_grasp_no_trend, _f16_finger2_majority, _f17_cylinder_ii,
     _f18_cylinder_iv, _f19_complex_ranges, _f20_info_dominates, _f21_900_to_400, _f22_influence,
+    _f23_jaw_success, _f24_jaw_disc_order, _f25_jaw_cycles,
 )
 
 #: Short titles of the findings, as printed in the report (``**F4 initial finger**``).
@@ -1046,6 +1120,7 @@ TITLES = {
     "F15": "grasp stage no shape trend", "F16": "finger 2 majority",
     "F17": "cylinder case II", "F18": "cylinder case IV", "F19": "complex objects' ranges",
     "F20": "weights act on info", "F21": "900 to 400 cycles", "F22": "factor influence",
+    "F23": "jaw faces grasped", "F24": "jaw disc order", "F25": "jaw cycles",
 }
 
 
@@ -1511,6 +1586,32 @@ def _table12_section(records, out: Path, figures: list, lines: list) -> None:
         lines += [_img(p, out, p.stem), ""]
 
 
+def _jaw_section(records, lines: list) -> None:
+    from .jaw import FACES, THESIS
+
+    runs = _jaw_runs(records)
+    if not runs:
+        return
+    lines += ["## 6.3 The jaw gripper (Tables 15-17)", "",
+              "The EOS of Chapter 6 on the nine faces (`eos jaw --face NAME`; the pins, the faces "
+              "and Table 14's sub-ratings are chosen in `docs/jaw.md`, the faces from the chapter's "
+              "words, so success and the disc order are not independent evidence). Thesis columns "
+              "Tables 15, 16, 17 at seed lines 4160, 4301, 4377.", ""]
+    rows = []
+    for face in FACES:
+        if face not in runs:
+            continue
+        o, t = runs[face], THESIS[face]
+        rows.append([str(t["table"]), face,
+                     f"{'yes' if o.get('success') else 'no'} / {'yes' if t['success'] else 'no'}",
+                     f"{o.get('cycles')} / {t['cycles']}",
+                     f"{','.join(o.get('discs_tried', []))} / {','.join(t['discs_tried'])}",
+                     str(o.get("distinct_edges", ""))])
+    lines += _md_table(["Table", "Face", "Success (ours / thesis)", "Cycles (ours / thesis)",
+                        "Discs tried (ours / thesis)", "Distinct edges (ours)"], rows)
+    lines.append("")
+
+
 def _evidence_text(evidence: dict) -> str:
     return json.dumps(evidence, separators=(", ", ": "))
 
@@ -1589,6 +1690,7 @@ def write_report(out: Path, records: list, found: list, *, extras=None, wall_s=N
     _table9_section(records, out, figs["table9"], lines)
     _positions_section(records, out, figs["positions"], lines)
     _table12_section(records, out, figs["table12"], lines)
+    _jaw_section(records, lines)
     lines += ["## The findings in detail", ""]
     for f in found:
         lines.append(f"**{f['id']} {TITLES.get(f['id'], '')}** — verdict: {f['verdict']}")

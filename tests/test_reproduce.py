@@ -110,7 +110,7 @@ def test_plan_counts_and_order():
     for experiment, _ in runs:
         counts[experiment] = counts.get(experiment, 0) + 1
     assert counts == {"behaviour": 1, "table8": 26, "complex": 10, "table9": 6,
-                      "positions": 66, "table12": 21}
+                      "positions": 66, "table12": 21, "jaw": 9}
     records = [{"experiment": e, "params": p} for e, p in runs]
     assert records == sorted(records, key=rp.record_key)
     wds = [p["weights"][0] for e, p in runs if e == "table12"]
@@ -269,9 +269,12 @@ CASES = [
 ]
 
 
+JAW_FINDINGS = ("F23", "F24", "F25")  # their synthetic cases are the jaw tests at the end
+
+
 def test_every_finding_has_a_synthetic_case():
-    assert [c[0] for c in CASES] == [f["id"] for f in rp.findings([])]
-    assert set(rp.TITLES) == {c[0] for c in CASES}
+    assert [c[0] for c in CASES] + list(JAW_FINDINGS) == [f["id"] for f in rp.findings([])]
+    assert set(rp.TITLES) == {c[0] for c in CASES} | set(JAW_FINDINGS)
 
 
 @pytest.mark.parametrize("fid,holds,differs", CASES, ids=[c[0] for c in CASES])
@@ -295,3 +298,49 @@ def test_refused_and_failed_runs_are_not_grasps():
 def test_findings_ignore_record_order():
     records = table8() + cases() + places(2, **DOUBLE, **FAST) + weights() + table9_recs()
     assert rp.findings(records) == rp.findings(list(reversed(records)))
+
+
+# --- Chapter 6: Tables 15-17 (experiment "jaw") -------------------------------------
+
+
+def _jaw_records(change=None):
+    from eos_bridge.jaw import FACES, THESIS
+
+    records = []
+    for face in FACES:
+        t = THESIS[face]
+        result = {"success": t["success"], "cycles": t["cycles"], "discs_tried": list(t["discs_tried"])}
+        if change and face in change:
+            result.update(change[face])
+        records.append({"experiment": "jaw", "params": {"face": face, "weights": [0.4, 0.6], "max_cycles": 631},
+                        "result": result})
+    return records
+
+
+def _verdict(records, fid):
+    from eos_bridge.reproduce import findings
+
+    return {f["id"]: f["verdict"] for f in findings(records)}[fid]
+
+
+def test_jaw_findings_hold_on_the_thesis_numbers():
+    records = _jaw_records()
+    assert [_verdict(records, f) for f in ("F23", "F24", "F25")] == ["holds"] * 3
+
+
+def test_jaw_findings_differ_when_a_face_differs():
+    records = _jaw_records({"square3": {"success": True, "cycles": 200, "discs_tried": ["A", "C", "B"]}})
+    assert [_verdict(records, f) for f in ("F23", "F24", "F25")] == ["differs"] * 3
+
+
+def test_jaw_findings_without_jaw_runs_are_no_data():
+    assert _verdict([], "F23") == "no data"
+
+
+def test_jaw_is_an_experiment_of_the_plan():
+    from eos_bridge.reproduce import EXPERIMENTS, plan
+
+    assert "jaw" in EXPERIMENTS
+    runs = plan(["jaw"])
+    assert [p["face"] for _, p in runs] == ["triangle1", "triangle2", "triangle3", "square1", "square2",
+                                            "square3", "pentagon1", "pentagon2", "pentagon3"]
