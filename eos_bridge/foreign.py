@@ -48,6 +48,7 @@ from pyswip import core as _core
 __all__ = [
     "Compound",
     "PlString",
+    "PlainData",
     "Var",
     "read_term",
     "put_term",
@@ -398,10 +399,51 @@ def _put(t: int, value: Any, variables: dict) -> None:
         raise TypeError(f"cannot convert {type(value).__name__} to a Prolog term")
 
 
+class PlainData:
+    """A foreign predicate's result that its maker vouches is plain data.
+
+    Plain data is nested lists (or tuples) of floats, ints, bools and ``str`` that are
+    plain atoms (``[a-z][A-Za-z0-9_]*``) -- no :class:`PlString`, no compounds.  It
+    crosses to Prolog by the JSON encoder (C speed) and one parse, the cheapest path
+    there is; a value that turns out not to be plain data (a NaN, a quoted atom)
+    falls back to :func:`put_text_term`, so the term built is always the same.
+    """
+
+    __slots__ = ("value",)
+
+    def __init__(self, value: Any):
+        self.value = value
+
+
+_QUOTED = re.compile(r'"([^"]*)"')
+
+
+def _plain_data_text(value: Any) -> str | None:
+    try:
+        text = json.dumps(value, allow_nan=False, separators=(",", ":"))
+    except (TypeError, ValueError):
+        return None
+    if not text.startswith("[") or "null" in text or "{" in text:
+        return None
+    if '"' in text:
+        if not all(_PLAIN_ATOM.fullmatch(atom) for atom in _QUOTED.findall(text)):
+            return None
+        text = text.replace('"', "")
+    return text
+
+
 def unify_value(t: int, value: Any) -> bool:
     """Unify the term at ``t`` with the Prolog image of ``value`` (the lean path for data)."""
     fresh = _new_term_ref()
-    if type(value) is list:
+    if type(value) is PlainData:
+        text = _plain_data_text(value.value)
+        if text is None:
+            put_text_term(fresh, value.value)
+        else:
+            data = text.encode("utf-8")
+            if not _put_term_from_chars(fresh, _REP_UTF8, len(data), data):
+                raise ValueError(f"SWI-Prolog could not read back {text[:80]!r}")
+    elif type(value) is list:
         put_text_term(fresh, value)
     else:
         put_term(fresh, value)

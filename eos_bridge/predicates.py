@@ -37,7 +37,7 @@ Points and angles are flat lists of numbers; objects are the thesis's terms,
 from __future__ import annotations
 
 from . import foreign, sim
-from .foreign import Compound
+from .foreign import Compound, PlainData
 
 __all__ = ["PREDICATES", "register_all"]
 
@@ -74,7 +74,9 @@ def _active_closure(contacts, centre, radius, mu, axis):
 
 
 def _hand_state(wrist, angles, env, wrist_radius, grasp, max_overlap):
-    return sim.hand_state(wrist, angles, env, wrist_radius, grasp=grasp == "true", max_overlap=max_overlap)
+    # lists of floats, ints and the shape names "sphere"/"cyl": plain data, the JSON path
+    return PlainData(sim.hand_state(wrist, angles, env, wrist_radius, grasp=grasp == "true",
+                                    max_overlap=max_overlap))
 
 
 def _ep1_reading(point, env, seed, roll, noise):

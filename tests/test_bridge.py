@@ -370,3 +370,16 @@ def test_text_path_falls_back_for_other_terms(eng):
             assert foreign.read_text_term(t) == foreign.read_term(u)
     finally:
         foreign._discard_foreign_frame(frame)
+
+
+def test_plain_data_path_builds_the_same_term(eng):
+    """A PlainData result (the JSON path) unifies with exactly the cell-by-cell term."""
+    from eos_bridge.foreign import PlainData
+
+    value = [[[0.1, -2.0, 3.5e-7], [[], [["sphere", [1.0, 2.0, 3.0]]]], 1], [["cyl", 0]]]
+    foreign.register("t_plain", lambda: PlainData(value), (), ("V",))
+    foreign.register("t_plain_bad", lambda: PlainData([float("nan"), "Not plain", PlString("s")]), (), ("V",))
+    (got,) = eng.once("foreign", "t_plain", Var())
+    assert got == value
+    (bad,) = eng.once("foreign", "t_plain_bad", Var())
+    assert bad[1:] == ["Not plain", "s"] and isinstance(bad[2], PlString)
