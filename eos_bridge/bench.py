@@ -42,7 +42,7 @@ def _loop_us(eng, goal, calls: int) -> float:
     return (time.perf_counter() - t0) / calls * 1e6
 
 
-def bench(calls: int = 20000, repeats: int = 3) -> dict:
+def bench(calls: int = 20000, repeats: int = 5) -> dict:
     """Measure the figures above; see the module docstring."""
     from .api import setup_terms
     from .engine import engine
