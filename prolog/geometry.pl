@@ -17,37 +17,31 @@ orientation agent to move its estimated shapes the same way.
 %
 %   P1 = P + D.
 
-%!  axis_value(+Axis, +P, -V) is det.
-%
-%   V is P's coordinate along Axis.
-
-%!  axis_put(+Axis, +P, +V, -P1) is det.
-%
-%   P1 is P with its coordinate along Axis replaced by V.
-
-%!  rotate(+P, +Centre, +Degrees, +Axis, -P1) is det.
-%
-%   P turned by Degrees about the line through Centre parallel to Axis,
-%   right-handed, rounded to 1e-9 so that quarter turns are exact.
-
-%!  rotate_axis(+CylAxis, +Degrees, +RotAxis, -CylAxis1) is det.
-%
-%   The coordinate axis a cylinder's axis lies along after the rotation.
-%
-%   @error domain_error(quarter_turn, Degrees) if it lies along none.
-
 add([X, Y, Z], [Dx, Dy, Dz], [X1, Y1, Z1]) :-
     X1 is X + Dx,
     Y1 is Y + Dy,
     Z1 is Z + Dz.
 
+%!  axis_value(+Axis, +P, -V) is det.
+%
+%   V is P's coordinate along Axis.
+
 axis_value(x, [V, _, _], V).
 axis_value(y, [_, V, _], V).
 axis_value(z, [_, _, V], V).
 
+%!  axis_put(+Axis, +P, +V, -P1) is det.
+%
+%   P1 is P with its coordinate along Axis replaced by V.
+
 axis_put(x, [_, Y, Z], V, [V, Y, Z]).
 axis_put(y, [X, _, Z], V, [X, V, Z]).
 axis_put(z, [X, Y, _], V, [X, Y, V]).
+
+%!  rotate(+P, +Centre, +Degrees, +Axis, -P1) is det.
+%
+%   P turned by Degrees about the line through Centre parallel to Axis,
+%   right-handed, rounded to 1e-9 so that quarter turns are exact.
 
 rotate(P, _, Degrees, _, P) :-
     Degrees =:= 0,
@@ -73,6 +67,12 @@ turn(y, C, S, [U, V, W], [U1, V, W1]) :-
 turn(z, C, S, [U, V, W], [U1, V1, W]) :-
     U1 is C * U - S * V,
     V1 is S * U + C * V.
+
+%!  rotate_axis(+CylAxis, +Degrees, +RotAxis, -CylAxis1) is det.
+%
+%   The coordinate axis a cylinder's axis lies along after the rotation.
+%
+%   @error domain_error(quarter_turn, Degrees) if it lies along none.
 
 rotate_axis(CylAxis, Degrees, RotAxis, CylAxis1) :-
     axis_vector(CylAxis, Vector),
