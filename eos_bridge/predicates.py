@@ -24,6 +24,9 @@ Prolog                                                 Python (``eos_bridge.sim`
                                                        AnglesOk, OffsetOk, Verdict)``
 ``hand_state(+Wrist, +Angles, +Env, +WristRadius,      :func:`~eos_bridge.sim.hand_state`
 +Grasp, +MaxOverlap, -State)``                         (the per-cycle batched call)
+``finger_state(+Finger, +Wrist, +Angles, +Env,        :func:`~eos_bridge.sim.finger_state`
++Grasp, +MaxOverlap, -State)``                         (one finger of hand_state)
+``wrist_touching(+Wrist, +Radius, +Env, -Contacts)``   :func:`~eos_bridge.sim.wrist_touching`
 ``ep1_reading(+Point, +Env, +Seed, +Roll, +Noise,      :func:`~eos_bridge.sim.ep1_reading`
 -Reading)``
 ``next_contact(+Point, +Env, +Direction, +Step,        :func:`~eos_bridge.sim.next_contact`
@@ -79,6 +82,11 @@ def _hand_state(wrist, angles, env, wrist_radius, grasp, max_overlap):
                                     max_overlap=max_overlap))
 
 
+def _finger_state(finger, wrist, angles, env, grasp, max_overlap):
+    return PlainData(sim.finger_state(finger, wrist, angles, env, grasp=grasp == "true",
+                                      max_overlap=max_overlap))
+
+
 def _ep1_reading(point, env, seed, roll, noise):
     return sim.ep1_reading(point, env, seed, rolls=roll, noise=noise)
 
@@ -94,6 +102,8 @@ PREDICATES = (
     ("grasp_triangle", sim.grasp_triangle, ("floats", "floats", "floats"), ("Angles",), False),
     ("active_closure", _active_closure, ("term", "floats", "float", "float", "term"), ("Closure",), False),
     ("hand_state", _hand_state, ("floats", "data", "data", "float", "term", "float"), ("State",), False),
+    ("finger_state", _finger_state, ("int", "floats", "floats", "data", "term", "float"), ("State",), False),
+    ("wrist_touching", sim.wrist_touching, ("floats", "float", "data"), ("Contacts",), False),
     ("ep1_reading", _ep1_reading, ("floats", "term", "int", "float", "float"), ("Reading",), False),
     ("next_contact", sim.next_contact, ("floats", "term", "floats", "float"), ("Point",), True),
 )

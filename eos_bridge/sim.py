@@ -69,6 +69,12 @@ __all__ = [
     "segment_contact",
     "finger_contacts",
     "FingerContacts",
+    "hand_state",
+    "finger_state",
+    "wrist_touching",
+    "tip_status",
+    "ep1_reading",
+    "next_contact",
     "wrist_contact",
     "ep1_probe",
     "classify_curvature",
@@ -1151,24 +1157,51 @@ def hand_state(wrist, angles, objects, wrist_radius, *, grasp=False, max_overlap
     r = _scalar(wrist_radius, "wrist_radius", positive=True)
     limit = _scalar(max_overlap, "max_overlap", nonneg=True)
     shapes = _plain_env(objects)
-    fingers = []
-    for k in range(3):
-        joints = _fk_scalar(k + 1, wx, wy, wz, *a[k])
-        links = [[], [], []]
-        for s in shapes:
-            for j in range(3):
-                p1, p2 = joints[j], joints[j + 1]
-                t = _segment_t_scalar(p1, p2, s)
-                if t is not None:
-                    links[j].append([s.kind, [p1[0] + t * (p2[0] - p1[0]),
-                                              p1[1] + t * (p2[1] - p1[1]),
-                                              p1[2] + t * (p2[2] - p1[2])]])
-        tip = 0
-        if grasp and links[2]:
-            tip = _tip_status_scalar(joints[3], links[2][0][1], shapes, limit)
-        fingers.append([joints, links, tip])
-    touched = [[s.kind, i] for i, s in enumerate(shapes) if _wrist_touches(wx, wy, wz, r, s)]
-    return fingers + [touched]
+    fingers = [_finger_state(k + 1, wx, wy, wz, a[k], shapes, grasp, limit) for k in range(3)]
+    return fingers + [_wrist_touching(wx, wy, wz, r, shapes)]
+
+
+def finger_state(finger, wrist, angles_deg, objects, *, grasp=False, max_overlap=MAX_OVERLAP) -> list:
+    """One finger's part of :func:`hand_state`: ``[Joints, [L1, L2, L3], Tip]``.
+
+    The simulation module calls it only for a finger whose wrist, angles,
+    environment or stage changed since its last call (the result is a pure
+    function of those), so a cycle in which one finger moves costs one finger.
+    """
+    f = _finger(finger)
+    wx, wy, wz = _floats(wrist, "wrist", 3)
+    a = _floats(angles_deg, "angles_deg", 3)
+    limit = _scalar(max_overlap, "max_overlap", nonneg=True)
+    return _finger_state(f, wx, wy, wz, a, _plain_env(objects), grasp, limit)
+
+
+def wrist_touching(wrist, radius, objects) -> list:
+    """The wrist's part of :func:`hand_state`: ``[[ShapeName, Index], ...]`` touched (Eq. 9)."""
+    wx, wy, wz = _floats(wrist, "wrist", 3)
+    r = _scalar(radius, "radius", positive=True)
+    return _wrist_touching(wx, wy, wz, r, _plain_env(objects))
+
+
+def _finger_state(finger: int, wx: float, wy: float, wz: float, a, shapes, grasp: bool,
+                  limit: float) -> list:
+    joints = _fk_scalar(finger, wx, wy, wz, *a)
+    links = [[], [], []]
+    for s in shapes:
+        for j in range(3):
+            p1, p2 = joints[j], joints[j + 1]
+            t = _segment_t_scalar(p1, p2, s)
+            if t is not None:
+                links[j].append([s.kind, [p1[0] + t * (p2[0] - p1[0]),
+                                          p1[1] + t * (p2[1] - p1[1]),
+                                          p1[2] + t * (p2[2] - p1[2])]])
+    tip = 0
+    if grasp and links[2]:
+        tip = _tip_status_scalar(joints[3], links[2][0][1], shapes, limit)
+    return [joints, links, tip]
+
+
+def _wrist_touching(wx: float, wy: float, wz: float, r: float, shapes) -> list:
+    return [[s.kind, i] for i, s in enumerate(shapes) if _wrist_touches(wx, wy, wz, r, s)]
 
 
 def _fk_scalar(finger: int, wx: float, wy: float, wz: float,

@@ -39,10 +39,12 @@ A call from the top level (module `user`) is not a simulation module either.
 %!  actual_label(?Label) is nondet.
 %
 %   Label names actual state (Section 2.3.1): the simulated world itself
-%   (`env`) and its record over the run (`env_history`, for the plots).
+%   (`env`), its record over the run (`env_history`, for the plots) and the
+%   simulation module's own memory of what it last computed from (`sim:_`).
 
 actual_label(env).
 actual_label(env_history).
+actual_label(sim:_).
 
 %!  actual_reader(?Module) is nondet.
 %

@@ -10,8 +10,11 @@ The simulation modules of Listings 19 and 20 run at the end of every cycle
 (the IB's `simulation` list names simulate/0).  They alone read the actual
 state, `env`, and write what the hand perceives of it: joint and fingertip
 coordinates, the contacts of each link, the joint locks, the fingertip
-status and the wrist contact.  The geometry is one batched foreign call per
-cycle, `foreign:hand_state/7`.
+status and the wrist contact.  The geometry of a finger is one foreign call,
+`foreign:finger_state/7`, made only for a finger whose inputs (wrist,
+angles, objects, stage) changed since the last cycle; the wrist contact
+likewise (`foreign:wrist_touching/4`).  The results are pure functions of
+those inputs, so the IB is as if every module ran every cycle.
 
 Two simulated sensors serve the EP1 agents, which may not read `env`
 themselves: ep1_measure/3 (the roll of Listing 21's `do_ep1`, seeded from the
@@ -47,22 +50,44 @@ simulate :-
     apply_env_mod,
     wrist_module(Wrist),
     bb_get(env, Objects),
-    bb_get(f1_angles, A1),
-    bb_get(f2_angles, A2),
-    bb_get(f3_angles, A3),
     param(wrist_radius, WristRadius),
     param(max_overlap, MaxOverlap),
     bb_get(stage, Stage),
-    (   Stage == grasp
+    lock_mode(Stage, Mode),
+    (   Mode == grasp
     ->  Grasp = true
     ;   Grasp = false
     ),
-    foreign:hand_state(Wrist, [A1, A2, A3], Objects, WristRadius, Grasp,
-                       MaxOverlap, [F1, F2, F3, WristContacts]),
-    wrist_contact_status(WristContacts),
-    finger_module(1, F1, Stage),
-    finger_module(2, F2, Stage),
-    finger_module(3, F3, Stage).
+    (   unchanged(sim:wrist_seen, [Wrist, Objects])
+    ->  true
+    ;   foreign:wrist_touching(Wrist, WristRadius, Objects, WristContacts),
+        wrist_contact_status(WristContacts)
+    ),
+    forall(member(N, [1, 2, 3]),
+           finger_module(N, Wrist, Objects, Grasp, MaxOverlap, Mode)).
+
+%   unchanged(+SeenLabel, +Inputs): the simulation's inputs are those it
+%   last computed from, so what it wrote then still holds (its results are
+%   a pure function of them).  Otherwise remember Inputs and fail.  The
+%   labels sim:* hold actual state (the objects), so only this module may
+%   read them.
+
+unchanged(Label, Inputs) :-
+    (   bb_get(Label, Seen),
+        Seen == Inputs
+    ->  true
+    ;   bb_put(Label, Inputs),
+        fail
+    ).
+
+%   Listing 19's two cases of joint locking: the grasp stage and the start
+%   of info lock joint 1 only; the rest of info locks as the links touch.
+
+lock_mode(grasp, grasp) :- !.
+lock_mode(_, start) :-
+    start_of_info,
+    !.
+lock_mode(_, info).
 
 %   Listing 20: synchronise the wrist with its target, then its contact.
 
@@ -77,9 +102,24 @@ wrist_contact_status(Wcontact) :-
     bb_put(wrist_contact, [true, Wcontact]).
 
 %   Listing 19, for finger N: coordinates, link contacts, joint locks,
-%   contact status and the fingertip status.
+%   contact status and the fingertip status.  Computed again only when the
+%   finger's inputs changed (one finger moves in most cycles).
 
-finger_module(N, [Joints, [Link1, Link2, Link3], Tip], Stage) :-
+finger_module(N, Wrist, Objects, Grasp, MaxOverlap, Mode) :-
+    finger_label(N, angles, AnglesLabel),
+    bb_get(AnglesLabel, Angles),
+    seen_label(N, SeenLabel),
+    (   unchanged(SeenLabel, [Wrist, Angles, Objects, Mode])
+    ->  true
+    ;   foreign:finger_state(N, Wrist, Angles, Objects, Grasp, MaxOverlap, State),
+        finger_status(N, State, Mode)
+    ).
+
+seen_label(1, sim:f1_seen).
+seen_label(2, sim:f2_seen).
+seen_label(3, sim:f3_seen).
+
+finger_status(N, [Joints, [Link1, Link2, Link3], Tip], Mode) :-
     Joints = [_J1, _J2, _J3, FingerTip],
     finger_label(N, coord, CoordLabel),
     bb_put(CoordLabel, FingerTip),
@@ -88,7 +128,7 @@ finger_module(N, [Joints, [Link1, Link2, Link3], Tip], Stage) :-
     truth(Link1, Lock1),
     truth(Link2, Lock2),
     truth(Link3, Lock3),
-    (   ( Stage == grasp ; start_of_info )
+    (   Mode \== info                          % grasp, or the start of info
     ->  LockJoint1 = Lock1,
         LockJoint2 = fail,
         LockJoint3 = fail,

@@ -110,3 +110,23 @@ def test_episode_is_deterministic_in_prolog():
                           Compound("deterministic", (det,))))
     (done,) = eng.once("user", "call", goal)
     assert done.args[1].args[0] == "true"
+
+
+def test_memoised_simulation_matches_a_fresh_one(baseline):
+    """sim.pl recomputes a finger only when its inputs change: the IB it leaves at the end
+    equals what the full per-cycle computation (sim.hand_state) gives from the final state."""
+    from eos_bridge import sim
+    from eos_bridge.engine import engine
+
+    eng = engine()
+    run_episode()  # the baseline again, so the engine's IB holds its final state
+    wrist = eng.bb_get("wrist_coord")
+    angles = [eng.bb_get(f"f{n}_angles") for n in (1, 2, 3)]
+    env = eng.bb_get("env")
+    fresh = sim.hand_state(wrist, angles, env, 40.0, grasp=True, max_overlap=sim.MAX_OVERLAP)
+    for n in (1, 2, 3):
+        joints, links, tip = fresh[n - 1]
+        assert eng.bb_get(f"f{n}_joint_coord") == joints
+        assert eng.bb_get(f"f{n}_contact")[1:] == links
+        assert eng.bb_get(f"tip{n}") == tip
+    assert eng.bb_get("wrist_contact") == (["true", fresh[3]] if fresh[3] else ["fail", []])
