@@ -40,6 +40,19 @@ The modes, documented here for PlDoc; the definitions are Python's:
   - active_closure(+Contacts, +Centre, +Radius, +Mu, +Axis, -Closure) is
     det: Closure = closure(D, DMax, Angles, AnglesOk, OffsetOk, Verdict),
     Equations (18) to (22); Axis is `none` for a sphere, else x, y or z.
+  - finger_state(+Finger, +Wrist, +Angles, +Env, +Grasp, +MaxOverlap,
+    -State) is det: State = [Joints, [Link1, Link2, Link3], Tip], one
+    finger's part of Listing 19 (its joints, each link's `[Shape, Point]`
+    contacts, the tipN value); the simulation module's per-cycle call.
+  - wrist_touching(+Wrist, +Radius, +Env, -Contacts) is det: the
+    `[Shape, Index]` of every object the wrist touches (Equation 9).
+  - hand_state(+Wrist, +Angles, +Env, +WristRadius, +Grasp, +MaxOverlap,
+    -State) is det: the three fingers and the wrist in one call.
+  - ep1_reading(+Point, +Env, +Seed, +Roll, +Noise, -Reading) is det:
+    Reading = [Ku, Kv, Normal, U, V] at the surface point nearest Point.
+  - next_contact(+Point, +Env, +Direction, +Step, -NewPoint) is semidet:
+    the fingertip slid Step along Direction over the object; fails off its
+    front face.
 */
 
 :- multifile prolog:error_message//1.
