@@ -210,8 +210,12 @@ move_object(Transition, Centre, RotAngle, Axis, [cyl, Params|Tag],
 %   The zero slot marks a cylinder's axis (Section 3.2) unless a tag says.
 
 cyl_axis(_, [Axis], Axis) :- !.
-cyl_axis([X, _, _|_], [], x) :- X =:= 0, !.
-cyl_axis([_, Y, _|_], [], y) :- Y =:= 0, !.
+cyl_axis([X, _, _|_], [], x) :-
+    X =:= 0,
+    !.
+cyl_axis([_, Y, _|_], [], y) :-
+    Y =:= 0,
+    !.
 cyl_axis(_, [], z).
 
 %!  ep1_measure(+Point, +Index, -Reading) is det.

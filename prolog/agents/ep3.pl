@@ -125,6 +125,9 @@ belongs([X, Y, Z], [cylinder, [Xc, Yc, Zc, R, Axis], _, _]) :-
     radial_distance(Axis, [X, Y, Z], [Xc, Yc, Zc], D),
     abs(D - R) =< Tol * R.
 
-radial_distance(x, [_, Y, Z], [_, Yc, Zc], D) :- D is sqrt((Y-Yc)**2 + (Z-Zc)**2).
-radial_distance(y, [X, _, Z], [Xc, _, Zc], D) :- D is sqrt((X-Xc)**2 + (Z-Zc)**2).
-radial_distance(z, [X, Y, _], [Xc, Yc, _], D) :- D is sqrt((X-Xc)**2 + (Y-Yc)**2).
+radial_distance(x, [_, Y, Z], [_, Yc, Zc], D) :-
+    D is sqrt((Y - Yc)**2 + (Z - Zc)**2).
+radial_distance(y, [X, _, Z], [Xc, _, Zc], D) :-
+    D is sqrt((X - Xc)**2 + (Z - Zc)**2).
+radial_distance(z, [X, Y, _], [Xc, Yc, _], D) :-
+    D is sqrt((X - Xc)**2 + (Y - Yc)**2).

@@ -99,8 +99,12 @@ shape_box([_, [X, Y, Z, R|_], _, _], Min, Max) :-
     box_about([X, Y, Z], R, Min, Max).
 
 box_about([X, Y, Z], R, [X0, Y0, Z0], [X1, Y1, Z1]) :-
-    X0 is X - R, Y0 is Y - R, Z0 is Z - R,
-    X1 is X + R, Y1 is Y + R, Z1 is Z + R.
+    X0 is X - R,
+    Y0 is Y - R,
+    Z0 is Z - R,
+    X1 is X + R,
+    Y1 is Y + R,
+    Z1 is Z + R.
 
 %!  grasp_choice(+Primary, +Locations, -Choice) is det.
 %
