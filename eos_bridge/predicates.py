@@ -22,10 +22,8 @@ Prolog                                                 Python (``eos_bridge.sim`
 ``active_closure(+Contacts, +Centre, +Radius, +Mu,     :func:`~eos_bridge.sim.active_closure`
 +Axis, -Closure)``                                     ``Closure = closure(D, DMax, Angles,
                                                        AnglesOk, OffsetOk, Verdict)``
-``hand_state(+Wrist, +Angles, +Env, +WristRadius,      :func:`~eos_bridge.sim.hand_state`
-+Grasp, +MaxOverlap, -State)``                         (the per-cycle batched call)
 ``finger_state(+Finger, +Wrist, +Angles, +Env,        :func:`~eos_bridge.sim.finger_state`
-+Grasp, +MaxOverlap, -State)``                         (one finger of hand_state)
++Grasp, +MaxOverlap, -State)``                         (the per-cycle call)
 ``wrist_touching(+Wrist, +Radius, +Env, -Contacts)``   :func:`~eos_bridge.sim.wrist_touching`
 ``ep1_reading(+Point, +Env, +Seed, +Roll, +Noise,      :func:`~eos_bridge.sim.ep1_reading`
 -Reading)``
@@ -76,12 +74,6 @@ def _active_closure(contacts, centre, radius, mu, axis):
     )
 
 
-def _hand_state(wrist, angles, env, wrist_radius, grasp, max_overlap):
-    # lists of floats, ints and the shape names "sphere"/"cyl": plain data, the JSON path
-    return PlainData(sim.hand_state(wrist, angles, env, wrist_radius, grasp=grasp == "true",
-                                    max_overlap=max_overlap))
-
-
 def _finger_state(finger, wrist, angles, env, grasp, max_overlap):
     return PlainData(sim.finger_state(finger, wrist, angles, env, grasp=grasp == "true",
                                       max_overlap=max_overlap))
@@ -101,7 +93,6 @@ PREDICATES = (
     ("classify_curvature", _classify_curvature, ("float", "float", "float", "float"), ("Class",), False),
     ("grasp_triangle", sim.grasp_triangle, ("floats", "floats", "floats"), ("Angles",), False),
     ("active_closure", _active_closure, ("term", "floats", "float", "float", "term"), ("Closure",), False),
-    ("hand_state", _hand_state, ("floats", "data", "data", "float", "term", "float"), ("State",), False),
     ("finger_state", _finger_state, ("int", "floats", "floats", "data", "term", "float"), ("State",), False),
     ("wrist_touching", sim.wrist_touching, ("floats", "float", "data"), ("Contacts",), False),
     ("ep1_reading", _ep1_reading, ("floats", "term", "int", "float", "float"), ("Reading",), False),

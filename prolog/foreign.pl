@@ -46,8 +46,6 @@ The modes, documented here for PlDoc; the definitions are Python's:
     contacts, the tipN value); the simulation module's per-cycle call.
   - wrist_touching(+Wrist, +Radius, +Env, -Contacts) is det: the
     `[Shape, Index]` of every object the wrist touches (Equation 9).
-  - hand_state(+Wrist, +Angles, +Env, +WristRadius, +Grasp, +MaxOverlap,
-    -State) is det: the three fingers and the wrist in one call.
   - ep1_reading(+Point, +Env, +Seed, +Roll, +Noise, -Reading) is det:
     Reading = [Ku, Kv, Normal, U, V] at the surface point nearest Point.
   - next_contact(+Point, +Env, +Direction, +Step, -NewPoint) is semidet:
