@@ -118,9 +118,15 @@ def validate_run(shape=None, radius=30.0, axis="z", length=None, center=None, ca
     return scene, params
 
 
-def setup_terms(scene: Scene, weights, seed: int, max_cycles: int) -> list:
-    """The ``Setup`` argument of ``eos:episode/2``: a list of ``Key-Value`` pairs."""
+def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
+                overrides: Optional[dict] = None) -> list:
+    """The ``Setup`` argument of ``eos:episode/2``: a list of ``Key-Value`` pairs.
+
+    ``overrides`` (from :func:`eos_bridge.overrides.validate_overrides`) becomes
+    the ``params`` entry: constants of ``params.pl`` changed for this run.
+    """
     from .foreign import Compound
+    from .overrides import override_terms
 
     pairs = [
         ("env", scene.env),
@@ -131,6 +137,7 @@ def setup_terms(scene: Scene, weights, seed: int, max_cycles: int) -> list:
         ("weights", [float(v) for v in weights]),
         ("seed", int(seed)),
         ("max_cycles", int(max_cycles)),
+        ("params", override_terms(overrides or {})),
     ]
     return [Compound("-", (key, value)) for key, value in pairs]
 
@@ -290,7 +297,7 @@ def episode_from_json(result: dict, trace: list, scene: Scene, params: dict,
 
 def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, case=None,
                 finger=None, position="1", weights=(0.30, 0.70), seed=0, max_cycles=2000,
-                *, allow_other_contacts=False) -> Episode:
+                *, allow_other_contacts=False, params=None) -> Episode:
     """Run one EOS episode in the embedded Prolog.
 
     Parameters
@@ -322,6 +329,10 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     allow_other_contacts : bool, optional
         Accept a start where the object also touches another finger (see
         :func:`eos_bridge.scene.initial_scene`).
+    params : dict, optional
+        Constants of ``prolog/params.pl`` changed for this run only, e.g.
+        ``{"ep1_noise": 0}`` (see :mod:`eos_bridge.overrides`).  They are in
+        the result's ``config`` and, as given, in ``config["overrides"]``.
 
     Returns
     -------
@@ -334,12 +345,15 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     eos_bridge.foreign.PrologError
         If the Prolog side raised an exception.
     """
-    scene, params = validate_run(shape, radius, axis, length, center, case, finger, position,
+    scene, run_params = validate_run(shape, radius, axis, length, center, case, finger, position,
                                  weights, seed, max_cycles,
                                  allow_other_contacts=allow_other_contacts)
     from .foreign import Var
+    from .overrides import validate_overrides
 
-    setup = setup_terms(scene, params["weights"], params["seed"], params["max_cycles"])
+    run_params["overrides"] = validate_overrides(params)
+    setup = setup_terms(scene, run_params["weights"], run_params["seed"], run_params["max_cycles"],
+                        run_params["overrides"])
     eng = _engine()
     start = time.perf_counter()
     eng.reset()
@@ -348,4 +362,4 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     (result_text,) = eng.once("eos", "result_json", Var())
     (trace_text,) = eng.once("eos", "trace_json", Var())
     return episode_from_json(_loads(result_text, "result_json"), _loads(trace_text, "trace_json"),
-                             scene, params, wall_s, outcome)
+                             scene, run_params, wall_s, outcome)

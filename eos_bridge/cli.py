@@ -48,6 +48,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--weights", metavar="WD,WO", help="rating weights (default 0.30,0.70)")
     run.add_argument("--seed", metavar="N", help="seed of the EP1 noise (default 0)")
     run.add_argument("--max-cycles", metavar="N", help="cycle limit (default 2000)")
+    run.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
+                     help="change a constant of prolog/params.pl for this run (VALUE as JSON, "
+                          "or a word); repeatable, e.g. --param ep1_noise=0")
     run.add_argument("--json", action="store_true", help="print the result as one JSON object")
     run.add_argument("--trace", metavar="FILE", help="write one JSON line per cycle")
     run.add_argument("--plot", metavar="DIR", help="write the figures (PNG) into DIR")
@@ -161,8 +164,26 @@ def _run_arguments(args) -> dict:
                            "two numbers WD,WO, each >= 0, summing to 1"),
         "seed": _int(args.seed, "seed", "an integer >= 0"),
         "max_cycles": _int(args.max_cycles, "max_cycles", "an integer >= 1"),
+        "params": _params(args.param),
     }
     return {k: v for k, v in kwargs.items() if v is not None}
+
+
+def _params(items: list) -> dict | None:
+    from .overrides import parse_param
+
+    if not items:
+        return None
+    params = {}
+    for item in items:
+        try:
+            name, value = parse_param(item)
+        except ValueError as error:
+            raise _BadOption("--param", str(error)) from None
+        if name in params:
+            raise _BadOption("--param", f"gives {name} twice")
+        params[name] = value
+    return params
 
 
 def _summary(episode) -> str:
@@ -189,7 +210,11 @@ def _run(args) -> int:
 
     try:
         kwargs = _run_arguments(args)
-        validate_run(**kwargs)
+        validate_run(**{k: v for k, v in kwargs.items() if k != "params"})
+        if "params" in kwargs:
+            from .overrides import validate_overrides
+
+            validate_overrides(kwargs["params"])
         for flag, value, kind in (("--trace", args.trace, "file"), ("--plot", args.plot, "dir")):
             if value is None:
                 continue
@@ -202,7 +227,8 @@ def _run(args) -> int:
             if not parent.is_dir():
                 raise _BadOption(flag, f"needs an existing directory {parent}, got {value}")
     except ArgumentError as error:
-        print(f"eos: error: {_flag(error.argument)} {error.reason}", file=sys.stderr)
+        flag = "--param" if error.argument == "params" else _flag(error.argument)
+        print(f"eos: error: {flag} {error.reason}", file=sys.stderr)
         return 2
     except _BadOption as error:
         print(f"eos: error: {error}", file=sys.stderr)

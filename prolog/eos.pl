@@ -58,11 +58,12 @@ message_text(Error, Message) :-
 
 %!  eos_reset is det.
 %
-%   Empty the IB and forget the trace.
+%   Empty the IB, forget the trace and drop every override of params.pl.
 
 eos_reset :-
     ib_reset,
-    trace_reset.
+    trace_reset,
+    set_overrides([]).
 
 %!  episode(+Setup, -Outcome) is det.
 %
@@ -70,7 +71,9 @@ eos_reset :-
 %   objects, Section 3.2), `wrist` ([Wx, Wy, Wz]), `angles` (the three
 %   fingers' [Theta1, Theta2, Theta3]), `finger` (the finger in contact),
 %   `contact` (its contact point), `weights` ([Wd, Wo]), `seed`,
-%   `max_cycles`.  Outcome is `tip_grasp`, `ended` or `cycle_limit`.
+%   `max_cycles`, and optionally `params` (Name-Value overrides of
+%   params.pl for this run, default []).  Outcome is `tip_grasp`, `ended`
+%   or `cycle_limit`.
 %
 %   @error existence_error(setup_key, Key) for a missing key.
 
@@ -85,6 +88,11 @@ episode(Setup, Outcome) :-
     setup_value(weights, Setup, Weights),
     setup_value(seed, Setup, Seed),
     setup_value(max_cycles, Setup, MaxCycles),
+    (   memberchk(params-Overrides, Setup)
+    ->  true
+    ;   Overrides = []
+    ),
+    set_overrides(Overrides),
     bb_put(env, Env),
     bb_put(env_history, [0-Env]),
     bb_put(wrist_target, Wrist),

@@ -1,6 +1,10 @@
 :- module(params,
           [ param/2,                    % ?Name, ?Value
-            param_source/2              % ?Name, ?Source
+            param_source/2,             % ?Name, ?Source
+            param_default/2,            % ?Name, ?Value
+            param_defaults/1,           % -Pairs
+            set_overrides/1,            % +Pairs
+            overrides/1                 % -Pairs
           ]).
 
 /** <module> Every constant of the EOS, with its source
@@ -16,10 +20,67 @@ units long), angles in degrees.
 
 %!  param(?Name, ?Value) is nondet.
 %
-%   Value is the value of the constant Name.
+%   Value is the value of the constant Name in this run: the override set
+%   by set_overrides/1 if there is one, else the value below.
 
 param(Name, Value) :-
+    constant(Name, Value0, _),
+    (   override(Name, Value1)
+    ->  Value = Value1
+    ;   Value = Value0
+    ).
+
+%!  param_default(?Name, ?Value) is nondet.
+%
+%   Value is the value of the constant Name as this file gives it,
+%   whatever the run overrides.
+
+param_default(Name, Value) :-
     constant(Name, Value, _).
+
+%!  param_defaults(-Pairs) is det.
+%
+%   Pairs is every constant as Name-Value, as this file gives them, in
+%   file order.
+
+param_defaults(Pairs) :-
+    findall(Name-Value, constant(Name, Value, _), Pairs).
+
+%!  set_overrides(+Pairs) is det.
+%
+%   Replace the run's overrides by Pairs, a list of Name-Value: until the
+%   next call, param(Name, Value) gives Value.  `set_overrides([])` restores
+%   every constant.  The driver calls it at the start of each episode
+%   (Setup key `params`), so that an override lasts one run.  Types are
+%   checked by the caller (eos_bridge.api), which knows what each constant
+%   means; here only the names are.
+%
+%   @error existence_error(param, Name) if Name is not a constant; then
+%          no override is left in place.
+
+set_overrides(Pairs) :-
+    must_be(list, Pairs),
+    retractall(override(_, _)),
+    forall(member(Pair, Pairs),
+           (   Pair = Name-_,
+               atom(Name),
+               constant(Name, _, _)
+           ->  true
+           ;   Pair = Name-_
+           ->  existence_error(param, Name)
+           ;   type_error(pair, Pair)
+           )),
+    forall(member(Name-Value, Pairs),
+           assertz(override(Name, Value))).
+
+%!  overrides(-Pairs) is det.
+%
+%   Pairs is the list of Name-Value overrides now in force, in the order set.
+
+overrides(Pairs) :-
+    findall(Name-Value, override(Name, Value), Pairs).
+
+:- dynamic override/2.
 
 %!  param_source(?Name, ?Source) is nondet.
 %
