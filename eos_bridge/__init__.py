@@ -11,7 +11,26 @@ runs one episode (:mod:`eos_bridge.api`) from the initial condition of
 
 __version__ = "0.1.0"
 
-from .api import Episode, run_episode  # noqa: E402  (after __version__: cli imports it)
-from .scene import Scene, initial_scene  # noqa: E402
-
 __all__ = ["__version__", "run_episode", "Episode", "initial_scene", "Scene"]
+
+_LAZY = {"run_episode": "api", "Episode": "api", "initial_scene": "scene", "Scene": "scene"}
+
+
+def __getattr__(name: str):
+    """``eos_bridge.run_episode`` and friends, imported on first use (PEP 562).
+
+    Importing the package stays light (no numpy, no Prolog), so that the ``eos``
+    command is inside its own Ctrl-C handling before anything heavy loads.
+    """
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'eos_bridge' has no attribute {name!r}")
+    from importlib import import_module
+
+    value = getattr(import_module(f".{module}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list:
+    return sorted(set(globals()) | set(__all__))

@@ -26,10 +26,12 @@ import numbers
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from collections.abc import Iterable, Mapping, Set
 from typing import Any, Optional
 
 import numpy as np
 
+from .limits import MAX_CYCLES_MAX, SEED_MAX, check_int
 from .scene import ArgumentError, Scene, _show, initial_scene
 
 __all__ = ["run_episode", "Episode", "validate_run", "OUTCOMES", "AGENTS", "JSON_KEYS"]
@@ -61,17 +63,17 @@ def _engine():
 
 
 def _weights(weights) -> list:
-    message = f"must be two numbers (wd, wo), each >= 0, summing to 1, got {weights!r}"
-    if isinstance(weights, (str, bytes)):
-        raise ArgumentError("weights", message)
-    try:
-        items = list(weights)
-    except TypeError:
-        raise ArgumentError("weights", message) from None
+    message = f"must be two numbers (wd, wo), each >= 0, summing to 1, got {_show(weights)}"
+    if isinstance(weights, (str, bytes, Mapping, Set)) or not isinstance(weights, Iterable):
+        raise ArgumentError("weights", message)  # a dict or set has no order: which is wd?
+    items = list(weights)
     if len(items) != 2 or any(isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real)
                               for v in items):
         raise ArgumentError("weights", message)
-    wd, wo = (float(v) for v in items)
+    try:
+        wd, wo = (float(v) for v in items)
+    except OverflowError:
+        raise ArgumentError("weights", message) from None
     if not (math.isfinite(wd) and math.isfinite(wo)) or wd < 0 or wo < 0:
         raise ArgumentError("weights", message)
     if abs(wd + wo - 1.0) > 1e-9:
@@ -79,11 +81,8 @@ def _weights(weights) -> list:
     return [wd, wo]
 
 
-def _integer(value, name: str, minimum: int) -> int:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) \
-            or int(value) < minimum:
-        raise ArgumentError(name, f"must be an integer >= {minimum}, got {_show(value)}")
-    return int(value)
+def _integer(value, name: str, minimum: int, maximum: int) -> int:
+    return check_int(value, name, minimum, maximum)
 
 
 def validate_run(shape=None, radius=30.0, axis="z", length=None, center=None, case=None,
@@ -103,8 +102,8 @@ def validate_run(shape=None, radius=30.0, axis="z", length=None, center=None, ca
         (a ``ValueError``) naming the first bad argument.
     """
     w = _weights(weights)
-    s = _integer(seed, "seed", 0)
-    n = _integer(max_cycles, "max_cycles", 1)
+    s = _integer(seed, "seed", 0, SEED_MAX)
+    n = _integer(max_cycles, "max_cycles", 1, MAX_CYCLES_MAX)
     scene = initial_scene(shape=shape, radius=radius, axis=axis, length=length, center=center,
                           case=case, finger=finger, position=position,
                           allow_other_contacts=allow_other_contacts)
@@ -214,24 +213,30 @@ class Episode:
         }
 
     def write_trace(self, path) -> Path:
-        """Write the trace as JSON lines, one per cycle; returns the path."""
+        """Write the trace as JSON lines, one per cycle, atomically; returns the path."""
+        from .paths import atomic_open
+
         path = Path(path)
-        with path.open("w", encoding="utf-8") as out:
+        with atomic_open(path) as out:
             for entry in self.trace:
                 out.write(json.dumps(entry, separators=(",", ":")) + "\n")
         return path
 
     def plot(self, directory) -> list:
-        """Write the execution profiles and the snapshots into ``directory``.
+        """Write the execution profiles and the snapshots into ``directory``, as one set.
+
+        The figures are drawn into a temporary folder beside ``directory`` and
+        moved in only when all are drawn (:func:`eos_bridge.paths.write_into`).
 
         Returns
         -------
         list of pathlib.Path
             The PNG files written (see :func:`eos_bridge.plot.plot_episode`).
         """
+        from .paths import write_into
         from .plot import plot_episode
 
-        return plot_episode(self, directory)
+        return write_into(directory, lambda stage: plot_episode(self, stage))
 
 
 def _loads(text: Any, what: str) -> Any:
@@ -305,15 +310,16 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     shape : {"sphere", "cylinder"}, optional
         The object (default ``"sphere"``, or the case's primary).
     radius : float, optional
-        Its radius, > 0 (default 30).
+        Its radius, 0.01 to 1000 (default 30; :mod:`eos_bridge.limits` gives every range).
     axis : {"z", "y", "x"}, optional
         A cylinder's axis (default ``"z"``, standing; ``"x"`` has no contact
         position, see :mod:`eos_bridge.scene`).
     length : float, optional
-        A cylinder's length (default 80).
+        A cylinder's length, 0.01 to 10000 (default 80); refused for a sphere by
+        ``eos run``, ignored here.
     center : sequence of 3 numbers, optional
-        The object's centre (default: the wrist at the origin, the object placed
-        to touch the fingertip).
+        The object's centre, each coordinate within 10000 of the origin
+        (default: the wrist at the origin, the object placed to touch the fingertip).
     case : str, optional
         A composite object, ``"sphere-I"`` ... ``"cylinder-V"`` (Figures 33, 36).
     finger : {1, 2, 3}, optional
@@ -323,9 +329,9 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     weights : (float, float), optional
         ``(wd, wo)``, each >= 0, summing to 1 (default ``(0.30, 0.70)``, Section 5).
     seed : int, optional
-        Seed (>= 0) of the EP1 measurement noise.
+        Seed of the EP1 measurement noise, 0 to 2**32 - 1.
     max_cycles : int, optional
-        The cycle limit (>= 1); reaching it is the outcome ``"cycle_limit"``.
+        The cycle limit, 1 to 10**7; reaching it is the outcome ``"cycle_limit"``.
     allow_other_contacts : bool, optional
         Accept a start where the object also touches another finger (see
         :func:`eos_bridge.scene.initial_scene`).

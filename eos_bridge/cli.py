@@ -11,9 +11,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 
 from . import __version__
+from .limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, MAX_CYCLES_MAX, RADIUS_MAX, RADIUS_MIN,
+                     SEED_MAX, ArgumentError, clip)
 
 __all__ = ["main"]
 
@@ -34,20 +37,27 @@ def _parser() -> argparse.ArgumentParser:
     commands.add_parser("prolog", help="an interactive SWI-Prolog top level with the EOS loaded")
     run = commands.add_parser("run", help="run one episode (default: the thesis's baseline)")
     run.add_argument("--shape", metavar="sphere|cylinder", help="the object (default sphere)")
-    run.add_argument("--radius", metavar="R", help="its radius (default 30)")
-    run.add_argument("--axis", metavar="x|y|z", help="a cylinder's axis (default z)")
-    run.add_argument("--length", metavar="L", help="a cylinder's length (default 80)")
+    run.add_argument("--radius", metavar="R",
+                     help=f"its radius, {RADIUS_MIN:g} to {RADIUS_MAX:g} (default 30)")
+    run.add_argument("--axis", metavar="y|z",
+                     help="a cylinder's axis (default z, standing; y lies across the hand)")
+    run.add_argument("--length", metavar="L",
+                     help=f"a cylinder's length, {LENGTH_MIN:g} to {LENGTH_MAX:g} (default 80)")
     run.add_argument("--center", metavar="X,Y,Z",
-                     help="the object's centre (default: wrist at the origin)")
+                     help=f"the object's centre, each coordinate from {-CENTER_MAX:g} to "
+                          f"{CENTER_MAX:g} (default: the wrist at the origin)")
     run.add_argument("--case", metavar="NAME",
                      help="a composite object: sphere-I..sphere-V, cylinder-I..cylinder-V")
     run.add_argument("--finger", metavar="1|2|3",
                      help="the finger in initial contact (default 3; 2 for a case)")
     run.add_argument("--position", metavar="P",
                      help="its contact position: 1, 2a..5h (default 1)")
-    run.add_argument("--weights", metavar="WD,WO", help="rating weights (default 0.30,0.70)")
-    run.add_argument("--seed", metavar="N", help="seed of the EP1 noise (default 0)")
-    run.add_argument("--max-cycles", metavar="N", help="cycle limit (default 2000)")
+    run.add_argument("--weights", metavar="WD,WO",
+                     help="rating weights, each >= 0, summing to 1 (default 0.30,0.70)")
+    run.add_argument("--seed", metavar="N",
+                     help=f"seed of the EP1 noise, 0 to {SEED_MAX} (default 0)")
+    run.add_argument("--max-cycles", metavar="N",
+                     help=f"cycle limit, 1 to {MAX_CYCLES_MAX} (default 2000)")
     run.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
                      help="change a constant of prolog/params.pl for this run (VALUE as JSON, "
                           "or a word); repeatable, e.g. --param ep1_noise=0")
@@ -84,7 +94,7 @@ def _info(as_json: bool) -> int:
     (_, version) = eng.once("user", "current_prolog_flag", "version", Var())
     report = {
         "eos_bridge": __version__,
-        "swi_prolog": version,
+        "swi_prolog": f"{version // 10000}.{version // 100 % 100}.{version % 100}",
         "prolog_dir": str(eng.prolog_dir),
         "foreign_predicates": [f"{name}/{arity}" for name, arity in foreign.registered()],
         "ib_labels": labels,
@@ -118,55 +128,93 @@ def _flag(argument: str) -> str:
     return "--" + argument.replace("_", "-")
 
 
-def _float(text: str | None, argument: str, what: str = "a number > 0"):
+def _float(text: str | None, argument: str, low: float, high: float):
+    """A number option in ``[low, high]``; the message echoes the text as given."""
     if text is None:
         return None
     try:
-        return float(text)
+        value = float(text)
     except ValueError:
-        raise _BadOption(_flag(argument), f"must be {what}, got {text}") from None
+        value = math.nan
+    if not (math.isfinite(value) and low <= value <= high):
+        raise _BadOption(_flag(argument), f"must be a number from {low:g} to {high:g}, "
+                                          f"got {clip(text)}")
+    return value
 
 
-def _int(text: str | None, argument: str, what: str):
+def _int(text: str | None, argument: str, low: int, high: int):
+    """An integer option in ``[low, high]``, checked before Prolog sees it (no wrapping)."""
     if text is None:
         return None
     try:
-        return int(text.strip())
-    except ValueError:
-        raise _BadOption(_flag(argument), f"must be {what}, got {text}") from None
+        value = int(text.strip())
+    except ValueError:  # also a number of more than 4300 digits
+        value = None
+    if value is None or not low <= value <= high:
+        raise _BadOption(_flag(argument), f"must be an integer from {low} to {high}, "
+                                          f"got {clip(text)}")
+    return value
 
 
-def _floats(text: str | None, argument: str, count: int, what: str):
+def _floats(text: str | None, argument: str, count: int, what: str, low: float, high: float):
     if text is None:
         return None
-    parts = text.split(",")
     try:
-        values = [float(p) for p in parts]
+        values = [float(p) for p in text.split(",")]
     except ValueError:
         values = []
-    if len(values) != count:
-        raise _BadOption(_flag(argument), f"must be {what}, got {text}")
+    if len(values) != count or not all(math.isfinite(v) and low <= v <= high for v in values):
+        raise _BadOption(_flag(argument), f"must be {what}, got {clip(text)}")
     return values
+
+
+def _weights(text: str | None):
+    values = _floats(text, "weights", 2, "two numbers WD,WO, each >= 0, summing to 1",
+                     0.0, math.inf)
+    if values is not None and abs(sum(values) - 1.0) > 1e-9:
+        raise _BadOption("--weights", f"must sum to 1, got {clip(text)} "
+                                      f"(sum {sum(values):.12g})")
+    return values
+
+
+def _axis(text: str | None):
+    if text is None:
+        return None
+    if text == "x":
+        raise _BadOption("--axis", "must be y or z: a cylinder along x points at the hand, which "
+                                   "meets only its flat end cap, and the cylinder model "
+                                   "(Equations (8)) has the lateral surface only")
+    if text not in ("y", "z"):
+        raise _BadOption("--axis", f"must be y or z, got {clip(text)}")
+    return text
 
 
 def _run_arguments(args) -> dict:
     """The keywords of :func:`eos_bridge.api.run_episode` from the command line."""
     kwargs = {
         "shape": args.shape,
-        "radius": _float(args.radius, "radius"),
-        "axis": args.axis,
-        "length": _float(args.length, "length"),
-        "center": _floats(args.center, "center", 3, "three numbers X,Y,Z"),
+        "radius": _float(args.radius, "radius", RADIUS_MIN, RADIUS_MAX),
+        "axis": _axis(args.axis),
+        "length": _float(args.length, "length", LENGTH_MIN, LENGTH_MAX),
+        "center": _floats(args.center, "center", 3, f"three numbers X,Y,Z, each from "
+                          f"{-CENTER_MAX:g} to {CENTER_MAX:g}", -CENTER_MAX, CENTER_MAX),
         "case": args.case,
-        "finger": _int(args.finger, "finger", "1, 2 or 3"),
+        "finger": _finger(args.finger),
         "position": args.position,
-        "weights": _floats(args.weights, "weights", 2,
-                           "two numbers WD,WO, each >= 0, summing to 1"),
-        "seed": _int(args.seed, "seed", "an integer >= 0"),
-        "max_cycles": _int(args.max_cycles, "max_cycles", "an integer >= 1"),
+        "weights": _weights(args.weights),
+        "seed": _int(args.seed, "seed", 0, SEED_MAX),
+        "max_cycles": _int(args.max_cycles, "max_cycles", 1, MAX_CYCLES_MAX),
         "params": _params(args.param),
     }
     return {k: v for k, v in kwargs.items() if v is not None}
+
+
+def _finger(text: str | None):
+    if text is None:
+        return None
+    if text.strip() not in ("1", "2", "3"):
+        raise _BadOption("--finger", f"must be 1, 2 or 3, got {clip(text)}")
+    return int(text)
 
 
 def _params(items: list) -> dict | None:
@@ -181,7 +229,7 @@ def _params(items: list) -> dict | None:
         except ValueError as error:
             raise _BadOption("--param", str(error)) from None
         if name in params:
-            raise _BadOption("--param", f"gives {name} twice")
+            raise _BadOption("--param", f"gives {clip(name)} twice")
         params[name] = value
     return params
 
@@ -202,49 +250,71 @@ def _summary(episode) -> str:
     return "\n".join(lines)
 
 
+def _error(message: str, status: int = 2) -> int:
+    """Print one line ``eos: error: ...`` on standard error; return ``status``."""
+    text = " ".join(str(message).split())
+    if len(text) > 400:
+        text = text[:400] + "..."
+    print(f"eos: error: {text}", file=sys.stderr)
+    return status
+
+
+def _check_run(args) -> dict:
+    """Every ``eos run`` option checked, in CLI words, before anything runs or is written."""
+    from .api import validate_run
+    from .paths import check_writable_dir, check_writable_file
+
+    kwargs = _run_arguments(args)
+    scene, _ = validate_run(**{k: v for k, v in kwargs.items() if k != "params"})
+    if scene.shape == "sphere":
+        for flag, value in (("--axis", args.axis), ("--length", args.length)):
+            if value is not None:
+                what = f"case {scene.case}'s primary object" if scene.case else "the object"
+                raise _BadOption(flag, f"applies to a cylinder only, and {what} is a sphere")
+    if "params" in kwargs:
+        from .overrides import validate_overrides
+
+        validate_overrides(kwargs["params"])
+    if args.trace is not None:
+        check_writable_file("--trace", args.trace)
+    if args.plot is not None:
+        check_writable_dir("--plot", args.plot)
+    return kwargs
+
+
 def _run(args) -> int:
     from pathlib import Path
 
-    from .api import run_episode, validate_run
-    from .scene import ArgumentError
-
     try:
-        kwargs = _run_arguments(args)
-        validate_run(**{k: v for k, v in kwargs.items() if k != "params"})
-        if "params" in kwargs:
-            from .overrides import validate_overrides
-
-            validate_overrides(kwargs["params"])
-        for flag, value, kind in (("--trace", args.trace, "file"), ("--plot", args.plot, "dir")):
-            if value is None:
-                continue
-            target = Path(value)
-            if kind == "file" and target.is_dir():
-                raise _BadOption(flag, f"must name a file, got the directory {value}")
-            if kind == "dir" and target.exists() and not target.is_dir():
-                raise _BadOption(flag, f"must name a directory, got the file {value}")
-            parent = target.parent
-            if not parent.is_dir():
-                raise _BadOption(flag, f"needs an existing directory {parent}, got {value}")
+        kwargs = _check_run(args)
     except ArgumentError as error:
         flag = "--param" if error.argument == "params" else _flag(error.argument)
-        print(f"eos: error: {flag} {error.reason}", file=sys.stderr)
-        return 2
+        return _error(f"{flag} {error.reason}")
     except _BadOption as error:
-        print(f"eos: error: {error}", file=sys.stderr)
-        return 2
+        return _error(str(error))
 
+    from .api import run_episode
     from .foreign import PrologError
+    from .paths import Outputs
 
     try:
         episode = run_episode(**kwargs)
     except PrologError as error:
-        message = " ".join(str(error).split())
-        print(f"eos: error: the Prolog side failed: {message}", file=sys.stderr)
-        return 1
-    if args.trace:
-        episode.write_trace(args.trace)
-    figures = episode.plot(args.plot) if args.plot else []
+        return _error(f"the Prolog side failed: {error}", 1)
+    figures = []
+    try:
+        with Outputs() as out:  # the trace and the figures appear together, or not at all
+            if args.trace:
+                episode.write_trace(out.file(args.trace))
+            if args.plot:
+                from .plot import plot_episode
+
+                stage = out.directory(args.plot)
+                figures = [Path(args.plot) / p.relative_to(stage)
+                           for p in plot_episode(episode, stage)]
+    except OSError as error:
+        return _error(f"could not write the outputs ({error.strerror or error}); "
+                      f"nothing was written", 1)
     if args.json:
         print(json.dumps(episode.to_json()))
     else:
@@ -256,9 +326,53 @@ def _run(args) -> int:
     return 0
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Run the ``eos`` command with ``argv`` (default: ``sys.argv[1:]``)."""
-    args = _parser().parse_args(argv)
+def _value_flags(parser: argparse.ArgumentParser) -> set:
+    """Every option string, of every command, that takes one value."""
+    flags = set()
+    for action in parser._actions:  # argparse keeps no public list
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                flags |= _value_flags(sub)
+        elif action.option_strings and action.nargs is None:
+            flags.update(action.option_strings)
+    return flags
+
+
+def _attach_values(argv: list, flags: set) -> list:
+    """``--radius -inf`` as ``--radius=-inf``: argparse takes ``-inf`` (or ``-0.3,1.3``) for
+    an option, not a value, and would say "expected one argument"."""
+    out = []
+    i = 0
+    while i < len(argv):
+        token = argv[i]
+        if token == "--":
+            out.extend(argv[i:])
+            break
+        if token in flags and i + 1 < len(argv) and argv[i + 1].startswith("-") \
+                and not argv[i + 1].startswith("--") and argv[i + 1] != "-":
+            out.append(f"{token}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(token)
+        i += 1
+    return out
+
+
+def _check_out(out) -> int | None:
+    """``eos reproduce --out``: writable before the work (exit 2 naming --out), or None."""
+    from .paths import check_writable_dir
+
+    try:
+        check_writable_dir("--out", out if out is not None else "out/reproduce", parents=True)
+    except ArgumentError as error:
+        return _error(f"--out {error.reason}")
+    return None
+
+
+def _main(argv: list[str] | None) -> int:
+    parser = _parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = parser.parse_args(_attach_values(argv, _value_flags(parser)))
     if args.command == "run":
         return _run(args)
     if args.command == "info":
@@ -268,7 +382,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "reproduce":
         from .reproduce import main_reproduce
 
-        return main_reproduce(args.out, args.only, args.jobs)
+        bad = _check_out(args.out)
+        return bad if bad is not None else main_reproduce(args.out, args.only, args.jobs)
     if args.command == "jaw":
         from .jaw import jaw_command
 
@@ -277,8 +392,21 @@ def main(argv: list[str] | None = None) -> int:
         from .bench import main_bench
 
         return main_bench(args.json)
-    _parser().print_usage(sys.stderr)
+    parser.print_usage(sys.stderr)
     return 2
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the ``eos`` command with ``argv`` (default: ``sys.argv[1:]``).
+
+    A Ctrl-C anywhere is one line on standard error and exit status 130 (128 +
+    SIGINT), with no traceback and no partial output (issue 9).
+    """
+    try:
+        return _main(argv)
+    except KeyboardInterrupt:
+        print(("\n" if sys.stderr.isatty() else "") + "eos: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -37,6 +37,8 @@ import json
 import math
 import numbers
 import re
+import signal
+import threading
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
@@ -276,7 +278,7 @@ def _term_text(value: Any) -> str | None:
             parts.append(text)
         return "[" + ",".join(parts) + "]"
     if kind is int:
-        return str(value)
+        return str(value) if _INT64_MIN <= value <= _INT64_MAX else None  # put_term raises
     if kind is str:
         return value if _PLAIN_ATOM.fullmatch(value) else None
     if kind is bool:
@@ -286,7 +288,7 @@ def _term_text(value: Any) -> str | None:
     if isinstance(value, np.floating):
         return _term_text(float(value))
     if isinstance(value, np.integer):
-        return str(int(value))
+        return _term_text(int(value))
     return None
 
 
@@ -329,11 +331,23 @@ def read_floats(t: int) -> list[float]:
 # Python -> Prolog
 
 
+_INT64_MIN, _INT64_MAX = -2**63, 2**63 - 1
+
+
+def _too_big(value: int) -> None:
+    """ctypes would wrap an integer outside int64 silently (2**64 + 3 -> 3): refuse it."""
+    text = str(value)
+    shown = text if len(text) <= 40 else f"{text[:20]}...({len(text)} digits)"
+    raise OverflowError(f"the integer {shown} does not fit in 64 bits (a Prolog integer on "
+                        f"the bridge is an int64)")
+
+
 def put_term(t: int, value: Any) -> None:
     """Make the term handle ``t`` refer to the Prolog image of ``value``.
 
     ``bool`` becomes the atom ``true``/``false``; integers (numpy's too) Prolog
-    integers; other reals (numpy's too) floats; ``str`` atoms (:class:`PlString`
+    integers (an int outside int64 raises ``OverflowError``, never wraps); other
+    reals (numpy's too) floats; ``str`` atoms (:class:`PlString`
     strings); lists, tuples and numpy arrays lists (nested by shape);
     :class:`Compound` compound terms; ``None`` the atom ``none``; a :class:`Var` a
     variable, the same one wherever the same ``Var`` object occurs in ``value``.
@@ -360,11 +374,15 @@ def _put(t: int, value: Any, variables: dict) -> None:
         _put_atom(t, _atom(value))
         return
     if kind is int:
+        if not _INT64_MIN <= value <= _INT64_MAX:
+            _too_big(value)
         _put_int64(t, value)
         return
     if isinstance(value, bool) or isinstance(value, np.bool_):
         _put_atom(t, _atom("true" if value else "false"))
     elif isinstance(value, (int, np.integer)):
+        if not _INT64_MIN <= int(value) <= _INT64_MAX:
+            _too_big(int(value))
         _put_int64(t, int(value))
     elif isinstance(value, numbers.Real):
         _put_float(t, float(value))
@@ -522,6 +540,8 @@ def register(
 
     def callback(*handles):
         try:
+            if _INTERRUPT:
+                raise KeyboardInterrupt("interrupted")
             args = [reader(handle) for reader, handle in zip(readers, handles)]
             result = function(*args)
             if n_out == 0:
@@ -591,6 +611,37 @@ _READERS: dict[str, Callable[[int], Any]] = {
 # Python -> Prolog queries
 
 
+# Ctrl-C during a query.  Python's own SIGINT handler raises KeyboardInterrupt at any
+# bytecode, which inside a ctypes callback escapes as a printed traceback and a garbage
+# return value ("foreign_return_value expected, found 1404..."): so while a query runs,
+# SIGINT only sets a flag; the next foreign predicate raises it in Prolog, which unwinds
+# the query, and call() raises KeyboardInterrupt when the query is back (test_signals.py).
+_INTERRUPT: list[bool] = []
+
+
+def _on_sigint(signum, frame) -> None:
+    _INTERRUPT.append(True)
+
+
+def _catch_sigint():
+    """Install the flag-setting handler if Python's default one is in force (main thread)."""
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    previous = signal.getsignal(signal.SIGINT)
+    if previous is not signal.default_int_handler:
+        return None  # someone else's (a worker that ignores SIGINT, a test): leave it
+    signal.signal(signal.SIGINT, _on_sigint)
+    return previous
+
+
+def _release_sigint(previous) -> None:
+    if previous is not None:
+        signal.signal(signal.SIGINT, previous)
+    if _INTERRUPT:
+        _INTERRUPT.clear()
+        raise KeyboardInterrupt
+
+
 class PrologError(RuntimeError):
     """A Prolog goal called from Python raised an exception.
 
@@ -640,6 +691,7 @@ def call(module: str, name: str, *args: Any) -> tuple | None:
     """
     if not _PYCALL:
         _PYCALL.append(_predicate(b"pycall", 2, b"eos"))
+    previous = _catch_sigint()
     frame = _open_foreign_frame()
     try:
         refs = _new_term_refs(2)
@@ -655,3 +707,4 @@ def call(module: str, name: str, *args: Any) -> tuple | None:
         raise PrologError(str(status.args[0]), status.args[1])
     finally:
         _discard_foreign_frame(frame)
+        _release_sigint(previous)

@@ -94,11 +94,9 @@ def _face(face) -> str:
 
 
 def _max_cycles(value) -> int:
-    import numbers
+    from .limits import MAX_CYCLES_MAX, check_int
 
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or int(value) < 1:
-        raise ArgumentError("max_cycles", f"must be an integer >= 1, got {_show(value)}")
-    return int(value)
+    return check_int(value, "max_cycles", 1, MAX_CYCLES_MAX)
 
 
 def _weights(weights) -> list:
@@ -241,7 +239,9 @@ class JawRun:
 
         Returns the list of PNG files written (one, ``jaw-<face>.png``).
         """
-        return [plot_run(self, directory)]
+        from .paths import write_into
+
+        return write_into(directory, lambda stage: plot_run(self, stage))
 
 
 def _run_from_json(result: dict, trace: list, thesis: Optional[dict], wall_s: float,
@@ -311,7 +311,9 @@ class DualJawRun:
 
     def plot(self, directory) -> list:
         """Draw the two discs at their goals and the right disc under the shortcut."""
-        return [plot_dual(self, directory)]
+        from .paths import write_into
+
+        return write_into(directory, lambda stage: plot_dual(self, stage))
 
 
 def _face_data(eng, face: str):
@@ -336,7 +338,8 @@ def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
     weights : (float, float)
         The rating weights ``(wd, wo)`` (default 0.4/0.6, Section 6.2.4).
     max_cycles : int
-        The cycle cap (default 631, Tables 15-17); for the dual EOS, per disc.
+        The cycle cap, 1 to 10**7 (default 631, Tables 15-17); for the dual EOS,
+        per disc.
 
     Returns
     -------
@@ -620,12 +623,9 @@ def jaw_command(args) -> int:
     try:
         face = _face(args.face)
         if args.plot is not None:
-            target = Path(args.plot)
-            if target.exists() and not target.is_dir():
-                raise ArgumentError("plot", f"must name a directory, got the file {args.plot}")
-            if not target.parent.is_dir():
-                raise ArgumentError("plot", f"needs an existing directory {target.parent}, "
-                                            f"got {args.plot}")
+            from .paths import check_writable_dir
+
+            check_writable_dir("--plot", args.plot)
     except ArgumentError as error:
         print(f"eos: error: --{error.argument.replace('_', '-')} {error.reason}", file=sys.stderr)
         return 2

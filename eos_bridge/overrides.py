@@ -7,9 +7,9 @@ constants the engine has loaded and each value against the kind of the constant'
 value, and :func:`override_terms` builds the ``params`` entry of ``eos:episode/2``'s
 setup, which ``params:set_overrides/1`` puts in force for that run only.
 
-Kinds: a number takes any finite real (not a bool); an atom takes a ``str``; a list
-takes a list of the same length whose items are of the items' kinds; a list of
-``Key-Value`` pairs (``default_sub_rating``) takes a dict with exactly its keys.
+Kinds: a number takes any finite real (not a bool; an integer within 64 bits); an
+atom takes a ``str``; a list takes a list of the same length whose items are of the
+items' kinds; a list of ``Key-Value`` pairs (``default_sub_rating``) takes a dict with exactly its keys.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ import math
 import numbers
 from typing import Any, Mapping
 
-from .scene import ArgumentError
+from .limits import INT64_MAX, INT64_MIN, ArgumentError
 
 __all__ = ["param_defaults", "validate_overrides", "override_terms", "parse_param"]
 
@@ -65,9 +65,16 @@ def _check(name: str, default, value, where: str):
     if isinstance(default, bool):  # never in params.pl, but keep bools out of numbers
         raise bad
     if isinstance(default, numbers.Real):
-        if isinstance(value, bool) or not isinstance(value, numbers.Real) \
-                or not math.isfinite(float(value)):
+        if isinstance(value, bool) or not isinstance(value, numbers.Real):
             raise bad
+        try:
+            finite = math.isfinite(float(value))
+        except OverflowError:  # an int beyond the doubles
+            finite = False
+        if not finite or (isinstance(value, numbers.Integral)
+                          and not INT64_MIN <= int(value) <= INT64_MAX):
+            raise ArgumentError("params", f"{where} must be a finite number (an integer within "
+                                          f"64 bits), got {_show(value)}")
         return float(value) if isinstance(default, float) else value
     if isinstance(default, str):
         if not isinstance(value, str) or not value:

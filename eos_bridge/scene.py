@@ -53,6 +53,8 @@ from typing import Optional, Sequence
 import numpy as np
 
 from . import sim
+from .limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, RADIUS_MAX, RADIUS_MIN, ArgumentError,
+                     check_real, clip)
 
 __all__ = [
     "ArgumentError",
@@ -122,19 +124,6 @@ _CASE_FINGER = 2
 _DEFAULT_FINGER = 3
 
 
-class ArgumentError(ValueError):
-    """A bad argument: a ``ValueError`` that knows which argument it names.
-
-    ``str(error)`` is ``"<argument> <reason>"``; :attr:`argument` and
-    :attr:`reason` hold the two parts, so a command line can name its own flag.
-    """
-
-    def __init__(self, argument: str, reason: str):
-        super().__init__(f"{argument} {reason}")
-        self.argument = argument
-        self.reason = reason
-
-
 # ---------------------------------------------------------------------------
 # The map
 # ---------------------------------------------------------------------------
@@ -155,11 +144,11 @@ def _position(position) -> str:
     """Normalise a position name (``3F`` -> ``"3f"``, ``1`` -> ``"1"``) or raise."""
     known = positions()
     if isinstance(position, bool) or not isinstance(position, (str, numbers.Integral)):
-        raise ArgumentError("position", f"must be one of 1, 2a..5h, got {position!r}")
+        raise ArgumentError("position", f"must be one of 1, 2a..5h, got {_show(position)}")
     name = str(position).strip().lower()
     if name not in known:
         raise ArgumentError("position", f"must be one of 1, 2a..5h (rings 2-5, sectors a-h), "
-                                        f"got {position!r}")
+                                        f"got {_show(position)}")
     return name
 
 
@@ -269,35 +258,27 @@ def _show(value) -> str:
     """A value for a message: numbers plainly (-3, 2.5), anything else by repr."""
     if isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)):
         return f"{float(value):g}"
-    return repr(value)
-
-
-def _number(value, name: str) -> float:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise ArgumentError(name, f"must be a number > 0, got {_show(value)}")
-    x = float(value)
-    if not math.isfinite(x) or not x > 0:
-        raise ArgumentError(name, f"must be a number > 0, got {_show(value)}")
-    return x
+    return clip(repr(value))
 
 
 def _radius(radius) -> float:
-    return _number(radius, "radius")
+    return check_real(radius, "radius", RADIUS_MIN, RADIUS_MAX)
 
 
 def _length(length) -> float:
-    return DEFAULT_CYLINDER_LENGTH if length is None else _number(length, "length")
+    return DEFAULT_CYLINDER_LENGTH if length is None else check_real(length, "length", LENGTH_MIN,
+                                                                     LENGTH_MAX)
 
 
 def _shape(shape) -> str:
     if not isinstance(shape, str) or shape not in SHAPES:
-        raise ArgumentError("shape", f"must be sphere or cylinder, got {shape!r}")
+        raise ArgumentError("shape", f"must be sphere or cylinder, got {_show(shape)}")
     return shape
 
 
 def _axis(axis) -> str:
     if not isinstance(axis, str) or axis not in ("x", "y", "z"):
-        raise ArgumentError("axis", f"must be x, y or z, got {axis!r}")
+        raise ArgumentError("axis", f"must be x, y or z, got {_show(axis)}")
     return axis
 
 
@@ -315,23 +296,28 @@ def _case(case) -> Optional[str]:
         for known in CASES:
             if case.strip().lower() == known.lower():
                 return known
-    raise ArgumentError("case", f"must be one of {', '.join(CASES)}, got {case!r}")
+    raise ArgumentError("case", f"must be one of {', '.join(CASES)}, got {_show(case)}")
 
 
 def _center(center) -> Optional[np.ndarray]:
     if center is None:
         return None
-    message = f"must be three numbers X,Y,Z, got {center!r}"
+    message = f"must be three numbers X,Y,Z, got {clip(repr(center))}"
     if isinstance(center, (str, bytes)) or not isinstance(center, (Sequence, np.ndarray)):
         raise ArgumentError("center", message)
     items = list(center)
     if len(items) != 3 or any(isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real)
                               for v in items):
         raise ArgumentError("center", message)
-    arr = np.array(items, dtype=float)
-    if not np.all(np.isfinite(arr)):
-        raise ArgumentError("center", message)
-    return arr
+    values = []
+    for axis, v in zip("XYZ", items):
+        try:
+            values.append(check_real(v, "center", -CENTER_MAX, CENTER_MAX))
+        except ArgumentError:
+            raise ArgumentError("center", f"must have each coordinate from {-CENTER_MAX:g} to "
+                                          f"{CENTER_MAX:g} (around the origin, where the wrist "
+                                          f"starts), got {axis} = {_show(v)}") from None
+    return np.array(values, dtype=float)
 
 
 # ---------------------------------------------------------------------------
@@ -608,11 +594,11 @@ def initial_scene(shape=None, radius=DEFAULT_RADIUS, axis="z", length=None, cent
         case_shape = the_case.split("-")[0]
         kind = case_shape if shape is None else _shape(shape)
         if kind != case_shape:
-            raise ArgumentError("shape", f"{shape!r} contradicts case {the_case!r}, whose primary "
+            raise ArgumentError("shape", f"{_show(shape)} contradicts case {the_case!r}, whose primary "
                                          f"object is a {case_shape}")
         if kind == "cylinder" and ax != "z":
             raise ArgumentError("axis", f"must be z for case {the_case!r} (its placements are "
-                                        f"defined for a standing cylinder), got {axis!r}")
+                                        f"defined for a standing cylinder), got {_show(axis)}")
     f = (_CASE_FINGER if the_case else _DEFAULT_FINGER) if finger is None else _finger(finger)
     L = _length(length) if kind == "cylinder" else None
 
@@ -636,7 +622,7 @@ def initial_scene(shape=None, radius=DEFAULT_RADIUS, axis="z", length=None, cent
            for part, centre in zip(parts, centres)]
     if not isinstance(allow_other_contacts, (bool, np.bool_)):
         raise ArgumentError("allow_other_contacts", f"must be True or False, got "
-                                                    f"{allow_other_contacts!r}")
+                                                    f"{_show(allow_other_contacts)}")
     _check_start(env, wrist, f, touched, r, pos, bool(allow_other_contacts))
     return Scene(
         env=env,

@@ -123,7 +123,8 @@ def test_the_setup_sent_to_prolog(fake):
     assert all(isinstance(p, Compound) and p.name == "-" and len(p.args) == 2 for p in setup)
     pairs = dict(p.args for p in setup)
     assert list(pairs) == ["env", "wrist", "angles", "finger", "contact", "weights", "seed",
-                           "max_cycles"]
+                           "max_cycles", "params"]
+    assert pairs["params"] == []  # no overrides
     assert pairs["env"] == [["sphere", [150.0, 0.0, -40.0, 30.0]]]
     assert pairs["wrist"] == [0.0, 0.0, 0.0]
     assert pairs["angles"] == [[0.0, 360.0, 360.0], [0.0, 360.0, 360.0], [0.0, 0.0, 0.0]]

@@ -23,7 +23,9 @@ def test_info_json_lists_the_foreign_predicates():
     report = json.loads(done.stdout)
     assert "fingertip/4" in report["foreign_predicates"]
     assert report["ib_labels"] == []
-    assert report["swi_prolog"] >= 90000
+    # the version as SWI-Prolog writes it (9.0.4), not its flag's integer (90004)
+    major, minor, patch = (int(part) for part in report["swi_prolog"].split("."))
+    assert major >= 9 and 0 <= minor < 100 and 0 <= patch < 100
 
 
 @pytest.mark.parametrize("args", [("bogus",), ("info", "--nope"), ()])

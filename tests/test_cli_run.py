@@ -17,28 +17,28 @@ def eos(*args):
 
 
 BAD = [
-    (["--radius", "-3"], "--radius", "must be a number > 0, got -3"),
-    (["--radius", "0"], "--radius", "> 0"),
+    (["--radius", "-3"], "--radius", "must be a number from 0.01 to 1000, got -3"),
+    (["--radius", "0"], "--radius", "from 0.01 to 1000"),
     (["--radius", "abc"], "--radius", "got abc"),
-    (["--radius", "nan"], "--radius", "> 0"),
+    (["--radius", "nan"], "--radius", "from 0.01 to 1000"),
     (["--shape", "cube"], "--shape", "sphere or cylinder"),
     (["--case", "sphere-VI"], "--case", "sphere-I"),
     (["--case", "cylinder-II", "--shape", "sphere"], "--shape", "contradicts"),
     (["--finger", "4"], "--finger", "1, 2 or 3"),
     (["--finger", "two"], "--finger", "1, 2 or 3"),
     (["--position", "6z"], "--position", "2a..5h"),
-    (["--axis", "w"], "--axis", "x, y or z"),
+    (["--axis", "w"], "--axis", "y or z"),
     (["--shape", "cylinder", "--axis", "x"], "--axis", "end cap"),
-    (["--shape", "cylinder", "--length", "-1"], "--length", "> 0"),
+    (["--shape", "cylinder", "--length", "-1"], "--length", "from 0.01 to 10000"),
     (["--weights", "0.5,0.6"], "--weights", "sum to 1"),
     (["--weights=-0.2,1.2"], "--weights", ">= 0"),
     (["--weights", "0.3"], "--weights", "WD,WO"),
     (["--center", "1,2"], "--center", "three numbers"),
     (["--center", "1,2,x"], "--center", "three numbers"),
-    (["--max-cycles", "-5"], "--max-cycles", "integer >= 1"),
+    (["--max-cycles", "-5"], "--max-cycles", "integer from 1 to"),
     (["--max-cycles", "ten"], "--max-cycles", "integer"),
-    (["--seed", "-1"], "--seed", "integer >= 0"),
-    (["--seed", "1.5"], "--seed", "integer >= 0"),
+    (["--seed", "-1"], "--seed", "integer from 0 to"),
+    (["--seed", "1.5"], "--seed", "integer from 0 to"),
     (["--radius", "300", "--position", "5a"], "--radius", "wrist"),   # starts inside the wrist
     (["--finger", "2", "--position", "5f"], "--position", "finger 1"),  # starts on finger 1
 ]

@@ -249,7 +249,7 @@ def test_bad_arguments_name_themselves(kwargs, argument):
 
 
 def test_radius_message_shows_the_number():
-    with pytest.raises(ArgumentError, match=r"^radius must be a number > 0, got -3$"):
+    with pytest.raises(ArgumentError, match=r"^radius must be a number from 0.01 to 1000, got -3$"):
         initial_scene(radius=-3)
 
 
