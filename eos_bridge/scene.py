@@ -256,8 +256,12 @@ def surface_point(shape, radius, position, *, axis="z", length=None) -> tuple:
 
 def _show(value) -> str:
     """A value for a message: numbers plainly (-3, 2.5), anything else by repr."""
+    if isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_)):
+        return clip(int(value))
     if isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)):
         return f"{float(value):g}"
+    if isinstance(value, str) and len(value) > 60:
+        return f"{value[:60]!r}... ({len(value)} characters)"
     return clip(repr(value))
 
 
