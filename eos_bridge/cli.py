@@ -279,6 +279,11 @@ def _check_run(args) -> dict:
         check_writable_file("--trace", args.trace)
     if args.plot is not None:
         check_writable_dir("--plot", args.plot)
+    if args.trace is not None and args.plot is not None:
+        from pathlib import Path
+
+        if Path(args.trace).resolve() == Path(args.plot).resolve():
+            raise _BadOption("--plot", f"names the same path as --trace, {clip(args.plot)}")
     return kwargs
 
 

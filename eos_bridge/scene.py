@@ -180,7 +180,7 @@ def front_offset(position, radius) -> np.ndarray:
     position : str
         A name from :func:`positions`.
     radius : float
-        The touched object's radius R (> 0).
+        The touched object's radius R (0.01 to 1000, :mod:`eos_bridge.limits`).
 
     Returns
     -------
@@ -208,7 +208,7 @@ def surface_point(shape, radius, position, *, axis="z", length=None) -> tuple:
     ----------
     shape : {"sphere", "cylinder"}
     radius : float
-        R > 0.
+        R, 0.01 to 1000.
     position : str
         A name from :func:`positions`.
     axis : {"z", "y"}, optional
@@ -530,19 +530,20 @@ def initial_scene(shape=None, radius=DEFAULT_RADIUS, axis="z", length=None, cent
         The primary object's shape; default ``"sphere"``, or the case's.  Given
         together with ``case`` it must agree with it.
     radius : float, optional
-        The primary object's radius, > 0 (default 30, the thesis's baseline).
+        The primary object's radius, 0.01 to 1000 (default 30, the thesis's baseline).
     axis : {"z", "y", "x"}, optional
         A cylinder's axis (default ``"z"``, standing: Section 5.2.2 grasps a
         simple cylinder from the side, a Front Side Grasp).  ``"x"`` (pointing at
         the hand) has no contact position (see the module notes).  Composite
         cases need ``"z"``.  Ignored for a sphere.
     length : float, optional
-        A cylinder's length, > 0 (default :data:`DEFAULT_CYLINDER_LENGTH`, 80),
+        A cylinder's length, 0.01 to 10000 (default :data:`DEFAULT_CYLINDER_LENGTH`, 80),
         centred on its centre.  Ignored for a sphere.
     center : sequence of 3 numbers, optional
         Where to put the primary object's centre.  Default: the wrist is at the
         origin and the object is placed so the fingertip touches it; with
-        ``center`` the object is put there and the wrist moved instead.
+        ``center`` the object is put there and the wrist moved instead.  Each
+        coordinate within 10000 of the origin.
     case : str, optional
         A composite object of Figures 33 and 36: ``"sphere-I"`` ... ``"sphere-V"``
         (a sphere with a cylinder: none, behind, on the left, on top, in front),
@@ -569,8 +570,8 @@ def initial_scene(shape=None, radius=DEFAULT_RADIUS, axis="z", length=None, cent
     ------
     ArgumentError
         (a ``ValueError``) naming the bad argument: ``radius``/``length`` not a
-        number > 0, an unknown ``shape``, ``case``, ``finger``, ``position`` or
-        ``axis``, ``center`` not three numbers, a ``shape`` or ``axis`` that
+        number in its range, an unknown ``shape``, ``case``, ``finger``, ``position`` or
+        ``axis``, ``center`` not three numbers within range, a ``shape`` or ``axis`` that
         contradicts ``case``; ``radius`` when the object would start inside or
         touching the wrist; ``position`` when it would start touching another
         link than the touching fingertip, or when the position lies off a

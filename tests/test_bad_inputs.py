@@ -64,6 +64,7 @@ TABLE = [
     (["run", "--plot", "FILE"], "--plot"),
     (["run", "--plot", "FILE/figures"], "--plot"),
     (["run", "--plot", "no/such/figures"], "--plot"),
+    (["run", "--trace", "out.x", "--plot", "out.x"], "--plot"),   # one path for both
     (["jaw", "--face", "square1", "--plot", "/sys/eos-figures"], "--plot"),
     (["jaw", "--face", "square1", "--plot", "/dev/full"], "--plot"),
     (["jaw", "--face", "square1", "--plot", "FILE/sub"], "--plot"),
