@@ -635,8 +635,10 @@ def _catch_sigint():
 
 
 def _release_sigint(previous) -> None:
-    if previous is not None:
-        signal.signal(signal.SIGINT, previous)
+    """Put the default handler back; a Ctrl-C met meanwhile becomes KeyboardInterrupt here."""
+    if previous is None:
+        return
+    signal.signal(signal.SIGINT, previous)
     if _INTERRUPT:
         _INTERRUPT.clear()
         raise KeyboardInterrupt
@@ -688,6 +690,9 @@ def call(module: str, name: str, *args: Any) -> tuple | None:
     ------
     PrologError
         If the goal raised an exception; the message is SWI-Prolog's own.
+    KeyboardInterrupt
+        If SIGINT (Ctrl-C) arrived while the goal ran (main thread): the next
+        foreign predicate called raised it in Prolog, so the goal stopped there.
     """
     if not _PYCALL:
         _PYCALL.append(_predicate(b"pycall", 2, b"eos"))
