@@ -27,15 +27,16 @@ pytestmark = pytest.mark.skipif(not Path("/proc/self/maps").exists(),
                                 reason="reads the stage of the process from /proc (Linux)")
 
 
-def _mapped(pid: int, name: str) -> bool:
+def _mapped(pid: int, names) -> bool:
     try:
-        return name in Path(f"/proc/{pid}/maps").read_text()
+        maps = Path(f"/proc/{pid}/maps").read_text()
     except OSError:
         return False
+    return all(name in maps for name in names.split("+"))
 
 
 def _interrupt(args, stage: str, after: float = 0.0, cwd=None):
-    """Run ``eos ARGS``; SIGINT once library ``stage`` is mapped (plus ``after`` s)."""
+    """Run ``eos ARGS``; SIGINT once the libraries ``stage`` ("a+b") are mapped, + ``after`` s."""
     proc = subprocess.Popen([str(EOS), *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True, cwd=cwd)
     deadline = time.monotonic() + 120
@@ -61,8 +62,9 @@ LONG_RUN = ["run", "--weights", "1,0", "--max-cycles", "200000"]
 def test_ctrl_c_in_the_episode(tmp_path):
     """Deep in the Prolog run, between and inside foreign predicates: no trace, no figures."""
     trace, figs = tmp_path / "t.jsonl", tmp_path / "figs"
+    # numpy.random's generator is loaded by the first EP1 reading (cycle 1): the run is on
     _check(*_interrupt([*LONG_RUN, "--trace", str(trace), "--plot", str(figs)],
-                       "libswipl", after=2.5))
+                       "libswipl+_pcg64", after=1.0))
     assert sorted(tmp_path.iterdir()) == []
 
 
