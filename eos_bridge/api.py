@@ -23,7 +23,9 @@ from __future__ import annotations
 import json
 import math
 import numbers
+import sys
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from collections.abc import Iterable, Mapping, Set
@@ -118,11 +120,15 @@ def validate_run(shape=None, radius=30.0, axis="z", length=None, center=None, ca
 
 
 def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
-                overrides: Optional[dict] = None) -> list:
+                overrides: Optional[dict] = None, *, trace: Any = "memory",
+                progress: bool = False) -> list:
     """The ``Setup`` argument of ``eos:episode/2``: a list of ``Key-Value`` pairs.
 
     ``overrides`` (from :func:`eos_bridge.overrides.validate_overrides`) becomes
     the ``params`` entry: constants of ``params.pl`` changed for this run.
+    ``trace`` is ``"memory"``, ``"none"`` or a path (the ``file(Path)`` trace,
+    streamed as the cycles run); ``progress`` asks for a progress line on
+    standard error once the run has taken 5 s.
     """
     from .foreign import Compound
     from .overrides import override_terms
@@ -137,7 +143,10 @@ def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
         ("seed", int(seed)),
         ("max_cycles", int(max_cycles)),
         ("params", override_terms(overrides or {})),
+        ("trace", trace if trace in ("memory", "none") else Compound("file", (str(trace),))),
     ]
+    if progress:
+        pairs.append(("progress", "true"))
     return [Compound("-", (key, value)) for key, value in pairs]
 
 
@@ -239,6 +248,25 @@ class Episode:
         return write_into(directory, lambda stage: plot_episode(self, stage))
 
 
+@contextmanager
+def atomic_path(path):
+    """A temporary path beside ``path`` to write; renamed to ``path`` on success.
+
+    On an exception the temporary file is removed and ``path`` is left as it was
+    (:class:`eos_bridge.paths.Outputs`).
+    """
+    from .paths import Outputs
+
+    with Outputs() as out:
+        yield str(out.file(path))
+
+
+def read_trace(path) -> list:
+    """The trace entries of a JSON-lines trace file (``--trace FILE``)."""
+    with open(path, encoding="utf-8") as lines:
+        return [json.loads(line) for line in lines if line.strip()]
+
+
 def _loads(text: Any, what: str) -> Any:
     if not isinstance(text, str):
         raise RuntimeError(f"eos:{what}/1 returned {type(text).__name__}, not a JSON string")
@@ -302,7 +330,8 @@ def episode_from_json(result: dict, trace: list, scene: Scene, params: dict,
 
 def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, case=None,
                 finger=None, position="1", weights=(0.30, 0.70), seed=0, max_cycles=2000,
-                *, allow_other_contacts=False, params=None) -> Episode:
+                *, allow_other_contacts=False, params=None, trace=False,
+                trace_file=None) -> Episode:
     """Run one EOS episode in the embedded Prolog.
 
     Parameters
@@ -339,6 +368,17 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
         Constants of ``prolog/params.pl`` changed for this run only, e.g.
         ``{"ep1_noise": 0}`` (see :mod:`eos_bridge.overrides`).  They are in
         the result's ``config`` and, as given, in ``config["overrides"]``.
+    trace : bool, optional
+        Keep the trace (one entry per cycle) in memory, as ``Episode.trace``.
+        Default False: no per-cycle snapshot is taken at all (``Episode.trace``
+        is empty); the result needs none.
+    trace_file : path, optional
+        Stream the trace to this file as JSON lines while the cycles run, written
+        atomically (a temporary file in the same folder, renamed at the end);
+        nothing of it is kept in memory (``Episode.trace`` stays empty unless
+        ``trace`` is also true, then it is read back from the file).
+
+    A run on a terminal that takes over 5 s shows a progress line on standard error.
 
     Returns
     -------
@@ -358,14 +398,43 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     from .overrides import validate_overrides
 
     run_params["overrides"] = validate_overrides(params)
-    setup = setup_terms(scene, run_params["weights"], run_params["seed"], run_params["max_cycles"],
-                        run_params["overrides"])
+    progress = _on_terminal()
     eng = _engine()
+    if trace_file is not None:
+        with atomic_path(trace_file) as temporary:
+            setup = setup_terms(scene, run_params["weights"], run_params["seed"],
+                                run_params["max_cycles"], run_params["overrides"],
+                                trace=temporary, progress=progress)
+            outcome, wall_s = _run(eng, setup)
+        entries = read_trace(trace_file) if trace else []
+    else:
+        setup = setup_terms(scene, run_params["weights"], run_params["seed"],
+                            run_params["max_cycles"], run_params["overrides"],
+                            trace="memory" if trace else "none", progress=progress)
+        outcome, wall_s = _run(eng, setup)
+        entries = None
+    (result_text,) = eng.once("eos", "result_json", Var())
+    if entries is None:
+        if trace:
+            (trace_text,) = eng.once("eos", "trace_json", Var())
+            entries = _loads(trace_text, "trace_json")
+        else:
+            entries = []
+    return episode_from_json(_loads(result_text, "result_json"), entries,
+                             scene, run_params, wall_s, outcome)
+
+
+def _on_terminal() -> bool:
+    try:
+        return sys.stderr.isatty()
+    except (AttributeError, ValueError):
+        return False
+
+
+def _run(eng, setup) -> tuple:
+    from .foreign import Var
+
     start = time.perf_counter()
     eng.reset()
     (_, outcome) = eng.once("eos", "episode", setup, Var())
-    wall_s = time.perf_counter() - start
-    (result_text,) = eng.once("eos", "result_json", Var())
-    (trace_text,) = eng.once("eos", "trace_json", Var())
-    return episode_from_json(_loads(result_text, "result_json"), _loads(trace_text, "trace_json"),
-                             scene, run_params, wall_s, outcome)
+    return outcome, time.perf_counter() - start

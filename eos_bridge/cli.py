@@ -302,21 +302,20 @@ def _run(args) -> int:
     from .foreign import PrologError
     from .paths import Outputs
 
-    try:
-        episode = run_episode(**kwargs)
-    except PrologError as error:
-        return _error(f"the Prolog side failed: {error}", 1)
     figures = []
     try:
         with Outputs() as out:  # the trace and the figures appear together, or not at all
-            if args.trace:
-                episode.write_trace(out.file(args.trace))
+            # the trace streams into its staged file as the cycles run
+            trace_file = out.file(args.trace) if args.trace else None
+            episode = run_episode(**kwargs, trace=bool(args.plot), trace_file=trace_file)
             if args.plot:
                 from .plot import plot_episode
 
                 stage = out.directory(args.plot)
                 figures = [Path(args.plot) / p.relative_to(stage)
                            for p in plot_episode(episode, stage)]
+    except PrologError as error:
+        return _error(f"the Prolog side failed: {error}", 1)
     except OSError as error:
         return _error(f"could not write the outputs ({error.strerror or error}); "
                       f"nothing was written", 1)

@@ -108,4 +108,7 @@ def register_all() -> None:
         return
     for name, function, inputs, outputs, semidet in PREDICATES:
         foreign.register(name, function, inputs, outputs, semidet=semidet)
+    from .lean import register_lean
+
+    register_lean()
     _DONE.append(True)

@@ -271,7 +271,7 @@ def _run_task(task: tuple) -> tuple:
         return index, result, {"seconds": time.perf_counter() - start,
                                "cpu_seconds": time.process_time() - cpu, "pid": os.getpid()}
     try:
-        episode = run_episode(**kwargs)
+        episode = run_episode(**kwargs, trace=plot_dir is not None)
     except ArgumentError as error:
         return index, {"outcome": "refused", "reason": str(error)}, \
             {"seconds": time.perf_counter() - start}

@@ -5,7 +5,11 @@
             rate_agents/2,              % +AgentsPre, -Rating
             choose_agent/2,             % +Rating, -ExecuteAgent
             trace_entries/1,            % -Entries
-            trace_reset/0
+            trace_reset/0,
+            set_trace_mode/1,           % +Mode
+            set_progress/1,             % +Hook
+            stage_count/2,              % +Stage, -Cycles
+            executed_count/2            % +Agent, -Executions
           ]).
 
 /** <module> The EOS controller
@@ -32,7 +36,12 @@ stopped run is the IB's `goal` if the goal was reached (`tip_grasp`), else
 `ended`.
 
 The trace is the controller's record of the run, not IB state: it is kept
-private here and read with trace_entries/1.
+private here and read with trace_entries/1.  What it keeps is set by
+set_trace_mode/1: every entry in memory (the default), nothing, or each
+entry handed to a goal as the cycle ends (the driver streams it to a file).
+Whatever the mode, the controller counts the cycles of each stage and the
+executions of each agent (stage_count/2, executed_count/2): the result of a
+run needs no more than that.
 */
 
 :- use_module(ib).
@@ -41,6 +50,9 @@ private here and read with trace_entries/1.
 :- use_module(hand).
 
 :- dynamic trace_entry/1.
+:- dynamic trace_mode/1.
+:- dynamic counted/1.
+:- dynamic progress_hook/1.
 
 %!  plan(+Stage) is semidet.
 %
@@ -161,7 +173,31 @@ run_loop(MaxCycles, Outcome) :-
     ;   Next is Cycle + 1,
         bb_put(cycle, Next),
         cycle(Next),
+        progress(Next, MaxCycles),
         run_loop(MaxCycles, Outcome)
+    ).
+
+%   progress(+Cycle, +MaxCycles): every 256 cycles, call the progress hook
+%   (set_progress/1), if any, with the cycle and the limit.
+
+progress(Cycle, MaxCycles) :-
+    (   Cycle /\ 255 =:= 0,
+        progress_hook(Goal)
+    ->  call(Goal, Cycle, MaxCycles)
+    ;   true
+    ).
+
+%!  set_progress(+Hook) is det.
+%
+%   From now on, call(Hook, Cycle, MaxCycles) every 256 cycles of a run
+%   (the driver's progress line); `none` removes the hook.
+
+set_progress(Hook) :-
+    must_be(callable, Hook),
+    retractall(progress_hook(_)),
+    (   Hook == none
+    ->  true
+    ;   assertz(progress_hook(Hook))
     ).
 
 stop_outcome(Outcome) :-
@@ -235,18 +271,34 @@ intervene :-
     !.
 intervene.
 
-%   record(+Cycle, +Stage, +Executed, +Rating): one trace entry.  Stage is
-%   the stage the cycle ran in (the stage at its start).  Besides the
-%   cycle, stage, executed agent and ratings, it holds the value of each
-%   label of the IB's `trace_labels`, as `[Label, Value]` (Value `none` if the
-%   label has no value).
+%   record(+Cycle, +Stage, +Executed, +Rating): count the cycle's stage and
+%   its executed agent, then the trace entry, as the trace mode says.  Stage
+%   is the stage the cycle ran in (the stage at its start).  Besides the
+%   cycle, stage, executed agent and ratings, an entry holds the value of
+%   each label of the IB's `trace_labels`, as `[Label, Value]` (Value `none`
+%   if the label has no value).
 
 record(Cycle, Stage, Executed, Rating) :-
+    count(stage, Stage),
+    count(executed, Executed),
+    (   trace_mode(Mode)
+    ->  true
+    ;   Mode = memory
+    ),
+    record(Mode, Cycle, Stage, Executed, Rating).
+
+record(none, _, _, _, _) :-
+    !.
+record(Mode, Cycle, Stage, Executed, Rating) :-
     (   bb_get(trace_labels, Labels)
     ->  snapshot(Labels, Snapshot)
     ;   Snapshot = []
     ),
-    assertz(trace_entry(trace(Cycle, Stage, Executed, Rating, Snapshot))).
+    Entry = trace(Cycle, Stage, Executed, Rating, Snapshot),
+    (   Mode = call(Goal)
+    ->  call(Goal, Entry)
+    ;   assertz(trace_entry(Entry))
+    ).
 
 snapshot([], []).
 snapshot([Label|Labels], [[Label, Value]|Pairs]) :-
@@ -256,17 +308,74 @@ snapshot([Label|Labels], [[Label, Value]|Pairs]) :-
     ),
     snapshot(Labels, Pairs).
 
+%   count(+Kind, +Name): one more for Name (a stage or an agent), in a flag
+%   of its own; counted/1 remembers the flags to reset.
+
+count(Kind, Name) :-
+    count_key(Kind, Name, Key),
+    flag(Key, N, N + 1),
+    (   N =:= 0
+    ->  assertz(counted(Key))
+    ;   true
+    ).
+
+count_key(stage, Name, Key) :-
+    atom_concat('$eos_stage_', Name, Key).
+count_key(executed, Name, Key) :-
+    atom_concat('$eos_executed_', Name, Key).
+
+%!  stage_count(+Stage, -Cycles) is det.
+%
+%   Cycles is the number of cycles run so far in Stage (the stage at the
+%   start of each cycle).
+
+stage_count(Stage, Cycles) :-
+    count_key(stage, Stage, Key),
+    flag(Key, Cycles, Cycles).
+
+%!  executed_count(+Agent, -Executions) is det.
+%
+%   Executions is how often Agent's body ran so far (`none` counts the
+%   cycles in which no agent passed its pre-condition).
+
+executed_count(Agent, Executions) :-
+    count_key(executed, Agent, Key),
+    flag(Key, Executions, Executions).
+
+%!  set_trace_mode(+Mode) is det.
+%
+%   What the trace keeps from now on: `memory` (every entry, read with
+%   trace_entries/1; the mode after trace_reset/0), `none` (no entry; the
+%   counts only) or `call(Goal)` (call(Goal, Entry) for each entry as its
+%   cycle ends, nothing kept).
+%
+%   @error domain_error(trace_mode, Mode) for another Mode.
+
+set_trace_mode(Mode) :-
+    must_be(nonvar, Mode),
+    (   ( Mode == memory ; Mode == none ; Mode = call(_) )
+    ->  retractall(trace_mode(_)),
+        assertz(trace_mode(Mode))
+    ;   domain_error(trace_mode, Mode)
+    ).
+
 %!  trace_entries(-Entries) is det.
 %
 %   Entries is the trace of the run so far, one
-%   `trace(Cycle, Stage, Executed, Rating, Snapshot)` per cycle, in order.
+%   `trace(Cycle, Stage, Executed, Rating, Snapshot)` per cycle, in order
+%   (empty unless the trace mode is `memory`).
 
 trace_entries(Entries) :-
     findall(Entry, trace_entry(Entry), Entries).
 
 %!  trace_reset is det.
 %
-%   Forget the trace: the start of a new run.
+%   Forget the trace, the counts and the progress hook, and keep the
+%   trace in memory: the start of a new run.
 
 trace_reset :-
-    retractall(trace_entry(_)).
+    retractall(trace_entry(_)),
+    retractall(trace_mode(_)),
+    retractall(progress_hook(_)),
+    forall(retract(counted(Key)),
+           flag(Key, _, 0)).

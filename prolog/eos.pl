@@ -72,13 +72,32 @@ eos_reset :-
 %   fingers' [Theta1, Theta2, Theta3]), `finger` (the finger in contact),
 %   `contact` (its contact point), `weights` ([Wd, Wo]), `seed`,
 %   `max_cycles`, and optionally `params` (Name-Value overrides of
-%   params.pl for this run, default []).  Outcome is `tip_grasp`, `ended`
-%   or `cycle_limit`.
+%   params.pl for this run, default []) and `trace`: `memory` (the
+%   default: every entry kept, for trace_json/1), `none` (no per-cycle
+%   snapshot at all; the result needs none) or `file(Path)` (each entry
+%   written to Path as one JSON line when its cycle ends, as trace_json/1
+%   would give it, nothing kept).  Outcome is `tip_grasp`, `ended` or
+%   `cycle_limit`.
 %
 %   @error existence_error(setup_key, Key) for a missing key.
+%   @error domain_error(trace_mode, Trace) for another `trace`.
 
 episode(Setup, Outcome) :-
     must_be(list, Setup),
+    (   memberchk(trace-Trace, Setup)
+    ->  true
+    ;   Trace = memory
+    ),
+    (   Trace = file(Path)
+    ->  setup_call_cleanup(open(Path, write, Stream, [encoding(utf8)]),
+                           run_episode(Setup, call(eos:trace_line(Stream)), Outcome),
+                           ( set_trace_mode(none),
+                             close(Stream)
+                           ))
+    ;   run_episode(Setup, Trace, Outcome)
+    ).
+
+run_episode(Setup, TraceMode, Outcome) :-
     eos_reset,
     setup_value(env, Setup, Env),
     setup_value(wrist, Setup, Wrist),
@@ -93,6 +112,13 @@ episode(Setup, Outcome) :-
     ;   Overrides = []
     ),
     set_overrides(Overrides),
+    set_trace_mode(TraceMode),
+    (   memberchk(progress-true, Setup)
+    ->  get_time(Start),
+        nb_setval(eos_progress, Start-false),
+        set_progress(eos:progress_line)
+    ;   true
+    ),
     bb_put(env, Env),
     bb_put(env_history, [0-Env]),
     bb_put(wrist_target, Wrist),
@@ -121,7 +147,31 @@ episode(Setup, Outcome) :-
     bb_put(cycle, 0),
     simulate,                                   % what the hand feels at the start
     run(MaxCycles, Outcome),
+    end_progress,
     bb_put(outcome, Outcome).
+
+%   progress_line(+Cycle, +MaxCycles): the `progress-true` run's line on
+%   standard error, once the run has taken 5 seconds, kept
+%   on one line by a carriage return; end_progress/0 ends it.
+
+progress_line(Cycle, MaxCycles) :-
+    nb_getval(eos_progress, Start-_),
+    get_time(Now),
+    Elapsed is Now - Start,
+    (   Elapsed >= 5
+    ->  Percent is 100 * Cycle / MaxCycles,
+        format(user_error, "\reos: cycle ~D of ~D (~1f%), ~0f s", [Cycle, MaxCycles, Percent, Elapsed]),
+        flush_output(user_error),
+        nb_setval(eos_progress, Start-true)
+    ;   true
+    ).
+
+end_progress :-
+    (   nb_current(eos_progress, _-true)
+    ->  format(user_error, "~n", []),
+        nb_setval(eos_progress, 0-false)
+    ;   true
+    ).
 
 setup_value(Key, Setup, Value) :-
     (   memberchk(Key-Value0, Setup)
@@ -137,10 +187,10 @@ setup_value(Key, Setup, Value) :-
 
 result_json(Json) :-
     bb_get(outcome, Outcome),
-    trace_entries(Entries),
-    stage_cycles(Entries, Info, Grasp),
+    stage_count(info, Info),
+    stage_count(grasp, Grasp),
     Total is Info + Grasp,
-    executions(Entries, Executions),
+    executions(Executions),
     final_state(Final),
     bb_get(est_shape, Shapes),
     maplist(shape_json, Shapes, ShapesJson),
@@ -153,15 +203,11 @@ result_json(Json) :-
               config: Config },
     with_output_to(string(Json), json_write_dict(current_output, Dict, [width(0)])).
 
-stage_cycles(Entries, Info, Grasp) :-
-    aggregate_all(count, member(trace(_, info, _, _, _), Entries), Info),
-    aggregate_all(count, member(trace(_, grasp, _, _, _), Entries), Grasp).
-
-executions(Entries, Dict) :-
+executions(Dict) :-
     param(agents, Agents),
     findall(Agent-N,
             ( member(Agent, Agents),
-              aggregate_all(count, member(trace(_, _, Agent, _, _), Entries), N)
+              executed_count(Agent, N)
             ),
             Pairs),
     dict_pairs(Dict, _, Pairs).
@@ -251,6 +297,16 @@ snap(Label, Snapshot, Value) :-
     ->  Value = Value0
     ;   Value = null
     ).
+
+%   trace_line(+Stream, +Entry): the `file(Path)` trace, one entry as one
+%   JSON line; its `objects` are the environment as it is at the end of the
+%   entry's cycle, as objects_at/3 finds it in the history afterwards.
+
+trace_line(Stream, Entry) :-
+    bb_get(env, Objects),
+    entry_json([0-Objects], Entry, Dict),
+    json_write_dict(Stream, Dict, [width(0)]),
+    nl(Stream).
 
 objects_at(History, Cycle, Objects) :-
     foldl(latest(Cycle), History, [], Objects).

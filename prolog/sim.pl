@@ -11,9 +11,10 @@ The simulation modules of Listings 19 and 20 run at the end of every cycle
 state, `env`, and write what the hand perceives of it: joint and fingertip
 coordinates, the contacts of each link, the joint locks, the fingertip
 status and the wrist contact.  The geometry of a finger is one foreign call,
-`foreign:finger_state/7`, made only for a finger whose inputs (wrist,
-angles, objects, stage) changed since the last cycle; the wrist contact
-likewise (`foreign:wrist_touching/4`).  The results are pure functions of
+`foreign:finger_cycle/15` (finger_state/7 on scalars, eos_bridge/lean.py),
+made only for a finger whose inputs (wrist, angles, objects, stage) changed
+since the last cycle; the wrist contact likewise (`foreign:wrist_cycle/6`).
+The objects cross once, as an integer handle (`foreign:env_id/2`).  The results are pure functions of
 those inputs, so the IB is as if every module ran every cycle.
 
 Two simulated sensors serve the EP1 agents, which may not read `env`
@@ -50,21 +51,36 @@ simulate :-
     apply_env_mod,
     wrist_module(Wrist),
     bb_get(env, Objects),
+    env_id(Objects, EnvId),
     param(wrist_radius, WristRadius),
     param(max_overlap, MaxOverlap),
     bb_get(stage, Stage),
     lock_mode(Stage, Mode),
     (   Mode == grasp
-    ->  Grasp = true
-    ;   Grasp = false
+    ->  Grasp = 1
+    ;   Grasp = 0
     ),
-    (   unchanged(sim:wrist_seen, [Wrist, Objects])
+    (   unchanged(sim:wrist_seen, [Wrist, EnvId])
     ->  true
-    ;   foreign:wrist_touching(Wrist, WristRadius, Objects, WristContacts),
+    ;   Wrist = [Wx, Wy, Wz],
+        foreign:wrist_cycle(Wx, Wy, Wz, WristRadius, EnvId, WristContacts),
         wrist_contact_status(WristContacts)
     ),
-    forall(member(N, [1, 2, 3]),
-           finger_module(N, Wrist, Objects, Grasp, MaxOverlap, Mode)).
+    finger_module(1, Wrist, EnvId, Grasp, MaxOverlap, Mode),
+    finger_module(2, Wrist, EnvId, Grasp, MaxOverlap, Mode),
+    finger_module(3, Wrist, EnvId, Grasp, MaxOverlap, Mode).
+
+%   env_id(+Objects, -EnvId): the numeric core's handle on the parsed
+%   environment (foreign:env_id/2), asked again only when the objects
+%   changed, so that the per-cycle calls pass an integer, not the objects.
+
+env_id(Objects, EnvId) :-
+    (   bb_get(sim:env_id, Seen-EnvId0),
+        Seen == Objects
+    ->  EnvId = EnvId0
+    ;   foreign:env_id(Objects, EnvId),
+        bb_put(sim:env_id, Objects-EnvId)
+    ).
 
 %   unchanged(+SeenLabel, +Inputs): the simulation's inputs are those it
 %   last computed from, so what it wrote then still holds (its results are
@@ -105,14 +121,17 @@ wrist_contact_status(Wcontact) :-
 %   contact status and the fingertip status.  Computed again only when the
 %   finger's inputs changed (one finger moves in most cycles).
 
-finger_module(N, Wrist, Objects, Grasp, MaxOverlap, Mode) :-
+finger_module(N, Wrist, EnvId, Grasp, MaxOverlap, Mode) :-
     finger_label(N, angles, AnglesLabel),
     bb_get(AnglesLabel, Angles),
     seen_label(N, SeenLabel),
-    (   unchanged(SeenLabel, [Wrist, Angles, Objects, Mode])
+    (   unchanged(SeenLabel, [Wrist, Angles, EnvId, Mode])
     ->  true
-    ;   foreign:finger_state(N, Wrist, Angles, Objects, Grasp, MaxOverlap, State),
-        finger_status(N, State, Mode)
+    ;   Wrist = [Wx, Wy, Wz],
+        Angles = [T1, T2, T3],
+        foreign:finger_cycle(N, Wx, Wy, Wz, T1, T2, T3, EnvId, Grasp, MaxOverlap,
+                             Joints, Link1, Link2, Link3, Tip),
+        finger_status(N, [Joints, [Link1, Link2, Link3], Tip], Mode)
     ).
 
 seen_label(1, sim:f1_seen).

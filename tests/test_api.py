@@ -123,8 +123,9 @@ def test_the_setup_sent_to_prolog(fake):
     assert all(isinstance(p, Compound) and p.name == "-" and len(p.args) == 2 for p in setup)
     pairs = dict(p.args for p in setup)
     assert list(pairs) == ["env", "wrist", "angles", "finger", "contact", "weights", "seed",
-                           "max_cycles", "params"]
+                           "max_cycles", "params", "trace"]
     assert pairs["params"] == []  # no overrides
+    assert pairs["trace"] == "none"          # no trace asked for: no per-cycle snapshot
     assert pairs["env"] == [["sphere", [150.0, 0.0, -40.0, 30.0]]]
     assert pairs["wrist"] == [0.0, 0.0, 0.0]
     assert pairs["angles"] == [[0.0, 360.0, 360.0], [0.0, 360.0, 360.0], [0.0, 0.0, 0.0]]
@@ -132,7 +133,7 @@ def test_the_setup_sent_to_prolog(fake):
     assert pairs["contact"] == [120.0, 0.0, -40.0]
     assert pairs["weights"] == [0.2, 0.8]
     assert pairs["seed"] == 7 and pairs["max_cycles"] == 123
-    assert [c[1] for c in fake.calls[2:]] == ["result_json", "trace_json"]
+    assert [c[1] for c in fake.calls[2:]] == ["result_json"]
 
 
 def test_a_case_sends_both_objects(fake):
@@ -149,7 +150,7 @@ def test_a_case_sends_both_objects(fake):
 
 
 def test_episode_fields_and_to_json(fake):
-    ep = run_episode(position="3f", seed=4)
+    ep = run_episode(position="3f", seed=4, trace=True)
     doc = ep.to_json()
     assert tuple(doc) == JSON_KEYS
     assert doc["outcome"] == "tip_grasp" and doc["success"] is True
@@ -182,8 +183,14 @@ def test_success_is_a_tip_grasp_only(monkeypatch, outcome, success):
     assert ep.to_json()["success"] is success
 
 
-def test_write_trace_writes_one_line_per_cycle(fake, tmp_path):
+def test_no_trace_asked_for_none_kept(fake):
     ep = run_episode()
+    assert ep.trace == []
+    assert [c[1] for c in fake.calls[1:]] == ["episode", "result_json"]
+
+
+def test_write_trace_writes_one_line_per_cycle(fake, tmp_path):
+    ep = run_episode(trace=True)
     path = ep.write_trace(tmp_path / "trace.jsonl")
     lines = path.read_text().splitlines()
     assert len(lines) == len(ep.trace) == ep.cycles["total"]
@@ -191,7 +198,7 @@ def test_write_trace_writes_one_line_per_cycle(fake, tmp_path):
 
 
 def test_plot_writes_the_figures(fake, tmp_path):
-    ep = run_episode()
+    ep = run_episode(trace=True)
     paths = ep.plot(tmp_path / "figs")
     names = [p.name for p in paths]
     assert names[:3] == ["profile.png", "profile_info.png", "profile_grasp.png"]

@@ -19,7 +19,7 @@ from eos_bridge.plot import SHAPE_DESCRIPTION_AGENTS
 @pytest.fixture(scope="module")
 def baseline():
     """Sphere r 30, finger 3 at position 1, weights 0.30/0.70 (Section 5.1, lines 2714-2720)."""
-    return run_episode()
+    return run_episode(trace=True)
 
 
 def test_baseline_reaches_a_tip_grasp_near_the_thesis_counts(baseline):
@@ -70,7 +70,7 @@ def test_json_object_has_the_design_keys(baseline):
 
 
 def test_same_seed_same_trace(baseline):
-    again = run_episode()
+    again = run_episode(trace=True)
     assert again.trace == baseline.trace
 
 

@@ -8,7 +8,7 @@ from eos_bridge.foreign import Compound, PrologError, Var
 from eos_bridge.overrides import param_defaults, parse_param, validate_overrides
 from eos_bridge.scene import ArgumentError
 
-SHORT = dict(max_cycles=15)       # shape description (EP1) is cycles 1-11
+SHORT = dict(max_cycles=15, trace=True)       # shape description (EP1) is cycles 1-11
 
 
 def test_defaults_are_the_file():

@@ -40,6 +40,6 @@ def episode_hash(episode) -> str:
 @pytest.mark.parametrize("name", sorted(PINNED))
 def test_episode_is_pinned_by_hash(name):
     kwargs, expected = PINNED[name]
-    episode = run_episode(seed=0, **kwargs)
+    episode = run_episode(seed=0, trace=True, **kwargs)
     assert len(episode.trace) == episode.cycles["total"] > 0
     assert episode_hash(episode) == expected

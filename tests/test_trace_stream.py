@@ -1,0 +1,71 @@
+"""The trace on request (issue 10, issue 9 defect 6): none kept unless asked, streamed to a
+file as the cycles run, written atomically; the result needs no trace."""
+
+import pytest
+
+from eos_bridge import run_episode
+from eos_bridge.api import read_trace
+from eos_bridge.foreign import Var
+
+SHORT = dict(max_cycles=60)
+
+
+@pytest.fixture(scope="module")
+def kept():
+    return run_episode(trace=True, **SHORT)
+
+
+def test_no_trace_keeps_no_snapshot_and_the_same_result(eng, kept):
+    bare = run_episode(**SHORT)
+    assert bare.trace == []
+    (entries,) = eng.once("controller", "trace_entries", Var())
+    assert entries == []                       # nothing kept on the Prolog side either
+    doc, want = bare.to_json(), kept.to_json()
+    doc.pop("wall_s"), want.pop("wall_s")
+    assert doc == want
+
+
+def test_counts_agree_with_the_trace(kept):
+    stages = [e["stage"] for e in kept.trace]
+    assert kept.cycles["info"] == stages.count("info")
+    assert kept.cycles["grasp"] == stages.count("grasp")
+    for agent, n in kept.executions.items():
+        assert n == sum(e["agent"] == agent for e in kept.trace)
+
+
+def test_streamed_file_holds_the_trace(tmp_path, kept):
+    path = tmp_path / "t.jsonl"
+    ep = run_episode(trace_file=path, **SHORT)
+    assert ep.trace == []
+    assert read_trace(path) == kept.trace
+    assert [p.name for p in tmp_path.iterdir()] == ["t.jsonl"]   # no temporary left
+    both = run_episode(trace_file=path, trace=True, **SHORT)
+    assert both.trace == kept.trace
+
+
+def test_a_failed_run_leaves_the_old_file(tmp_path, monkeypatch):
+    from eos_bridge import api
+
+    path = tmp_path / "t.jsonl"
+    path.write_text("old\n")
+    real_run = api._run
+
+    def run_then_fail(eng, setup):
+        real_run(eng, setup)                   # the temporary file is written ...
+        raise KeyboardInterrupt                # ... and the run is interrupted
+
+    monkeypatch.setattr(api, "_run", run_then_fail)
+    with pytest.raises(KeyboardInterrupt):
+        run_episode(trace_file=path, **SHORT)
+    assert path.read_text() == "old\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["t.jsonl"]
+
+
+def test_cli_trace_streams_and_plot_still_gets_the_trace(tmp_path, kept):
+    from eos_bridge.cli import main
+
+    path = tmp_path / "t.jsonl"
+    assert main(["run", "--max-cycles", "60", "--json", "--trace", str(path),
+                 "--plot", str(tmp_path / "figs")]) == 0
+    assert read_trace(path) == kept.trace
+    assert (tmp_path / "figs" / "profile.png").is_file()
