@@ -398,6 +398,13 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     from .overrides import validate_overrides
 
     run_params["overrides"] = validate_overrides(params)
+    return run_scene(scene, run_params, trace=trace, trace_file=trace_file)
+
+
+def run_scene(scene: Scene, run_params: dict, *, trace=False, trace_file=None) -> Episode:
+    """:func:`run_episode` on a built scene and validated parameters (see it)."""
+    from .foreign import Var
+
     progress = _on_terminal()
     eng = _engine()
     if trace_file is not None:

@@ -128,8 +128,7 @@ too_big :-
 shape_verified :-
     bb_get(shape_verify, true),
     bb_get(foreign_pts, []),
-    bb_get(pshape, Pshape),
-    length(Pshape, N),
+    bb_length(pshape, N),
     (   bb_get(post_shape:read, N)
     ->  true
     ;   N =:= 0

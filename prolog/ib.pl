@@ -2,6 +2,9 @@
           [ bb_put/2,                   % +Label, +Value
             bb_get/2,                   % +Label, -Value
             bb_del/1,                   % +Label
+            bb_append/2,                % +Label, +Items
+            bb_length/2,                % +Label, -Length
+            bb_items/3,                 % +Label, +Skip, -Items
             ib_reset/0,
             ib_labels/1                 % -Labels
           ]).
@@ -31,10 +34,23 @@ A call from the top level (module `user`) is not a simulation module either.
 */
 
 :- dynamic value/3.                     % value(Owner, Name, Value)
+:- dynamic item/4.                      % item(Index, Name, Owner, Item)
 
 :- multifile
     actual_label/1,
-    actual_reader/1.
+    actual_reader/1,
+    sequence_label/1.
+
+%!  sequence_label(?Label) is nondet.
+%
+%   Label's value is a list that grows at its end: Listing 21's `pshape`,
+%   to which ep1 appends its readings every time it acts.  Its value is
+%   stored one indexed clause per element, so that bb_append/2 costs the
+%   items appended, not the list (re-storing the whole list each time made
+%   a long run quadratic); bb_get/2 and bb_put/2 see one list as for any
+%   other label, and bb_length/2 and bb_items/3 read it without copying.
+
+sequence_label(pshape).
 
 %!  actual_label(?Label) is nondet.
 %
@@ -59,7 +75,10 @@ actual_reader(ib).
 :- module_transparent
     bb_put/2,
     bb_get/2,
-    bb_del/1.
+    bb_del/1,
+    bb_append/2,
+    bb_length/2,
+    bb_items/3.
 
 %!  bb_put(+Label, +Value) is det.
 %
@@ -95,12 +114,56 @@ bb_del(Label) :-
     context_module(Caller),
     del_value(Caller, Label).
 
+%!  bb_append(+Label, +Items) is det.
+%
+%   Append the list Items to the list value of Label, as
+%
+%       bb_get(Label, List0), append(List0, Items, List), bb_put(Label, List)
+%
+%   would (Listing 21's update of `pshape`), a Label without a value
+%   counting as [].  For a sequence_label/1 it costs the length of Items.
+%
+%   @error type_error(list, Value) if Label's value is not a list.
+
+bb_append(Label, Items) :-
+    context_module(Caller),
+    append_value(Caller, Label, Items).
+
+%!  bb_length(+Label, -Length) is semidet.
+%
+%   Length is the length of Label's list value (bb_get/2 and length/2,
+%   without the copy for a sequence_label/1).  Fails if Label has no value.
+
+bb_length(Label, Length) :-
+    context_module(Caller),
+    length_value(Caller, Label, Length).
+
+%!  bb_items(+Label, +Skip, -Items) is semidet.
+%
+%   Items is Label's list value less its first Skip elements (bb_get/2
+%   and append/3; for a sequence_label/1 it costs the length of Items).
+%   Fails if Label has no value or fewer than Skip elements.
+
+bb_items(Label, Skip, Items) :-
+    context_module(Caller),
+    items_value(Caller, Label, Skip, Items).
+
 %   The bodies of bb_put/2, bb_get/2 and bb_del/1.  These are not
 %   module-transparent, so that value/3 is always this module's.
 
 put_value(Caller, Label, Value) :-
     label_key(Label, Owner, Name),
     check_access(modify, Label, Caller),
+    (   sequence_label(Label)
+    ->  must_be(list, Value),
+        retractall(value(Owner, Name, _)),
+        retractall(item(_, Name, Owner, _)),
+        assertz(value(Owner, Name, '$sequence'(0))),
+        add_items(Value, Owner, Name)
+    ;   put(Owner, Name, Value)
+    ).
+
+put(Owner, Name, Value) :-
     (   value(Owner, Name, Old),
         Old == Value
     ->  true                                    % the one clause holds it already
@@ -111,21 +174,91 @@ put_value(Caller, Label, Value) :-
 get_value(Caller, Label, Value) :-
     label_key(Label, Owner, Name),
     check_access(access, Label, Caller),
+    get(Owner, Name, Value).
+
+get(Owner, Name, Value) :-
     value(Owner, Name, Value0),
     !,
-    Value = Value0.
+    (   Value0 = '$sequence'(Length)
+    ->  sequence_items(Owner, Name, 0, Length, Value)
+    ;   Value = Value0
+    ).
 
 del_value(Caller, Label) :-
     label_key(Label, Owner, Name),
     check_access(modify, Label, Caller),
-    retractall(value(Owner, Name, _)).
+    retractall(value(Owner, Name, _)),
+    retractall(item(_, Name, Owner, _)).
+
+append_value(Caller, Label, Items) :-
+    label_key(Label, Owner, Name),
+    check_access(modify, Label, Caller),
+    must_be(list, Items),
+    (   value(Owner, Name, '$sequence'(_))
+    ->  add_items(Items, Owner, Name)
+    ;   sequence_label(Label)
+    ->  put_value(Caller, Label, Items)
+    ;   (   get(Owner, Name, List0)
+        ->  must_be(list, List0)
+        ;   List0 = []
+        ),
+        append(List0, Items, List),
+        put(Owner, Name, List)
+    ).
+
+length_value(Caller, Label, Length) :-
+    label_key(Label, Owner, Name),
+    check_access(access, Label, Caller),
+    value(Owner, Name, Value),
+    !,
+    (   Value = '$sequence'(Length0)
+    ->  Length = Length0
+    ;   length(Value, Length)
+    ).
+
+items_value(Caller, Label, Skip, Items) :-
+    label_key(Label, Owner, Name),
+    check_access(access, Label, Caller),
+    must_be(nonneg, Skip),
+    value(Owner, Name, Value),
+    !,
+    (   Value = '$sequence'(Length)
+    ->  Skip =< Length,
+        sequence_items(Owner, Name, Skip, Length, Items)
+    ;   length(Skip0, Skip),
+        append(Skip0, Items, Value)
+    ).
+
+%   add_items(+Items, +Owner, +Name): item/4 clauses after the last.
+
+add_items(Items, Owner, Name) :-
+    retract(value(Owner, Name, '$sequence'(Length0))),
+    foldl(add_item(Owner, Name), Items, Length0, Length),
+    assertz(value(Owner, Name, '$sequence'(Length))).
+
+add_item(Owner, Name, Item, Index0, Index) :-
+    Index is Index0 + 1,
+    assertz(item(Index, Name, Owner, Item)).
+
+%   sequence_items(+Owner, +Name, +Skip, +Length, -Items): items Skip+1..Length.
+
+sequence_items(Owner, Name, Skip, Length, Items) :-
+    (   Skip >= Length
+    ->  Items = []
+    ;   Index is Skip + 1,
+        item(Index, Name, Owner, Item),
+        !,
+        Items = [Item|Rest],
+        sequence_items(Owner, Name, Index, Length, Rest)
+    ).
 
 %!  ib_reset is det.
 %
 %   Empty the IB: the start of a new run.
 
 ib_reset :-
-    retractall(value(_, _, _)).
+    retractall(value(_, _, _)),
+    retractall(item(_, _, _, _)).
 
 %!  ib_labels(-Labels) is det.
 %

@@ -23,6 +23,11 @@ letter of the class the reading suggests (a check for the reader only; the
 shape is deduced by post_shape), OutputData the reading
 `[Ku, Kv, Normal, U, V]` of the simulated sensor sim:ep1_measure/3.
 
+The listing's `bb_get(pshape, Plist), append(Plist, Pshape_list, New_plist),
+bb_put(pshape, New_plist)` is bb_append/2 here, the same update stored one
+clause per entry (ib:sequence_label/1), so that an append costs the new
+entries, not the whole list (with weights 1,0 ep1 acts every cycle).
+
 ep1 acts in the shape description period and, after ep3 has verified the
 shape, on the foreign points.
 */
@@ -54,9 +59,7 @@ ep1:body :-
         bb_put(foreign_pts, [])
     ),
     ep1_agent:do_ep1(Contacts, [], PshapeList),
-    bb_get(pshape, Plist),
-    append(Plist, PshapeList, NewPlist),
-    bb_put(pshape, NewPlist),
+    bb_append(pshape, PshapeList),      % bb_get, append/3, bb_put in O(1)
     bb_put(post_shape:opportunistic, 1.0),
     bb_get(ep1:opportunistic, Ep1RateO),
     param(ep1_decay, Decay),

@@ -39,16 +39,14 @@ post_shape:rating(Rating) :-
     agent_rating(post_shape, Rating).
 
 post_shape:body :-
-    bb_get(pshape, EP1data),
+    bb_length(pshape, Length),                  % EP1data: its length and
     (   bb_get(post_shape:read, Read)
     ->  true
     ;   Read = 0
     ),
-    length(EP1data, Length),
     (   Length =< Read                          % no new EP1 data
     ->  true
-    ;   length(Old, Read),
-        append(Old, New, EP1data),
+    ;   bb_items(pshape, Read, New),            % the entries after the Read first
         bb_get(est_shape, EstimatedShapes),
         foldl(post_shape_agent:translate, New, EstimatedShapes, NewEstimated),
         bb_put(est_shape, NewEstimated),

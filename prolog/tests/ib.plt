@@ -91,4 +91,61 @@ test(agent_reads_perceived_state, S == info) :-
     spy_agent:stage(S),
     abolish(spy_agent:stage/1).
 
+% Sequence labels (pshape): bb_append/2 is Listing 21's bb_get, append/3,
+% bb_put, stored one clause per entry.
+
+test(append_is_get_append_put, L == [a, b, c, d]) :-
+    bb_put(pshape, [a]),
+    bb_append(pshape, [b, c]),
+    bb_append(pshape, []),
+    bb_append(pshape, [d]),
+    bb_get(pshape, L).
+
+test(append_to_no_value, [setup(ib_reset), L-N == [x]-1]) :-
+    bb_append(pshape, [x]),
+    bb_get(pshape, L),
+    bb_length(pshape, N).
+
+test(sequence_length_and_items, [setup(ib_reset), N-Items-Labels == 5-[d, e]-[pshape]]) :-
+    bb_put(pshape, [a, b, c]),
+    bb_append(pshape, [d, e]),
+    bb_length(pshape, N),
+    bb_items(pshape, 3, Items),
+    ib_labels(Labels).
+
+test(sequence_put_replaces, L-N == [z]-1) :-
+    bb_put(pshape, [a, b, c]),
+    bb_put(pshape, [z]),
+    bb_get(pshape, L),
+    bb_length(pshape, N).
+
+test(too_few_items, [fail]) :-
+    bb_put(pshape, [a]),
+    bb_items(pshape, 2, _).
+
+test(append_to_an_ordinary_label, L-N-Rest == [1, 2, 3]-3-[3]) :-
+    bb_put(readings, [1]),
+    bb_append(readings, [2, 3]),
+    bb_get(readings, L),
+    bb_length(readings, N),
+    bb_items(readings, 2, Rest).
+
+test(sequence_del, [fail]) :-
+    bb_put(pshape, [a, b]),
+    bb_del(pshape),
+    bb_get(pshape, _).
+
+test(sequence_not_a_list, [error(type_error(list, nope))]) :-
+    bb_put(pshape, nope).
+
+test(sequence_append_cost_is_flat) :-
+    bb_put(pshape, []),
+    numlist(1, 2000, Ns),
+    forall(member(N, Ns), bb_append(pshape, [[s, N]])),
+    statistics(inferences, I0),
+    bb_append(pshape, [[s, last]]),
+    statistics(inferences, I1),
+    I1 - I0 < 60,                       % the same few inferences as the first append
+    bb_length(pshape, 2001).
+
 :- end_tests(ib).
