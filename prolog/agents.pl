@@ -43,11 +43,16 @@ slots in as a new file without a change here.
 
 agent_rating(Agent, Rating) :-
     must_be(atom, Agent),
-    ib_value(weight, [DefaultWeight, OpportunisticWeight]),
-    ib_value(Agent:default, DefaultSubRating),
-    ib_value(Agent:opportunistic, OpportunisticSubRating),
-    Rating is DefaultSubRating * DefaultWeight
-            + OpportunisticSubRating * OpportunisticWeight.
+    (   bb_get(weight, [DefaultWeight, OpportunisticWeight]),
+        bb_get(Agent:default, DefaultSubRating),
+        bb_get(Agent:opportunistic, OpportunisticSubRating)
+    ->  Rating is DefaultSubRating * DefaultWeight
+                + OpportunisticSubRating * OpportunisticWeight
+    ;   ib_value(weight, [_, _]),               % a missing value is an error
+        ib_value(Agent:default, _),
+        ib_value(Agent:opportunistic, _),
+        fail
+    ).
 
 ib_value(Label, Value) :-
     (   bb_get(Label, Value0)

@@ -241,22 +241,32 @@ prune_agents(Agents, AgentsPre) :-
 %   Rating is `[[Agent, Rate], ...]` in the order of AgentsPre, each Rate
 %   from the agent's own rating/1.
 
-rate_agents(AgentsPre, Rating) :-
-    findall([Agent, Rate],
-            ( member(Agent, AgentsPre),
-              Agent:rating(Rate)
-            ),
-            Rating).
+rate_agents([], []).
+rate_agents([Agent|Agents], Rating) :-
+    (   Agent:rating(Rate)
+    ->  Rating = [[Agent, Rate]|Rating1]
+    ;   Rating = Rating1
+    ),
+    rate_agents(Agents, Rating1).
 
 %!  choose_agent(+Rating, -ExecuteAgent) is semidet.
 %
 %   ExecuteAgent is the highest rated agent of Rating, the first in list
 %   order on a tie (Listing 13).  Fails on an empty list.
 
-choose_agent(Rating, ExecuteAgent) :-
-    findall(Rate, member([_Agent, Rate], Rating), RateSet),
-    max_list(RateSet, MaxRate),
-    once(member([ExecuteAgent, MaxRate], Rating)).
+choose_agent([[Agent, Rate]|Rating], ExecuteAgent) :-
+    highest(Rating, Agent, Rate, ExecuteAgent).
+
+%   highest(+Rating, +Best0, +Rate0, -Best): one pass; a later agent wins
+%   only with a strictly higher rate, so the first of a tie stays (as
+%   max_list/2 and the first member/2 of that rate would choose).
+
+highest([], Best, _, Best).
+highest([[Agent, Rate]|Rating], Best0, Rate0, Best) :-
+    (   Rate > Rate0
+    ->  highest(Rating, Agent, Rate, Best)
+    ;   highest(Rating, Best0, Rate0, Best)
+    ).
 
 simulate :-
     (   bb_get(simulation, Goals)
@@ -307,21 +317,34 @@ snapshot([Label|Labels], [[Label, Value]|Pairs]) :-
     ),
     snapshot(Labels, Pairs).
 
-%   count(+Kind, +Name): one more for Name (a stage or an agent), in a flag
-%   of its own; counted/1 remembers the flags to reset.
+%   count(+Kind, +Name): one more for Name (a stage or an agent), in a
+%   global variable of its own, its key made once (count_key/3);
+%   counted/1 remembers the variables to reset.
 
 count(Kind, Name) :-
     count_key(Kind, Name, Key),
-    flag(Key, N, N + 1),
-    (   N =:= 0
-    ->  assertz(counted(Key))
-    ;   true
+    (   nb_current(Key, N0)
+    ->  N is N0 + 1
+    ;   N = 1,
+        assertz(counted(Key))
+    ),
+    nb_setval(Key, N).
+
+:- dynamic known_key/3.
+
+count_key(Kind, Name, Key) :-
+    (   known_key(Kind, Name, Key0)
+    ->  Key = Key0
+    ;   atomic_list_concat(['$eos_', Kind, '_', Name], Key),
+        assertz(known_key(Kind, Name, Key))
     ).
 
-count_key(stage, Name, Key) :-
-    atom_concat('$eos_stage_', Name, Key).
-count_key(executed, Name, Key) :-
-    atom_concat('$eos_executed_', Name, Key).
+count_value(Kind, Name, N) :-
+    count_key(Kind, Name, Key),
+    (   nb_current(Key, N0)
+    ->  N = N0
+    ;   N = 0
+    ).
 
 %!  stage_count(+Stage, -Cycles) is det.
 %
@@ -329,8 +352,7 @@ count_key(executed, Name, Key) :-
 %   start of each cycle).
 
 stage_count(Stage, Cycles) :-
-    count_key(stage, Stage, Key),
-    flag(Key, Cycles, Cycles).
+    count_value(stage, Stage, Cycles).
 
 %!  executed_count(+Agent, -Executions) is det.
 %
@@ -338,8 +360,7 @@ stage_count(Stage, Cycles) :-
 %   cycles in which no agent passed its pre-condition).
 
 executed_count(Agent, Executions) :-
-    count_key(executed, Agent, Key),
-    flag(Key, Executions, Executions).
+    count_value(executed, Agent, Executions).
 
 %!  set_trace_mode(+Mode) is det.
 %
@@ -377,4 +398,4 @@ trace_reset :-
     retractall(trace_mode(_)),
     retractall(progress_hook(_)),
     forall(retract(counted(Key)),
-           flag(Key, _, 0)).
+           nb_delete(Key)).

@@ -31,6 +31,17 @@ The check uses the calling context module: bb_put/2, bb_get/2 and bb_del/1
 are module-transparent shells, so a call from a clause of module `finger1` is
 checked as `finger1`; their bodies are ordinary predicates of this module.
 A call from the top level (module `user`) is not a simulation module either.
+
+**Labels resolved when a clause is compiled.**  Most calls name their label
+in the source (`bb_get(stage, S)`, `bb_put(ep1:opportunistic, R)`).  For
+those, goal expansion does the label's parsing and the access check once,
+when the clause is compiled, and the call becomes a direct lookup of the
+label's clause (fast_get/3, fast_put/3): the same IB, the same answers, at a
+fraction of the cost per cycle.  A call whose access the check refuses is
+left as it is, so that it raises its permission_error when it runs; a label
+computed at run time takes the general path.  (An actual_label/1 or
+actual_reader/1 clause added after a clause was compiled does not change
+that clause.)
 */
 
 :- dynamic value/3.                     % value(Owner, Name, Value)
@@ -250,6 +261,89 @@ sequence_items(Owner, Name, Skip, Length, Items) :-
         !,
         Items = [Item|Rest],
         sequence_items(Owner, Name, Index, Length, Rest)
+    ).
+
+%   Goal expansion: bb_get/2 and bb_put/2 on a label known when the clause
+%   is compiled, in a module that imports them from here, become
+%   fast_get/3 and fast_put/3 once the label's key is found and its access
+%   allowed (see the module's documentation).
+
+:- multifile system:goal_expansion/2.
+:- dynamic system:goal_expansion/2.
+
+system:goal_expansion(bb_get(Label, Value), ib:fast_get(Owner, Name, Value)) :-
+    compiled_label(bb_get, access, Label, Owner, Name).
+system:goal_expansion(bb_put(Label, Value), ib:fast_put(Owner, Name, Value)) :-
+    compiled_label(bb_put, modify, Label, Owner, Name).
+system:goal_expansion(bb_get(Owner:Name, Value), ib:owner_get(Owner, Name, Value, Module)) :-
+    compiled_owner_label(bb_get, Owner, Name, Module).
+system:goal_expansion(bb_put(Owner:Name, Value), ib:owner_put(Owner, Name, Value, Module)) :-
+    compiled_owner_label(bb_put, Owner, Name, Module).
+
+%   Agent:Name with the agent known only at run time (agents.pl's shared
+%   rating): the label's name is checked when the clause is compiled, the
+%   owner and the access when it runs.
+
+compiled_owner_label(Predicate, Owner, Name, Module) :-
+    var(Owner),
+    atom(Name),
+    prolog_load_context(module, Module),
+    Module \== ib,
+    Head =.. [Predicate, _, _],
+    predicate_property(Module:Head, imported_from(ib)),
+    \+ sequence_label(_:Name).
+
+compiled_label(Predicate, Action, Label, Owner, Name) :-
+    ground(Label),
+    prolog_load_context(module, Module),
+    Module \== ib,
+    Head =.. [Predicate, _, _],
+    predicate_property(Module:Head, imported_from(ib)),
+    catch(label_key(Label, Owner, Name), _, fail),
+    \+ sequence_label(Label),
+    catch(check_access(Action, Label, Module), _, fail).
+
+%!  fast_get(+Owner, +Name, -Value) is semidet.
+%!  fast_put(+Owner, +Name, +Value) is det.
+%
+%   bb_get/2 and bb_put/2 of the label with key Owner, Name, its access
+%   checked already (by goal expansion, when the calling clause was
+%   compiled).
+
+fast_get(Owner, Name, Value) :-
+    value(Owner, Name, Value0),
+    !,
+    Value = Value0.
+
+fast_put(Owner, Name, Value) :-
+    put(Owner, Name, Value).
+
+%!  owner_get(+Owner, +Name, -Value, +Caller) is semidet.
+%!  owner_put(+Owner, +Name, +Value, +Caller) is det.
+%
+%   bb_get/2 and bb_put/2 of the label Owner:Name called from module
+%   Caller, Name checked already (by goal expansion).
+
+owner_get(Owner, Name, Value, Caller) :-
+    owner_key(Owner, Name, access, Caller),
+    value(Owner, Name, Value0),
+    !,
+    Value = Value0.
+
+owner_put(Owner, Name, Value, Caller) :-
+    owner_key(Owner, Name, modify, Caller),
+    put(Owner, Name, Value).
+
+owner_key(Owner, Name, Action, Caller) :-
+    (   atom(Owner)
+    ->  true
+    ;   var(Owner)
+    ->  instantiation_error(Owner)
+    ;   type_error(ib_label, Owner:Name)
+    ),
+    (   actual_label(Owner:Name)
+    ->  check_access(Action, Owner:Name, Caller)
+    ;   true
     ).
 
 %!  ib_reset is det.
