@@ -79,6 +79,10 @@ def _finger_state(finger, wrist, angles, env, grasp, max_overlap):
                                       max_overlap=max_overlap))
 
 
+def _grasp_triangle(p1, p2, p3):
+    return sim.grasp_triangle(p1, p2, p3).tolist()
+
+
 def _ep1_reading(point, env, seed, roll, noise):
     return sim.ep1_reading(point, env, seed, rolls=roll, noise=noise)
 
@@ -91,12 +95,12 @@ PREDICATES = (
     ("wrist_contact", _wrist_contact, ("floats", "float", "term"), (), True),
     ("ep1_probe", _ep1_probe, ("floats", "term", "int", "float", "float"), ("Ku", "Kv"), False),
     ("classify_curvature", _classify_curvature, ("float", "float", "float", "float"), ("Class",), False),
-    ("grasp_triangle", sim.grasp_triangle, ("floats", "floats", "floats"), ("Angles",), False),
+    ("grasp_triangle", _grasp_triangle, ("floats", "floats", "floats"), ("Angles",), False),
     ("active_closure", _active_closure, ("term", "floats", "float", "float", "term"), ("Closure",), False),
     ("finger_state", _finger_state, ("int", "floats", "floats", "data", "term", "float"), ("State",), False),
     ("wrist_touching", sim.wrist_touching, ("floats", "float", "data"), ("Contacts",), False),
-    ("ep1_reading", _ep1_reading, ("floats", "term", "int", "float", "float"), ("Reading",), False),
-    ("next_contact", sim.next_contact, ("floats", "term", "floats", "float"), ("Point",), True),
+    ("ep1_reading", _ep1_reading, ("floats", "data", "int", "float", "float"), ("Reading",), False),
+    ("next_contact", sim.next_contact, ("floats", "data", "floats", "float"), ("Point",), True),
 )
 
 _DONE: list[bool] = []

@@ -256,6 +256,90 @@ def _cylinder_axis(obj, params: np.ndarray, name: str) -> int:
 
 
 # ---------------------------------------------------------------------------
+# Scalar kernels: the arithmetic of small vectors, written once
+# ---------------------------------------------------------------------------
+#
+# Every formula below works on plain floats (3-vectors as tuples), the per-cycle
+# path and the public functions alike: numpy's per-call overhead on arrays of 3 is
+# what made a rare call cost a millisecond.  Where the numpy code this replaced
+# rounded in a particular order (its BLAS dot and matrix-vector products use fused
+# multiply-adds, einsum pairs the first and last terms), the kernel rounds in the
+# same order, so that the results -- and every episode -- are the same to the bit
+# (tests/test_trace_hash.py).
+
+
+def _fma(x: float, y: float, z: float) -> float:
+    """x * y + z rounded once (a fused multiply-add), exactly, by integer arithmetic."""
+    nx, dx = x.as_integer_ratio()
+    ny, dy = y.as_integer_ratio()
+    nz, dz = z.as_integer_ratio()
+    return (nx * ny * dz + nz * dx * dy) / (dx * dy * dz)
+
+
+def _norm(v) -> float:
+    """|v| as ``numpy.linalg.norm`` of a (3,) vector rounds it (its BLAS dot)."""
+    a, b, c = v
+    if a == 0.0 and b == 0.0 and c == 0.0:
+        return 0.0
+    return math.sqrt(_fma(c, c, _fma(b, b, a * a)))
+
+
+def _norm_rows(v) -> float:
+    """|v| as ``numpy.linalg.norm(..., axis=-1)`` rounds a row (a plain sum)."""
+    a, b, c = v
+    return math.sqrt((a * a + b * b) + c * c)
+
+
+def _dot(u, v) -> float:
+    """u . v as numpy's BLAS dot of two (3,) vectors rounds it."""
+    return _fma(u[2], v[2], _fma(u[1], v[1], u[0] * v[0]))
+
+
+def _dot_rows(u, v) -> float:
+    """u . v as ``einsum("ij,ij->i")`` rounds a row."""
+    return (u[0] * v[0] + u[2] * v[2]) + u[1] * v[1]
+
+
+def _dot_gemv(u, v) -> float:
+    """One entry of a (3, 3) @ (3,) product as numpy's BLAS rounds it."""
+    return _fma(u[2], v[2], _fma(u[0], v[0], u[1] * v[1]))
+
+
+def _sub(u, v) -> tuple:
+    return (u[0] - v[0], u[1] - v[1], u[2] - v[2])
+
+
+def _cross(u, v) -> tuple:
+    return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+
+
+def _scale(u, k: float) -> tuple:
+    return (u[0] / k, u[1] / k, u[2] / k)
+
+
+def _radial3(axis: int, v) -> tuple:
+    """``v`` with the cylinder-axis component zeroed (``axis`` < 0: a sphere, as is)."""
+    if axis < 0:
+        return tuple(v)
+    out = list(v)
+    out[axis] = 0.0
+    return tuple(out)
+
+
+def _vector(value, name: str) -> tuple:
+    """``value`` as 3 finite floats or a ``ValueError`` naming it (the public check)."""
+    try:
+        out = tuple(float(v) for v in value)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be numeric, got {value!r}") from exc
+    if len(out) != 3:
+        raise ValueError(f"{name} must have shape (3,), got ({len(out)},)")
+    if not all(math.isfinite(v) for v in out):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return out
+
+
+# ---------------------------------------------------------------------------
 # Kinematics (Appendix I)
 # ---------------------------------------------------------------------------
 
@@ -479,16 +563,8 @@ def surface_distance(point, obj) -> float:
         Max`` (8), the only surface the thesis models: ``rho - R`` within the
         axial range, ``sqrt((rho - R)^2 + excess^2)`` beyond it.
     """
-    s = _parse_object(obj)
-    p = _array(point, "point", (3,))
-    rho = float(np.linalg.norm(_radial(s, p - s.centre)))
-    if s.axis < 0:
-        return rho - s.radius
-    z = p[s.axis]
-    excess = max(s.lo - z, 0.0, z - s.hi)
-    if excess == 0.0:
-        return rho - s.radius
-    return math.hypot(rho - s.radius, excess)
+    s = _plain_object(obj)
+    return _surface_distance_plain(s, _vector(point, "point"))
 
 
 def surface_normal(point, obj) -> np.ndarray:
@@ -511,13 +587,17 @@ def surface_normal(point, obj) -> np.ndarray:
     ValueError
         If ``point`` is the sphere's centre or on the cylinder's axis.
     """
-    s = _parse_object(obj)
-    p = _array(point, "point", (3,))
-    r = _radial(s, p - s.centre)
-    norm = float(np.linalg.norm(r))
+    s = _plain_object(obj)
+    p = _vector(point, "point")
+    return np.array(_surface_normal_plain(s, p))
+
+
+def _surface_normal_plain(s, p) -> tuple:
+    r = _radial3(s.axis, (p[0] - s.cx, p[1] - s.cy, p[2] - s.cz))
+    norm = _norm(r)
     if norm <= 1e-12 * max(1.0, s.radius):
-        raise ValueError(f"point {p.tolist()} is at the centre/axis of obj: no normal")
-    return r / norm
+        raise ValueError(f"point {list(p)} is at the centre/axis of obj: no normal")
+    return _scale(r, norm)
 
 
 def _segment_kernel(p1: np.ndarray, p2: np.ndarray, s: _Shape) -> np.ndarray:
@@ -727,23 +807,26 @@ def wrist_contact(wrist, radius, obj, *, literal: bool = False) -> bool:
 # ---------------------------------------------------------------------------
 
 
-def _normal_curvature(s: _Shape, direction: np.ndarray) -> float:
+def _normal_curvature(s, direction) -> float:
     """Normal curvature of the object along a unit tangent (convex positive)."""
     if s.axis < 0:
         return 1.0 / s.radius
-    return (1.0 - direction[s.axis] ** 2) / s.radius
+    d = direction[s.axis]
+    return (1.0 - d * d) / s.radius
 
 
-def _tangent_frame(normal: np.ndarray) -> tuple:
+def _tangent_frame(normal) -> tuple:
     """EP1 roll directions: u = z x n (horizontal), or y if n is vertical; v = n x u."""
-    u = np.cross([0.0, 0.0, 1.0], normal)
-    norm = float(np.linalg.norm(u))
-    u = u / norm if norm > 1e-9 else np.array([0.0, 1.0, 0.0])
-    return u, np.cross(normal, u)
+    u = _cross((0.0, 0.0, 1.0), normal)
+    norm = _norm(u)
+    u = _scale(u, norm) if norm > 1e-9 else (0.0, 1.0, 0.0)
+    return u, _cross(normal, u)
 
 
 def _noise_pair(noise) -> tuple:
     """(sigma_s, sigma_theta) from a scalar or a pair, each finite and >= 0."""
+    if type(noise) is float and math.isfinite(noise) and noise >= 0:  # the per-call case
+        return noise, noise
     message = f"noise must be a number >= 0 or a pair (sigma_s, sigma_theta), got {noise!r}"
     if isinstance(noise, (bool, np.bool_)):
         raise ValueError(message)
@@ -815,29 +898,33 @@ def ep1_probe(point, obj, seed, *, rolls=EP1_ROLL_LENGTH, noise=EP1_NOISE,
     cylinder's rims are ignored (fidelity: assumed -- the thesis calls
     Charlebois's C routine, which is not available).
     """
-    s = _parse_object(obj)
-    p = _array(point, "point", (3,))
+    s = _plain_object(obj)
+    p = _vector(point, "point")
     if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed must be an integer >= 0, got {seed!r}")
     length = _scalar(rolls, "rolls", positive=True)
     sig_s, sig_t = _noise_pair(noise)
     rf = _scalar(probe_radius, "probe_radius", positive=True)
     tol = _scalar(tol, "tol", nonneg=True)
-    gap = surface_distance(p, obj)
+    return _ep1_probe_plain(s, p, int(seed), length, sig_s, sig_t, rf, tol, noise)
+
+
+def _ep1_probe_plain(s, p, seed: int, length: float, sig_s: float, sig_t: float, rf: float,
+                     tol: float, noise) -> tuple:
+    gap = _surface_distance_plain(s, p)
     if abs(gap) > tol:
-        raise ValueError(f"point {p.tolist()} is not on the surface of obj "
+        raise ValueError(f"point {list(p)} is not on the surface of obj "
                          f"(distance {gap:.3g} > tol {tol:g})")
-    u, v = _tangent_frame(surface_normal(p, obj))
-    k_true = np.array([_normal_curvature(s, u), _normal_curvature(s, v)])
-    theta = length * (k_true + 1.0 / rf)
-    draws = np.random.default_rng(int(seed)).standard_normal(4)
-    s_meas = length + sig_s * draws[[0, 2]]
-    theta_meas = theta + sig_t * draws[[1, 3]]
-    if np.any(s_meas <= 0.0):
+    u, v = _tangent_frame(_surface_normal_plain(s, p))
+    ku, kv = _normal_curvature(s, u), _normal_curvature(s, v)
+    draws = np.random.default_rng(seed).standard_normal(4).tolist()
+    s_u, s_v = length + sig_s * draws[0], length + sig_s * draws[2]
+    theta_u = length * (ku + 1.0 / rf) + sig_t * draws[1]
+    theta_v = length * (kv + 1.0 / rf) + sig_t * draws[3]
+    if s_u <= 0.0 or s_v <= 0.0:
         raise ValueError(f"noise {noise!r} is too large for rolls {length:g}: "
                          f"a measured arc length came out <= 0")
-    k = theta_meas / s_meas - 1.0 / rf
-    return float(k[0]), float(k[1])
+    return theta_u / s_u - 1.0 / rf, theta_v / s_v - 1.0 / rf
 
 
 def classify_curvature(ku, kv, *, r_max=R_MAX, ratio=SPHERE_RATIO) -> str:
@@ -910,25 +997,26 @@ def classify_curvature(ku, kv, *, r_max=R_MAX, ratio=SPHERE_RATIO) -> str:
 # ---------------------------------------------------------------------------
 
 
-def _triangle_kernel(pts: np.ndarray) -> np.ndarray:
-    """Interior angles (radians) at each vertex of triangles, shape (N, 3, 3) -> (N, 3)."""
-    out = np.empty(pts.shape[:2])
+def _triangle_angles(pts) -> list:
+    """Interior angles (degrees) at each vertex of the triangle of three 3-tuples."""
+    norms, dots = [], []
     for i in range(3):
-        a = pts[:, (i + 1) % 3] - pts[:, i]
-        b = pts[:, (i + 2) % 3] - pts[:, i]
-        out[:, i] = np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1),
-                               np.einsum("ij,ij->i", a, b))
-    return out
+        a = _sub(pts[(i + 1) % 3], pts[i])
+        b = _sub(pts[(i + 2) % 3], pts[i])
+        norms.append(_norm_rows(_cross(a, b)))
+        dots.append(_dot_rows(a, b))
+    return [math.degrees(t) for t in np.arctan2(norms, dots).tolist()]
 
 
-def _collinearity(pts: np.ndarray) -> Optional[str]:
-    """Why three points (3, 3) make no triangle, or None."""
-    edges = [pts[1] - pts[0], pts[2] - pts[1], pts[0] - pts[2]]
-    lengths = [float(np.linalg.norm(e)) for e in edges]
-    scale = max(1.0, float(np.max(np.abs(pts))))
+def _collinearity(pts) -> Optional[str]:
+    """Why three points (3-tuples) make no triangle, or None."""
+    edges = [_sub(pts[1], pts[0]), _sub(pts[2], pts[1]), _sub(pts[0], pts[2])]
+    lengths = [_norm(e) for e in edges]
+    scale = max(1.0, max(abs(v) for p in pts for v in p))
     if min(lengths) <= 1e-12 * scale:
         return "two of the points coincide"
-    area2 = float(np.linalg.norm(np.cross(edges[0], -edges[2])))
+    back = edges[2]
+    area2 = _norm(_cross(edges[0], (-back[0], -back[1], -back[2])))
     if area2 <= 1e-9 * lengths[0] * lengths[2]:
         return "the points lie on one straight line"
     return None
@@ -953,11 +1041,15 @@ def grasp_triangle(p1, p2, p3) -> np.ndarray:
         If two points coincide or the three are collinear (no grasp plane;
         condition (i) of active closure, Section 4.4).
     """
-    pts = np.stack([_array(p, n, (3,)) for p, n in ((p1, "p1"), (p2, "p2"), (p3, "p3"))])
+    return np.array(_grasp_triangle_plain(_vector(p1, "p1"), _vector(p2, "p2"), _vector(p3, "p3")))
+
+
+def _grasp_triangle_plain(p1, p2, p3) -> list:
+    pts = (p1, p2, p3)
     problem = _collinearity(pts)
     if problem is not None:
         raise ValueError(f"p1, p2, p3 make no grasp triangle: {problem}")
-    return np.degrees(_triangle_kernel(pts[None])[0])
+    return _triangle_angles(pts)
 
 
 class ActiveClosure(NamedTuple):
@@ -1033,29 +1125,34 @@ def active_closure(contacts, center, radius, mu, *, axis=None) -> ActiveClosure:
     Condition (ii) is then the conjunction of (19) (every grasp-triangle angle
     <= 90 degrees, the frictionless optimum) and (22).
     """
-    pts = _array(contacts, "contacts", (3, 3))
-    c = _array(center, "center", (3,))
+    rows = _rows(contacts, "contacts", 3)
+    pts = tuple(_vector(row, "contacts") for row in rows)
+    c = _vector(center, "center")
     r = _scalar(radius, "radius", positive=True)
     mu = _scalar(mu, "mu", nonneg=True)
     if axis is not None and (not isinstance(axis, str) or axis not in ("x", "y", "z")):
         raise ValueError(f"axis must be None, \"x\", \"y\" or \"z\", got {axis!r}")
+    closure = _active_closure_plain(pts, c, r, mu, -1 if axis is None else _AXES.index(axis))
+    return closure._replace(angles=np.array(closure.angles))
+
+
+def _active_closure_plain(pts, c, r: float, mu: float, axis: int) -> "ActiveClosure":
+    """:func:`active_closure` on validated plain floats (``angles`` a list)."""
     limit = r * math.sin(math.atan(mu))
     if _collinearity(pts) is not None:
-        nan3 = np.full(3, np.nan)
-        return ActiveClosure(nan3, False, math.nan, limit, False, False, False)
-    angles = np.degrees(_triangle_kernel(pts[None])[0])
-    angles_ok = bool(np.all(angles <= 90.0 + 1e-9))
-    g = np.cross(pts[1] - pts[0], pts[2] - pts[0])
-    g /= np.linalg.norm(g)
-    if axis is None:
-        d = abs(float(g @ (c - pts[0])))
+        return ActiveClosure([math.nan] * 3, False, math.nan, limit, False, False, False)
+    angles = _triangle_angles(pts)
+    angles_ok = all(a <= 90.0 + 1e-9 for a in angles)
+    g = _cross(_sub(pts[1], pts[0]), _sub(pts[2], pts[0]))
+    g = _scale(g, _norm(g))
+    if axis < 0:
+        d = abs(_dot(g, _sub(c, pts[0])))
     else:
-        radial = pts - c
-        radial[:, _AXES.index(axis)] = 0.0
-        norms = np.linalg.norm(radial, axis=1)
-        if np.any(norms <= 1e-12 * r):
+        radial = [_radial3(axis, _sub(p, c)) for p in pts]
+        norms = [_norm_rows(v) for v in radial]
+        if any(n <= 1e-12 * r for n in norms):
             raise ValueError("contacts: a contact lies on the cylinder's axis: no normal")
-        d = r * float(np.max(np.abs(radial @ g) / norms))
+        d = r * max(abs(_dot_gemv(v, g)) / n for v, n in zip(radial, norms))
     offset_ok = d < limit
     return ActiveClosure(angles, angles_ok, d, limit, offset_ok, True,
                          bool(angles_ok and offset_ok))
@@ -1319,16 +1416,27 @@ def _segment_t_scalar(p1: list, p2: list, s: _Plain) -> Optional[float]:
     return None
 
 
-def _surface_distance_plain(s: _Plain, p: list) -> float:
+def _surface_distance_plain(s: _Plain, p) -> float:
     """:func:`surface_distance` on plain floats."""
-    v = [p[0] - s.cx, p[1] - s.cy, p[2] - s.cz]
+    rho = _norm(_radial3(s.axis, (p[0] - s.cx, p[1] - s.cy, p[2] - s.cz)))
     if s.axis < 0:
-        return math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - s.radius
+        return rho - s.radius
     z = p[s.axis]
-    v[s.axis] = 0.0
-    rho = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
     excess = max(s.lo - z, 0.0, z - s.hi)
     return rho - s.radius if excess == 0.0 else math.hypot(rho - s.radius, excess)
+
+
+def _plain_object(obj, name: str = "obj") -> _Plain:
+    """One object term parsed onto plain floats (memoised as the environment is)."""
+    try:
+        return _plain_object_cached(_freeze(obj), name)
+    except TypeError:  # unhashable: let the parser name the problem
+        return _plain(_parse_object(obj, name))
+
+
+@lru_cache(maxsize=256)
+def _plain_object_cached(frozen, name: str) -> _Plain:
+    return _plain(_parse_object(frozen, name))
 
 
 def _tip_status_scalar(tip: list, contact: list, shapes: list, limit: float,
@@ -1350,13 +1458,16 @@ def _wrist_touches(wx: float, wy: float, wz: float, r: float, s: _Plain) -> bool
             and lo[2] <= wz + r and hi[2] >= wz - r)
 
 
-def _touched_shape(point: np.ndarray, objects) -> tuple:
-    shapes = _parse_env(objects)
+def _touched_shape(point, objects) -> tuple:
+    shapes = _plain_env(objects)
     if not shapes:
         raise ValueError("objects is empty: there is nothing to touch")
-    distances = [abs(_surface_distance_shape(s, point)) for s in shapes]
-    i = int(np.argmin(distances))
-    return i, shapes[i], distances[i]
+    best, best_distance = 0, abs(_surface_distance_plain(shapes[0], point))
+    for i in range(1, len(shapes)):
+        distance = abs(_surface_distance_plain(shapes[i], point))
+        if distance < best_distance:
+            best, best_distance = i, distance
+    return best, shapes[best], best_distance
 
 
 def ep1_reading(point, objects, seed, *, rolls=EP1_ROLL_LENGTH, noise=EP1_NOISE, tol=10.0) -> list:
@@ -1375,19 +1486,25 @@ def ep1_reading(point, objects, seed, *, rolls=EP1_ROLL_LENGTH, noise=EP1_NOISE,
     list
         ``[Ku, Kv, Normal, U, V]``, the three vectors as lists.
     """
-    p = _array(point, "point", (3,))
-    i, shape, distance = _touched_shape(p, objects)
+    p = _vector(point, "point")
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be an integer >= 0, got {seed!r}")
+    length = _scalar(rolls, "rolls", positive=True)
+    sig_s, sig_t = _noise_pair(noise)
+    _, shape, distance = _touched_shape(p, objects)
     if distance > tol:
-        raise ValueError(f"point {p.tolist()} is {distance:.3g} from the nearest object's surface")
-    normal = _radial(shape, p - shape.centre)
-    normal = normal / np.linalg.norm(normal)
-    on_surface = shape.centre + _radial(shape, p - shape.centre) / np.linalg.norm(
-        _radial(shape, p - shape.centre)) * shape.radius
+        raise ValueError(f"point {list(p)} is {distance:.3g} from the nearest object's surface")
+    radial = _radial3(shape.axis, (p[0] - shape.cx, p[1] - shape.cy, p[2] - shape.cz))
+    norm = _norm(radial)
+    normal = _scale(radial, norm)
+    on_surface = [shape.cx + normal[0] * shape.radius, shape.cy + normal[1] * shape.radius,
+                  shape.cz + normal[2] * shape.radius]
     if shape.axis >= 0:
         on_surface[shape.axis] = p[shape.axis]
-    ku, kv = ep1_probe(on_surface, objects[i], seed, rolls=rolls, noise=noise, tol=1e-6)
+    ku, kv = _ep1_probe_plain(shape, on_surface, int(seed), length, sig_s, sig_t,
+                              PROBE_RADIUS, 1e-6, noise)
     u, v = _tangent_frame(normal)
-    return [float(ku), float(kv), normal.tolist(), u.tolist(), v.tolist()]
+    return [ku, kv, list(normal), list(u), list(v)]
 
 
 def next_contact(point, objects, direction, step, *, depth=0.05) -> Optional[list]:
@@ -1405,21 +1522,23 @@ def next_contact(point, objects, direction, step, *, depth=0.05) -> Optional[lis
     list or None
         The new point ``[X, Y, Z]``.
     """
-    p = _array(point, "point", (3,))
-    d = _array(direction, "direction", (3,))
+    p = _vector(point, "point")
+    d = _vector(direction, "direction")
     s_ = _scalar(step, "step", positive=True)
     _, shape, _ = _touched_shape(p, objects)
-    target = p + s_ * d
-    radial = _radial(shape, target - shape.centre)
-    norm = float(np.linalg.norm(radial))
+    target = (p[0] + s_ * d[0], p[1] + s_ * d[1], p[2] + s_ * d[2])
+    radial = _radial3(shape.axis, (target[0] - shape.cx, target[1] - shape.cy,
+                                   target[2] - shape.cz))
+    norm = _norm(radial)
     if norm == 0.0:
         return None
-    normal = radial / norm
+    normal = _scale(radial, norm)
     if normal[0] >= -1e-9:  # the hand approaches along +x: only the front face is reachable
         return None
-    new = shape.centre + normal * (shape.radius - depth)
+    reach = shape.radius - depth
+    new = [shape.cx + normal[0] * reach, shape.cy + normal[1] * reach, shape.cz + normal[2] * reach]
     if shape.axis >= 0:
         new[shape.axis] = target[shape.axis]
         if not shape.lo <= new[shape.axis] <= shape.hi:
             return None
-    return new.tolist()
+    return new
