@@ -344,28 +344,6 @@ def _vector(value, name: str) -> tuple:
 # ---------------------------------------------------------------------------
 
 
-def _fk_kernel(theta: np.ndarray, links: Sequence[float]) -> np.ndarray:
-    """Joint positions in the finger frame, Equations (I-1)-(I-3), (I-5)-(I-6).
-
-    ``theta`` has shape (N, 3) in radians; returns shape (N, 4, 3): the link-1
-    origin, joint 2, joint 3 and the fingertip.  The elbow-up forms of (I-2)
-    and (I-3), written with cos(2pi - t2), -sin(2pi - t2), cos(4pi - t2 - t3)
-    and -sin(4pi - t2 - t3), are identically the elbow-down forms (I-5), (I-6).
-    """
-    l1, l2, l3 = links
-    t1, t2, t3 = theta[:, 0], theta[:, 1], theta[:, 2]
-    c1, s1 = np.cos(t1), np.sin(t1)
-    rho2 = l1 + l2 * np.cos(t2)
-    rho3 = rho2 + l3 * np.cos(t2 + t3)
-    z2 = l2 * np.sin(t2)
-    z3 = z2 + l3 * np.sin(t2 + t3)
-    out = np.zeros(theta.shape[:1] + (4, 3))
-    out[:, 1] = np.stack([l1 * c1, l1 * s1, np.zeros_like(t1)], axis=-1)
-    out[:, 2] = np.stack([rho2 * c1, rho2 * s1, z2], axis=-1)
-    out[:, 3] = np.stack([rho3 * c1, rho3 * s1, z3], axis=-1)
-    return out
-
-
 def fingertip(finger, wrist, angles_deg) -> np.ndarray:
     """Global joint coordinates of one finger, Equations (I-1)-(I-7).
 
@@ -397,10 +375,9 @@ def fingertip(finger, wrist, angles_deg) -> np.ndarray:
     array([120.,   0., -40.])
     """
     f = _finger(finger)
-    w = _array(wrist, "wrist", (3,))
-    a = _array(angles_deg, "angles_deg", (3,))
-    local = _fk_kernel(np.radians(a)[None, :], LINK_LENGTHS)[0]
-    return local + w + np.asarray(FINGER_ORIGINS[f])
+    w = _vector(wrist, "wrist")
+    a = _vector(angles_deg, "angles_deg")
+    return np.array(_fk_scalar(f, *w, *a))
 
 
 def _wrap_to_branch(deg: float, elbow_up: bool) -> float:
@@ -537,15 +514,6 @@ def object_bounds(obj) -> np.ndarray:
     return np.stack([lo, hi])
 
 
-def _radial(s: _Shape, v: np.ndarray) -> np.ndarray:
-    """``v`` (..., 3) with the cylinder-axis component removed (sphere: as is)."""
-    if s.axis < 0:
-        return v
-    out = np.array(v, dtype=float, copy=True)
-    out[..., s.axis] = 0.0
-    return out
-
-
 def surface_distance(point, obj) -> float:
     """Signed distance from a point to an object's modelled surface.
 
@@ -600,66 +568,6 @@ def _surface_normal_plain(s, p) -> tuple:
     return _scale(r, norm)
 
 
-def _segment_kernel(p1: np.ndarray, p2: np.ndarray, s: _Shape) -> np.ndarray:
-    """Contact parameter t in [0, 1] of segments p1 -> p2 with one object.
-
-    ``p1``, ``p2`` have shape (N, 3); returns shape (N,), NaN where there is no
-    contact.  Solves |w + t d|^2 = R^2 over the radial components (all three for
-    a sphere (7), the two off-axis ones for a cylinder (8)), a vector form that
-    covers the seven special directions of (6) without case analysis; a
-    cylinder root counts only with Min <= axis coordinate <= Max.  A segment
-    whose start is inside (or on) the solid gets t = 0.
-    """
-    d = p2 - p1
-    w = p1 - s.centre
-    dr, wr = _radial(s, d), _radial(s, w)
-    a = np.einsum("ij,ij->i", dr, dr)
-    b = np.einsum("ij,ij->i", dr, wr)
-    c = np.einsum("ij,ij->i", wr, wr) - s.radius ** 2
-    eps = 1e-12 * (1.0 + abs(s.lo if s.axis >= 0 else 0.0) + abs(s.hi if s.axis >= 0 else 0.0))
-
-    def axial_ok(t):
-        if s.axis < 0:
-            return np.ones_like(t, dtype=bool)
-        z = p1[:, s.axis] + t * d[:, s.axis]
-        return (z >= s.lo - eps) & (z <= s.hi + eps)
-
-    t_out = np.full(len(p1), np.nan)
-    inside = (c <= 0.0) & axial_ok(np.zeros(len(p1)))
-    t_out[inside] = 0.0
-    if s.axis >= 0:  # parallel to the axis, lying in the lateral surface: the entry
-        lying = ~inside & (a == 0.0) & (np.abs(c) <= 1e-12 * s.radius ** 2)
-        dz = d[:, s.axis]
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            t_in = np.where(dz > 0.0, s.lo - p1[:, s.axis], s.hi - p1[:, s.axis]) / dz
-        lying &= (dz != 0.0) & (t_in >= 0.0) & (t_in <= 1.0)
-        t_out[lying] = t_in[lying]
-    disc = b * b - a * c
-    disc_tol = 1e-12 * (b * b + np.abs(a * c))
-    live = ~inside & (a > 0.0) & (disc >= -disc_tol)
-    if not np.any(live):
-        return t_out
-    sq = np.sqrt(np.maximum(disc[live], 0.0))
-    bl, al, cl = b[live], a[live], c[live]
-    q = -(bl + np.copysign(sq, bl))
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        r1 = q / al
-        r2 = np.where(q != 0.0, cl / q, r1)
-    roots = np.sort(np.stack([r1, r2], axis=-1), axis=-1)
-    idx = np.flatnonzero(live)
-    pl1, dl = p1[live], d[live]
-    chosen = np.full(len(idx), np.nan)
-    for k in (1, 0):  # the smaller root last, so it wins when both qualify
-        t = roots[:, k]
-        ok = (t >= -1e-12) & (t <= 1.0 + 1e-12)
-        if s.axis >= 0:
-            z = pl1[:, s.axis] + t * dl[:, s.axis]
-            ok &= (z >= s.lo - eps) & (z <= s.hi + eps)
-        chosen[ok] = np.clip(t[ok], 0.0, 1.0)
-    t_out[idx] = chosen
-    return t_out
-
-
 def segment_contact(p1, p2, obj) -> Optional[np.ndarray]:
     """Contact point of a link segment with an object (Section 3.3.1).
 
@@ -695,13 +603,13 @@ def segment_contact(p1, p2, obj) -> Optional[np.ndarray]:
       or on the solid, or (parallel to the axis) if the segment lies in the
       lateral surface, where the contact is its entry into ``[Min, Max]``.
     """
-    s = _parse_object(obj)
-    a = _array(p1, "p1", (3,))
-    b = _array(p2, "p2", (3,))
-    t = _segment_kernel(a[None, :], b[None, :], s)[0]
-    if np.isnan(t):
+    s = _plain_object(obj)
+    a = _vector(p1, "p1")
+    b = _vector(p2, "p2")
+    t = _segment_t_scalar(a, b, s)
+    if t is None:
         return None
-    return a + t * (b - a)
+    return np.array([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])])
 
 
 class FingerContacts(NamedTuple):
@@ -741,18 +649,20 @@ def finger_contacts(finger, wrist, angles_deg, objects) -> FingerContacts:
         ``joints`` (4, 3) and ``links``, the contacts of each link with each
         object, found as by :func:`segment_contact`.
     """
-    joints = fingertip(finger, wrist, angles_deg)
-    if isinstance(objects, (str, bytes)) or not isinstance(objects, (Sequence, np.ndarray)):
-        raise ValueError(f"objects must be a list of object terms, got {objects!r}")
-    shapes = [_parse_object(o, f"objects[{i}]") for i, o in enumerate(objects)]
-    starts, ends = joints[:3], joints[1:]
+    f = _finger(finger)
+    w = _vector(wrist, "wrist")
+    a = _vector(angles_deg, "angles_deg")
+    joints = _fk_scalar(f, *w, *a)
     links = ([], [], [])
-    for i, s in enumerate(shapes):
-        t = _segment_kernel(starts, ends, s)
+    for i, s in enumerate(_plain_env(objects)):
         for k in range(3):
-            if not np.isnan(t[k]):
-                links[k].append((i, starts[k] + t[k] * (ends[k] - starts[k])))
-    return FingerContacts(joints, links)
+            p1, p2 = joints[k], joints[k + 1]
+            t = _segment_t_scalar(p1, p2, s)
+            if t is not None:
+                links[k].append((i, np.array([p1[0] + t * (p2[0] - p1[0]),
+                                              p1[1] + t * (p2[1] - p1[1]),
+                                              p1[2] + t * (p2[2] - p1[2])])))
+    return FingerContacts(np.array(joints), links)
 
 
 def wrist_contact(wrist, radius, obj, *, literal: bool = False) -> bool:
@@ -787,10 +697,11 @@ def wrist_contact(wrist, radius, obj, *, literal: bool = False) -> bool:
     scan's ``Wzmin = wrist Z maximum`` and ``Wyzmax`` (seed lines 2164, 2183)
     are read as ``Wzmax``.
     """
-    w = _array(wrist, "wrist", (3,))
+    wx, wy, wz = _vector(wrist, "wrist")
     r = _scalar(radius, "radius", positive=True)
+    if not literal:
+        return _wrist_touches(wx, wy, wz, r, _plain_object(obj))
     (minx, miny, minz), (maxx, maxy, maxz) = object_bounds(obj)
-    wx, wy, wz = w
     in_x = minx <= wx <= maxx
 
     def hits(lo, hi, c):
@@ -1169,15 +1080,6 @@ def _parse_env(objects, name: str = "objects") -> list:
     return [_parse_object(o, f"{name}[{i}]") for i, o in enumerate(objects)]
 
 
-def _surface_distance_shape(s: _Shape, p: np.ndarray) -> float:
-    rho = float(np.linalg.norm(_radial(s, p - s.centre)))
-    if s.axis < 0:
-        return rho - s.radius
-    z = p[s.axis]
-    excess = max(s.lo - z, 0.0, z - s.hi)
-    return rho - s.radius if excess == 0.0 else math.hypot(rho - s.radius, excess)
-
-
 def tip_status(tip, contact, objects, max_overlap, *, probe_radius=PROBE_RADIUS) -> int:
     """The ``tipN`` value of Listing 19 for a link-3 contact.
 
@@ -1203,13 +1105,13 @@ def tip_status(tip, contact, objects, max_overlap, *, probe_radius=PROBE_RADIUS)
         2 for a fingertip contact whose overlap (the distance from the contact
         to the tip) exceeds ``max_overlap``.
     """
-    t = _array(tip, "tip", (3,))
-    c = _array(contact, "contact", (3,))
+    t = _vector(tip, "tip")
+    c = _vector(contact, "contact")
     limit = _scalar(max_overlap, "max_overlap", nonneg=True)
-    shapes = _parse_env(objects)
-    if not shapes or min(_surface_distance_shape(s, t) for s in shapes) > probe_radius:
+    shapes = _plain_env(objects)
+    if not shapes:
         return 0
-    return 2 if float(np.linalg.norm(t - c)) > limit else 1
+    return _tip_status_scalar(t, c, shapes, limit, probe_radius)
 
 
 def hand_state(wrist, angles, objects, wrist_radius, *, grasp=False, max_overlap=MAX_OVERLAP) -> list:
@@ -1373,7 +1275,17 @@ def _plain(s: _Shape) -> _Plain:
 
 
 def _segment_t_scalar(p1: list, p2: list, s: _Plain) -> Optional[float]:
-    """:func:`_segment_kernel` for one segment on plain floats (None: no contact)."""
+    """Contact parameter t in [0, 1] of the segment p1 -> p2 with a plain object, or None.
+
+    Solves |w + t d|^2 = R^2 over the radial components (all three for a sphere
+    (7), the two off-axis ones for a cylinder (8)), a form that covers the seven
+    special directions of (6) without case analysis; a cylinder root counts only
+    with Min <= axis coordinate <= Max.  A segment whose start is inside (or on)
+    the solid gets t = 0; one parallel to a cylinder's axis touches only lying in
+    its lateral surface, at its entry into [Min, Max].  The one kernel behind
+    :func:`segment_contact`, :func:`finger_contacts` and the per-cycle
+    :func:`finger_state`.
+    """
     dx, dy, dz = p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]
     wx, wy, wz = p1[0] - s.cx, p1[1] - s.cy, p1[2] - s.cz
     ax = s.axis
@@ -1393,9 +1305,12 @@ def _segment_t_scalar(p1: list, p2: list, s: _Plain) -> Optional[float]:
         lo, hi = s.lo - eps, s.hi + eps
         if c <= 0.0 and lo <= z1 <= hi:
             return 0.0
-        if a == 0.0:  # parallel to the axis: the vector kernel knows the special cases
-            t = _segment_kernel(np.array([p1], float), np.array([p2], float), s.shape)[0]
-            return None if np.isnan(t) else float(t)
+        if a == 0.0:  # parallel to the axis: it touches only lying in the lateral surface
+            if abs(c) <= 1e-12 * s.radius ** 2 and dz_ax != 0.0:
+                t_in = ((s.lo - z1) if dz_ax > 0.0 else (s.hi - z1)) / dz_ax
+                if 0.0 <= t_in <= 1.0:
+                    return t_in
+            return None
     else:
         if c <= 0.0:
             return 0.0

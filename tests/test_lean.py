@@ -52,3 +52,55 @@ def test_finger_cycle_errors_reach_prolog_naming_the_predicate(eng, args, messag
 def test_a_bad_environment_is_named(eng):
     with pytest.raises(PrologError, match="env_id/2.*objects\\[0\\]"):
         eng.once("foreign", "env_id", [["cube", [1]]], Var())
+
+
+# One geometry: the public, validated functions of sim.py and the per-cycle calls run
+# the same kernels, so they agree exactly (==), not merely to a tolerance.
+
+@settings(max_examples=150, deadline=None)
+@given(finger=st.sampled_from([1, 2, 3]), wrist=st.tuples(st.floats(-20, 120), coord, coord),
+       angles=st.tuples(st.floats(-20, 20), angle, angle), objects=objects_strategy())
+def test_cycle_and_public_functions_agree_exactly(eng, finger, wrist, angles, objects):
+    from eos_bridge import sim
+
+    (_, ident) = eng.once("foreign", "env_id", objects, Var())
+    joints, l1, l2, l3, tip = eng.once("foreign", "finger_cycle", finger, *wrist, *angles, ident,
+                                       1, 10.0, Var(), Var(), Var(), Var(), Var())[-5:]
+    public = sim.fingertip(finger, wrist, angles).tolist()
+    assert joints == public
+    for j, link in enumerate((l1, l2, l3)):
+        want = [[o[0], sim.segment_contact(public[j], public[j + 1], o)] for o in objects]
+        assert link == [[name, p.tolist()] for name, p in want if p is not None]
+    contacts = sim.finger_contacts(finger, wrist, angles, objects)
+    assert [[objects[i][0], p.tolist()] for i, p in contacts.links[2]] == l3
+    want_tip = sim.tip_status(public[3], l3[0][1], objects, 10.0) if l3 else 0
+    assert tip == want_tip
+
+
+@settings(max_examples=100, deadline=None)
+@given(p=st.lists(st.tuples(st.floats(100, 160), st.floats(-30, 30), st.floats(-60, 0)),
+                  min_size=3, max_size=3),
+       axis=st.sampled_from(["none", "z", "y"]))
+def test_rare_calls_from_prolog_are_the_public_functions(eng, p, axis):
+    from eos_bridge import sim
+    from eos_bridge.foreign import Compound
+
+    pts = [list(v) for v in p]
+    centre = [140.0, 1.0, -30.0]
+    try:
+        want = sim.grasp_triangle(*pts).tolist()
+    except ValueError:
+        want = None
+    if want is not None:
+        assert eng.once("foreign", "grasp_triangle", *pts, Var())[-1] == want
+    closure = sim.active_closure(pts, centre, 30.0, 0.5, axis=None if axis == "none" else axis)
+    got = eng.once("foreign", "active_closure", pts, centre, 30.0, 0.5, axis, Var())[-1]
+    assert isinstance(got, Compound) and got.name == "closure"
+    assert repr(got.args[:2]) == repr((closure.plane_offset, closure.plane_offset_max))
+    env = [["sphere", centre + [30.0]]]
+    point = [centre[0] - 30.0 + 0.1, pts[0][1] / 3, centre[2] + pts[0][2] / 6]
+    reading = eng.once("foreign", "ep1_reading", point, env, 11, 0.5, 0.001, Var())[-1]
+    assert reading == sim.ep1_reading(point, env, 11, rolls=0.5, noise=0.001)
+    slid = eng.call("foreign", "next_contact", point, env, [0.0, 1.0, 0.0], 2.0, Var())
+    want_slid = sim.next_contact(point, env, [0.0, 1.0, 0.0], 2.0)
+    assert (slid[-1] if slid else None) == want_slid
