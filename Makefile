@@ -6,15 +6,22 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup swipl test run clean
+.PHONY: setup swipl valgrind test run clean
 
-setup: swipl $(STAMP)
+setup: swipl valgrind $(STAMP)
 
 swipl:
 	@command -v swipl >/dev/null 2>&1 || { \
 	    echo "SWI-Prolog not found: installing Debian's swi-prolog-nox"; \
 	    $(SUDO) apt-get update -qq && \
 	    DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq swi-prolog-nox; }
+
+# valgrind (callgrind) counts the instructions of `eos bench --instructions`
+valgrind:
+	@command -v valgrind >/dev/null 2>&1 || { \
+	    echo "valgrind not found: installing Debian's valgrind"; \
+	    $(SUDO) apt-get update -qq && \
+	    DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq valgrind; }
 
 $(STAMP): pyproject.toml
 	@[ -x $(PY) ] || python3 -m venv $(VENV)

@@ -1,6 +1,7 @@
 """``eos bench``: what a cycle of the baseline costs, beside the cost of a foreign call.
 
-A benchmark, not a test: it measures, it asserts nothing.  Reported:
+A benchmark, not a test: it measures, it asserts nothing.  Reported (besides
+``--instructions``, :mod:`eos_bridge.instructions`, and ``--memory``, :func:`memory`):
 
 * ``us_per_cycle``: wall time of the baseline episode's run (engine start-up and the
   reading back of the result excluded) divided by its cycles, the best of
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import json
 import platform
+import sys
 import time
 
 __all__ = ["bench", "main_bench"]
@@ -40,6 +42,64 @@ def _loop_us(eng, goal, calls: int) -> float:
     t0 = time.perf_counter()
     eng.once("user", "call", timed)
     return (time.perf_counter() - t0) / calls * 1e6
+
+
+def _rare_calls_us(eng, calls: int, empty: float) -> dict:
+    """Microseconds per call, from Prolog, of the calls made now and then (best of 3)."""
+    return {name: round(min(_loop_us(eng, goal, calls) for _ in range(3)) - empty, 1)
+            for name, goal in _rare_goals(eng).items()}
+
+
+def _rare_goals(eng) -> dict:
+    """The rare foreign calls, each as a goal ``foreign:Goal`` with typical arguments."""
+    from .foreign import Compound, Var
+
+    env = [["sphere", [150.0, 0.0, -40.0, 30.0]]]
+    point = [120.5, 0.0, -40.0]
+    goals = {
+        "ep1_reading": Compound("ep1_reading", (point, env, 7, 0.5, 0.001, Var())),
+        "grasp_triangle": Compound("grasp_triangle", ([120.0, -15.0, 0.0], [125.0, 15.0, 0.0],
+                                                      [130.0, 0.0, -30.0], Var())),
+        "next_contact": Compound("next_contact", (point, env, [0.0, 1.0, 0.0], 5.0, Var())),
+        "active_closure": Compound("active_closure", (
+            [[140.0, -20.0, -20.0], [140.0, 20.0, -20.0], [125.0, 0.0, -50.0]],
+            [150.0, 0.0, -40.0], 30.0, 0.5, "none", Var())),
+        "wrist_touching": Compound("wrist_touching", ([0.0, 0.0, 0.0], 40.0, env, Var())),
+    }
+    (_, ident) = eng.once("foreign", "env_id", env, Var())
+    goals["wrist_cycle"] = Compound("wrist_cycle", (0.0, 0.0, 0.0, 40.0, ident, Var()))
+    return {name: Compound(":", ("foreign", goal)) for name, goal in goals.items()}
+
+
+def memory(cycles: int = 50000, early: int = 5000) -> dict:
+    """Resident memory over a long weights-1,0 run with its trace streamed to a file.
+
+    Two runs in this process, ``early`` then ``cycles`` cycles; after each, the
+    process's peak resident set (VmHWM) in kB.  Flat memory means the long run
+    ends at about the short run's peak.
+    """
+    import os
+    import tempfile
+
+    from .api import run_episode
+
+    def peak_kb() -> int:
+        with open("/proc/self/status", encoding="ascii") as status:
+            for line in status:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1])
+        return -1
+
+    out = {}
+    with tempfile.TemporaryDirectory(prefix="eos-bench-") as folder:
+        trace = os.path.join(folder, "trace.jsonl")
+        for n in (early, cycles):
+            t0 = time.perf_counter()
+            ep = run_episode(weights=(1.0, 0.0), max_cycles=n, trace_file=trace)
+            out[f"cycles_{n}"] = {"peak_rss_kb": peak_kb(), "cycles": ep.cycles["total"],
+                                  "seconds": round(time.perf_counter() - t0, 1),
+                                  "trace_bytes": os.path.getsize(trace)}
+    return out
 
 
 def bench(calls: int = 20000, repeats: int = 5) -> dict:
@@ -66,28 +126,53 @@ def bench(calls: int = 20000, repeats: int = 5) -> dict:
         best = min(best, time.perf_counter() - t0)
         (cycles,) = eng.once("eos", "bb_get", "cycle", Var())[1:]
     us = best / cycles * 1e6
+    rare = _rare_calls_us(eng, calls // 10, empty)
     return {
         "us_per_cycle": round(us, 1),
         "cycles_per_s": round(1e6 / us, 1),
         "foreign_noop_us": round(noop, 2),
         "foreign_list9_us": round(list9, 2),
+        "rare_calls_us": rare,
         "cycles": cycles,
         "outcome": outcome,
         "machine": f"{platform.machine()}, {platform.python_implementation()} {platform.python_version()}",
     }
 
 
-def main_bench(as_json: bool) -> int:
-    """The ``eos bench`` command."""
+def main_bench(as_json: bool, instructions: bool = False, long_run: bool = False) -> int:
+    """The ``eos bench`` command (``--instructions``: :mod:`eos_bridge.instructions`;
+    ``--memory``: :func:`memory`)."""
+    if long_run:
+        result = memory()
+        if as_json:
+            print(json.dumps(result))
+        else:
+            for key, figures in result.items():
+                print(f"weights 1,0, {figures['cycles']} cycles, trace streamed "
+                      f"({figures['trace_bytes']} bytes): peak RSS {figures['peak_rss_kb']} kB, "
+                      f"{figures['seconds']} s")
+        return 0
+    if instructions:
+        from .instructions import instructions as count, report
+
+        try:
+            counted = count()
+        except RuntimeError as error:
+            print(f"eos: error: {error}", file=sys.stderr)
+            return 1
+        print(json.dumps(counted) if as_json else report(counted))
+        return 0
     result = bench()
     if as_json:
-        keys = ("us_per_cycle", "cycles_per_s", "foreign_noop_us", "foreign_list9_us")
+        keys = ("us_per_cycle", "cycles_per_s", "foreign_noop_us", "foreign_list9_us",
+                "rare_calls_us")
         print(json.dumps({k: result[k] for k in keys}))
     else:
         print(f"baseline: {result['cycles']} cycles ({result['outcome']}), "
               f"{result['us_per_cycle']} us per cycle, {result['cycles_per_s']} cycles/s")
         print(f"foreign call: empty {result['foreign_noop_us']} us, "
               f"9 floats in and out {result['foreign_list9_us']} us")
+        print("rare calls (us): " + ", ".join(f"{k} {v}" for k, v in result["rare_calls_us"].items()))
         ratio = result["us_per_cycle"] / max(result["foreign_noop_us"], 1e-9)
         print(f"a cycle costs {ratio:.0f} empty foreign calls (goal: 20) on {result['machine']}")
     return 0

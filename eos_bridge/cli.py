@@ -66,6 +66,10 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--plot", metavar="DIR", help="write the figures (PNG) into DIR")
     bench = commands.add_parser("bench", help="what a cycle costs, beside an empty foreign call")
     bench.add_argument("--json", action="store_true", help="print the figures as one JSON object")
+    bench.add_argument("--instructions", action="store_true",
+                       help="instructions per cycle by callgrind (valgrind; slow: minutes)")
+    bench.add_argument("--memory", action="store_true",
+                       help="peak memory over a 50,000-cycle weights-1,0 run (about a minute)")
     reproduce = commands.add_parser("reproduce", help="rerun every Chapter 5 experiment, "
                                                       "compared with the thesis")
     reproduce.add_argument("--out", metavar="DIR", default="out/reproduce",
@@ -395,7 +399,7 @@ def _main(argv: list[str] | None) -> int:
     if args.command == "bench":
         from .bench import main_bench
 
-        return main_bench(args.json)
+        return main_bench(args.json, instructions=args.instructions, long_run=args.memory)
     parser.print_usage(sys.stderr)
     return 2
 

@@ -15,6 +15,8 @@ the result read back as JSON and assembled):
   Listing 21's ``pshape`` grows every cycle); the bare path also runs a quarter of
   that, so that ``flatness`` (per-cycle cost of the long run over the short one)
   shows whether the cost per cycle grows with the run;
+* the rare foreign calls (ep1_reading, grasp_triangle, next_contact,
+  active_closure, wrist_touching, wrist_cycle), instructions per call from Prolog;
 * ``extra_16``: the baseline with 16 more spheres out of the hand's reach (behind
   the wrist), so that ``per_extra_object`` is what one more object costs a cycle.
 
@@ -44,6 +46,10 @@ CASES = (
     ("weights_1_0", "run_episode", (1.0, 0.0), "full", 0),
     ("extra_16", "run_episode", (0.30, 0.70), None, 16),
 )
+
+
+#: calls of each rare foreign predicate in its measurement
+RARE_CALLS = 200
 
 
 def extra_objects(n: int) -> list:
@@ -93,6 +99,15 @@ def _child(cycles: int) -> None:
         _control("-i", "off")
         _control("-d", f"{path}:{name}")
         out.append({"case": name, "path": path, "cycles": n})
+    from .bench import _loop_us, _rare_goals
+
+    for name, goal in _rare_goals(eng).items():
+        _loop_us(eng, goal, 20)                             # warm-up
+        _control("-i", "on")
+        _loop_us(eng, goal, RARE_CALLS)
+        _control("-i", "off")
+        _control("-d", f"rare:{name}")
+        out.append({"case": name, "path": "rare", "cycles": RARE_CALLS})
     print(json.dumps(out))
 
 
@@ -119,8 +134,11 @@ def instructions(cycles: int = 4000) -> dict:
         counts = [int(_TOTALS.search(p.read_text()).group(1)) for p in dumps]
     if len(counts) < len(runs):
         raise RuntimeError(f"callgrind wrote {len(counts)} dumps for {len(runs)} measurements")
-    result: dict = {"episode": {}, "run_episode": {}}
+    result: dict = {"episode": {}, "run_episode": {}, "rare": {}}
     for run, count in zip(runs, counts):
+        if run["path"] == "rare":
+            result["rare"][run["case"]] = round(count / run["cycles"])
+            continue
         result[run["path"]][run["case"]] = {
             "instructions": count, "cycles": run["cycles"],
             "instructions_per_cycle": round(count / max(run["cycles"], 1))}
@@ -147,6 +165,8 @@ def report(result: dict) -> str:
                      f"{100 * result[path]['per_extra_object']:+.2f} % per cycle")
     lines.append(f"weights 1,0: per-cycle cost of the long run / the short run = "
                  f"{result['flatness']:.3f}")
+    lines.append("rare calls (instructions per call, from Prolog): " + ", ".join(
+        f"{name} {count / 1e3:.1f} k" for name, count in result["rare"].items()))
     return "\n".join(lines)
 
 

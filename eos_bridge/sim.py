@@ -1181,11 +1181,21 @@ def wrist_touching(wrist, radius, objects) -> list:
     return _wrist_touching(wx, wy, wz, r, _plain_env(objects))
 
 
+_FINGER_REACH = sum(LINK_LENGTHS) * (1.0 + 1e-9) + 1e-6
+
+
 def _finger_state(finger: int, wx: float, wy: float, wz: float, a, shapes, grasp: bool,
                   limit: float) -> list:
     joints = _fk_scalar(finger, wx, wy, wz, *a)
     links = [[], [], []]
+    ox, oy, oz = joints[0]
     for s in shapes:
+        # every point of the finger lies within its length (120) of its link-1 origin:
+        # an object whose bounding ball is farther cannot touch it (an exact test)
+        dx, dy, dz = s.cx - ox, s.cy - oy, s.cz - oz
+        reach = _FINGER_REACH + s.bound
+        if dx * dx + dy * dy + dz * dz > reach * reach:
+            continue
         for j in range(3):
             p1, p2 = joints[j], joints[j + 1]
             t = _segment_t_scalar(p1, p2, s)
@@ -1233,6 +1243,7 @@ class _Plain(NamedTuple):
     lo: float
     hi: float
     shape: _Shape
+    bound: float  # every point of the solid lies within this of (cx, cy, cz)
 
 
 def _rows(value, name: str, n: int) -> list:
@@ -1271,7 +1282,9 @@ def _plain_env(objects) -> tuple:
 
 def _plain(s: _Shape) -> _Plain:
     cx, cy, cz = (float(v) for v in s.centre)
-    return _Plain(s.kind, cx, cy, cz, float(s.radius), s.axis, float(s.lo), float(s.hi), s)
+    r = float(s.radius)
+    bound = r if s.axis < 0 else math.hypot(r, max(abs(s.lo), abs(s.hi)))
+    return _Plain(s.kind, cx, cy, cz, r, s.axis, float(s.lo), float(s.hi), s, bound)
 
 
 def _segment_t_scalar(p1: list, p2: list, s: _Plain) -> Optional[float]:

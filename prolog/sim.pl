@@ -60,9 +60,11 @@ simulate :-
     ->  Grasp = 1
     ;   Grasp = 0
     ),
-    (   unchanged(sim:wrist_seen, [Wrist, EnvId])
+    (   bb_get(sim:wrist_seen, WristSeen),
+        WristSeen == [Wrist, EnvId]
     ->  true
-    ;   Wrist = [Wx, Wy, Wz],
+    ;   bb_put(sim:wrist_seen, [Wrist, EnvId]),
+        Wrist = [Wx, Wy, Wz],
         foreign:wrist_cycle(Wx, Wy, Wz, WristRadius, EnvId, WristContacts),
         wrist_contact_status(WristContacts)
     ),
@@ -82,19 +84,11 @@ env_id(Objects, EnvId) :-
         bb_put(sim:env_id, Objects-EnvId)
     ).
 
-%   unchanged(+SeenLabel, +Inputs): the simulation's inputs are those it
-%   last computed from, so what it wrote then still holds (its results are
-%   a pure function of them).  Otherwise remember Inputs and fail.  The
+%   The simulation's inputs are remembered (`sim:wrist_seen`,
+%   `sim:fN_seen`): when they are those it last computed from, what it
+%   wrote then still holds (its results are a pure function of them).  The
 %   labels sim:* hold actual state (the objects), so only this module may
 %   read them.
-
-unchanged(Label, Inputs) :-
-    (   bb_get(Label, Seen),
-        Seen == Inputs
-    ->  true
-    ;   bb_put(Label, Inputs),
-        fail
-    ).
 
 %   Listing 19's two cases of joint locking: the grasp stage and the start
 %   of info lock joint 1 only; the rest of info locks as the links touch.
@@ -122,28 +116,69 @@ wrist_contact_status(Wcontact) :-
 %   finger's inputs changed (one finger moves in most cycles).
 
 finger_module(N, Wrist, EnvId, Grasp, MaxOverlap, Mode) :-
-    finger_label(N, angles, AnglesLabel),
-    bb_get(AnglesLabel, Angles),
-    seen_label(N, SeenLabel),
-    (   unchanged(SeenLabel, [Wrist, Angles, EnvId, Mode])
+    finger_inputs(N, Angles, Seen),
+    Inputs = [Wrist, Angles, EnvId, Mode],
+    (   Seen == Inputs
     ->  true
-    ;   Wrist = [Wx, Wy, Wz],
+    ;   finger_seen(N, Inputs),
+        Wrist = [Wx, Wy, Wz],
         Angles = [T1, T2, T3],
         foreign:finger_cycle(N, Wx, Wy, Wz, T1, T2, T3, EnvId, Grasp, MaxOverlap,
                              Joints, Link1, Link2, Link3, Tip),
         finger_status(N, [Joints, [Link1, Link2, Link3], Tip], Mode)
     ).
 
-seen_label(1, sim:f1_seen).
-seen_label(2, sim:f2_seen).
-seen_label(3, sim:f3_seen).
+%   The labels of finger N, written out (so that each is resolved when
+%   this file is compiled): its angles and what the module last computed
+%   from (`sim:fN_seen`, as unchanged/2), and the five labels it writes.
+
+finger_inputs(1, Angles, Seen) :-
+    bb_get(f1_angles, Angles),
+    (   bb_get(sim:f1_seen, Seen)
+    ->  true
+    ;   Seen = none
+    ).
+finger_inputs(2, Angles, Seen) :-
+    bb_get(f2_angles, Angles),
+    (   bb_get(sim:f2_seen, Seen)
+    ->  true
+    ;   Seen = none
+    ).
+finger_inputs(3, Angles, Seen) :-
+    bb_get(f3_angles, Angles),
+    (   bb_get(sim:f3_seen, Seen)
+    ->  true
+    ;   Seen = none
+    ).
+
+finger_seen(1, Inputs) :-
+    bb_put(sim:f1_seen, Inputs).
+finger_seen(2, Inputs) :-
+    bb_put(sim:f2_seen, Inputs).
+finger_seen(3, Inputs) :-
+    bb_put(sim:f3_seen, Inputs).
+
+finger_put(1, FingerTip, Joints, Locked, Contact, Tip) :-
+    bb_put(f1_coord, FingerTip),
+    bb_put(f1_joint_coord, Joints),
+    bb_put(f1_locked, Locked),
+    bb_put(f1_contact, Contact),
+    bb_put(tip1, Tip).
+finger_put(2, FingerTip, Joints, Locked, Contact, Tip) :-
+    bb_put(f2_coord, FingerTip),
+    bb_put(f2_joint_coord, Joints),
+    bb_put(f2_locked, Locked),
+    bb_put(f2_contact, Contact),
+    bb_put(tip2, Tip).
+finger_put(3, FingerTip, Joints, Locked, Contact, Tip) :-
+    bb_put(f3_coord, FingerTip),
+    bb_put(f3_joint_coord, Joints),
+    bb_put(f3_locked, Locked),
+    bb_put(f3_contact, Contact),
+    bb_put(tip3, Tip).
 
 finger_status(N, [Joints, [Link1, Link2, Link3], Tip], Mode) :-
     Joints = [_J1, _J2, _J3, FingerTip],
-    finger_label(N, coord, CoordLabel),
-    bb_put(CoordLabel, FingerTip),
-    finger_label(N, joint_coord, JointLabel),
-    bb_put(JointLabel, Joints),
     truth(Link1, Lock1),
     truth(Link2, Lock2),
     truth(Link3, Lock3),
@@ -160,12 +195,8 @@ finger_status(N, [Joints, [Link1, Link2, Link3], Tip], Mode) :-
         LockJoint3 = Lock3,
         Status = LockJoint3
     ),
-    finger_label(N, locked, LockedLabel),
-    bb_put(LockedLabel, [LockJoint1, LockJoint2, LockJoint3]),
-    finger_label(N, contact, ContactLabel),
-    bb_put(ContactLabel, [Status, Link1, Link2, Link3]),
-    atom_concat(tip, N, TipLabel),
-    bb_put(TipLabel, Tip).
+    finger_put(N, FingerTip, Joints, [LockJoint1, LockJoint2, LockJoint3],
+               [Status, Link1, Link2, Link3], Tip).
 
 %   "At the start of info": the shape description period, before the
 %   orientation agent has started shape matching.
