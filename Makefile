@@ -6,9 +6,9 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup swipl valgrind test run clean
+.PHONY: setup swipl valgrind helper test run clean
 
-setup: swipl valgrind $(STAMP)
+setup: swipl valgrind $(STAMP) helper
 
 swipl:
 	@command -v swipl >/dev/null 2>&1 || { \
@@ -22,6 +22,16 @@ valgrind:
 	    echo "valgrind not found: installing Debian's valgrind"; \
 	    $(SUDO) apt-get update -qq && \
 	    DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq valgrind; }
+
+# the optional C helper of eos_bridge/lean.py (term conversion only); without a C
+# compiler the pure-ctypes path is used
+HELPER := eos_bridge/_eos_terms.so
+helper: $(HELPER)
+$(HELPER): eos_bridge/csrc/eos_terms.c
+	@if command -v cc >/dev/null 2>&1; then \
+	    cc -O2 -shared -fPIC -I"$$(swipl --dump-runtime-variables | sed -n 's/^PLBASE="\(.*\)";/\1/p')/include" \
+	        -o $@ $< || echo "the C helper did not build: the pure-ctypes path is used"; \
+	else echo "no C compiler: the lean bridge uses its pure-ctypes path"; fi
 
 $(STAMP): pyproject.toml
 	@[ -x $(PY) ] || python3 -m venv $(VENV)
@@ -39,4 +49,4 @@ run: setup
 	$(VENV)/bin/eos run --plot out/baseline --trace out/baseline-trace.jsonl
 
 clean:
-	rm -rf $(VENV) out build *.egg-info
+	rm -rf $(VENV) out build *.egg-info $(HELPER)

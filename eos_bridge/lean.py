@@ -19,6 +19,11 @@ with the design kept (the geometry stays in :mod:`eos_bridge.sim`, in Python):
   are cached too), or by ``PL_unify_nil``/``PL_unify_int64`` for the common trivial
   outputs.
 
+With the optional C helper (``eos_bridge/csrc/eos_terms.c``, built by ``make setup``
+when a C compiler is present) ``finger_cycle/15`` reads its ten scalars in one C call and
+unifies its five outputs in another; without it, the ctypes calls above do the same
+(:func:`use_helper` chooses; the tests run both).
+
 Only term conversion happens here; the numbers come from the same kernels as
 :func:`eos_bridge.sim.finger_state` and :func:`eos_bridge.sim.wrist_touching`
 (tests/test_lean.py checks that the two paths give the same terms).
@@ -38,6 +43,7 @@ The Prolog modes (module ``foreign``):
 from __future__ import annotations
 
 import ctypes as C
+from pathlib import Path
 from typing import Callable
 
 from . import foreign, sim
@@ -168,7 +174,74 @@ def _int_at(t: int) -> int:
     return _int.value
 
 
+# ----------------------------------------------------------------------------------
+# The optional C helper (eos_bridge/csrc/eos_terms.c, built by `make setup`): the same
+# conversions in one C call each way.  Without it, the ctypes path above is used.
+
+HELPER_PATH = Path(__file__).with_name("_eos_terms.so")
+_helper = None
+_inputs = (C.c_double * 10)()
+_joints = (C.c_double * 12)()
+_counts = (C.c_int * 3)()
+_KINDS_MAX = 64
+_kinds = (atom_t * _KINDS_MAX)()
+_xyz = (C.c_double * (3 * _KINDS_MAX))()
+
+
+def _load_helper():
+    if not HELPER_PATH.is_file():
+        return None
+    try:
+        lib = C.CDLL(str(HELPER_PATH))
+    except OSError:
+        return None
+    lib.eos_get_floats.restype = C.c_int
+    lib.eos_get_floats.argtypes = [term_t, C.c_int, C.c_void_p]
+    lib.eos_unify_finger.restype = C.c_int
+    lib.eos_unify_finger.argtypes = [term_t, C.c_void_p, C.c_void_p, C.c_void_p, C.c_void_p,
+                                     C.c_int64]
+    return lib
+
+
+def use_helper(flag: bool = True) -> bool:
+    """Use the C helper for finger_cycle/15 if ``flag`` and it is built; returns whether it is.
+
+    ``use_helper(False)`` selects the pure-ctypes path (the tested fallback).
+    """
+    global _helper
+    _helper = _load_helper() if flag else None
+    return _helper is not None
+
+
+def _finger_cycle_helper(t0: int) -> int:
+    bad = _helper.eos_get_floats(t0, 10, _inputs)
+    if bad:
+        raise TypeError(f"expected a number, got {foreign.read_term(t0 + bad - 1)!r}")
+    n, wx, wy, wz, a1, a2, a3, ident, grasp, limit = _inputs[:]
+    if n not in (1.0, 2.0, 3.0):
+        raise ValueError(f"finger must be 1, 2 or 3, got {foreign.read_term(t0)!r}")
+    if ident != int(ident):
+        raise TypeError(f"expected an integer, got {foreign.read_term(t0 + 7)!r}")
+    shapes = env_shapes(int(ident))
+    joints, links, tip = sim._finger_state(int(n), wx, wy, wz, (a1, a2, a3), shapes,
+                                           grasp == 1.0, limit)
+    (a, b, c), (d, e, f), (g, h, i), (j, k, m) = joints
+    _joints[:] = (a, b, c, d, e, f, g, h, i, j, k, m)
+    total = 0
+    for index, link in enumerate(links):
+        _counts[index] = len(link)
+        for kind, (x, y, z) in link:
+            if total == _KINDS_MAX:
+                raise ValueError("more contacts than the C helper's buffer holds")
+            _kinds[total] = foreign._atom(kind)
+            _xyz[3 * total:3 * total + 3] = (x, y, z)
+            total += 1
+    return _helper.eos_unify_finger(t0 + 10, _joints, _counts, _kinds, _xyz, tip)
+
+
 def _finger_cycle(t0: int) -> int:
+    if _helper is not None:
+        return _finger_cycle_helper(t0)
     n = _int_at(t0)
     if n not in (1, 2, 3):
         raise ValueError(f"finger must be 1, 2 or 3, got {n}")
@@ -224,7 +297,9 @@ def _wrap(name: str, arity: int, body: Callable[[int], int]):
 
 
 def register_lean(module: str = foreign.FOREIGN_MODULE) -> None:
-    """Register the predicates of :data:`LEAN_PREDICATES` into ``module``."""
+    """Register the predicates of :data:`LEAN_PREDICATES` into ``module`` (and load the
+    C helper if it is built)."""
+    use_helper(True)
     for name, arity, body in LEAN_PREDICATES:
         c_callback = _wrap(name, arity, body)
         _KEEP.append(c_callback)

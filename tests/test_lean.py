@@ -1,7 +1,7 @@
 """The lean per-cycle predicates (eos_bridge/lean.py) build the same terms as the generic ones."""
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from eos_bridge.foreign import PrologError, Var
@@ -9,11 +9,24 @@ from eos_bridge.foreign import PrologError, Var
 from test_hand_state import angle, coord, objects_strategy
 
 
-@settings(max_examples=150, deadline=None)
+@pytest.fixture(params=["helper", "ctypes"])
+def path(request, eng):
+    """Both conversion paths of finger_cycle/15: the C helper (if built) and pure ctypes."""
+    from eos_bridge import lean
+
+    if request.param == "helper" and not lean.use_helper(True):
+        pytest.skip("the C helper is not built (make setup builds it when cc is present)")
+    if request.param == "ctypes":
+        lean.use_helper(False)
+    yield request.param
+    lean.use_helper(True)
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(finger=st.sampled_from([1, 2, 3]), wrist=st.tuples(st.floats(-20, 120), coord, coord),
        angles=st.tuples(st.floats(-20, 20), angle, angle), objects=objects_strategy(),
        grasp=st.booleans())
-def test_finger_cycle_is_finger_state(eng, finger, wrist, angles, objects, grasp):
+def test_finger_cycle_is_finger_state(eng, path, finger, wrist, angles, objects, grasp):
     (_, ident) = eng.once("foreign", "env_id", objects, Var())
     lean = eng.once("foreign", "finger_cycle", finger, *wrist, *angles, ident, int(grasp), 10.0,
                     Var(), Var(), Var(), Var(), Var())[-5:]
@@ -41,10 +54,10 @@ def test_env_id_is_one_per_environment(eng):
 
 @pytest.mark.parametrize("args,message", [
     ((4, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0), "finger must be 1, 2 or 3"),
-    ((1, "x", 0.0, 0.0, 0.0, 0.0, 0.0, 0), "expected a number"),
+    ((1, "x", 0.0, 0.0, 0.0, 0.0, 0.0, 0), "expected a number, got 'x'"),
     ((1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 99999), "no environment has the id"),
 ])
-def test_finger_cycle_errors_reach_prolog_naming_the_predicate(eng, args, message):
+def test_finger_cycle_errors_reach_prolog_naming_the_predicate(eng, path, args, message):
     with pytest.raises(PrologError, match=f"finger_cycle/15.*{message}"):
         eng.once("foreign", "finger_cycle", *args, 0, 10.0, Var(), Var(), Var(), Var(), Var())
 
@@ -57,10 +70,10 @@ def test_a_bad_environment_is_named(eng):
 # One geometry: the public, validated functions of sim.py and the per-cycle calls run
 # the same kernels, so they agree exactly (==), not merely to a tolerance.
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(finger=st.sampled_from([1, 2, 3]), wrist=st.tuples(st.floats(-20, 120), coord, coord),
        angles=st.tuples(st.floats(-20, 20), angle, angle), objects=objects_strategy())
-def test_cycle_and_public_functions_agree_exactly(eng, finger, wrist, angles, objects):
+def test_cycle_and_public_functions_agree_exactly(eng, path, finger, wrist, angles, objects):
     from eos_bridge import sim
 
     (_, ident) = eng.once("foreign", "env_id", objects, Var())
@@ -104,3 +117,11 @@ def test_rare_calls_from_prolog_are_the_public_functions(eng, p, axis):
     slid = eng.call("foreign", "next_contact", point, env, [0.0, 1.0, 0.0], 2.0, Var())
     want_slid = sim.next_contact(point, env, [0.0, 1.0, 0.0], 2.0)
     assert (slid[-1] if slid else None) == want_slid
+
+
+def test_both_paths_give_the_same_episode(path):
+    from eos_bridge import run_episode
+
+    from test_trace_hash import PINNED, episode_hash
+
+    assert episode_hash(run_episode(trace=True)) == PINNED["baseline"][1]

@@ -1,0 +1,78 @@
+/*  eos_terms.c: term conversion for the lean per-cycle bridge (eos_bridge/lean.py).
+
+    It converts terms and nothing else: scalar arguments into a C array, and
+    arrays of numbers into the result terms of foreign:finger_cycle/15.  No
+    geometry and no control live here; the numbers come from eos_bridge/sim.py.
+    `make setup` builds it when a C compiler is present; without it, lean.py
+    does the same conversions through ctypes alone (tests/test_lean.py runs
+    both paths).
+*/
+
+#include <SWI-Prolog.h>
+
+/* Read the n arguments at t0, t0+1, ... as doubles (integers converted).
+   Returns 0, or the 1-based position of the first argument that is not a number. */
+int
+eos_get_floats(term_t t0, int n, double *out)
+{ for(int i = 0; i < n; i++)
+  { if ( !PL_get_float(t0+i, &out[i]) )
+      return i+1;
+  }
+  return 0;
+}
+
+static int
+put_point(term_t point, term_t x, const double *v)
+{ PL_put_nil(point);
+  for(int k = 2; k >= 0; k--)
+  { if ( !PL_put_float(x, v[k]) || !PL_cons_list(point, x, point) )
+      return FALSE;
+  }
+  return TRUE;
+}
+
+/* [[Kind, [X, Y, Z]], ...] for n contacts: kinds[i] and xyz[3i..3i+2] */
+static int
+put_contacts(term_t list, const atom_t *kinds, const double *xyz, int n,
+             term_t pair, term_t point, term_t x)
+{ PL_put_nil(list);
+  for(int i = n-1; i >= 0; i--)
+  { if ( !put_point(point, x, &xyz[3*i]) )
+      return FALSE;
+    PL_put_nil(pair);
+    if ( !PL_cons_list(pair, point, pair) ||
+         !PL_put_atom(x, kinds[i]) ||
+         !PL_cons_list(pair, x, pair) ||
+         !PL_cons_list(list, pair, list) )
+      return FALSE;
+  }
+  return TRUE;
+}
+
+/* Unify the five outputs of finger_cycle/15 at t (Joints, Link1, Link2,
+   Link3, Tip): joints[12] the four joints; counts[3] the contacts of each
+   link, whose kinds and points follow one another in kinds[] and xyz[]. */
+int
+eos_unify_finger(term_t t, const double *joints, const int *counts,
+                 const atom_t *kinds, const double *xyz, int64_t tip)
+{ term_t list = PL_new_term_ref();
+  term_t point = PL_new_term_ref();
+  term_t pair = PL_new_term_ref();
+  term_t x = PL_new_term_ref();
+
+  PL_put_nil(list);
+  for(int j = 3; j >= 0; j--)
+  { if ( !put_point(point, x, &joints[3*j]) || !PL_cons_list(list, point, list) )
+      return FALSE;
+  }
+  if ( !PL_unify(t, list) )
+    return FALSE;
+  int done = 0;
+  for(int l = 0; l < 3; l++)
+  { if ( !put_contacts(list, &kinds[done], &xyz[3*done], counts[l], pair, point, x) ||
+         !PL_unify(t+1+l, list) )
+      return FALSE;
+    done += counts[l];
+  }
+  return PL_unify_int64(t+4, tip);
+}
