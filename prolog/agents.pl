@@ -42,7 +42,10 @@ slots in as a new file without a change here.
 %          sub-ratings is a set-up error, not a rating of zero.
 
 agent_rating(Agent, Rating) :-
-    must_be(atom, Agent),
+    (   atom(Agent)
+    ->  true
+    ;   must_be(atom, Agent)
+    ),
     (   bb_get(weight, [DefaultWeight, OpportunisticWeight]),
         bb_get(Agent:default, DefaultSubRating),
         bb_get(Agent:opportunistic, OpportunisticSubRating)

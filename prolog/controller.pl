@@ -233,8 +233,13 @@ cycle(Cycle) :-
 %
 %   AgentsPre is Agents, in order, less those whose pre-condition fails.
 
-prune_agents(Agents, AgentsPre) :-
-    include(agent_pre, Agents, AgentsPre).
+prune_agents([], []).
+prune_agents([Agent|Agents], AgentsPre) :-
+    (   agent_pre(Agent)
+    ->  AgentsPre = [Agent|AgentsPre1]
+    ;   AgentsPre = AgentsPre1
+    ),
+    prune_agents(Agents, AgentsPre1).
 
 %!  rate_agents(+AgentsPre, -Rating) is det.
 %

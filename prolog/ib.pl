@@ -175,11 +175,13 @@ put_value(Caller, Label, Value) :-
     ).
 
 put(Owner, Name, Value) :-
-    (   value(Owner, Name, Old),
-        Old == Value
-    ->  true                                    % the one clause holds it already
-    ;   retractall(value(Owner, Name, _)),
-        assertz(value(Owner, Name, Value))
+    (   clause(value(Owner, Name, Old), true, Ref)
+    ->  (   Old == Value
+        ->  true                                % the one clause holds it already
+        ;   erase(Ref),
+            assertz(value(Owner, Name, Value))
+        )
+    ;   assertz(value(Owner, Name, Value))
     ).
 
 get_value(Caller, Label, Value) :-
