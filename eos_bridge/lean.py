@@ -195,11 +195,10 @@ def _load_helper():
         lib = C.CDLL(str(HELPER_PATH))
     except OSError:
         return None
+    # no argtypes: every argument is a small int (a term handle, a count, the tip
+    # status) or a ctypes array, which ctypes passes without its slower conversions
     lib.eos_get_floats.restype = C.c_int
-    lib.eos_get_floats.argtypes = [term_t, C.c_int, C.c_void_p]
     lib.eos_unify_finger.restype = C.c_int
-    lib.eos_unify_finger.argtypes = [term_t, C.c_void_p, C.c_void_p, C.c_void_p, C.c_void_p,
-                                     C.c_int64]
     return lib
 
 
@@ -236,7 +235,7 @@ def _finger_cycle_helper(t0: int) -> int:
             _kinds[total] = foreign._atom(kind)
             _xyz[3 * total:3 * total + 3] = (x, y, z)
             total += 1
-    return _helper.eos_unify_finger(t0 + 10, _joints, _counts, _kinds, _xyz, tip)
+    return _helper.eos_unify_finger(t0 + 10, _joints, _counts, _kinds, _xyz, int(tip))
 
 
 def _finger_cycle(t0: int) -> int:

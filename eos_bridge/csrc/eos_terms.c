@@ -54,7 +54,7 @@ put_contacts(term_t list, const atom_t *kinds, const double *xyz, int n,
    link, whose kinds and points follow one another in kinds[] and xyz[]. */
 int
 eos_unify_finger(term_t t, const double *joints, const int *counts,
-                 const atom_t *kinds, const double *xyz, int64_t tip)
+                 const atom_t *kinds, const double *xyz, int tip)
 { term_t list = PL_new_term_ref();
   term_t point = PL_new_term_ref();
   term_t pair = PL_new_term_ref();
