@@ -11,11 +11,15 @@ The Prolog contract
    ``eos:episode(Setup, Outcome)``.  ``Setup`` is a list of ``Key-Value`` pairs:
    ``env`` (the object terms), ``wrist`` ``[X, Y, Z]``, ``angles``
    ``[[f1], [f2], [f3]]``, ``finger``, ``contact`` ``[X, Y, Z]``, ``weights``
-   ``[Wd, Wo]``, ``seed``, ``max_cycles``.  ``Outcome`` is ``tip_grasp``,
-   ``ended`` or ``cycle_limit``.
+   ``[Wd, Wo]``, ``seed``, ``max_cycles``, ``params`` (overrides of params.pl),
+   ``trace`` (``none``: no per-cycle snapshot, the default of :func:`run_episode`;
+   ``memory``: kept for ``trace_json``; ``file(Path)``: streamed as JSON lines) and
+   optionally ``progress-true``.  ``Outcome`` is ``tip_grasp``, ``ended`` or
+   ``cycle_limit``.
 2. ``eos:result_json(Json)``: a string holding the result object (outcome,
    cycles, executions, final, estimated_shapes, config).
-3. ``eos:trace_json(Json)``: a string holding the list of per-cycle entries.
+3. ``eos:trace_json(Json)``: a string holding the list of per-cycle entries
+   (asked only with ``trace=True`` and no ``trace_file``).
 """
 
 from __future__ import annotations
