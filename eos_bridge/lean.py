@@ -284,6 +284,8 @@ _KEEP: list = []
 def _wrap(name: str, arity: int, body: Callable[[int], int]):
     def callback(t0, _arity, _context):
         try:
+            if foreign._INTERRUPT:  # Ctrl-C during the query (see foreign._on_sigint)
+                raise KeyboardInterrupt("interrupted")
             return body(t0)
         except BaseException as error:  # noqa: BLE001 - every error must reach Prolog
             try:
