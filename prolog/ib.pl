@@ -5,6 +5,7 @@
             bb_append/2,                % +Label, +Items
             bb_length/2,                % +Label, -Length
             bb_items/3,                 % +Label, +Skip, -Items
+            bb_version/2,               % +Label, -Version
             ib_reset/0,
             ib_labels/1                 % -Labels
           ]).
@@ -50,7 +51,8 @@ that clause.)
 :- multifile
     actual_label/1,
     actual_reader/1,
-    sequence_label/1.
+    sequence_label/1,
+    versioned_label/1.
 
 %!  sequence_label(?Label) is nondet.
 %
@@ -62,6 +64,18 @@ that clause.)
 %   other label, and bb_length/2 and bb_items/3 read it without copying.
 
 sequence_label(pshape).
+
+%!  versioned_label(?Label) is nondet.
+%
+%   The global Label's value carries a version (bb_version/2) that changes
+%   whenever the value does: `env`, so that the simulation can tell the objects moved
+%   without copying and comparing them every cycle.
+
+versioned_label(env).
+
+versioned(Owner, Name) :-                 % indexed on the name: cheap on every put
+    versioned_label(Name),
+    Owner == [].
 
 %!  actual_label(?Label) is nondet.
 %
@@ -89,7 +103,8 @@ actual_reader(ib).
     bb_del/1,
     bb_append/2,
     bb_length/2,
-    bb_items/3.
+    bb_items/3,
+    bb_version/2.
 
 %!  bb_put(+Label, +Value) is det.
 %
@@ -179,10 +194,36 @@ put(Owner, Name, Value) :-
     ->  (   Old == Value
         ->  true                                % the one clause holds it already
         ;   erase(Ref),
-            assertz(value(Owner, Name, Value))
+            assertz(value(Owner, Name, Value)),
+            new_version(Owner, Name)
         )
-    ;   assertz(value(Owner, Name, Value))
+    ;   assertz(value(Owner, Name, Value)),
+        new_version(Owner, Name)
     ).
+
+new_version(Owner, Name) :-
+    (   versioned(Owner, Name)
+    ->  flag('$ib_version', Version, Version + 1),
+        retractall(version(Owner, Name, _)),
+        assertz(version(Owner, Name, Version))
+    ;   true
+    ).
+
+:- dynamic version/3.                   % version(Owner, Name, Version)
+
+%!  bb_version(+Label, -Version) is semidet.
+%
+%   Version identifies the value Label holds: it changes whenever bb_put/2
+%   changes the value of a versioned_label/1 (versions are never reused in
+%   a process).  Fails if Label has no value or is not versioned.
+
+bb_version(Label, Version) :-
+    context_module(Caller),
+    label_key(Label, Owner, Name),
+    check_access(access, Label, Caller),
+    version(Owner, Name, Version0),             % there with the value, no copy of it
+    !,
+    Version = Version0.
 
 get_value(Caller, Label, Value) :-
     label_key(Label, Owner, Name),
@@ -201,6 +242,7 @@ del_value(Caller, Label) :-
     label_key(Label, Owner, Name),
     check_access(modify, Label, Caller),
     retractall(value(Owner, Name, _)),
+    retractall(version(Owner, Name, _)),
     retractall(item(_, Name, Owner, _)).
 
 append_value(Caller, Label, Items) :-
@@ -354,6 +396,7 @@ owner_key(Owner, Name, Action, Caller) :-
 
 ib_reset :-
     retractall(value(_, _, _)),
+    retractall(version(_, _, _)),
     retractall(item(_, _, _, _)).
 
 %!  ib_labels(-Labels) is det.

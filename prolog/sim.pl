@@ -50,8 +50,7 @@ IB labels written here (N = 1, 2, 3):
 simulate :-
     apply_env_mod,
     wrist_module(Wrist),
-    bb_get(env, Objects),
-    env_id(Objects, EnvId),
+    env_id(EnvId),
     param(wrist_radius, WristRadius),
     param(max_overlap, MaxOverlap),
     bb_get(stage, Stage),
@@ -72,16 +71,18 @@ simulate :-
     finger_module(2, Wrist, EnvId, Grasp, MaxOverlap, Mode),
     finger_module(3, Wrist, EnvId, Grasp, MaxOverlap, Mode).
 
-%   env_id(+Objects, -EnvId): the numeric core's handle on the parsed
-%   environment (foreign:env_id/2), asked again only when the objects
-%   changed, so that the per-cycle calls pass an integer, not the objects.
+%   env_id(-EnvId): the numeric core's handle on the parsed environment
+%   (foreign:env_id/2), asked again only when the objects changed (the
+%   version of `env`, ib:bb_version/2), so that a cycle neither copies nor
+%   compares the objects and the per-cycle calls pass an integer.
 
-env_id(Objects, EnvId) :-
-    (   bb_get(sim:env_id, Seen-EnvId0),
-        Seen == Objects
+env_id(EnvId) :-
+    bb_version(env, Version),
+    (   bb_get(sim:env_id, Version-EnvId0)
     ->  EnvId = EnvId0
-    ;   foreign:env_id(Objects, EnvId),
-        bb_put(sim:env_id, Objects-EnvId)
+    ;   bb_get(env, Objects),
+        foreign:env_id(Objects, EnvId),
+        bb_put(sim:env_id, Version-EnvId)
     ).
 
 %   The simulation's inputs are remembered (`sim:wrist_seen`,

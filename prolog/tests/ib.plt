@@ -148,4 +148,21 @@ test(sequence_append_cost_is_flat) :-
     I1 - I0 < 60,                       % the same few inferences as the first append
     bb_length(pshape, 2001).
 
+test(env_version_changes_with_the_value, [setup(ib_reset)]) :-
+    eos:bb_put(env, [[sphere, [0, 0, 0, 30]]]),
+    sim:bb_version(env, V1),
+    eos:bb_put(env, [[sphere, [0, 0, 0, 30]]]),   % the same value: the same version
+    sim:bb_version(env, V1),
+    eos:bb_put(env, [[sphere, [1, 0, 0, 30]]]),
+    sim:bb_version(env, V2),
+    V2 \== V1.
+
+test(no_version_without_a_value, [setup(ib_reset), fail]) :-
+    sim:bb_version(env, _).
+
+test(agent_reading_env_version_gets_exception,
+     [setup(ib_reset), error(permission_error(access, actual_state, env))]) :-
+    eos:bb_put(env, []),
+    controller:bb_version(env, _).
+
 :- end_tests(ib).
