@@ -319,6 +319,8 @@ system:goal_expansion(bb_get(Label, Value), ib:fast_get(Owner, Name, Value)) :-
     compiled_label(bb_get, access, Label, Owner, Name).
 system:goal_expansion(bb_put(Label, Value), ib:fast_put(Owner, Name, Value)) :-
     compiled_label(bb_put, modify, Label, Owner, Name).
+system:goal_expansion(bb_version(Label, Version), ib:fast_version(Owner, Name, Version)) :-
+    compiled_label(bb_version, access, Label, Owner, Name).
 system:goal_expansion(bb_get(Owner:Name, Value), ib:owner_get(Owner, Name, Value, Module)) :-
     compiled_owner_label(bb_get, Owner, Name, Module).
 system:goal_expansion(bb_put(Owner:Name, Value), ib:owner_put(Owner, Name, Value, Module)) :-
@@ -361,6 +363,11 @@ fast_get(Owner, Name, Value) :-
 
 fast_put(Owner, Name, Value) :-
     put(Owner, Name, Value).
+
+fast_version(Owner, Name, Version) :-
+    version(Owner, Name, Version0),
+    !,
+    Version = Version0.
 
 %!  owner_get(+Owner, +Name, -Value, +Caller) is semidet.
 %!  owner_put(+Owner, +Name, +Value, +Caller) is det.
