@@ -111,7 +111,8 @@ def _child(cycles: int) -> None:
     print(json.dumps(out))
 
 
-_TOTALS = re.compile(r"^(?:summary|totals):\s*(\d+)", re.M)
+_TOTALS = re.compile(r"^totals:\s*(\d+)", re.M)
+_TRIGGER = re.compile(r"^desc: Trigger: dump (\S+)", re.M)
 
 
 def instructions(cycles: int = 4000) -> dict:
@@ -130,12 +131,19 @@ def instructions(cycles: int = 4000) -> dict:
         if done.returncode != 0:
             raise RuntimeError(f"the callgrind run failed: {done.stderr.strip()[-400:]}")
         runs = json.loads(done.stdout.strip().splitlines()[-1])
-        dumps = sorted(Path(folder).glob("cg.out.*"), key=lambda p: int(p.suffix[1:]))
-        counts = [int(_TOTALS.search(p.read_text()).group(1)) for p in dumps]
-    if len(counts) < len(runs):
-        raise RuntimeError(f"callgrind wrote {len(counts)} dumps for {len(runs)} measurements")
+        by_name = {}
+        for dump in Path(folder).glob("cg.out.*"):
+            text = dump.read_text()
+            trigger = _TRIGGER.search(text)
+            if trigger:
+                by_name[trigger.group(1)] = int(_TOTALS.search(text).group(1))
+    missing = [f"{r['path']}:{r['case']}" for r in runs
+               if f"{r['path']}:{r['case']}" not in by_name]
+    if missing:
+        raise RuntimeError(f"callgrind wrote no dump for {', '.join(missing)}")
     result: dict = {"episode": {}, "run_episode": {}, "rare": {}}
-    for run, count in zip(runs, counts):
+    for run in runs:
+        count = by_name[f"{run['path']}:{run['case']}"]
         if run["path"] == "rare":
             result["rare"][run["case"]] = round(count / run["cycles"])
             continue
