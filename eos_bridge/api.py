@@ -63,22 +63,24 @@ def _engine():
 
 
 def _weights(weights) -> list:
-    message = f"must be two numbers (wd, wo), each >= 0, summing to 1, got {_show(weights)}"
+    message = (f"must be two numbers (wd, wo) or three (wd, wo, wl), each >= 0, summing to 1, "
+               f"got {_show(weights)}")
     if isinstance(weights, (str, bytes, Mapping, Set)) or not isinstance(weights, Iterable):
         raise ArgumentError("weights", message)  # a dict or set has no order: which is wd?
     items = list(weights)
-    if len(items) != 2 or any(isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real)
-                              for v in items):
+    if len(items) not in (2, 3) or any(isinstance(v, (bool, np.bool_))
+                                       or not isinstance(v, numbers.Real) for v in items):
         raise ArgumentError("weights", message)
     try:
-        wd, wo = (float(v) for v in items)
+        values = [float(v) for v in items]
     except OverflowError:
         raise ArgumentError("weights", message) from None
-    if not (math.isfinite(wd) and math.isfinite(wo)) or wd < 0 or wo < 0:
+    if not all(math.isfinite(v) and v >= 0 for v in values):
         raise ArgumentError("weights", message)
-    if abs(wd + wo - 1.0) > 1e-9:
-        raise ArgumentError("weights", f"must sum to 1, got {wd:g} + {wo:g} = {wd + wo:.12g}")
-    return [wd, wo]
+    if abs(sum(values) - 1.0) > 1e-9:
+        shown = " + ".join(f"{v:g}" for v in values)
+        raise ArgumentError("weights", f"must sum to 1, got {shown} = {sum(values):.12g}")
+    return values
 
 
 def _integer(value, name: str, minimum: int, maximum: int) -> int:
@@ -118,11 +120,14 @@ def validate_run(shape=None, radius=30.0, axis="z", length=None, center=None, ca
 
 
 def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
-                overrides: Optional[dict] = None) -> list:
+                overrides: Optional[dict] = None, learned: Optional[str] = None,
+                context: bool = False) -> list:
     """The ``Setup`` argument of ``eos:episode/2``: a list of ``Key-Value`` pairs.
 
     ``overrides`` (from :func:`eos_bridge.overrides.validate_overrides`) becomes
     the ``params`` entry: constants of ``params.pl`` changed for this run.
+    ``learned`` (a table file, Equation 24) and ``context`` add the ``learned``
+    and ``context`` entries, only when given (see :mod:`eos_bridge.learning`).
     """
     from .foreign import Compound
     from .overrides import override_terms
@@ -138,6 +143,10 @@ def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
         ("max_cycles", int(max_cycles)),
         ("params", override_terms(overrides or {})),
     ]
+    if learned is not None:
+        pairs.append(("learned", str(learned)))
+    if context:
+        pairs.append(("context", True))
     return [Compound("-", (key, value)) for key, value in pairs]
 
 
@@ -300,9 +309,23 @@ def episode_from_json(result: dict, trace: list, scene: Scene, params: dict,
     )
 
 
+def _learned_table(learned, weights) -> Optional[str]:
+    """The checked table file of a run, or None; raise ``ArgumentError("learned", ...)``."""
+    if learned is None:
+        if len(weights) == 3 and weights[2] > 0:
+            raise ArgumentError("learned", "a table is needed when the learned weight wl > 0 "
+                                           "(write one with eos learn)")
+        return None
+    from .learning import check_table
+
+    check_table(learned)
+    return str(Path(learned).resolve())
+
+
 def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, case=None,
                 finger=None, position="1", weights=(0.30, 0.70), seed=0, max_cycles=2000,
-                *, allow_other_contacts=False, params=None) -> Episode:
+                *, allow_other_contacts=False, params=None, learned=None,
+                context=False) -> Episode:
     """Run one EOS episode in the embedded Prolog.
 
     Parameters
@@ -326,8 +349,10 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
         The finger in initial contact (default 3; 2 for a case).
     position : str, optional
         Its contact position on the map of Figure 39 (default ``"1"``).
-    weights : (float, float), optional
-        ``(wd, wo)``, each >= 0, summing to 1 (default ``(0.30, 0.70)``, Section 5).
+    weights : (float, float) or (float, float, float), optional
+        ``(wd, wo)`` or ``(wd, wo, wl)``, each >= 0, summing to 1 (default
+        ``(0.30, 0.70)``, Section 5); ``wl`` weighs the learned sub-rating of
+        Equation (24), and ``wl = 0`` gives the run of ``(wd, wo)``.
     seed : int, optional
         Seed of the EP1 measurement noise, 0 to 2**32 - 1.
     max_cycles : int, optional
@@ -339,6 +364,15 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
         Constants of ``prolog/params.pl`` changed for this run only, e.g.
         ``{"ep1_noise": 0}`` (see :mod:`eos_bridge.overrides`).  They are in
         the result's ``config`` and, as given, in ``config["overrides"]``.
+    learned : str or path, optional
+        A table of learned sub-ratings (``learned(Agent, Context, Value)``
+        facts, written by ``eos learn``); needed when ``wl > 0``.  It is checked
+        before the run (a bad one raises naming its file and line) and named in
+        ``config["learned"]``.
+    context : bool, optional
+        Record in every trace entry the learned context in which its agent was
+        chosen (``entry["context"]``; :mod:`eos_bridge.learning`).  It changes
+        no decision.
 
     Returns
     -------
@@ -358,8 +392,13 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     from .overrides import validate_overrides
 
     run_params["overrides"] = validate_overrides(params)
+    table = _learned_table(learned, run_params["weights"])
+    if table is not None:
+        run_params["learned"] = table
+    if context:
+        run_params["context"] = True
     setup = setup_terms(scene, run_params["weights"], run_params["seed"], run_params["max_cycles"],
-                        run_params["overrides"])
+                        run_params["overrides"], table, bool(context))
     eng = _engine()
     start = time.perf_counter()
     eng.reset()

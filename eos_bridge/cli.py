@@ -52,8 +52,13 @@ def _parser() -> argparse.ArgumentParser:
                      help="the finger in initial contact (default 3; 2 for a case)")
     run.add_argument("--position", metavar="P",
                      help="its contact position: 1, 2a..5h (default 1)")
-    run.add_argument("--weights", metavar="WD,WO",
-                     help="rating weights, each >= 0, summing to 1 (default 0.30,0.70)")
+    run.add_argument("--weights", metavar="WD,WO[,WL]",
+                     help="rating weights, each >= 0, summing to 1 (default 0.30,0.70); WL "
+                          "weighs the learned sub-rating of Equation (24) and needs --learned")
+    run.add_argument("--learned", metavar="TABLE.pl",
+                     help="a table of learned sub-ratings (eos learn), Equation (24)")
+    run.add_argument("--context", action="store_true",
+                     help="record each cycle's learned context in the trace")
     run.add_argument("--seed", metavar="N",
                      help=f"seed of the EP1 noise, 0 to {SEED_MAX} (default 0)")
     run.add_argument("--max-cycles", metavar="N",
@@ -74,6 +79,27 @@ def _parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--only", metavar="NAME,...", help="only these experiments: "
                            "behaviour, table8, complex, table9, positions, table12")
     reproduce.add_argument("--jobs", metavar="N", help="worker processes (default: the cores)")
+    learn = commands.add_parser("learn", help="learn the third sub-rating of Equation (24) "
+                                              "from finished episodes; --evaluate tests it")
+    learn.add_argument("store", metavar="STORE", nargs="?",
+                       help="a results store of eos sweep (SQLite), or episodes as JSON lines")
+    learn.add_argument("--out", metavar="PATH",
+                       help="the table to write (TABLE.pl); with --evaluate the report's "
+                            "directory (default out/learn)")
+    learn.add_argument("--scale", metavar="TAU", default="auto",
+                       help="cycles of advantage that squash to 0.73; auto (default): the "
+                            "median |advantage| of the table's rows")
+    learn.add_argument("--min-visits", metavar="N", default="5",
+                       help="leave out rows seen fewer times (default 5)")
+    learn.add_argument("--evaluate", action="store_true",
+                       help="learn on training scenes, compare on held-out ones, rerun Table 12; "
+                            "writes report.md and figures")
+    learn.add_argument("--train", metavar="N", help="training episodes (default 96)")
+    learn.add_argument("--heldout", metavar="N", help="held-out scenes (default 16)")
+    learn.add_argument("--wl", metavar="W,...", help="learned weights tried (default 0.1,0.2,0.3)")
+    learn.add_argument("--jobs", metavar="N", help="worker processes (default 2)")
+    learn.add_argument("--quick", action="store_true",
+                       help="a tiny evaluation (a few short episodes), to check the pipeline")
     jaw = commands.add_parser("jaw", help="the jaw gripper's EOS (Chapter 6) on one object face")
     jaw.add_argument("--face", metavar="NAME", required=True,
                      help="triangle1..3, square1..3, pentagon1..3 (Section 6.3), or quad1")
@@ -169,8 +195,13 @@ def _floats(text: str | None, argument: str, count: int, what: str, low: float, 
 
 
 def _weights(text: str | None):
-    values = _floats(text, "weights", 2, "two numbers WD,WO, each >= 0, summing to 1",
-                     0.0, math.inf)
+    values = None
+    if text is not None and text.count(",") == 2:   # WD,WO,WL: Equation (24)
+        values = _floats(text, "weights", 3, "three numbers WD,WO,WL, each >= 0, summing to 1",
+                         0.0, math.inf)
+    else:
+        values = _floats(text, "weights", 2, "two numbers WD,WO (or three WD,WO,WL), each "
+                         ">= 0, summing to 1", 0.0, math.inf)
     if values is not None and abs(sum(values) - 1.0) > 1e-9:
         raise _BadOption("--weights", f"must sum to 1, got {clip(text)} "
                                       f"(sum {sum(values):.12g})")
@@ -205,6 +236,8 @@ def _run_arguments(args) -> dict:
         "seed": _int(args.seed, "seed", 0, SEED_MAX),
         "max_cycles": _int(args.max_cycles, "max_cycles", 1, MAX_CYCLES_MAX),
         "params": _params(args.param),
+        "learned": args.learned,
+        "context": True if args.context else None,
     }
     return {k: v for k, v in kwargs.items() if v is not None}
 
@@ -265,7 +298,11 @@ def _check_run(args) -> dict:
     from .paths import check_writable_dir, check_writable_file
 
     kwargs = _run_arguments(args)
-    scene, _ = validate_run(**{k: v for k, v in kwargs.items() if k != "params"})
+    scene, run_params = validate_run(**{k: v for k, v in kwargs.items()
+                                        if k not in ("params", "learned", "context")})
+    from .api import _learned_table
+
+    _learned_table(kwargs.get("learned"), run_params["weights"])
     if scene.shape == "sphere":
         for flag, value in (("--axis", args.axis), ("--length", args.length)):
             if value is not None:
@@ -389,6 +426,10 @@ def _main(argv: list[str] | None) -> int:
 
         bad = _check_out(args.out)
         return bad if bad is not None else main_reproduce(args.out, args.only, args.jobs)
+    if args.command == "learn":
+        from .learning import main_learn
+
+        return main_learn(args)
     if args.command == "jaw":
         from .jaw import jaw_command
 

@@ -5,7 +5,7 @@
             load_agents/1               % +Directory
           ]).
 
-/** <module> The agent registry and the shared rating (Equation 2)
+/** <module> The agent registry and the shared rating (Equations 2 and 24)
 
 An agent (thesis Section 2.3.2, Listing 1) is a name in the IB's `agents` list
 and three clauses in the module of that name:
@@ -18,8 +18,10 @@ Every EOS agent calculates its rating the same way, by Equation (2): the
 default sub-rating times the default weight plus the opportunistic sub-rating
 times the opportunistic weight.  The sub-ratings live on the IB as
 `Agent:default` and `Agent:opportunistic`; the weights as `weight`,
-`[DefaultWeight, OpportunisticWeight]` (Section 2.4).  agent_rating/2 is that
-one shared clause, so an agent's own rating clause is
+`[DefaultWeight, OpportunisticWeight]` (Section 2.4).  Section 7.2's third,
+learned sub-rating (Equation 24) adds `Agent:learned` and a third weight,
+`[Wd, Wo, Wl]` (learned.pl).  agent_rating/2 is that one shared clause, so an
+agent's own rating clause is
 
     rating(Rating) :- agent_rating(<agent>, Rating).
 
@@ -29,25 +31,54 @@ slots in as a new file without a change here.
 */
 
 :- use_module(ib).
+:- use_module(learned, [learned_sub_rating/2]).
 
 %!  agent_rating(+Agent, -Rating) is det.
 %
-%   Rating is Agent's rating by Equation (2):
+%   Rating is Agent's rating by Equation (24), the sum of each weight times
+%   its sub-rating (Section 7.2):
 %
 %       eval(DefaultSubRating * DefaultWeight +
-%            OpportunisticSubRating * OpportunisticWeight, Rating).
+%            OpportunisticSubRating * OpportunisticWeight +
+%            LearnedSubRating * LearnedWeight, Rating).
+%
+%   `weight` is `[Wd, Wo, Wl]`, or `[Wd, Wo]` meaning Wl = 0.  With Wl = 0
+%   the learned term is not computed and Rating is Equation (2) exactly, the
+%   same expression in the same order; otherwise the learned sub-rating is
+%   the table's value for Agent in the current context (learned.pl), which
+%   is also left on the IB as `Agent:learned`.
 %
 %   @error existence_error(ib_label, Label) if `weight`, `Agent:default`
 %          or `Agent:opportunistic` has no value: an agent without
 %          sub-ratings is a set-up error, not a rating of zero.
+%   @error type_error(weights, Weights) if `weight` is not a list of two
+%          or three weights.
 
 agent_rating(Agent, Rating) :-
     must_be(atom, Agent),
-    ib_value(weight, [DefaultWeight, OpportunisticWeight]),
+    ib_value(weight, Weights),
     ib_value(Agent:default, DefaultSubRating),
     ib_value(Agent:opportunistic, OpportunisticSubRating),
+    rating(Weights, Agent, DefaultSubRating, OpportunisticSubRating, Rating).
+
+rating([DefaultWeight, OpportunisticWeight], _, DefaultSubRating,
+       OpportunisticSubRating, Rating) :-
+    !,
     Rating is DefaultSubRating * DefaultWeight
             + OpportunisticSubRating * OpportunisticWeight.
+rating([DefaultWeight, OpportunisticWeight, LearnedWeight], Agent,
+       DefaultSubRating, OpportunisticSubRating, Rating) :-
+    !,
+    (   LearnedWeight =:= 0
+    ->  Rating is DefaultSubRating * DefaultWeight
+                + OpportunisticSubRating * OpportunisticWeight
+    ;   learned_sub_rating(Agent, LearnedSubRating),
+        Rating is DefaultSubRating * DefaultWeight
+                + OpportunisticSubRating * OpportunisticWeight
+                + LearnedSubRating * LearnedWeight
+    ).
+rating(Weights, _, _, _, _) :-
+    type_error(weights, Weights).
 
 ib_value(Label, Value) :-
     (   bb_get(Label, Value0)

@@ -28,6 +28,7 @@ the actual state (`env`) to report it.
 :- use_module(hand).
 :- use_module(controller).
 :- use_module(sim).
+:- use_module(learned).
 
 :- meta_predicate pycall(0, -).
 
@@ -72,8 +73,12 @@ eos_reset :-
 %   fingers' [Theta1, Theta2, Theta3]), `finger` (the finger in contact),
 %   `contact` (its contact point), `weights` ([Wd, Wo]), `seed`,
 %   `max_cycles`, and optionally `params` (Name-Value overrides of
-%   params.pl for this run, default []).  Outcome is `tip_grasp`, `ended`
-%   or `cycle_limit`.
+%   params.pl for this run, default []), `learned` (the file of a table of
+%   learned sub-ratings, Equation 24, read by learned:load_table/2; no
+%   key: an empty table) and `context` (`true`: the trace records each
+%   cycle's learned context, see trace_json/1).  `weights` may be
+%   `[Wd, Wo, Wl]` (Equation 24).  Outcome is `tip_grasp`, `ended` or
+%   `cycle_limit`.
 %
 %   @error existence_error(setup_key, Key) for a missing key.
 
@@ -93,6 +98,11 @@ episode(Setup, Outcome) :-
     ;   Overrides = []
     ),
     set_overrides(Overrides),
+    (   memberchk(learned-TableFile, Setup)
+    ->  load_table(TableFile, Table)
+    ;   Table = []
+    ),
+    set_table(Table),
     bb_put(env, Env),
     bb_put(env_history, [0-Env]),
     bb_put(wrist_target, Wrist),
@@ -113,15 +123,36 @@ episode(Setup, Outcome) :-
     bb_put(est_shape, []),
     bb_put(pshape, []),
     bb_put(foreign_pts, []),
-    bb_put(simulation, [sim:simulate]),
-    bb_put(trace_labels,
-           [ wrist_coord, f1_angles, f2_angles, f3_angles,
-             f1_contact, f2_contact, f3_contact, tip1, tip2, tip3
-           ]),
+    TraceLabels = [ wrist_coord, f1_angles, f2_angles, f3_angles,
+                    f1_contact, f2_contact, f3_contact, tip1, tip2, tip3
+                  ],
+    (   observing(Setup, Weights)                % Equation (24): learned.pl
+    ->  bb_put(simulation, [sim:simulate, learned:observe]),
+        append(TraceLabels, [learned:observed], AllLabels),
+        bb_put(trace_labels, AllLabels)
+    ;   bb_put(simulation, [sim:simulate]),
+        bb_put(trace_labels, TraceLabels)
+    ),
     bb_put(cycle, 0),
     simulate,                                   % what the hand feels at the start
+    (   observing(Setup, Weights)
+    ->  observe,
+        bb_get(learned:observed, Observed0),
+        bb_put(learned:observed0, Observed0)
+    ;   true
+    ),
     run(MaxCycles, Outcome),
     bb_put(outcome, Outcome).
+
+%   observing(+Setup, +Weights): the run needs the learned context each
+%   cycle, for its ratings (Wl not 0) or for its trace (`context-true`).
+
+observing(Setup, Weights) :-
+    (   memberchk(context-true, Setup)
+    ->  true
+    ;   Weights = [_, _, LearnedWeight],
+        LearnedWeight =\= 0
+    ).
 
 setup_value(Key, Setup, Value) :-
     (   memberchk(Key-Value0, Setup)
@@ -217,13 +248,39 @@ json_value(Value, Json) :-
 %   per cycle, `cycle`, `stage`, `agent` (the agent executed), `ratings`
 %   (of every agent that passed its pre-condition), `wrist`, `angles`,
 %   `contacts`, `tips` and `objects` (the environment as the orientation
-%   agent had moved it by the end of that cycle).
+%   agent had moved it by the end of that cycle).  A run that observes the
+%   learned context (setup key `context-true`, or a learned weight Wl not
+%   0) adds `context`, the learned context (learned.pl) in
+%   which the cycle's agent was chosen: `stage`, `shape`, `contacts` (each
+%   finger's `none`, `link` or `tip`) and `verified` (true or false).
 
 trace_json(Json) :-
     trace_entries(Entries),
     bb_get(env_history, History),
-    maplist(entry_json(History), Entries, Dicts),
+    maplist(entry_json(History), Entries, Dicts0),
+    (   bb_get(learned:observed0, Observed0)
+    ->  foldl(add_context, Entries, Dicts0, Dicts, Observed0, _)
+    ;   Dicts = Dicts0
+    ),
     with_output_to(string(Json), json_write_dict(current_output, Dicts, [width(0)])).
+
+%   The context of a cycle is its stage and what observe/0 saw at the end
+%   of the cycle before (before cycle 1: after the first simulation), as
+%   the learned sub-rating reads it (learned:learned_context/1).
+
+add_context(trace(_, Stage, _, _, Snapshot), Dict0, Dict, Observed, Next) :-
+    Observed = [Shape, Contacts, Verified],
+    (   Verified == verified
+    ->  Flag = true
+    ;   Flag = false
+    ),
+    put_dict(context, Dict0,
+             _{stage: Stage, shape: Shape, contacts: Contacts, verified: Flag},
+             Dict),
+    (   memberchk([learned:observed, Next0], Snapshot)
+    ->  Next = Next0
+    ;   Next = Observed
+    ).
 
 entry_json(History, trace(Cycle, Stage, Agent, Rating, Snapshot), Dict) :-
     findall(A-R, member([A, R], Rating), RatingPairs),

@@ -113,6 +113,8 @@ constant(f3_links, [20, 50, 50],
 % --- The rating system (Section 2.4) ---------------------------------------
 constant(weight, [0.30, 0.70],
          "Chapter 5 (Section 5.1): the weights of every experiment unless varied").
+constant(learned_unseen, 0.5,
+         "assumed: the learned sub-rating (Equation 24, Section 7.2) of an agent in a context its table does not hold; 0.5 is the middle of [0, 1], where eos learn's squashing puts an agent that does neither better nor worse than the others in its context (docs/learning.md)").
 
 % --- EP1 (Section 4.1) ------------------------------------------------------
 constant(probe_radius, 1.0,

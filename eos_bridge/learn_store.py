@@ -1,0 +1,111 @@
+"""Episodes for the learner from a results store of ``eos sweep`` (design.md §10).
+
+The store is one SQLite file: a row per episode in ``episodes`` (``key``, ``kind``,
+``params`` as JSON without the seed, ``seed``, ``model``, ``status``, ``outcome``,
+``result`` as JSON, ...) and, for a sweep run with ``trace = true``, the episode's
+trace in ``traces`` (``key``, ``trace``: zlib-compressed JSON lines).  This module
+reads those two tables with :mod:`sqlite3` and nothing else, so that it is the one
+place that knows the store's layout.
+
+The learner needs each cycle's context (``run_episode(..., context=True)``).  A trace
+stored without contexts is *replayed*: the episode is run again from its parameters
+and seed with ``context=True`` (an episode is a pure function of them, design.md §5)
+and the replay must end as the stored one did (outcome and cycles), else the store
+is of another model and the episode is refused with a message saying so.
+"""
+
+from __future__ import annotations
+
+import json
+import sqlite3
+import zlib
+from pathlib import Path
+from typing import Iterator
+
+from .learning import EpisodeRecord, LearnError, slim_trace
+
+__all__ = ["episodes", "store_rows"]
+
+#: The ``params`` keys of a store row that are keywords of ``run_episode``.
+_RUN_KEYS = ("shape", "radius", "axis", "length", "center", "case", "finger", "position",
+             "weights", "max_cycles", "allow_other_contacts", "params")
+
+
+def store_rows(path: Path) -> list:
+    """``[(key, params, seed, result, trace_blob_or_None)]`` of the finished episodes.
+
+    Raises
+    ------
+    LearnError
+        If the file is not a results store.
+    """
+    try:
+        db = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+    except sqlite3.Error as error:
+        raise LearnError(f"{path}: cannot open the store ({error})") from None
+    try:
+        tables = {name for (name,) in db.execute(
+            "SELECT name FROM sqlite_master WHERE type = 'table'")}
+        if "episodes" not in tables:
+            raise LearnError(f"{path}: not a results store of eos sweep (no episodes table)")
+        has_traces = "traces" in tables
+        query = ("SELECT e.key, e.params, e.seed, e.result, "
+                 + ("t.trace" if has_traces else "NULL")
+                 + " FROM episodes e "
+                 + ("LEFT JOIN traces t ON t.key = e.key " if has_traces else "")
+                 + "WHERE e.kind = 'episode' AND e.status = 'done' ORDER BY e.key")
+        try:
+            return [(key, json.loads(params), int(seed), json.loads(result), blob)
+                    for key, params, seed, result, blob in db.execute(query)]
+        except (sqlite3.Error, TypeError, ValueError) as error:
+            raise LearnError(f"{path}: not a results store of eos sweep ({error})") from None
+    finally:
+        db.close()
+
+
+def _trace(blob) -> list:
+    text = zlib.decompress(blob).decode("utf-8")
+    return [json.loads(line) for line in text.splitlines() if line]
+
+
+def _replay(key: str, params: dict, seed: int, result: dict, path: Path) -> list:
+    from .api import run_episode
+
+    kwargs = {k: params[k] for k in _RUN_KEYS if params.get(k) is not None}
+    if "weights" in kwargs:
+        kwargs["weights"] = tuple(kwargs["weights"])
+    episode = run_episode(seed=seed, context=True, **kwargs)
+    if episode.outcome != result.get("outcome") or episode.cycles != result.get("cycles"):
+        raise LearnError(f"{path}: episode {key} replays as {episode.outcome} "
+                         f"{episode.cycles['total']} cycles, stored as {result.get('outcome')} "
+                         f"{(result.get('cycles') or {}).get('total')}: the store is of another "
+                         "model; sweep again with trace = true")
+    return slim_trace(episode.trace)
+
+
+def episodes(path: Path, replay: bool = True) -> Iterator[EpisodeRecord]:
+    """The store's finished episodes (kind ``episode``, status ``done``) as records.
+
+    Parameters
+    ----------
+    path : Path
+    replay : bool, optional
+        Replay an episode whose trace is missing or has no contexts (default);
+        with ``False`` such an episode is an error.
+    """
+    rows = store_rows(Path(path))
+    if not rows:
+        raise LearnError(f"{path}: the store has no finished episodes")
+    for key, params, seed, result, blob in rows:
+        params = dict(params)
+        params.setdefault("max_cycles", (result.get("config") or {}).get("max_cycles"))
+        trace = _trace(blob) if blob is not None else None
+        if trace and all("context" in e for e in trace):
+            trace = slim_trace(trace)
+        elif replay:
+            trace = _replay(key, params, seed, result, Path(path))
+        else:
+            raise LearnError(f"{path}: episode {key} has no trace with contexts")
+        yield EpisodeRecord(params, seed, {"outcome": result.get("outcome"),
+                                           "cycles": result.get("cycles"),
+                                           "final": result.get("final")}, trace)
