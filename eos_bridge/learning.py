@@ -37,6 +37,7 @@ __all__ = [
     "SHAPES",
     "TOUCHES",
     "credit",
+    "auto_scale",
     "goal_cycle",
     "table_text",
     "write_table",
@@ -48,9 +49,10 @@ __all__ = [
     "main_learn",
 ]
 
-#: tau of the squashing ``value = 1 / (1 + exp(-A / tau))``, in cycles: an agent whose
-#: action saves one cycle more than the average action in its context gets 0.73.
-SCALE = 1.0
+#: tau of the squashing ``value = 1 / (1 + exp(-A / tau))``, in cycles.  ``"auto"``: the
+#: median of ``|A|`` over the table's rows, so that half the rows lie within
+#: ``1 / (1 + e^-1)`` = 0.27 ... 0.73 whatever the size of the advantages.
+SCALE = "auto"
 
 #: Rows seen fewer times than this are left out of the table (the run then uses
 #: ``learned_unseen``, 0.5, params.pl).
@@ -218,8 +220,9 @@ def credit(episodes: Iterable[EpisodeRecord], scale: float = SCALE,
     Parameters
     ----------
     episodes : iterable of EpisodeRecord
-    scale : float, optional
-        ``tau``, in cycles (default :data:`SCALE`).
+    scale : float or "auto", optional
+        ``tau``, in cycles, or ``"auto"`` (default, :data:`SCALE`): the median of
+        ``|A|`` over the rows kept (1 if that is 0).
     min_visits : int, optional
         Leave out rows with fewer visits (default :data:`MIN_VISITS`).
 
@@ -233,8 +236,9 @@ def credit(episodes: Iterable[EpisodeRecord], scale: float = SCALE,
     LearnError
         If an episode's trace lacks the contexts, or there are no episodes.
     """
-    if not (isinstance(scale, (int, float)) and math.isfinite(scale) and scale > 0):
-        raise LearnError(f"scale must be a number > 0, got {scale!r}")
+    if scale != "auto" and not (isinstance(scale, (int, float)) and not isinstance(scale, bool)
+                                and math.isfinite(scale) and scale > 0):
+        raise LearnError(f"scale must be a number > 0 or auto, got {scale!r}")
     if not (isinstance(min_visits, int) and min_visits >= 1):
         raise LearnError(f"min_visits must be an integer >= 1, got {min_visits!r}")
     runs = []
@@ -263,13 +267,20 @@ def credit(episodes: Iterable[EpisodeRecord], scale: float = SCALE,
             context_sum[c] += r
             agent_sum[(a, c)] += r
             agent_n[(a, c)] += 1
-    rows = []
-    for (a, c), n in agent_n.items():
-        if a == "none" or n < min_visits:
-            continue
-        advantage = agent_sum[(a, c)] / n - context_sum[c] / count[c]
-        rows.append(Row(a, c, _squash(advantage, scale), n, advantage))
+    kept = [((a, c), n, agent_sum[(a, c)] / n - context_sum[c] / count[c])
+            for (a, c), n in agent_n.items() if a != "none" and n >= min_visits]
+    tau = auto_scale([adv for _, _, adv in kept]) if scale == "auto" else float(scale)
+    rows = [Row(a, c, _squash(adv, tau), n, adv) for (a, c), n, adv in kept]
     return sorted(rows, key=lambda row: (row.agent, row.context))
+
+
+def auto_scale(advantages: list) -> float:
+    """The ``"auto"`` tau: the median of ``|A|`` (1 when there is none, or it is 0)."""
+    import statistics
+
+    magnitudes = [abs(a) for a in advantages]
+    tau = statistics.median(magnitudes) if magnitudes else 0.0
+    return tau if tau > 0 else 1.0
 
 
 def _squash(advantage: float, scale: float) -> float:
@@ -350,8 +361,8 @@ def check_table(path) -> list:
 # ---------------------------------------------------------------------------
 
 
-def _open_text(path: Path, mode: str):
-    if path.name.endswith(".gz"):
+def _open_text(path: Path, mode: str, gz: Optional[bool] = None):
+    if path.name.endswith(".gz") if gz is None else gz:
         return gzip.open(path, mode + "t", encoding="utf-8")
     return path.open(mode, encoding="utf-8")
 
@@ -360,7 +371,7 @@ def write_episodes(records: Iterable[EpisodeRecord], path) -> Path:
     """Write records as JSON lines (gzip if the name ends in ``.gz``)."""
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
-    with _open_text(tmp, "w") as out:
+    with _open_text(tmp, "w", gz=path.name.endswith(".gz")) as out:
         for record in records:
             out.write(json.dumps(record.to_json(), separators=(",", ":")) + "\n")
     tmp.replace(path)
@@ -410,28 +421,30 @@ def open_episodes(path) -> Iterator[EpisodeRecord]:
 # ---------------------------------------------------------------------------
 
 
-def learn_table(episodes: Iterable[EpisodeRecord], out, scale: float = SCALE,
+def learn_table(episodes: Iterable[EpisodeRecord], out, scale=SCALE,
                 min_visits: int = MIN_VISITS, source: str = "") -> tuple:
     """Credit-assign ``episodes`` and write the table to ``out``.
 
     Returns
     -------
-    (list of Row, int)
-        The rows and how many episodes they came from.
+    (list of Row, int, float)
+        The rows, how many episodes they came from, and tau.
     """
     records = list(episodes)
     rows = credit(records, scale, min_visits)
+    tau = auto_scale([r.advantage for r in rows]) if scale == "auto" else float(scale)
     grasped = sum(1 for r in records if r.result.get("outcome") == "tip_grasp")
     header = [
         "Learned sub-ratings of Equation (24), written by eos learn (docs/learning.md).",
         f"From {len(records)} episodes{' of ' + source if source else ''} "
-        f"({grasped} grasped); scale tau = {scale:g} cycles; rows with fewer than "
+        f"({grasped} grasped); scale tau = {tau:.4g} cycles"
+        f"{' (auto: the median |A|)' if scale == 'auto' else ''}; rows with fewer than "
         f"{min_visits} visits left out.",
         "n: how often the agent acted in the context; A: its mean reduction of the cycles "
         "still to go, less the context's mean (cycles).",
     ]
     write_table(rows, out, header)
-    return rows, len(records)
+    return rows, len(records), tau
 
 
 def main_learn(args) -> int:
@@ -456,10 +469,10 @@ def main_learn(args) -> int:
               file=sys.stderr)
         return 2
     try:
-        scale = float(args.scale)
+        scale = "auto" if args.scale == "auto" else float(args.scale)
         min_visits = int(args.min_visits)
-        rows, n = learn_table(open_episodes(args.store), out, scale, min_visits,
-                              source=str(args.store))
+        rows, n, tau = learn_table(open_episodes(args.store), out, scale, min_visits,
+                                   source=str(args.store))
     except (LearnError, sqlite3.Error, OSError) as error:
         print(f"eos: error: {error}", file=sys.stderr)
         return 2
@@ -472,5 +485,5 @@ def main_learn(args) -> int:
         print(f"eos: error: the table written does not read back: {error.reason}",
               file=sys.stderr)
         return 1
-    print(f"{out}: {len(rows)} rows from {n} episodes")
+    print(f"{out}: {len(rows)} rows from {n} episodes (tau {tau:.4g} cycles)")
     return 0
