@@ -68,7 +68,7 @@ class Plan:
     curve: tuple = (12, 24, 48)          # plus ``train`` itself
     curve_wl: float = 0.2
     stability_wl: float = 0.2
-    stability_seeds: tuple = (0,)
+    stability_seeds: tuple = (0, 2)
     stability_wd: tuple = TABLE12_WD
     max_cycles: int = 2000
     jobs: int = 2
@@ -78,7 +78,7 @@ class Plan:
     def quick(cls) -> "Plan":
         """A few short episodes: checks the pipeline, proves nothing."""
         return cls(train=4, heldout=2, wl=(0.2,), curve=(2,), stability_wd=(0.3,),
-                   max_cycles=150, jobs=1)
+                   stability_seeds=(0,), max_cycles=150, jobs=1)
 
 
 # ---------------------------------------------------------------------------
@@ -395,6 +395,22 @@ def training_records(plan: Plan, out: Path, store: Optional[Path]) -> tuple:
                      "kept": len(records), "errors": len(scenes) - len(records)}
 
 
+def shuffle_table(records: list, path: Path, seed: int) -> Path:
+    """The control table: the learned table's values dealt to its rows at random.
+
+    Same rows, same values, no knowledge of which agent helps where: if it helps as
+    much as the learned table, the gain is not what was learned.
+    """
+    from .learning import Row, credit, write_table
+
+    rows = credit(records)
+    values = [r.value for r in rows]
+    random.Random(f"{seed}-shuffle").shuffle(values)
+    shuffled = [Row(r.agent, r.context, v, r.visits, float("nan")) for r, v in zip(rows, values)]
+    return write_table(shuffled, path, ["The control of eos learn --evaluate: the values of "
+                                        "table.pl dealt to its rows at random (A: none)."])
+
+
 def evaluate(plan: Plan, out, store: Optional[Path] = None) -> dict:
     """Run the whole evaluation; write its files into ``out``; return the summary."""
     out = Path(out)
@@ -412,6 +428,9 @@ def evaluate(plan: Plan, out, store: Optional[Path] = None) -> dict:
                                    source=f"the first {n} training episodes")
         tables[n] = {"path": path, "rows": len(rows), "tau": tau}
     full = tables[len(records)]["path"]
+    # the control: the same values dealt to the rows at random
+    shuffled = out / "table_shuffled.pl"
+    shuffle_table(records, shuffled, plan.draw_seed)
     # held-out arms
     arms = {"base": (BASE_WEIGHTS, None)}
     for wl in plan.wl:
@@ -420,6 +439,7 @@ def evaluate(plan: Plan, out, store: Optional[Path] = None) -> dict:
         arms[f"curve n={n}"] = (learned_weights(plan.curve_wl), tables[n]["path"])
     if plan.curve_wl not in plan.wl:
         arms[f"wl={plan.curve_wl:g}"] = (learned_weights(plan.curve_wl), full)
+    arms[f"shuffled wl={plan.curve_wl:g}"] = (learned_weights(plan.curve_wl), shuffled)
     tasks, index = [], []
     for name, (weights, table) in arms.items():
         for s in heldout:
@@ -548,6 +568,15 @@ def write_report(out: Path, plan: Plan, summary: dict, runs: dict, stability: li
         lines.append(f"| {name} | {'/'.join(f'{v:.3g}' for v in w)} | {a['grasped']}/{a['runs']} "
                      f"| {_fmt(q)} | {_fmt(q, 'median')} | "
                      f"{_fmt(q, 'q25')}-{_fmt(q, 'q75')} | {_fmt(a['cycles_grasped'])} |")
+    lines += ["", f"`shuffled wl={plan.curve_wl:g}` is the control: the same table with its "
+              "values dealt to its rows at random (`table_shuffled.pl`).", "",
+              "What changed (means over the held-out scenes): cycles per stage, executions of "
+              "the agents that move, the grasp found (smallest grasp-triangle angle, grasp-plane "
+              "offset; every grasp passed the active-closure test of the goal).", "",
+              "| arm | info | grasp | finger1 | finger2 | finger3 | wrist | ep3 | tip | "
+              "smallest angle | plane offset |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for name, r in runs.items():
+        lines.append(f"| {name} | " + " | ".join(_means(r)) + " |")
     lines += ["", f"![cycles]({figs['cycles'].name})", "",
               "## Paired comparison (same held-out scene and seed)", "",
               "delta = learned - base, cycles to the goal. Wilcoxon signed-rank, two-sided, zero "
@@ -596,6 +625,21 @@ def write_report(out: Path, plan: Plan, summary: dict, runs: dict, stability: li
     return path
 
 
+def _means(runs: list) -> list:
+    def mean(values):
+        values = [v for v in values if v is not None]
+        return "-" if not values else f"{sum(values) / len(values):.1f}"
+
+    cells = [mean([r.get("cycles", {}).get(k) for r in runs if r.get("cycles")])
+             for k in ("info", "grasp")]
+    cells += [mean([(r.get("executions") or {}).get(a) for r in runs])
+              for a in ("finger1", "finger2", "finger3", "wrist", "ep3", "tip")]
+    cells.append(mean([min(r["final"]["grasp_triangle_deg"]) for r in runs
+                       if (r.get("final") or {}).get("grasp_triangle_deg")]))
+    cells.append(mean([r["final"].get("plane_offset") for r in runs if r.get("final")]))
+    return cells
+
+
 def _tau(s: dict) -> str:
     tables = s["tables"]
     full = tables[max(tables, key=int)]
@@ -641,6 +685,13 @@ def verdict(s: dict, plan: Plan) -> list:
         lines.append(f"- {name}: {word} (mean delta {mean:+.1f} cycles, {c['better']} better, "
                      f"{c['worse']} worse, {c['same']} same of {c['scenes']}, p = "
                      f"{'-' if p is None else f'{p:.3g}'}).")
+    control = s["paired"].get(f"shuffled wl={plan.curve_wl:g}")
+    learned = s["paired"].get(f"wl={plan.curve_wl:g}")
+    if control and learned:
+        lines.append(f"- The control (the same values dealt at random, WL = {plan.curve_wl:g}): "
+                     f"mean delta {control['delta'].get('mean', 0):+.1f} cycles "
+                     f"({control['better']} better, {control['worse']} worse), against "
+                     f"{learned['delta'].get('mean', 0):+.1f} for the learned table.")
     lines.append(f"- Sizes: {s['split']['training_episodes']} training episodes, "
                  f"{plan.heldout} held-out scenes; small by design (2 shared cores), so only a "
                  "large effect would show.")

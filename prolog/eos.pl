@@ -128,7 +128,7 @@ episode(Setup, Outcome) :-
                   ],
     (   observing(Setup, Weights)                % Equation (24): learned.pl
     ->  bb_put(simulation, [sim:simulate, learned:observe]),
-        append(TraceLabels, [learned:observed], AllLabels),
+        append(TraceLabels, [learned:seen], AllLabels),
         bb_put(trace_labels, AllLabels)
     ;   bb_put(simulation, [sim:simulate]),
         bb_put(trace_labels, TraceLabels)
@@ -136,9 +136,7 @@ episode(Setup, Outcome) :-
     bb_put(cycle, 0),
     simulate,                                   % what the hand feels at the start
     (   observing(Setup, Weights)
-    ->  observe,
-        bb_get(learned:observed, Observed0),
-        bb_put(learned:observed0, Observed0)
+    ->  observe                                 % the context of cycle 1
     ;   true
     ),
     run(MaxCycles, Outcome),
@@ -257,29 +255,25 @@ json_value(Value, Json) :-
 trace_json(Json) :-
     trace_entries(Entries),
     bb_get(env_history, History),
-    maplist(entry_json(History), Entries, Dicts0),
-    (   bb_get(learned:observed0, Observed0)
-    ->  foldl(add_context, Entries, Dicts0, Dicts, Observed0, _)
-    ;   Dicts = Dicts0
-    ),
+    maplist(entry_json(History), Entries, Dicts),
     with_output_to(string(Json), json_write_dict(current_output, Dicts, [width(0)])).
 
-%   The context of a cycle is its stage and what observe/0 saw at the end
-%   of the cycle before (before cycle 1: after the first simulation), as
-%   the learned sub-rating reads it (learned:learned_context/1).
+%   with_context(+Stage, +Snapshot, +Dict0, -Dict): a cycle's context is its
+%   stage and `learned:seen`, what observe/0 saw at the end of the cycle
+%   before (before cycle 1: after the first simulation), as the learned
+%   sub-rating reads it (learned:learned_context/1).  No `learned:seen` in
+%   the snapshot: Dict is Dict0.
 
-add_context(trace(_, Stage, _, _, Snapshot), Dict0, Dict, Observed, Next) :-
-    Observed = [Shape, Contacts, Verified],
-    (   Verified == verified
-    ->  Flag = true
-    ;   Flag = false
-    ),
-    put_dict(context, Dict0,
-             _{stage: Stage, shape: Shape, contacts: Contacts, verified: Flag},
-             Dict),
-    (   memberchk([learned:observed, Next0], Snapshot)
-    ->  Next = Next0
-    ;   Next = Observed
+with_context(Stage, Snapshot, Dict0, Dict) :-
+    (   memberchk([learned:seen, [Shape, Contacts, Verified]], Snapshot)
+    ->  (   Verified == verified
+        ->  Flag = true
+        ;   Flag = false
+        ),
+        put_dict(context, Dict0,
+                 _{stage: Stage, shape: Shape, contacts: Contacts, verified: Flag},
+                 Dict)
+    ;   Dict = Dict0
     ).
 
 entry_json(History, trace(Cycle, Stage, Agent, Rating, Snapshot), Dict) :-
@@ -296,12 +290,13 @@ entry_json(History, trace(Cycle, Stage, Agent, Rating, Snapshot), Dict) :-
     snap(tip2, Snapshot, T2),
     snap(tip3, Snapshot, T3),
     objects_at(History, Cycle, Objects),
-    Dict = _{ cycle: Cycle, stage: Stage, agent: Agent, ratings: Ratings,
-              wrist: Wrist,
-              angles: _{'1': A1, '2': A2, '3': A3},
-              contacts: _{'1': C1, '2': C2, '3': C3},
-              tips: _{'1': T1, '2': T2, '3': T3},
-              objects: Objects }.
+    Dict0 = _{ cycle: Cycle, stage: Stage, agent: Agent, ratings: Ratings,
+               wrist: Wrist,
+               angles: _{'1': A1, '2': A2, '3': A3},
+               contacts: _{'1': C1, '2': C2, '3': C3},
+               tips: _{'1': T1, '2': T2, '3': T3},
+               objects: Objects },
+    with_context(Stage, Snapshot, Dict0, Dict).
 
 snap(Label, Snapshot, Value) :-
     (   memberchk([Label, Value0], Snapshot)

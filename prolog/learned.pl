@@ -43,11 +43,13 @@ context the table does not hold gets the constant `learned_unseen`.
 **When the context is taken.**  observe/0 runs as the last goal of the IB's
 `simulation` list when the driver asks for it (episode/2's `learned` or
 `context` keys): after a cycle's body and simulation it writes the shape,
-contacts and verification of the context to `learned:observed`.  The rating
-of the next cycle reads that label and the stage at that moment (the
-controller's intervention may have changed the stage; it changes nothing
-else of the context), and the trace records the same, so that the context a
-rating used and the context the trace shows are one term by construction.
+contacts and verification of the context to `learned:observed`, and the
+value it replaces to `learned:seen`.  The rating of the next cycle reads
+`learned:observed` and the stage at that moment (the controller's
+intervention may have changed the stage; it changes nothing else of the
+context); the trace entry of that cycle snapshots `learned:seen`, the same
+term, beside the stage it ran in, so that the context a rating used and the
+context the trace shows are one term by construction.
 */
 
 :- use_module(library(apply)).
@@ -91,9 +93,16 @@ learned_context(context(Stage, Shape, Contacts, Verified)) :-
 %!  observe is det.
 %
 %   Write the shape, contacts and verification of the context as the IB
-%   shows them now to `learned:observed` (see the module's header).
+%   shows them now to `learned:observed`, and move what it held before to
+%   `learned:seen` (see the module's header): at the end of cycle N,
+%   `learned:seen` is what the ratings of cycle N read, `learned:observed`
+%   what those of cycle N + 1 will.
 
 observe :-
+    (   bb_get(learned:observed, Seen)
+    ->  bb_put(learned:seen, Seen)
+    ;   true
+    ),
     observation(Shape, Contacts, Verified),
     bb_put(learned:observed, [Shape, Contacts, Verified]).
 

@@ -97,13 +97,15 @@ def test_learned_weights_take_from_both_in_proportion():
 
 def test_a_tiny_evaluation_end_to_end(tmp_path):
     plan = Plan(train=2, heldout=1, wl=(0.2,), curve=(1,), stability_wd=(0.3,),
+                stability_seeds=(0,),
                 max_cycles=40, jobs=1)
     summary = evaluate(plan, tmp_path)
-    for name in ("report.md", "evaluation.json", "table.pl", "table_1.pl", "train.jsonl.gz",
+    for name in ("report.md", "evaluation.json", "table.pl", "table_1.pl", "table_shuffled.pl",
+                 "train.jsonl.gz",
                  "fig_cycles.png", "fig_paired.png", "fig_curve.png", "fig_stability.png"):
         assert (tmp_path / name).is_file(), name
     doc = json.loads((tmp_path / "evaluation.json").read_text())
-    assert set(doc["heldout"]) == {"base", "wl=0.2", "curve n=1"}
+    assert set(doc["heldout"]) == {"base", "wl=0.2", "curve n=1", "shuffled wl=0.2"}
     assert all(len(runs) == 1 for runs in doc["heldout"].values())
     scene = doc["heldout"]["base"][0]["scene"]
     assert role(scene, scene["seed"]) == "heldout"
