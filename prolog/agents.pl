@@ -59,13 +59,15 @@ agent_rating(Agent, Rating) :-
     ib_value(weight, Weights),
     ib_value(Agent:default, DefaultSubRating),
     ib_value(Agent:opportunistic, OpportunisticSubRating),
-    rating(Weights, Agent, DefaultSubRating, OpportunisticSubRating, Rating).
+    (   Weights = [DefaultWeight, OpportunisticWeight]
+    ->  Rating is DefaultSubRating * DefaultWeight
+                + OpportunisticSubRating * OpportunisticWeight
+    ;   rating(Weights, Agent, DefaultSubRating, OpportunisticSubRating, Rating)
+    ).
 
-rating([DefaultWeight, OpportunisticWeight], _, DefaultSubRating,
-       OpportunisticSubRating, Rating) :-
-    !,
-    Rating is DefaultSubRating * DefaultWeight
-            + OpportunisticSubRating * OpportunisticWeight.
+%   rating(+Weights, +Agent, +Default, +Opportunistic, -Rating): Equation
+%   (24) for three weights.
+
 rating([DefaultWeight, OpportunisticWeight, LearnedWeight], Agent,
        DefaultSubRating, OpportunisticSubRating, Rating) :-
     !,
