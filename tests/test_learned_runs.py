@@ -100,7 +100,7 @@ def test_the_api_checks_weights_and_table(tmp_path, table):
     (["--weights", "0.2,0.6,0.2", "--learned", "{tmp}/bad.pl"], "--learned {tmp}/bad.pl:1: "),
     (["--weights", "0.2,0.6,0.2", "--learned", "{tmp}"], "is a directory"),
     (["--weights", "0.2,0.6,0.3", "--learned", "{tmp}/good.pl"], "--weights must sum to 1"),
-    (["--weights", "0.2,0.6,0.1,0.1"], "--weights must be two numbers WD,WO or three"),
+    (["--weights", "0.2,0.6,0.1,0.1"], "--weights must be two numbers WD,WO (or three WD,WO,WL)"),
 ])
 def test_eos_run_bad_learned_input(tmp_path, capsys, args, text):
     from eos_bridge.cli import main
