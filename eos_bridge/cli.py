@@ -34,7 +34,16 @@ def _parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     info = commands.add_parser("info", help="start the engine and report what is loaded")
     info.add_argument("--json", action="store_true", help="print the report as one JSON object")
-    commands.add_parser("prolog", help="an interactive SWI-Prolog top level with the EOS loaded")
+    prolog = commands.add_parser(
+        "prolog", help="a SWI-Prolog top level with the EOS loaded, or run FILE.pl as swipl would",
+        description="Without FILE: an interactive top level. With FILE: consult it, run GOAL "
+                    "(default: its initialization(G, main), else main) and exit 0 on success, "
+                    "1 on failure, 2 on an uncaught exception, N on halt(N).")
+    prolog.add_argument("file", nargs="?", metavar="FILE.pl", help="a Prolog script to run")
+    prolog.add_argument("-g", "--goal", action="append", default=[], metavar="GOAL",
+                        help="the goal to run (repeatable; default main)")
+    prolog.add_argument("args", nargs="*", metavar="ARGS",
+                        help="after --: what current_prolog_flag(argv, Argv) gives the script")
     run = commands.add_parser("run", help="run one episode (default: the thesis's baseline)")
     run.add_argument("--shape", metavar="sphere|cylinder", help="the object (default sphere)")
     run.add_argument("--radius", metavar="R",
@@ -133,13 +142,19 @@ def _info(as_json: bool) -> int:
     return 0
 
 
-def _prolog() -> int:
-    from .engine import engine
+def _prolog(args) -> int:
+    from . import script
 
-    eng = engine()
-    print("EOS loaded: bb_get/2, bb_put/2, controller:run/2, foreign:* are available. halt. to leave.")
-    eng.call("user", "prolog")
-    return 0
+    if args.file is None:
+        if args.goal or args.args:
+            print("eos: error: -g and ARGS need a FILE.pl", file=sys.stderr)
+            return 2
+        return script.interactive()
+    try:
+        return script.run_script(args.file, args.goal, args.args)
+    except ValueError as error:  # an ArgumentError naming the argument
+        print(f"eos: error: {error}", file=sys.stderr)
+        return 2
 
 
 class _BadOption(Exception):
@@ -414,13 +429,19 @@ def _check_out(out) -> int | None:
 def _main(argv: list[str] | None) -> int:
     parser = _parser()
     argv = list(sys.argv[1:] if argv is None else argv)
+    script_args = []
+    if argv[:1] == ["prolog"] and "--" in argv:  # eos prolog FILE.pl [-g GOAL] -- ARGS
+        cut = argv.index("--")
+        argv, script_args = argv[:cut], argv[cut + 1:]
     args = parser.parse_args(_attach_values(argv, _value_flags(parser)))
+    if args.command == "prolog":
+        args.args = list(args.args) + script_args
     if args.command == "run":
         return _run(args)
     if args.command == "info":
         return _info(args.json)
     if args.command == "prolog":
-        return _prolog()
+        return _prolog(args)
     if args.command == "reproduce":
         from .reproduce import main_reproduce
 

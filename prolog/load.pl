@@ -14,6 +14,7 @@
 :- use_module(controller).
 :- use_module(foreign).
 :- use_module(eos).
+:- use_module(script).
 
 :- prolog_load_context(directory, Dir),
    directory_file_path(Dir, agents, AgentDir),
