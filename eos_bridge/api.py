@@ -121,13 +121,15 @@ def validate_run(shape=None, radius=30.0, axis="z", length=None, center=None, ca
 
 def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
                 overrides: Optional[dict] = None, learned: Optional[str] = None,
-                context: bool = False) -> list:
+                context: bool = False, extra_agents=()) -> list:
     """The ``Setup`` argument of ``eos:episode/2``: a list of ``Key-Value`` pairs.
 
     ``overrides`` (from :func:`eos_bridge.overrides.validate_overrides`) becomes
     the ``params`` entry: constants of ``params.pl`` changed for this run.
     ``learned`` (a table file, Equation 24) and ``context`` add the ``learned``
     and ``context`` entries, only when given (see :mod:`eos_bridge.learning`).
+    ``extra_agents`` (from :func:`eos_bridge.extensions.load_agents_dirs`) are
+    agents from outside the package, added to this run's ``agents`` list.
     """
     from .foreign import Compound
     from .overrides import override_terms
@@ -147,6 +149,8 @@ def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
         pairs.append(("learned", str(learned)))
     if context:
         pairs.append(("context", True))
+    if extra_agents:
+        pairs.append(("extra_agents", [str(a) for a in extra_agents]))
     return [Compound("-", (key, value)) for key, value in pairs]
 
 
@@ -325,7 +329,7 @@ def _learned_table(learned, weights) -> Optional[str]:
 def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, case=None,
                 finger=None, position="1", weights=(0.30, 0.70), seed=0, max_cycles=2000,
                 *, allow_other_contacts=False, params=None, learned=None,
-                context=False) -> Episode:
+                context=False, agents_dir=None) -> Episode:
     """Run one EOS episode in the embedded Prolog.
 
     Parameters
@@ -373,6 +377,12 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
         Record in every trace entry the learned context in which its agent was
         chosen (``entry["context"]``; :mod:`eos_bridge.learning`).  It changes
         no decision.
+    agents_dir : path or list of paths, optional
+        Directories of agent files from outside the package (Listing 1's
+        clauses and an ``agents:extra_agent/3`` declaration each, see
+        :mod:`eos_bridge.extensions`); their agents join this run's list, after
+        the thesis's, and appear in ``executions`` and
+        ``config["extra_agents"]``.
 
     Returns
     -------
@@ -388,6 +398,7 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     scene, run_params = validate_run(shape, radius, axis, length, center, case, finger, position,
                                  weights, seed, max_cycles,
                                  allow_other_contacts=allow_other_contacts)
+    from .extensions import agents_dirs, load_agents_dirs
     from .foreign import Var
     from .overrides import validate_overrides
 
@@ -397,8 +408,11 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
         run_params["learned"] = table
     if context:
         run_params["context"] = True
+    agents_dirs(agents_dir)                      # checked before anything loads
+    run_params["extra_agents"] = load_agents_dirs(agents_dir)
     setup = setup_terms(scene, run_params["weights"], run_params["seed"], run_params["max_cycles"],
-                        run_params["overrides"], table, bool(context))
+                        run_params["overrides"], table, bool(context),
+                        run_params["extra_agents"])
     eng = _engine()
     start = time.perf_counter()
     eng.reset()

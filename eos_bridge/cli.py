@@ -75,6 +75,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
                      help="change a constant of prolog/params.pl for this run (VALUE as JSON, "
                           "or a word); repeatable, e.g. --param ep1_noise=0")
+    run.add_argument("--agents-dir", metavar="DIR", action="append", default=[],
+                     help="load the agent files of DIR and add their agents to this run "
+                          "(examples/new_agent); repeatable")
     run.add_argument("--json", action="store_true", help="print the result as one JSON object")
     run.add_argument("--trace", metavar="FILE", help="write one JSON line per cycle")
     run.add_argument("--plot", metavar="DIR", help="write the figures (PNG) into DIR")
@@ -253,6 +256,7 @@ def _run_arguments(args) -> dict:
         "params": _params(args.param),
         "learned": args.learned,
         "context": True if args.context else None,
+        "agents_dir": args.agents_dir or None,
     }
     return {k: v for k, v in kwargs.items() if v is not None}
 
@@ -314,7 +318,8 @@ def _check_run(args) -> dict:
 
     kwargs = _run_arguments(args)
     scene, run_params = validate_run(**{k: v for k, v in kwargs.items()
-                                        if k not in ("params", "learned", "context")})
+                                        if k not in ("params", "learned", "context",
+                                                     "agents_dir")})
     from .api import _learned_table
 
     _learned_table(kwargs.get("learned"), run_params["weights"])
@@ -327,6 +332,10 @@ def _check_run(args) -> dict:
         from .overrides import validate_overrides
 
         validate_overrides(kwargs["params"])
+    if "agents_dir" in kwargs:
+        from .extensions import load_agents_dirs
+
+        load_agents_dirs(kwargs["agents_dir"])
     if args.trace is not None:
         check_writable_file("--trace", args.trace)
     if args.plot is not None:

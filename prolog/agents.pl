@@ -2,6 +2,7 @@
           [ agent_rating/2,             % +Agent, -Rating
             agent_pre/1,                % +Agent
             agent_body/1,               % +Agent
+            agent_rate/2,               % +Agent, -[Agent, Rate]
             load_agents/1               % +Directory
           ]).
 
@@ -107,6 +108,29 @@ agent_body(Agent) :-
     ;   throw(error(eos_error(body_failed(Agent)), _))
     ).
 
+%!  agent_rate(+Agent, -Pair) is det.
+%
+%   Pair is `[Agent, Rate]`, Rate from Agent's own rating/1 (the rating
+%   list's item, Section 2.3.3).  A rating that fails is a bug in that
+%   agent, not a reason to leave it out of the cycle; the multifile hook
+%   checked_rating/2 may check Rate (extensions.pl checks the agents that
+%   come from outside the package).
+%
+%   @error eos_error(rating_failed(Agent)) if rating/1 fails.
+
+agent_rate(Agent, [Agent, Rate]) :-
+    (   Agent:rating(Rate)
+    ->  true
+    ;   throw(error(eos_error(rating_failed(Agent)), _))
+    ),
+    (   checked_rating(Agent, Rate)
+    ->  true
+    ;   true
+    ).
+
+:- multifile checked_rating/2.
+:- dynamic checked_rating/2.
+
 %!  load_agents(+Directory) is det.
 %
 %   Load every `.pl` file in Directory, in alphabetical order; each is the
@@ -123,3 +147,5 @@ load_agents(Directory) :-
 
 prolog:error_message(eos_error(body_failed(Agent))) -->
     [ 'EOS: the body of agent ~q failed'-[Agent] ].
+prolog:error_message(eos_error(rating_failed(Agent))) -->
+    [ 'EOS: the rating/1 of agent ~q failed (an agent rates itself every cycle it passes its pre-condition)'-[Agent] ].

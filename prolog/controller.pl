@@ -204,14 +204,11 @@ prune_agents(Agents, AgentsPre) :-
 %!  rate_agents(+AgentsPre, -Rating) is det.
 %
 %   Rating is `[[Agent, Rate], ...]` in the order of AgentsPre, each Rate
-%   from the agent's own rating/1.
+%   from the agent's own rating/1 (agents:agent_rate/2: a rating that
+%   fails is an error naming the agent, never a silent skip).
 
 rate_agents(AgentsPre, Rating) :-
-    findall([Agent, Rate],
-            ( member(Agent, AgentsPre),
-              Agent:rating(Rate)
-            ),
-            Rating).
+    maplist(agent_rate, AgentsPre, Rating).
 
 %!  choose_agent(+Rating, -ExecuteAgent) is semidet.
 %

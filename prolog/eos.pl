@@ -29,6 +29,7 @@ the actual state (`env`) to report it.
 :- use_module(controller).
 :- use_module(sim).
 :- use_module(learned).
+:- use_module(extensions).
 
 :- meta_predicate pycall(0, -).
 
@@ -75,10 +76,12 @@ eos_reset :-
 %   `max_cycles`, and optionally `params` (Name-Value overrides of
 %   params.pl for this run, default []), `learned` (the file of a table of
 %   learned sub-ratings, Equation 24, read by learned:load_table/2; no
-%   key: an empty table) and `context` (`true`: the trace records each
-%   cycle's learned context, see trace_json/1).  `weights` may be
-%   `[Wd, Wo, Wl]` (Equation 24).  Outcome is `tip_grasp`, `ended` or
-%   `cycle_limit`.
+%   key: an empty table), `context` (`true`: the trace records each
+%   cycle's learned context, see trace_json/1) and `extra_agents` (agents
+%   from outside the package, declared by agents:extra_agent/3, put after
+%   the others on the `agents` list for this run; extensions.pl).
+%   `weights` may be `[Wd, Wo, Wl]` (Equation 24).  Outcome is
+%   `tip_grasp`, `ended` or `cycle_limit`.
 %
 %   @error existence_error(setup_key, Key) for a missing key.
 
@@ -119,6 +122,7 @@ episode(Setup, Outcome) :-
     forall(member(Agent-D, Defaults), bb_put(Agent:default, D)),
     param(initial_opportunistic, Opportunistic),
     forall(member(Agent-O, Opportunistic), bb_put(Agent:opportunistic, O)),
+    setup_agents(Setup),                        % extra_agents; Listing 1 checked
     bb_put(stage, info),
     bb_put(est_shape, []),
     bb_put(pshape, []),
@@ -187,7 +191,7 @@ stage_cycles(Entries, Info, Grasp) :-
     aggregate_all(count, member(trace(_, grasp, _, _, _), Entries), Grasp).
 
 executions(Entries, Dict) :-
-    param(agents, Agents),
+    bb_get(agents, Agents),
     findall(Agent-N,
             ( member(Agent, Agents),
               aggregate_all(count, member(trace(_, _, Agent, _, _), Entries), N)

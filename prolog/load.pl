@@ -5,6 +5,9 @@
     `eos prolog` loads it into an interactive top level.
 */
 
+:- prolog_load_context(directory, Dir),
+   asserta(user:file_search_path(eos, Dir)).   % eos(ib) etc. for files outside
+
 :- use_module(ib).
 :- use_module(params).
 :- use_module(geometry).
@@ -15,6 +18,7 @@
 :- use_module(foreign).
 :- use_module(eos).
 :- use_module(script).
+:- use_module(extensions).
 
 :- prolog_load_context(directory, Dir),
    directory_file_path(Dir, agents, AgentDir),
