@@ -324,7 +324,7 @@ def _face_data(eng, face: str):
 
 
 def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
-            max_cycles: int = 631):
+            max_cycles: int = 631, *, vertices=None, shape=None):
     """Run the jaw gripper's EOS on one face in the embedded Prolog.
 
     Parameters
@@ -340,6 +340,14 @@ def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
     max_cycles : int
         The cycle cap, 1 to 10**7 (default 631, Tables 15-17); for the dual EOS,
         per disc.
+    vertices : sequence of [x, y], optional
+        A face of the user's own instead of a named one: its corners
+        counter-clockwise round the disc's centre (see
+        :func:`eos_bridge.faces.face_from_vertices`); ``face`` is then its name,
+        which must not be one of :data:`ALL_FACES`.
+    shape : [int, str], optional
+        With ``vertices``: its ``[Regularity, Parity]`` (default: computed,
+        :func:`eos_bridge.faces.face_shape`).
 
     Returns
     -------
@@ -352,15 +360,26 @@ def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
     eos_bridge.foreign.PrologError
         If the Prolog side raised an exception.
     """
-    face = _face(face)
+    if vertices is None:
+        face = _face(face)
+    elif not isinstance(face, str) or not face or face in ALL_FACES:
+        raise ArgumentError("face", f"must name the face of the vertices, not one of the "
+                                    f"thesis's faces, got {_show(face)}")
     w = _weights(weights)
     n = _max_cycles(max_cycles)
     from .foreign import Compound, Var
 
-    setup = [Compound("-", ("face", face)), Compound("-", ("weights", w)),
-             Compound("-", ("max_cycles", n))]
+    if vertices is None:
+        face_keys = [Compound("-", ("face", face))]
+    else:
+        from .faces import face_from_vertices
+
+        own_edges, own_shape = face_from_vertices(vertices, shape)
+        face_keys = [Compound("-", ("name", face)), Compound("-", ("edges", own_edges)),
+                     Compound("-", ("shape", own_shape))]
+    setup = face_keys + [Compound("-", ("weights", w)), Compound("-", ("max_cycles", n))]
     eng = _engine()
-    edges, shape = _face_data(eng, face)
+    edges, shape = _face_data(eng, face) if vertices is None else (own_edges, own_shape)
     thesis = THESIS.get(face)
     start = time.perf_counter()
     if not dual:

@@ -68,7 +68,8 @@ jaw_clear_eos :-
 %
 %   Write the initial IB of one disc's EOS.  Setup is a list of Key-Value
 %   pairs: `face` (a name of jaw_faces:face/3) or `edges` and `shape` (a
-%   face in Listing 25's form and its `[Regularity, Parity]`); `weights`
+%   face in Listing 25's form and its `[Regularity, Parity]`, with an
+%   optional `name`, default `custom`); `weights`
 %   (default `jaw_weight`); `side` (`left`, the default, or `right`).
 %
 %   @error existence_error(jaw_face, Name) for an unknown face.
@@ -105,7 +106,7 @@ setup_face(Setup, Name, Face, Shape) :-
         ;   existence_error(jaw_face, Name)
         )
     ;   memberchk(edges-Face, Setup)
-    ->  Name = custom,
+    ->  setup_value(name, Setup, custom, Name),
         (   memberchk(shape-Shape, Setup)
         ->  true
         ;   existence_error(setup_key, shape)
