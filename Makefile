@@ -1,12 +1,13 @@
 # make setup: bootstrap only (SWI-Prolog if missing, a .venv, an editable install)
 # make test:  bootstrap, then the whole suite (pytest, which also runs the plunit files)
 # make run:   bootstrap, then the thesis's baseline episode
+# make examples: run every example of examples/; each checks what it prints (make test runs it)
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup swipl test run clean
+.PHONY: setup swipl test run examples clean
 
 setup: swipl $(STAMP)
 
@@ -26,6 +27,16 @@ $(STAMP): pyproject.toml
 
 test: setup
 	$(PY) -m pytest -q
+	$(MAKE) --no-print-directory examples
+
+EXAMPLES_OUT := out/examples
+examples: setup
+	$(VENV)/bin/eos prolog examples/baseline.pl
+	$(VENV)/bin/eos prolog examples/weights_sweep.pl
+	$(VENV)/bin/eos prolog examples/new_agent/run.pl
+	$(PY) examples/custom_object.py --out $(EXAMPLES_OUT)/custom_object
+	$(PY) examples/notebook_style.py --out $(EXAMPLES_OUT)/notebook_style
+	$(PY) examples/jaw_face.py --out $(EXAMPLES_OUT)/jaw_face
 
 run: setup
 	mkdir -p out

@@ -2,7 +2,7 @@
 
 A directory of Prolog files, each an agent (or a group) in the form of Listing 1 with
 its sub-ratings declared by ``agents:extra_agent(Agent, Default, Opportunistic)``
-(``prolog/extensions.pl``; ``examples/new_agent/palm.pl`` is one).
+(``prolog/extensions.pl``; ``examples/new_agent/`` holds one).
 :func:`load_agents_dir` loads them into the process's engine and names the agents;
 the episode then puts them after the thesis's agents on the IB's ``agents`` list, for
 that run only.  A file that does not load, a directory without a declared agent and
