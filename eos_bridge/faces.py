@@ -57,8 +57,6 @@ def _check_polygon(points: list) -> None:
     n = len(points)
     area2 = sum(points[i][0] * points[(i + 1) % n][1] - points[(i + 1) % n][0] * points[i][1]
                 for i in range(n))
-    if abs(area2) < _TOL:
-        raise ArgumentError("vertices", "must enclose an area (they are collinear)")
     for i in range(n):
         for j in range(i + 1, n):
             if j in (i, (i + 1) % n) or i == (j + 1) % n:
@@ -66,6 +64,8 @@ def _check_polygon(points: list) -> None:
             if _segments_cross(points[i], points[(i + 1) % n], points[j], points[(j + 1) % n]):
                 raise ArgumentError("vertices", f"must make a simple polygon: side {i + 1} "
                                                 f"crosses side {j + 1}")
+    if abs(area2) < _TOL:
+        raise ArgumentError("vertices", "must enclose an area (they lie on one line)")
     if area2 < 0:
         raise ArgumentError("vertices", "must go round the face counter-clockwise "
                                         "(Listing 25), they go clockwise")

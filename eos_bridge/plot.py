@@ -103,7 +103,7 @@ def _select(trace: list, cycles) -> list:
     return [e for e in trace if lo <= int(e["cycle"]) <= hi]
 
 
-def profile_marks(trace, cycles=None) -> ProfileMarks:
+def profile_marks(trace, cycles=None, extra_agents=()) -> ProfileMarks:
     """The marks of an agent execution profile.
 
     Parameters
@@ -113,6 +113,9 @@ def profile_marks(trace, cycles=None) -> ProfileMarks:
     cycles : None, str or (int, int), optional
         All entries (None), one stage's (``"info"``, ``"grasp"``) or the cycles
         ``first..last`` inclusive.
+    extra_agents : sequence of str, optional
+        Agents from outside the package (``run_episode(agents_dir=...)``): rows
+        above :data:`PROFILE_ROWS`, in this order.
 
     Returns
     -------
@@ -126,14 +129,15 @@ def profile_marks(trace, cycles=None) -> ProfileMarks:
         malformed.
     """
     entries = _select(trace, cycles)
+    rows = PROFILE_ROWS + tuple(a for a in extra_agents if a not in PROFILE_ROWS)
     marks_c, marks_r = [], []
     for entry in entries:
         agent = entry["agent"]
-        if agent not in PROFILE_ROWS:
+        if agent not in rows:
             raise ValueError(f"cycle {entry['cycle']}: unknown agent {agent!r}; "
-                             f"expected one of {', '.join(PROFILE_ROWS)}")
+                             f"expected one of {', '.join(rows)}")
         marks_c.append(int(entry["cycle"]))
-        marks_r.append(PROFILE_ROWS.index(agent))
+        marks_r.append(rows.index(agent))
     boundary = None
     for before, after in zip(entries, entries[1:]):
         if before.get("stage") != after.get("stage"):
@@ -182,7 +186,8 @@ def snapshot_cycles(trace) -> list:
 # ---------------------------------------------------------------------------
 
 
-def execution_profile(trace, path, title="Agent execution profile", cycles=None) -> Path:
+def execution_profile(trace, path, title="Agent execution profile", cycles=None,
+                      extra_agents=()) -> Path:
     """Draw an agent execution profile (Figures 24, 26, 27, 29) as a PNG.
 
     Parameters
@@ -194,27 +199,30 @@ def execution_profile(trace, path, title="Agent execution profile", cycles=None)
     title : str, optional
     cycles : None, str or (int, int), optional
         Which entries (see :func:`profile_marks`).
+    extra_agents : sequence of str, optional
+        Rows for agents from outside the package (see :func:`profile_marks`).
 
     Returns
     -------
     pathlib.Path
     """
-    marks = profile_marks(trace, cycles)
+    marks = profile_marks(trace, cycles, extra_agents)
+    names = PROFILE_ROWS + tuple(a for a in extra_agents if a not in PROFILE_ROWS)
     plt = _pyplot()
     path = Path(path)
     fig, ax = plt.subplots(figsize=(10, 4.2), dpi=110)
     try:
-        for row in range(len(PROFILE_ROWS)):
+        for row in range(len(names)):
             ax.axhline(row, color="0.85", linestyle=":", linewidth=0.8, zorder=0)
         ax.scatter(marks.cycles, marks.rows, marker="|", s=60, linewidths=1.2, color="k", zorder=2)
         if marks.boundary is not None:
             ax.axvline(marks.boundary, color="tab:red", linewidth=1.0, zorder=1)
-            top = len(PROFILE_ROWS) - 0.55
+            top = len(names) - 0.55
             ax.text(marks.boundary, top, "  grasp", color="tab:red", va="bottom", fontsize=8)
             ax.text(marks.boundary, top, "info  ", color="tab:red", va="bottom", ha="right",
                     fontsize=8)
-        ax.set_yticks(range(len(PROFILE_ROWS)), PROFILE_ROWS)
-        ax.set_ylim(-0.7, len(PROFILE_ROWS) + 0.1)
+        ax.set_yticks(range(len(names)), names)
+        ax.set_ylim(-0.7, len(names) + 0.1)
         lo, hi = marks.span
         ax.set_xlim(lo - 0.5 - 0.01 * max(hi - lo, 1), hi + 0.5 + 0.01 * max(hi - lo, 1))
         ax.set_xlabel("Cycle Number")
@@ -371,14 +379,15 @@ def plot_episode(episode, directory) -> list:
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     trace = episode.trace
+    extra = tuple((getattr(episode, "config", None) or {}).get("extra_agents") or ())
     paths = [execution_profile(trace, directory / "profile.png",
-                               title="Agent Execution Profile")]
+                               title="Agent Execution Profile", extra_agents=extra)]
     stages = {e.get("stage") for e in trace}
     for stage in ("info", "grasp"):
         if stage in stages:
             paths.append(execution_profile(trace, directory / f"profile_{stage}.png",
                                            title=f"Agent Execution Profile - {stage} Stage",
-                                           cycles=stage))
+                                           cycles=stage, extra_agents=extra))
     paths.extend(snapshots(trace, directory, objects=episode.objects))
     return paths
 

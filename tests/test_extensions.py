@@ -133,3 +133,16 @@ def test_eos_run_agents_dir_and_param_from_another_directory(tmp_path):
     assert done.returncode == 2
     assert "--param" in done.stderr and "no_such_constant" in done.stderr
     assert "Traceback" not in done.stderr
+
+
+def test_the_profile_has_a_row_for_an_agent_from_outside(tmp_path, eng):
+    from eos_bridge import plot
+
+    palm = run_episode(agents_dir=PALM)
+    marks = plot.profile_marks(palm.trace, "grasp", extra_agents=["palm"])
+    rows = plot.PROFILE_ROWS + ("palm",)
+    assert [rows[r] for r in marks.rows].count("palm") == palm.executions["palm"]
+    with pytest.raises(ValueError, match="unknown agent 'palm'"):
+        plot.profile_marks(palm.trace)
+    figures = palm.plot(tmp_path)
+    assert (tmp_path / "profile_grasp.png") in figures
