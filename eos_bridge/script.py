@@ -45,8 +45,9 @@ def run_script(path, goals: Sequence[str] = (), args: Sequence[str] = ()) -> int
     Returns
     -------
     int
-        The exit status: 0, 1 (a goal failed), 2 (an uncaught exception), or
-        the N of the script's ``halt(N)``.
+        The exit status: 0, 1 (a goal failed, or the script called
+        ``abort``), 2 (an uncaught exception), or the N of the script's
+        ``halt(N)``.
 
     Raises
     ------
@@ -72,10 +73,12 @@ def run_script(path, goals: Sequence[str] = (), args: Sequence[str] = ()) -> int
         (_, _, _, status) = eng.once("eos_script", "run_script", str(file.resolve()),
                                      [PlString(g) for g in goals], list(args), Var())
     except PrologError:
-        # halt(N) in the script unwinds past run_script/4 ('$aborted').
+        # halt(N) in the script unwinds past run_script/4 ('$aborted'); so does
+        # abort/0, which swipl reports and ends with status 1.
         halted = eng.call("eos_script", "script_halt_status", Var())
         if halted is None:
-            raise
+            print("% Execution Aborted", file=sys.stderr, flush=True)
+            return 1
         status = halted[0]
     return int(status)
 

@@ -187,7 +187,9 @@ script_halt_status(Status) :-
 %!  script_halt(+Status) is det.
 %
 %   What halt/0 and halt/1 mean inside a script: record Status, flush the
-%   output and unwind to run_script/4 (see the module comment).  halt/0 is
+%   output and unwind to run_script/4 (see the module comment).  Called
+%   after the script (a clause it loaded, run later from Python), it is
+%   SWI-Prolog's halt/1, which the at_halt hook then handles.  halt/0 is
 %   halt(0), or halt(1) under on_error=status after an error, as
 %   SWI-Prolog's halt/0.
 
@@ -200,10 +202,13 @@ script_halt :-
 
 script_halt(Status) :-
     must_be(integer, Status),
-    retractall(halt_status(_)),
-    assertz(halt_status(Status)),
-    flush_all,
-    throw('$aborted').
+    (   mode(script)
+    ->  retractall(halt_status(_)),
+        assertz(halt_status(Status)),
+        flush_all,
+        throw('$aborted')
+    ;   system:halt(Status)             % code a script loaded, called after it
+    ).
 
 flush_all :-
     catch(flush_output(user_output), _, true),

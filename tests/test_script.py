@@ -28,6 +28,7 @@ def script(tmp_path_factory):
         zero :- writeln(before), halt.
         hidden :- G = halt(4), writeln(before), call(G), writeln(never).
         caught :- catch(halt(5), _, true), writeln(never).
+        aborting :- writeln(before), abort.
         core :- foreign:fingertip(3, [0, 0, 0], [0, 90, 0], [_, _, _, [X, _, Z]]),
                 format("tip ~1f ~1f~n", [X, Z]).
         """))
@@ -70,6 +71,12 @@ def test_halt_ends_the_run_with_its_status_and_flushed_output(script, goal, stat
     assert "Traceback" not in done.stderr and "aborted" not in done.stderr.lower()
 
 
+def test_abort_exits_1_as_swipl(script):
+    done = eos("prolog", str(script), "-g", "aborting")
+    assert (done.returncode, done.stdout) == (1, "before\n")
+    assert "Execution Aborted" in done.stderr and "Traceback" not in done.stderr
+
+
 def test_halt_in_a_directive_and_initialization_main(tmp_path):
     loading = tmp_path / "d.pl"
     loading.write_text(":- writeln(loading).\n:- halt(6).\n:- writeln(after).\n")
@@ -105,3 +112,18 @@ def test_halt_under_the_python_api_is_cancelled_not_fatal():
     assert done.returncode == 0, done.stderr
     assert done.stdout.splitlines() == ["None", "alive"]
     assert "halt(3) called inside the embedded engine was cancelled" in done.stderr
+
+
+def test_a_scripts_halt_called_later_under_the_api_is_cancelled(tmp_path):
+    path = tmp_path / "later.pl"
+    path.write_text("later :- halt(9).\n")
+    code = ("from eos_bridge.script import run_script\n"
+            "from eos_bridge.engine import engine\n"
+            f"print(run_script({str(path)!r}, ['true']))\n"
+            "print(engine().call('user', 'later'))\n"
+            "print('alive')\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines() == ["0", "None", "alive"]
+    assert "halt(9) called inside the embedded engine was cancelled" in done.stderr
