@@ -294,11 +294,16 @@ def episode_from_json(result: dict, trace: list, scene: Scene, params: dict,
         raise RuntimeError("eos:trace_json/1 is not a JSON list")
     config = dict(result["config"] or {})
     config.update(params)
+    final = dict(result["final"])
+    if "objects" in final and "mu" in config:
+        from .quality import final_quality  # design.md §9: measured on the true object
+
+        final["quality"] = final_quality(final, config["mu"])
     return Episode(
         outcome=result["outcome"],
         cycles=dict(result["cycles"]),
         executions=dict(result["executions"]),
-        final=result["final"],
+        final=final,
         estimated_shapes=list(result["estimated_shapes"]),
         objects=scene.env,
         config=config,

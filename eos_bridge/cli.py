@@ -14,7 +14,7 @@ import json
 import math
 import sys
 
-from . import __version__
+from . import __version__, verify_cli
 from .limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, MAX_CYCLES_MAX, RADIUS_MAX, RADIUS_MIN,
                      SEED_MAX, ArgumentError, clip)
 
@@ -69,6 +69,12 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--json", action="store_true", help="print the result as one JSON object")
     run.add_argument("--trace", metavar="FILE", help="write one JSON line per cycle")
     run.add_argument("--plot", metavar="DIR", help="write the figures (PNG) into DIR")
+    verify_cli.add_options(run, with_flag=True)
+    verify = commands.add_parser("verify", help="simulate a run's final grasp in MuJoCo "
+                                                "(input: eos run --json output)")
+    verify.add_argument("file", nargs="?", metavar="FILE", help="the run's JSON (default: stdin)")
+    verify.add_argument("--json", action="store_true", help="print the run with 'verify' added")
+    verify_cli.add_options(verify, with_flag=False)
     bench = commands.add_parser("bench", help="what a cycle costs, beside an empty foreign call")
     bench.add_argument("--json", action="store_true", help="print the figures as one JSON object")
     reproduce = commands.add_parser("reproduce", help="rerun every Chapter 5 experiment, "
@@ -334,6 +340,10 @@ def _run(args) -> int:
         return _error(f"{flag} {error.reason}")
     except _BadOption as error:
         return _error(str(error))
+    try:
+        grip, density = verify_cli.check_options(args)
+    except ValueError as error:
+        return _error(str(error))
 
     from .api import run_episode
     from .foreign import PrologError
@@ -357,10 +367,15 @@ def _run(args) -> int:
     except OSError as error:
         return _error(f"could not write the outputs ({error.strerror or error}); "
                       f"nothing was written", 1)
+    result = episode.to_json()
+    if args.verify:
+        result["verify"] = verify_cli.verify_result(result, grip, density)
     if args.json:
-        print(json.dumps(episode.to_json()))
+        print(json.dumps(result))
     else:
         print(_summary(episode))
+        if args.verify:
+            print(verify_cli.summary_line(result["verify"]))
         if args.trace:
             print(f"trace: {args.trace}")
         for path in figures:
@@ -417,6 +432,8 @@ def _main(argv: list[str] | None) -> int:
     args = parser.parse_args(_attach_values(argv, _value_flags(parser)))
     if args.command == "run":
         return _run(args)
+    if args.command == "verify":
+        return verify_cli.main_verify(args)
     if args.command == "info":
         return _info(args.json)
     if args.command == "prolog":

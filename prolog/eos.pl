@@ -161,8 +161,10 @@ setup_value(Key, Setup, Value) :-
 %!  result_json(-Json) is det.
 %
 %   The result of the last episode as a JSON string: outcome, cycles per
-%   stage, executions per agent, the final contacts and grasp quality, the
-%   estimated shapes and every constant that decided the run (`config`).
+%   stage, executions per agent, the final contacts and grasp quality
+%   (with `objects`, the true objects at the end of the run, read from
+%   `env` as the driver may, and `estimated`, the best estimated shape:
+%   the one the last active-closure test used), the estimated shapes and every constant that decided the run (`config`).
 
 result_json(Json) :-
     bb_get(outcome, Outcome),
@@ -199,7 +201,14 @@ final_state(_{ contacts: Contacts,
                grasp_triangle_deg: Angles,
                plane_offset: D,
                plane_offset_max: DMax,
-               active_closure: Verdict }) :-
+               active_closure: Verdict,
+               objects: Objects,
+               estimated: Estimated }) :-
+    bb_get(env, Objects),
+    (   best_shape(Best)
+    ->  shape_json(Best, Estimated)
+    ;   Estimated = null
+    ),
     findall(_{finger: N, link: Link, point: Point, tip: Tip},
             ( member(N, [1, 2, 3]),
               finger_label(N, contact, Label),
