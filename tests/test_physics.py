@@ -1,0 +1,127 @@
+"""The MuJoCo physics check (eos_bridge.physics), calibrated on synthetic grasps.
+
+A real simulation every time: MuJoCo is the [physics] extra that make setup installs.
+"""
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from eos_bridge import physics as ph
+
+R = 30.0
+SPHERE = ["sphere", [0.0, 0.0, 0.0, R]]
+
+
+def ring(longitudes, latitude=0.0, r=R):
+    lat = math.radians(latitude)
+    return np.array([[r * math.cos(lat) * math.cos(math.radians(a)),
+                      r * math.cos(lat) * math.sin(math.radians(a)),
+                      r * math.sin(lat)] for a in longitudes])
+
+
+def test_fourteen_directions_axes_and_diagonals():
+    d = np.array(ph.DIRECTIONS)
+    assert d.shape == (14, 3)
+    assert np.linalg.norm(d, axis=1) == pytest.approx(np.ones(14))
+    assert len({tuple(np.round(v, 9)) for v in d}) == 14
+    assert len(ph.DIRECTION_NAMES) == 14
+
+
+def test_mass_of_a_water_sphere_in_mm():
+    # r 30 mm of water: 4/3 pi (0.03 m)^3 1000 kg/m^3 = 0.1131 kg
+    assert ph.object_mass(SPHERE) == pytest.approx(4 / 3 * math.pi * 0.03 ** 3 * 1000)
+
+
+def test_equatorial_120_at_mu_half_holds_every_direction():
+    v = ph.verify_grasp(ring([0, 120, 240]), SPHERE, 0.5, find_grip=False)
+    assert v["held"] and v["directions_held"] == 14
+    assert v["worst_shift_mm"] < 0.5 and v["worst_turn_deg"] < 1.0
+    assert v["weight_n"] == pytest.approx(ph.object_mass(SPHERE) * 9.81)
+
+
+@pytest.mark.parametrize("name, contacts, mu, most_held", [
+    ("above the equator at 45 degrees", ring([0, 120, 240], latitude=45), 0.5, 0),
+    ("nearly collinear", ring([-10, 0, 10]), 0.5, 0),
+    ("mu 0.05, a wide triangle", ring([0, 120, 240]), 0.05, 7),
+])
+def test_non_closure_grasps_drop(name, contacts, mu, most_held):
+    v = ph.verify_grasp(contacts, SPHERE, mu, find_grip=False)
+    assert not v["held"]
+    assert v["directions_held"] <= most_held
+    assert v["worst_shift_mm"] > 3.0
+
+
+def test_mu_005_holds_in_plane_and_drops_along_the_axis():
+    # the wide triangle's normals hold any in-plane load; +-z rests on friction alone
+    v = ph.verify_grasp(ring([0, 120, 240]), SPHERE, 0.05, find_grip=False)
+    by = {r["direction"]: r["held"] for r in v["directions"]}
+    assert by["+x"] and by["-y"]
+    assert not by["+z"] and not by["-z"]
+
+
+def test_grip_needed_is_below_the_grip_that_holds():
+    v = ph.verify_grasp(ring([0, 120, 240]), SPHERE, 0.5)
+    assert v["held"] and 0 < v["grip_needed_n"] <= 5.0
+    weaker = ph.verify_grasp(ring([0, 120, 240]), SPHERE, 0.5,
+                             grip=0.5 * v["grip_needed_n"], find_grip=False)
+    assert not weaker["held"]
+
+
+def test_bad_grip_and_density_are_value_errors():
+    with pytest.raises(ValueError, match="grip"):
+        ph.verify_grasp(ring([0, 120, 240]), SPHERE, 0.5, grip=0)
+    with pytest.raises(ValueError, match="density"):
+        ph.verify_grasp(ring([0, 120, 240]), SPHERE, 0.5, density=float("nan"))
+
+
+def eos(*args, stdin=None):
+    return subprocess.run([sys.executable, "-m", "eos_bridge.cli", *args], input=stdin,
+                          capture_output=True, text=True, timeout=300)
+
+
+def test_eos_run_verify_json_and_eos_verify_agree(tmp_path):
+    done = eos("run", "--verify", "--json")
+    assert done.returncode == 0, done.stderr
+    result = json.loads(done.stdout)
+    assert result["verify"]["held"] and result["verify"]["directions_held"] == 14
+    assert {"worst_shift_mm", "grip_needed_n"} <= set(result["verify"])
+    assert result["final"]["quality"]["epsilon"] > 0
+    path = tmp_path / "run.json"
+    path.write_text(done.stdout)
+    again = eos("verify", str(path))
+    assert again.returncode == 0
+    assert again.stdout.startswith("verify: held in 14/14 directions")
+    stdin = eos("verify", "--json", stdin=done.stdout)
+    assert json.loads(stdin.stdout)["verify"]["directions_held"] == 14
+
+
+@pytest.mark.parametrize("args, stdin, message", [
+    (["verify", "--grip", "-1"], "{}", "--grip must be a number > 0"),
+    (["verify", "--density", "x"], "{}", "--density must be a number > 0"),
+    (["verify"], "not json", "standard input is not JSON"),
+    (["verify"], "[1, 2]", "not a JSON object"),
+    (["verify", "/nonexistent/run.json"], None, "cannot read /nonexistent/run.json"),
+    (["verify"], "{}", "lacks final or config.mu"),
+    (["run", "--verify", "--grip", "0"], None, "--grip must be a number > 0"),
+])
+def test_bad_verify_input_is_one_line_exit_2(args, stdin, message):
+    done = eos(*args, stdin=stdin)
+    assert done.returncode == 2
+    assert message in done.stderr and "Traceback" not in done.stderr
+    assert done.stdout == ""
+
+
+def test_fragile_cylinder_r15_is_reported_dropping(eng):
+    from eos_bridge import run_episode
+
+    ep = run_episode(shape="cylinder", radius=15)
+    assert ep.final["active_closure"]  # the thesis's test accepts it ...
+    q = ep.final["quality"]
+    assert q["thesis_true"]["plane_offset"] > 0.9 * q["thesis_true"]["plane_offset_max"]
+    v = ph.verify_final(ep.final, ep.config["mu"], find_grip=False)
+    assert not v["held"] and v["directions_held"] < 14  # ... physics does not
