@@ -74,6 +74,8 @@ def _parser() -> argparse.ArgumentParser:
                                                 "(input: eos run --json output)")
     verify.add_argument("file", nargs="?", metavar="FILE", help="the run's JSON (default: stdin)")
     verify.add_argument("--json", action="store_true", help="print the run with 'verify' added")
+    verify.add_argument("--plot", metavar="FILE.png",
+                        help="draw the grasp with its contact forces into FILE.png")
     verify_cli.add_options(verify, with_flag=False)
     bench = commands.add_parser("bench", help="what a cycle costs, beside an empty foreign call")
     bench.add_argument("--json", action="store_true", help="print the figures as one JSON object")

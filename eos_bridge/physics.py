@@ -167,8 +167,36 @@ class _Sim:
         d.ctrl[:] = 0.0
         d.ctrl[2::3] = grip / KP  # the normal servo aims grip/KP inside the object
         mj.mj_step(m, d, int(SETTLE_S / TIMESTEP))
+        # the contact's own give shortens the servo's stretch: aim deeper by what is missing
+        pressed = np.linalg.norm(np.array(self.contact_forces()), axis=1)
+        if np.all(pressed > 0):
+            d.ctrl[2::3] += (grip - pressed) / KP
+            mj.mj_step(m, d, int(SETTLE_S / TIMESTEP))
+        self.ctrl = d.ctrl.copy()
         self.start = (d.qpos.copy(), d.qvel.copy(), d.qacc_warmstart.copy(), d.time)
         self.grip = grip
+        self.forces = self.contact_forces()
+
+    def contact_forces(self) -> list:
+        """World-frame force (N) each fingertip exerts on the object now (3 x 3)."""
+        m, d, mj = self.model, self.data, self.mj
+        out = np.zeros((3, 3))
+        tips = [m.body(f"tip{i}").id for i in range(3)]
+        local = np.zeros(6)
+        for k in range(d.ncon):
+            con = d.contact[k]
+            bodies = (m.geom_bodyid[con.geom1], m.geom_bodyid[con.geom2])
+            if self.body not in bodies:
+                continue
+            other = bodies[1] if bodies[0] == self.body else bodies[0]
+            if other not in tips:
+                continue
+            mj.mj_contactForce(m, d, k, local)
+            frame = np.array(con.frame).reshape(3, 3)  # rows: normal, tangents
+            world = frame.T @ local[:3]  # the force on geom2 from geom1
+            sign = 1.0 if bodies[1] == self.body else -1.0
+            out[tips.index(other)] += sign * world
+        return out.tolist()
 
     def run(self, grip: float, direction) -> tuple:
         """Shift (mm) and turn (degrees) of the object under its weight along ``direction``."""
@@ -177,8 +205,7 @@ class _Sim:
             self.squeeze(grip)
         qpos, qvel, warm, t0 = self.start
         d.qpos[:], d.qvel[:], d.qacc_warmstart[:], d.time = qpos, qvel, warm, t0
-        d.ctrl[:] = 0.0
-        d.ctrl[2::3] = grip / KP
+        d.ctrl[:] = self.ctrl
         pos0 = qpos[self.qadr:self.qadr + 3]
         quat0 = qpos[self.qadr + 3:self.qadr + 7]
         load = self.weight * np.asarray(direction, dtype=float)
@@ -237,7 +264,10 @@ def verify_grasp(contacts, obj, mu, *, grip=GRIP, density=DENSITY, find_grip=Tru
         direction: shift in mm, turn in degrees, held), ``worst_shift_mm``,
         ``worst_turn_deg``, ``grip_needed_n`` (None if no grip up to
         ``max_grip`` holds, or not searched), ``grip_n``, ``density``,
-        ``weight_n``, ``mass_kg``, ``mu``, ``wall_s``, and the criteria.
+        ``weight_n``, ``mass_kg``, ``mu``, ``contact_forces_n`` (the force each
+        fingertip exerts on the object after the squeeze, before any load,
+        world frame), ``check_s`` (the 14-direction verdict), ``wall_s`` (with
+        the grip search), and the criteria.
     """
     start = time.perf_counter()
     pts = np.asarray(contacts, dtype=float)
@@ -249,6 +279,8 @@ def verify_grasp(contacts, obj, mu, *, grip=GRIP, density=DENSITY, find_grip=Tru
     normals = quality.contact_normals(pts, obj)
     model = _Sim(obj, pts, normals, mu, density)
     rows = model.check(grip)
+    check_s = time.perf_counter() - start
+    forces = model.forces  # after the squeeze at grip, before any load
     held = sum(r["held"] for r in rows)
     needed: Optional[float] = None
     if find_grip:
@@ -261,12 +293,14 @@ def verify_grasp(contacts, obj, mu, *, grip=GRIP, density=DENSITY, find_grip=Tru
         "worst_turn_deg": max(r["turn_deg"] for r in rows),
         "grip_n": grip,
         "grip_needed_n": needed,
+        "contact_forces_n": forces,
         "density_kg_m3": density,
         "mass_kg": object_mass(obj, density),
         "weight_n": model.weight,
         "mu": mu,
         "criteria": {"max_shift_mm": MAX_SHIFT_MM, "max_turn_deg": MAX_TURN_DEG,
                      "length_unit": "mm", "load_s": LOAD_S},
+        "check_s": check_s,
         "wall_s": time.perf_counter() - start,
     }
 

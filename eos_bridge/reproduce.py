@@ -1691,6 +1691,9 @@ def write_report(out: Path, records: list, found: list, *, extras=None, wall_s=N
     _positions_section(records, out, figs["positions"], lines)
     _table12_section(records, out, figs["table12"], lines)
     _jaw_section(records, lines)
+    from .quality_report import quality_section
+
+    lines += quality_section(records, out)
     lines += ["## The findings in detail", ""]
     for f in found:
         lines.append(f"**{f['id']} {TITLES.get(f['id'], '')}** — verdict: {f['verdict']}")
@@ -1744,6 +1747,9 @@ def reproduce(out, only=None, jobs=None, progress=True) -> dict:
     finally:
         if bar:
             bar.close()
+    from .quality_report import verify_records
+
+    verify_records(records, jobs)  # issue 12: the physics check of every grasped run
     results_path = out / "results.json"
     results_path.write_text(json.dumps(records, indent=1) + "\n", encoding="utf-8")
     found = findings(records)

@@ -75,6 +75,13 @@ def main_verify(args) -> int:
     """``eos verify``."""
     try:
         grip, density = check_options(args)
+        if args.plot is not None:
+            from pathlib import Path
+
+            target = Path(args.plot)
+            if target.suffix.lower() != ".png" or not target.parent.is_dir() or target.is_dir():
+                raise ValueError(f"--plot must name a .png file in an existing directory, "
+                                 f"got {args.plot}")
         if args.file in (None, "-"):
             text = sys.stdin.read()
             where = "standard input"
@@ -95,9 +102,15 @@ def main_verify(args) -> int:
     except ValueError as error:
         print(f"eos: error: {error}", file=sys.stderr)
         return 2
+    result["verify"] = verify
+    if args.plot and verify is not None:
+        from .grasp_plot import plot_grasp
+
+        plot_grasp(result["final"], verify, args.plot, mu=result["config"]["mu"])
     if args.json:
-        result["verify"] = verify
         print(json.dumps(result))
     else:
         print(summary_line(verify))
+        if args.plot and verify is not None:
+            print(f"figure: {args.plot}")
     return 0

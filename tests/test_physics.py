@@ -125,3 +125,35 @@ def test_fragile_cylinder_r15_is_reported_dropping(eng):
     assert q["thesis_true"]["plane_offset"] > 0.9 * q["thesis_true"]["plane_offset_max"]
     v = ph.verify_final(ep.final, ep.config["mu"], find_grip=False)
     assert not v["held"] and v["directions_held"] < 14  # ... physics does not
+
+
+def test_squeeze_presses_with_the_grip_and_balances():
+    v = ph.verify_grasp(ring([0, 120, 240]), SPHERE, 0.5, grip=3.0, find_grip=False)
+    forces = np.array(v["contact_forces_n"])
+    assert np.linalg.norm(forces, axis=1) == pytest.approx([3.0] * 3, rel=0.03)
+    assert np.linalg.norm(forces.sum(axis=0)) < 0.05
+
+
+def test_quality_section_counts_and_lists_disagreements(tmp_path):
+    from eos_bridge.quality_report import quality_section
+
+    def record(radius, eps, accepts, held):
+        quality = {"epsilon": eps, "li": {"alpha_min_deg": 1.0},
+                   "thesis_true": {"active_closure": accepts, "plane_offset": 1.0,
+                                   "plane_offset_max": 2.0}}
+        verify = {"held": held, "directions_held": 14 if held else 3, "worst_shift_mm": 0.1,
+                  "grip_needed_n": None, "wall_s": 1.0, "check_s": 0.5}
+        return {"experiment": "table8", "params": {"shape": "sphere", "radius": radius,
+                                                   "finger": 3, "position": "1",
+                                                   "weights": [0.3, 0.7]},
+                "result": {"outcome": "tip_grasp", "verify": verify,
+                           "final": {"active_closure": accepts, "quality": quality}}}
+
+    lines = quality_section([record(20, 0.1, True, True), record(15, 0.01, True, False),
+                             record(30, 0.0, True, True)], tmp_path)
+    text = "\n".join(lines)
+    assert "accepts: **3** of 3" in text
+    assert "force closure by epsilon on the true object: **2**" in text
+    assert "held in all 14 directions in physics: **2** of 3" in text
+    disagreements = text.split("### Where the thesis's test and physics disagree")[1]
+    assert "r 15" in disagreements and "r 20" not in disagreements

@@ -1,0 +1,170 @@
+"""The reproduction's section on grasp quality (issue 12, design.md §9).
+
+:func:`verify_records` runs the MuJoCo check (:func:`eos_bridge.physics.verify_final`)
+of every grasped run's final grasp over worker processes, like the episodes, and
+stores it in the record's result as ``verify``; :func:`quality_section` turns the
+records into the report's lines: how many of the grasps the thesis's test
+accepts are force closure by epsilon on the true object and how many hold in
+physics, epsilon and the physics verdict against the radius, and the runs where
+the thesis's test and physics disagree.  Both are pure functions of the
+records (``results.json``) but for the simulation itself.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Optional
+
+__all__ = ["grasped", "verify_records", "quality_section"]
+
+
+def grasped(records: list) -> list:
+    """The records of runs that ended in a tip grasp with a quality block."""
+    return [r for r in records
+            if r.get("experiment") != "jaw"
+            and r.get("result", {}).get("outcome") == "tip_grasp"
+            and (r["result"].get("final") or {}).get("quality")]
+
+
+def _verify_task(task: tuple) -> tuple:
+    index, final, mu = task
+    from .physics import verify_final
+
+    start = time.perf_counter()
+    out = verify_final(final, mu)
+    if out is not None:
+        out["wall_s"] = time.perf_counter() - start
+    return index, out
+
+
+def verify_records(records: list, jobs: int = 1) -> float:
+    """Add ``verify`` to every grasped record's result, over ``jobs`` processes.
+
+    Returns the wall-clock seconds.  A machine without MuJoCo leaves the records
+    as they are (the section then says so).
+    """
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    try:
+        from . import physics
+
+        physics._mujoco()
+    except Exception:  # the [physics] extra is missing: no check, said in the report
+        return 0.0
+    start = time.perf_counter()
+    todo = grasped(records)
+    tasks = [(i, r["result"]["final"], r["result"]["config"]["mu"]) for i, r in enumerate(todo)]
+    if not tasks:
+        return 0.0
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(tasks))), mp_context=context) as pool:
+        for i, out in pool.map(_verify_task, tasks):
+            todo[i]["result"]["verify"] = out
+    return time.perf_counter() - start
+
+
+def _label(record: dict) -> str:
+    p = record["params"]
+    what = p.get("case") or p.get("shape")
+    return (f"{record['experiment']}: {what} r {p.get('radius'):g}, finger {p.get('finger')} "
+            f"pos {p.get('position')}, w {p.get('weights', [0, 0])[0]:.2f}")
+
+
+def _held(verify: Optional[dict]) -> str:
+    if verify is None:
+        return "not run"
+    return f"{'held' if verify['held'] else 'dropped'} {verify['directions_held']}/14"
+
+
+def quality_section(records: list, out: Optional[Path] = None) -> list:
+    """The report's lines on grasp quality (Markdown), from the records alone.
+
+    Parameters
+    ----------
+    records : list of dict
+        ``{"experiment", "params", "result"}`` as in ``results.json``; results of
+        grasped runs carry ``final.quality`` and, once :func:`verify_records` ran,
+        ``verify``.
+    out : Path, optional
+        The report's folder (unused: the section has no figure).
+    """
+    rows = grasped(records)
+    lines = ["## Grasp quality: the thesis's test, epsilon and physics", ""]
+    if not rows:
+        return lines + ["No run ended in a tip grasp with quality measures.", ""]
+    accepted = [r for r in rows if r["result"]["final"].get("active_closure")]
+    fc = [r for r in accepted if r["result"]["final"]["quality"]["epsilon"] > 0]
+    checked = [r for r in accepted if r["result"].get("verify") is not None]
+    held = [r for r in checked if r["result"]["verify"]["held"]]
+    lines += [
+        "Every grasped run's final grasp measured on the *true* object at the end of the run "
+        "(`final.objects`; the thesis's test itself used the EP1 estimate): the Ferrari-Canny "
+        "epsilon (hard-finger contacts, mu of the run, 8-edge friction pyramids, torques about "
+        "the object's centre divided by its radius) and the MuJoCo check of `eos verify` (5 N "
+        "per finger, the object's weight in water, lengths read as mm, 14 directions; held = "
+        "moved < 3 mm and turned < 5 degrees), run over the grasped runs in parallel.",
+        "",
+        f"- grasps the thesis's test accepts: **{len(accepted)}** of {len(rows)} grasped runs",
+        f"- of these, force closure by epsilon on the true object: **{len(fc)}**",
+        f"- of these, held in all 14 directions in physics: **{len(held)}** of {len(checked)} "
+        "checked" + ("" if checked else " (MuJoCo not installed: no physics check ran)"),
+        "",
+    ]
+    radius_rows = []
+    for r in sorted(rows, key=lambda r: (r["params"].get("shape"), r["params"].get("radius"),
+                                         r["experiment"])):
+        q = r["result"]["final"]["quality"]
+        v = r["result"].get("verify")
+        t = q["thesis_true"]
+        d = "" if t["plane_offset"] is None else f"{t['plane_offset'] / t['plane_offset_max']:.2f}"
+        radius_rows.append([_label(r), f"{q['epsilon']:.4f}",
+                            "yes" if r["result"]["final"].get("active_closure") else "no",
+                            "yes" if t["active_closure"] else "no", d,
+                            _held(v),
+                            "" if v is None else f"{v['worst_shift_mm']:.3g}",
+                            "" if v is None or v.get("grip_needed_n") is None
+                            else f"{v['grip_needed_n']:.2g}"])
+    lines += ["Every grasped run (sorted by shape and radius): epsilon, the thesis's test on the "
+              "estimate and on the true object, d / d_max on the true object, the physics "
+              "verdict, the worst shift (mm) and the grip that holds all 14 directions (N, "
+              "empty if none up to 100 N).", ""]
+    header = ["run", "epsilon", "thesis (estimate)", "thesis (true)", "d/dmax", "physics",
+              "worst shift", "grip needed"]
+    lines.append("| " + " | ".join(header) + " |")
+    lines.append("|" + "---|" * len(header))
+    lines += ["| " + " | ".join(row) + " |" for row in radius_rows]
+    lines.append("")
+    disagree = [r for r in checked
+                if bool(r["result"]["final"].get("active_closure")) != r["result"]["verify"]["held"]]
+    disagree += [r for r in rows if r not in accepted and r["result"].get("verify") is not None
+                 and r["result"]["verify"]["held"]]
+    lines += ["### Where the thesis's test and physics disagree", ""]
+    if not disagree:
+        lines += ["None: every grasp the thesis's test accepts holds in physics.", ""]
+    else:
+        for r in disagree:
+            q = r["result"]["final"]["quality"]
+            v = r["result"]["verify"]
+            t = q["thesis_true"]
+            lines.append(f"- {_label(r)}: thesis "
+                         f"{'accepts' if r['result']['final'].get('active_closure') else 'rejects'}"
+                         f", physics {_held(v)} (worst shift {v['worst_shift_mm']:.3g} mm); "
+                         f"epsilon {q['epsilon']:.4f}, Li alpha "
+                         f"{q['li']['alpha_min_deg'] if q['li']['alpha_min_deg'] is None else round(q['li']['alpha_min_deg'], 2)}"
+                         f" deg, d = {t['plane_offset']:.3g} of d_max {t['plane_offset_max']:.3g}")
+        lines += ["", "The thesis's test asks only whether *some* squeeze balances; it has no "
+                  "margin for a load. Where a larger grip holds (grip needed above 5 N), the "
+                  "object is merely heavy for a 5 N squeeze; where none up to 100 N does, the "
+                  "geometry itself fails: a grasp whose d is near its limit needs nearly all "
+                  "the friction just to balance the squeeze, and slides out.", ""]
+    checks = sorted(r["result"]["verify"].get("check_s", 0.0) for r in checked)
+    walls = sorted(r["result"]["verify"]["wall_s"] for r in checked)
+    if walls:
+        lines += [f"One physics check (14 directions) took {checks[0]:.2f}-{checks[-1]:.2f} s "
+                  f"(median {checks[len(checks) // 2]:.2f} s); with the search for the grip "
+                  f"needed, {walls[0]:.2f}-{walls[-1]:.2f} s (median "
+                  f"{walls[len(walls) // 2]:.2f} s), on worker processes that share the "
+                  "machine with the episodes.", ""]
+    return lines
