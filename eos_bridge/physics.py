@@ -340,15 +340,10 @@ def _grip_needed(model: _Sim, holding: Optional[float], max_grip: float,
 
 def verify_final(final: dict, mu, **kwargs) -> Optional[dict]:
     """:func:`verify_grasp` of a run's ``final`` block; None without a tip grasp."""
-    contacts = {}
-    for c in final.get("contacts") or []:
-        if c.get("tip") and c.get("finger") in (1, 2, 3) and c["finger"] not in contacts:
-            contacts[c["finger"]] = [float(v) for v in c["point"]]
-    objects = final.get("objects")
-    if sorted(contacts) != [1, 2, 3] or not objects:
+    grasp = quality.final_grasp(final)
+    if grasp is None:
         return None
-    pts = np.array([contacts[1], contacts[2], contacts[3]])
-    index, obj, _ = quality.grasped_object(pts, objects)
+    pts, index, obj, _ = grasp
     out = verify_grasp(pts, obj, mu, **kwargs)
     out["object_index"] = int(index)
     return out

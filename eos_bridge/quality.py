@@ -67,6 +67,8 @@ __all__ = [
     "thesis_test",
     "grasped_object",
     "grasp_quality",
+    "final_grasp",
+    "final_quality",
 ]
 
 #: Assumed: edges of the pyramid that stands for each friction cone (a parameter
@@ -417,14 +419,10 @@ def grasp_quality(contacts, obj, mu, *, edges=DEFAULT_EDGES, estimate: Optional[
     return out
 
 
-def final_quality(final: dict, mu, *, edges=DEFAULT_EDGES) -> Optional[dict]:
-    """``final.quality`` of a run's ``final`` block, or None without a tip grasp.
-
-    Uses ``final["contacts"]`` (one fingertip contact per finger 1, 2, 3),
-    ``final["objects"]`` (the true objects at the end of the run; the grasped one
-    by :func:`grasped_object`) and ``final["estimated"]`` (the shape the thesis's
-    test used).  Without three fingertip contacts there is no grasp to measure.
-    """
+def final_grasp(final: dict) -> Optional[tuple]:
+    """``(contacts (3, 3), object index, object term, gap)`` of a run's ``final``
+    block: one fingertip contact per finger 1, 2, 3 and the object they touch
+    (:func:`grasped_object`); None without three fingertip contacts or objects."""
     contacts = {}
     for c in final.get("contacts") or []:
         if c.get("tip") and c.get("finger") in (1, 2, 3) and c["finger"] not in contacts:
@@ -434,6 +432,21 @@ def final_quality(final: dict, mu, *, edges=DEFAULT_EDGES) -> Optional[dict]:
         return None
     pts = np.array([contacts[1], contacts[2], contacts[3]])
     index, obj, gap = grasped_object(pts, objects)
+    return pts, index, obj, gap
+
+
+def final_quality(final: dict, mu, *, edges=DEFAULT_EDGES) -> Optional[dict]:
+    """``final.quality`` of a run's ``final`` block, or None without a tip grasp.
+
+    Uses ``final["contacts"]`` (one fingertip contact per finger 1, 2, 3),
+    ``final["objects"]`` (the true objects at the end of the run; the grasped one
+    by :func:`grasped_object`) and ``final["estimated"]`` (the shape the thesis's
+    test used).  Without three fingertip contacts there is no grasp to measure.
+    """
+    grasp = final_grasp(final)
+    if grasp is None:
+        return None
+    pts, index, obj, gap = grasp
     estimate = None
     if final.get("estimated"):
         try:
