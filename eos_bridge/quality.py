@@ -296,7 +296,7 @@ def li_angle(contacts, normals, mu) -> dict:
     if not planar_closure(lo):
         return {"alpha_min_deg": 0.0, "sector_deg": sector_deg, "force_closure": False,
                 "reason": "the planar grasp of the three sectors is not force closure"}
-    for _ in range(40):
+    for _ in range(30):  # to 1e-9 of the sector's half-angle
         mid = 0.5 * (lo + hi)
         if planar_closure(mid):
             lo = mid

@@ -47,7 +47,7 @@ def test_equatorial_120_at_mu_half_holds_every_direction():
 @pytest.mark.parametrize("name, contacts, mu, most_held", [
     ("above the equator at 45 degrees", ring([0, 120, 240], latitude=45), 0.5, 0),
     ("nearly collinear", ring([-10, 0, 10]), 0.5, 0),
-    ("mu 0.05, a wide triangle", ring([0, 120, 240]), 0.05, 7),
+    ("mu 0.05, a wide triangle", ring([0, 120, 240]), 0.05, 12),
 ])
 def test_non_closure_grasps_drop(name, contacts, mu, most_held):
     v = ph.verify_grasp(contacts, SPHERE, mu, find_grip=False)

@@ -50,7 +50,11 @@ def test_results_json_has_six_records_with_the_schema(table9):
             assert key in p
         assert p["position"] == "1" and p["radius"] == 30.0 and p["case"] is None
         assert isinstance(p["weights"], list) and p["weights"] == [0.3, 0.7]
-        assert list(r["result"]) == list(JSON_KEYS)  # the `eos run --json` object
+        # the `eos run --json` object; a grasped run's with `verify` (`eos run --verify --json`)
+        grasped = r["result"]["outcome"] == "tip_grasp"
+        assert list(r["result"]) == list(JSON_KEYS) + (["verify"] if grasped else [])
+        if grasped:
+            assert r["result"]["verify"]["directions_held"] in range(15)
         assert r["result"]["outcome"] in ("tip_grasp", "ended", "cycle_limit")
         assert r["result"]["config"]["max_cycles"] == rp.MAX_CYCLES
     assert records == sorted(records, key=rp.record_key)
@@ -59,6 +63,11 @@ def test_results_json_has_six_records_with_the_schema(table9):
 def test_report_and_its_figures_exist(table9):
     out, _ = table9
     report = (out / "report.md").read_text()
+    quality = report.split("## Grasp quality")[1].split("\n## ")[0]
+    records = json.loads((out / "results.json").read_text())
+    grasped = [r for r in records if r["result"]["outcome"] == "tip_grasp"]
+    rows = [line for line in quality.splitlines() if line.startswith("| table9:")]
+    assert len(rows) == len(grasped)  # every grasped run, with epsilon and the physics verdict
     images = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", report)
     assert images, "the report shows no figure"
     for name in images:
