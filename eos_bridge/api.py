@@ -11,10 +11,12 @@ The Prolog contract
    ``eos:episode(Setup, Outcome)``.  ``Setup`` is a list of ``Key-Value`` pairs:
    ``env`` (the object terms), ``wrist`` ``[X, Y, Z]``, ``angles``
    ``[[f1], [f2], [f3]]``, ``finger``, ``contact`` ``[X, Y, Z]``, ``weights``
-   ``[Wd, Wo]``, ``seed``, ``max_cycles``, ``params`` (overrides of params.pl),
-   ``trace`` (``none``: no per-cycle snapshot, the default of :func:`run_episode`;
-   ``memory``: kept for ``trace_json``; ``file(Path)``: streamed as JSON lines) and
-   optionally ``progress-true``.  ``Outcome`` is ``tip_grasp``, ``ended`` or
+   ``[Wd, Wo]`` (or ``[Wd, Wo, Wl]``), ``seed``, ``max_cycles``, ``params``
+   (overrides of params.pl), optionally ``learned`` (a table file), ``context-true``
+   and ``extra_agents`` (agents from outside the package), ``trace`` (``none``: no
+   per-cycle snapshot, the default of :func:`run_episode`; ``memory``: kept for
+   ``trace_json``; ``file(Path)``: streamed as JSON lines) and optionally
+   ``progress-true``.  ``Outcome`` is ``tip_grasp``, ``ended`` or
    ``cycle_limit``.
 2. ``eos:result_json(Json)``: a string holding the result object (outcome,
    cycles, executions, final, estimated_shapes, config).
@@ -69,22 +71,24 @@ def _engine():
 
 
 def _weights(weights) -> list:
-    message = f"must be two numbers (wd, wo), each >= 0, summing to 1, got {_show(weights)}"
+    message = (f"must be two numbers (wd, wo) or three (wd, wo, wl), each >= 0, summing to 1, "
+               f"got {_show(weights)}")
     if isinstance(weights, (str, bytes, Mapping, Set)) or not isinstance(weights, Iterable):
         raise ArgumentError("weights", message)  # a dict or set has no order: which is wd?
     items = list(weights)
-    if len(items) != 2 or any(isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real)
-                              for v in items):
+    if len(items) not in (2, 3) or any(isinstance(v, (bool, np.bool_))
+                                       or not isinstance(v, numbers.Real) for v in items):
         raise ArgumentError("weights", message)
     try:
-        wd, wo = (float(v) for v in items)
+        values = [float(v) for v in items]
     except OverflowError:
         raise ArgumentError("weights", message) from None
-    if not (math.isfinite(wd) and math.isfinite(wo)) or wd < 0 or wo < 0:
+    if not all(math.isfinite(v) and v >= 0 for v in values):
         raise ArgumentError("weights", message)
-    if abs(wd + wo - 1.0) > 1e-9:
-        raise ArgumentError("weights", f"must sum to 1, got {wd:g} + {wo:g} = {wd + wo:.12g}")
-    return [wd, wo]
+    if abs(sum(values) - 1.0) > 1e-9:
+        shown = " + ".join(f"{v:g}" for v in values)
+        raise ArgumentError("weights", f"must sum to 1, got {shown} = {sum(values):.12g}")
+    return values
 
 
 def _integer(value, name: str, minimum: int, maximum: int) -> int:
@@ -124,12 +128,17 @@ def validate_run(shape=None, radius=30.0, axis="z", length=None, center=None, ca
 
 
 def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
-                overrides: Optional[dict] = None, *, trace: Any = "memory",
+                overrides: Optional[dict] = None, learned: Optional[str] = None,
+                context: bool = False, extra_agents=(), *, trace: Any = "memory",
                 progress: bool = False) -> list:
     """The ``Setup`` argument of ``eos:episode/2``: a list of ``Key-Value`` pairs.
 
     ``overrides`` (from :func:`eos_bridge.overrides.validate_overrides`) becomes
     the ``params`` entry: constants of ``params.pl`` changed for this run.
+    ``learned`` (a table file, Equation 24) and ``context`` add the ``learned``
+    and ``context`` entries, only when given (see :mod:`eos_bridge.learning`).
+    ``extra_agents`` (from :func:`eos_bridge.extensions.load_agents_dirs`) are
+    agents from outside the package, added to this run's ``agents`` list.
     ``trace`` is ``"memory"``, ``"none"`` or a path (the ``file(Path)`` trace,
     streamed as the cycles run); ``progress`` asks for a progress line on
     standard error once the run has taken 5 s.
@@ -149,6 +158,12 @@ def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
         ("params", override_terms(overrides or {})),
         ("trace", trace if trace in ("memory", "none") else Compound("file", (str(trace),))),
     ]
+    if learned is not None:
+        pairs.append(("learned", str(learned)))
+    if context:
+        pairs.append(("context", True))
+    if extra_agents:
+        pairs.append(("extra_agents", [str(a) for a in extra_agents]))
     if progress:
         pairs.append(("progress", "true"))
     return [Compound("-", (key, value)) for key, value in pairs]
@@ -245,9 +260,18 @@ class Episode:
         -------
         list of pathlib.Path
             The PNG files written (see :func:`eos_bridge.plot.plot_episode`).
+
+        Raises
+        ------
+        ValueError
+            If the episode kept no trace (run it with ``trace=True``): the
+            figures are drawn from the trace.
         """
         from .paths import write_into
         from .plot import plot_episode
+
+        if not self.trace:
+            raise ValueError("the episode kept no trace to plot: run it with trace=True")
 
         return write_into(directory, lambda stage: plot_episode(self, stage))
 
@@ -317,11 +341,16 @@ def episode_from_json(result: dict, trace: list, scene: Scene, params: dict,
         raise RuntimeError("eos:trace_json/1 is not a JSON list")
     config = dict(result["config"] or {})
     config.update(params)
+    final = dict(result["final"])
+    if "objects" in final and "mu" in config:
+        from .quality import final_quality  # design.md §9: measured on the true object
+
+        final["quality"] = final_quality(final, config["mu"])
     return Episode(
         outcome=result["outcome"],
         cycles=dict(result["cycles"]),
         executions=dict(result["executions"]),
-        final=result["final"],
+        final=final,
         estimated_shapes=list(result["estimated_shapes"]),
         objects=scene.env,
         config=config,
@@ -332,10 +361,23 @@ def episode_from_json(result: dict, trace: list, scene: Scene, params: dict,
     )
 
 
+def _learned_table(learned, weights) -> Optional[str]:
+    """The checked table file of a run, or None; raise ``ArgumentError("learned", ...)``."""
+    if learned is None:
+        if len(weights) == 3 and weights[2] > 0:
+            raise ArgumentError("learned", "a table is needed when the learned weight wl > 0 "
+                                           "(write one with eos learn)")
+        return None
+    from .learning import check_table
+
+    check_table(learned)
+    return str(Path(learned).resolve())
+
+
 def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, case=None,
                 finger=None, position="1", weights=(0.30, 0.70), seed=0, max_cycles=2000,
                 *, allow_other_contacts=False, params=None, trace=False,
-                trace_file=None) -> Episode:
+                trace_file=None, learned=None, context=False, agents_dir=None) -> Episode:
     """Run one EOS episode in the embedded Prolog.
 
     Parameters
@@ -359,8 +401,10 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
         The finger in initial contact (default 3; 2 for a case).
     position : str, optional
         Its contact position on the map of Figure 39 (default ``"1"``).
-    weights : (float, float), optional
-        ``(wd, wo)``, each >= 0, summing to 1 (default ``(0.30, 0.70)``, Section 5).
+    weights : (float, float) or (float, float, float), optional
+        ``(wd, wo)`` or ``(wd, wo, wl)``, each >= 0, summing to 1 (default
+        ``(0.30, 0.70)``, Section 5); ``wl`` weighs the learned sub-rating of
+        Equation (24), and ``wl = 0`` gives the run of ``(wd, wo)``.
     seed : int, optional
         Seed of the EP1 measurement noise, 0 to 2**32 - 1.
     max_cycles : int, optional
@@ -375,12 +419,30 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     trace : bool, optional
         Keep the trace (one entry per cycle) in memory, as ``Episode.trace``.
         Default False: no per-cycle snapshot is taken at all (``Episode.trace``
-        is empty); the result needs none.
+        is empty, unless ``context`` is true); the result needs none.
     trace_file : path, optional
         Stream the trace to this file as JSON lines while the cycles run, written
         atomically (a temporary file in the same folder, renamed at the end);
         nothing of it is kept in memory (``Episode.trace`` stays empty unless
         ``trace`` is also true, then it is read back from the file).
+
+    learned : str or path, optional
+        A table of learned sub-ratings (``learned(Agent, Context, Value)``
+        facts, written by ``eos learn``); needed when ``wl > 0``.  It is checked
+        before the run (a bad one raises naming its file and line) and named in
+        ``config["learned"]``.
+    context : bool, optional
+        Record in every trace entry the learned context in which its agent was
+        chosen (``entry["context"]``; :mod:`eos_bridge.learning`).  It changes
+        no decision.  The context is what the learner reads, so ``context=True``
+        keeps the trace as with ``trace=True`` (read back from ``trace_file``
+        if one is given).
+    agents_dir : path or list of paths, optional
+        Directories of agent files from outside the package (Listing 1's
+        clauses and an ``agents:extra_agent/3`` declaration each, see
+        :mod:`eos_bridge.extensions`); their agents join this run's list, after
+        the thesis's, and appear in ``executions`` and
+        ``config["extra_agents"]``.
 
     A run on a terminal that takes over 5 s shows a progress line on standard error.
 
@@ -398,29 +460,42 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     scene, run_params = validate_run(shape, radius, axis, length, center, case, finger, position,
                                  weights, seed, max_cycles,
                                  allow_other_contacts=allow_other_contacts)
-    from .foreign import Var
+    from .extensions import agents_dirs, load_agents_dirs
     from .overrides import validate_overrides
 
     run_params["overrides"] = validate_overrides(params)
-    return run_scene(scene, run_params, trace=trace, trace_file=trace_file)
+    table = _learned_table(learned, run_params["weights"])
+    if table is not None:
+        run_params["learned"] = table
+    if context:
+        run_params["context"] = True
+    agents_dirs(agents_dir)                      # checked before anything loads
+    run_params["extra_agents"] = load_agents_dirs(agents_dir)
+    return run_scene(scene, run_params, trace=trace or bool(context), trace_file=trace_file)
 
 
 def run_scene(scene: Scene, run_params: dict, *, trace=False, trace_file=None) -> Episode:
-    """:func:`run_episode` on a built scene and validated parameters (see it)."""
+    """:func:`run_episode` on a built scene and validated parameters (see it).
+
+    ``run_params`` may hold ``learned`` (a checked table file), ``context`` and
+    ``extra_agents``, as :func:`run_episode` sets them.
+    """
     from .foreign import Var
 
     progress = _on_terminal()
+    extra = (run_params.get("learned"), bool(run_params.get("context")),
+             run_params.get("extra_agents") or ())
     eng = _engine()
     if trace_file is not None:
         with atomic_path(trace_file) as temporary:
             setup = setup_terms(scene, run_params["weights"], run_params["seed"],
-                                run_params["max_cycles"], run_params["overrides"],
+                                run_params["max_cycles"], run_params["overrides"], *extra,
                                 trace=temporary, progress=progress)
             outcome, wall_s = _run(eng, setup)
         entries = read_trace(trace_file) if trace else []
     else:
         setup = setup_terms(scene, run_params["weights"], run_params["seed"],
-                            run_params["max_cycles"], run_params["overrides"],
+                            run_params["max_cycles"], run_params["overrides"], *extra,
                             trace="memory" if trace else "none", progress=progress)
         outcome, wall_s = _run(eng, setup)
         entries = None

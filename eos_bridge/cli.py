@@ -14,7 +14,7 @@ import json
 import math
 import sys
 
-from . import __version__
+from . import __version__, verify_cli
 from .limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, MAX_CYCLES_MAX, RADIUS_MAX, RADIUS_MIN,
                      SEED_MAX, ArgumentError, clip)
 
@@ -34,7 +34,16 @@ def _parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     info = commands.add_parser("info", help="start the engine and report what is loaded")
     info.add_argument("--json", action="store_true", help="print the report as one JSON object")
-    commands.add_parser("prolog", help="an interactive SWI-Prolog top level with the EOS loaded")
+    prolog = commands.add_parser(
+        "prolog", help="a SWI-Prolog top level with the EOS loaded, or run FILE.pl as swipl would",
+        description="Without FILE: an interactive top level. With FILE: consult it, run GOAL "
+                    "(default: its initialization(G, main), else main) and exit 0 on success, "
+                    "1 on failure, 2 on an uncaught exception, N on halt(N).")
+    prolog.add_argument("file", nargs="?", metavar="FILE.pl", help="a Prolog script to run")
+    prolog.add_argument("-g", "--goal", action="append", default=[], metavar="GOAL",
+                        help="the goal to run (repeatable; default main)")
+    prolog.add_argument("args", nargs="*", metavar="ARGS",
+                        help="after --: what current_prolog_flag(argv, Argv) gives the script")
     run = commands.add_parser("run", help="run one episode (default: the thesis's baseline)")
     run.add_argument("--shape", metavar="sphere|cylinder", help="the object (default sphere)")
     run.add_argument("--radius", metavar="R",
@@ -52,8 +61,13 @@ def _parser() -> argparse.ArgumentParser:
                      help="the finger in initial contact (default 3; 2 for a case)")
     run.add_argument("--position", metavar="P",
                      help="its contact position: 1, 2a..5h (default 1)")
-    run.add_argument("--weights", metavar="WD,WO",
-                     help="rating weights, each >= 0, summing to 1 (default 0.30,0.70)")
+    run.add_argument("--weights", metavar="WD,WO[,WL]",
+                     help="rating weights, each >= 0, summing to 1 (default 0.30,0.70); WL "
+                          "weighs the learned sub-rating of Equation (24) and needs --learned")
+    run.add_argument("--learned", metavar="TABLE.pl",
+                     help="a table of learned sub-ratings (eos learn), Equation (24)")
+    run.add_argument("--context", action="store_true",
+                     help="record each cycle's learned context in the trace")
     run.add_argument("--seed", metavar="N",
                      help=f"seed of the EP1 noise, 0 to {SEED_MAX} (default 0)")
     run.add_argument("--max-cycles", metavar="N",
@@ -61,9 +75,20 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
                      help="change a constant of prolog/params.pl for this run (VALUE as JSON, "
                           "or a word); repeatable, e.g. --param ep1_noise=0")
+    run.add_argument("--agents-dir", metavar="DIR", action="append", default=[],
+                     help="load the agent files of DIR and add their agents to this run "
+                          "(examples/new_agent); repeatable")
     run.add_argument("--json", action="store_true", help="print the result as one JSON object")
     run.add_argument("--trace", metavar="FILE", help="write one JSON line per cycle")
     run.add_argument("--plot", metavar="DIR", help="write the figures (PNG) into DIR")
+    verify_cli.add_options(run, with_flag=True)
+    verify = commands.add_parser("verify", help="simulate a run's final grasp in MuJoCo "
+                                                "(input: eos run --json output)")
+    verify.add_argument("file", nargs="?", metavar="FILE", help="the run's JSON (default: stdin)")
+    verify.add_argument("--json", action="store_true", help="print the run with 'verify' added")
+    verify.add_argument("--plot", metavar="FILE.png",
+                        help="draw the grasp with its contact forces into FILE.png")
+    verify_cli.add_options(verify, with_flag=False)
     bench = commands.add_parser("bench", help="what a cycle costs, beside an empty foreign call")
     bench.add_argument("--json", action="store_true", help="print the figures as one JSON object")
     bench.add_argument("--instructions", action="store_true",
@@ -78,6 +103,27 @@ def _parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--only", metavar="NAME,...", help="only these experiments: "
                            "behaviour, table8, complex, table9, positions, table12")
     reproduce.add_argument("--jobs", metavar="N", help="worker processes (default: the cores)")
+    learn = commands.add_parser("learn", help="learn the third sub-rating of Equation (24) "
+                                              "from finished episodes; --evaluate tests it")
+    learn.add_argument("store", metavar="STORE", nargs="?",
+                       help="a results store of eos sweep (SQLite), or episodes as JSON lines")
+    learn.add_argument("--out", metavar="PATH",
+                       help="the table to write (TABLE.pl); with --evaluate the report's "
+                            "directory (default out/learn)")
+    learn.add_argument("--scale", metavar="TAU", default="auto",
+                       help="cycles of advantage that squash to 0.73; auto (default): the "
+                            "median |advantage| of the table's rows")
+    learn.add_argument("--min-visits", metavar="N", default="5",
+                       help="leave out rows seen fewer times (default 5)")
+    learn.add_argument("--evaluate", action="store_true",
+                       help="learn on training scenes, compare on held-out ones, rerun Table 12; "
+                            "writes report.md and figures")
+    learn.add_argument("--train", metavar="N", help="training episodes (default 96)")
+    learn.add_argument("--heldout", metavar="N", help="held-out scenes (default 16)")
+    learn.add_argument("--wl", metavar="W,...", help="learned weights tried (default 0.1,0.2,0.3)")
+    learn.add_argument("--jobs", metavar="N", help="worker processes (default 2)")
+    learn.add_argument("--quick", action="store_true",
+                       help="a tiny evaluation (a few short episodes), to check the pipeline")
     jaw = commands.add_parser("jaw", help="the jaw gripper's EOS (Chapter 6) on one object face")
     jaw.add_argument("--face", metavar="NAME", required=True,
                      help="triangle1..3, square1..3, pentagon1..3 (Section 6.3), or quad1")
@@ -111,13 +157,19 @@ def _info(as_json: bool) -> int:
     return 0
 
 
-def _prolog() -> int:
-    from .engine import engine
+def _prolog(args) -> int:
+    from . import script
 
-    eng = engine()
-    print("EOS loaded: bb_get/2, bb_put/2, controller:run/2, foreign:* are available. halt. to leave.")
-    eng.call("user", "prolog")
-    return 0
+    if args.file is None:
+        if args.goal or args.args:
+            print("eos: error: -g and ARGS need a FILE.pl", file=sys.stderr)
+            return 2
+        return script.interactive()
+    try:
+        return script.run_script(args.file, args.goal, args.args)
+    except ValueError as error:  # an ArgumentError naming the argument
+        print(f"eos: error: {error}", file=sys.stderr)
+        return 2
 
 
 class _BadOption(Exception):
@@ -173,8 +225,13 @@ def _floats(text: str | None, argument: str, count: int, what: str, low: float, 
 
 
 def _weights(text: str | None):
-    values = _floats(text, "weights", 2, "two numbers WD,WO, each >= 0, summing to 1",
-                     0.0, math.inf)
+    values = None
+    if text is not None and text.count(",") == 2:   # WD,WO,WL: Equation (24)
+        values = _floats(text, "weights", 3, "three numbers WD,WO,WL, each >= 0, summing to 1",
+                         0.0, math.inf)
+    else:
+        values = _floats(text, "weights", 2, "two numbers WD,WO (or three WD,WO,WL), each "
+                         ">= 0, summing to 1", 0.0, math.inf)
     if values is not None and abs(sum(values) - 1.0) > 1e-9:
         raise _BadOption("--weights", f"must sum to 1, got {clip(text)} "
                                       f"(sum {sum(values):.12g})")
@@ -209,6 +266,9 @@ def _run_arguments(args) -> dict:
         "seed": _int(args.seed, "seed", 0, SEED_MAX),
         "max_cycles": _int(args.max_cycles, "max_cycles", 1, MAX_CYCLES_MAX),
         "params": _params(args.param),
+        "learned": args.learned,
+        "context": True if args.context else None,
+        "agents_dir": args.agents_dir or None,
     }
     return {k: v for k, v in kwargs.items() if v is not None}
 
@@ -269,7 +329,12 @@ def _check_run(args) -> dict:
     from .paths import check_writable_dir, check_writable_file
 
     kwargs = _run_arguments(args)
-    scene, _ = validate_run(**{k: v for k, v in kwargs.items() if k != "params"})
+    scene, run_params = validate_run(**{k: v for k, v in kwargs.items()
+                                        if k not in ("params", "learned", "context",
+                                                     "agents_dir")})
+    from .api import _learned_table
+
+    _learned_table(kwargs.get("learned"), run_params["weights"])
     if scene.shape == "sphere":
         for flag, value in (("--axis", args.axis), ("--length", args.length)):
             if value is not None:
@@ -279,6 +344,10 @@ def _check_run(args) -> dict:
         from .overrides import validate_overrides
 
         validate_overrides(kwargs["params"])
+    if "agents_dir" in kwargs:
+        from .extensions import load_agents_dirs
+
+        load_agents_dirs(kwargs["agents_dir"])
     if args.trace is not None:
         check_writable_file("--trace", args.trace)
     if args.plot is not None:
@@ -300,6 +369,10 @@ def _run(args) -> int:
         flag = "--param" if error.argument == "params" else _flag(error.argument)
         return _error(f"{flag} {error.reason}")
     except _BadOption as error:
+        return _error(str(error))
+    try:
+        grip, density = verify_cli.check_options(args)
+    except ValueError as error:
         return _error(str(error))
 
     from .api import run_episode
@@ -323,10 +396,15 @@ def _run(args) -> int:
     except OSError as error:
         return _error(f"could not write the outputs ({error.strerror or error}); "
                       f"nothing was written", 1)
+    result = episode.to_json()
+    if args.verify:
+        result["verify"] = verify_cli.verify_result(result, grip, density)
     if args.json:
-        print(json.dumps(episode.to_json()))
+        print(json.dumps(result))
     else:
         print(_summary(episode))
+        if args.verify:
+            print(verify_cli.summary_line(result["verify"]))
         if args.trace:
             print(f"trace: {args.trace}")
         for path in figures:
@@ -380,18 +458,30 @@ def _check_out(out) -> int | None:
 def _main(argv: list[str] | None) -> int:
     parser = _parser()
     argv = list(sys.argv[1:] if argv is None else argv)
+    script_args = []
+    if argv[:1] == ["prolog"] and "--" in argv:  # eos prolog FILE.pl [-g GOAL] -- ARGS
+        cut = argv.index("--")
+        argv, script_args = argv[:cut], argv[cut + 1:]
     args = parser.parse_args(_attach_values(argv, _value_flags(parser)))
+    if args.command == "prolog":
+        args.args = list(args.args) + script_args
     if args.command == "run":
         return _run(args)
+    if args.command == "verify":
+        return verify_cli.main_verify(args)
     if args.command == "info":
         return _info(args.json)
     if args.command == "prolog":
-        return _prolog()
+        return _prolog(args)
     if args.command == "reproduce":
         from .reproduce import main_reproduce
 
         bad = _check_out(args.out)
         return bad if bad is not None else main_reproduce(args.out, args.only, args.jobs)
+    if args.command == "learn":
+        from .learning import main_learn
+
+        return main_learn(args)
     if args.command == "jaw":
         from .jaw import jaw_command
 

@@ -2,10 +2,11 @@
           [ agent_rating/2,             % +Agent, -Rating
             agent_pre/1,                % +Agent
             agent_body/1,               % +Agent
+            agent_rate/2,               % +Agent, -[Agent, Rate]
             load_agents/1               % +Directory
           ]).
 
-/** <module> The agent registry and the shared rating (Equation 2)
+/** <module> The agent registry and the shared rating (Equations 2 and 24)
 
 An agent (thesis Section 2.3.2, Listing 1) is a name in the IB's `agents` list
 and three clauses in the module of that name:
@@ -18,8 +19,10 @@ Every EOS agent calculates its rating the same way, by Equation (2): the
 default sub-rating times the default weight plus the opportunistic sub-rating
 times the opportunistic weight.  The sub-ratings live on the IB as
 `Agent:default` and `Agent:opportunistic`; the weights as `weight`,
-`[DefaultWeight, OpportunisticWeight]` (Section 2.4).  agent_rating/2 is that
-one shared clause, so an agent's own rating clause is
+`[DefaultWeight, OpportunisticWeight]` (Section 2.4).  Section 7.2's third,
+learned sub-rating (Equation 24) adds `Agent:learned` and a third weight,
+`[Wd, Wo, Wl]` (learned.pl).  agent_rating/2 is that one shared clause, so an
+agent's own rating clause is
 
     rating(Rating) :- agent_rating(<agent>, Rating).
 
@@ -29,33 +32,65 @@ slots in as a new file without a change here.
 */
 
 :- use_module(ib).
+:- use_module(learned, [learned_sub_rating/2]).
 
 %!  agent_rating(+Agent, -Rating) is det.
 %
-%   Rating is Agent's rating by Equation (2):
+%   Rating is Agent's rating by Equation (24), the sum of each weight times
+%   its sub-rating (Section 7.2):
 %
 %       eval(DefaultSubRating * DefaultWeight +
-%            OpportunisticSubRating * OpportunisticWeight, Rating).
+%            OpportunisticSubRating * OpportunisticWeight +
+%            LearnedSubRating * LearnedWeight, Rating).
+%
+%   `weight` is `[Wd, Wo, Wl]`, or `[Wd, Wo]` meaning Wl = 0.  With Wl = 0
+%   the learned term is not computed and Rating is Equation (2) exactly, the
+%   same expression in the same order; otherwise the learned sub-rating is
+%   the table's value for Agent in the current context (learned.pl), which
+%   is also left on the IB as `Agent:learned`.
 %
 %   @error existence_error(ib_label, Label) if `weight`, `Agent:default`
 %          or `Agent:opportunistic` has no value: an agent without
 %          sub-ratings is a set-up error, not a rating of zero.
+%   @error type_error(weights, Weights) if `weight` is not a list of two
+%          or three weights.
 
 agent_rating(Agent, Rating) :-
     (   atom(Agent)
     ->  true
     ;   must_be(atom, Agent)
     ),
-    (   bb_get(weight, [DefaultWeight, OpportunisticWeight]),
+    (   bb_get(weight, Weights),
         bb_get(Agent:default, DefaultSubRating),
         bb_get(Agent:opportunistic, OpportunisticSubRating)
-    ->  Rating is DefaultSubRating * DefaultWeight
-                + OpportunisticSubRating * OpportunisticWeight
-    ;   ib_value(weight, [_, _]),               % a missing value is an error
+    ->  (   Weights = [DefaultWeight, OpportunisticWeight]
+        ->  Rating is DefaultSubRating * DefaultWeight
+                    + OpportunisticSubRating * OpportunisticWeight
+        ;   rating(Weights, Agent, DefaultSubRating, OpportunisticSubRating,
+                   Rating)
+        )
+    ;   ib_value(weight, _),                    % a missing value is an error
         ib_value(Agent:default, _),
         ib_value(Agent:opportunistic, _),
         fail
     ).
+
+%   rating(+Weights, +Agent, +Default, +Opportunistic, -Rating): Equation
+%   (24) for three weights.
+
+rating([DefaultWeight, OpportunisticWeight, LearnedWeight], Agent,
+       DefaultSubRating, OpportunisticSubRating, Rating) :-
+    !,
+    (   LearnedWeight =:= 0
+    ->  Rating is DefaultSubRating * DefaultWeight
+                + OpportunisticSubRating * OpportunisticWeight
+    ;   learned_sub_rating(Agent, LearnedSubRating),
+        Rating is DefaultSubRating * DefaultWeight
+                + OpportunisticSubRating * OpportunisticWeight
+                + LearnedSubRating * LearnedWeight
+    ).
+rating(Weights, _, _, _, _) :-
+    type_error(weights, Weights).
 
 ib_value(Label, Value) :-
     (   bb_get(Label, Value0)
@@ -82,6 +117,29 @@ agent_body(Agent) :-
     ;   throw(error(eos_error(body_failed(Agent)), _))
     ).
 
+%!  agent_rate(+Agent, -Pair) is det.
+%
+%   Pair is `[Agent, Rate]`, Rate from Agent's own rating/1 (the rating
+%   list's item, Section 2.3.3).  A rating that fails is a bug in that
+%   agent, not a reason to leave it out of the cycle; the multifile hook
+%   checked_rating/2 may check Rate (extensions.pl checks the agents that
+%   come from outside the package).
+%
+%   @error eos_error(rating_failed(Agent)) if rating/1 fails.
+
+agent_rate(Agent, [Agent, Rate]) :-
+    (   Agent:rating(Rate)
+    ->  true
+    ;   throw(error(eos_error(rating_failed(Agent)), _))
+    ),
+    (   checked_rating(Agent, Rate)
+    ->  true
+    ;   true
+    ).
+
+:- multifile checked_rating/2.
+:- dynamic checked_rating/2.
+
 %!  load_agents(+Directory) is det.
 %
 %   Load every `.pl` file in Directory, in alphabetical order; each is the
@@ -98,3 +156,5 @@ load_agents(Directory) :-
 
 prolog:error_message(eos_error(body_failed(Agent))) -->
     [ 'EOS: the body of agent ~q failed'-[Agent] ].
+prolog:error_message(eos_error(rating_failed(Agent))) -->
+    [ 'EOS: the rating/1 of agent ~q failed (an agent rates itself every cycle it passes its pre-condition)'-[Agent] ].

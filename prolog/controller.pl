@@ -244,15 +244,13 @@ prune_agents([Agent|Agents], AgentsPre) :-
 %!  rate_agents(+AgentsPre, -Rating) is det.
 %
 %   Rating is `[[Agent, Rate], ...]` in the order of AgentsPre, each Rate
-%   from the agent's own rating/1.
+%   from the agent's own rating/1 (agents:agent_rate/2: a rating that
+%   fails is an error naming the agent, never a silent skip).
 
 rate_agents([], []).
-rate_agents([Agent|Agents], Rating) :-
-    (   Agent:rating(Rate)
-    ->  Rating = [[Agent, Rate]|Rating1]
-    ;   Rating = Rating1
-    ),
-    rate_agents(Agents, Rating1).
+rate_agents([Agent|Agents], [Pair|Rating]) :-
+    agent_rate(Agent, Pair),
+    rate_agents(Agents, Rating).
 
 %!  choose_agent(+Rating, -ExecuteAgent) is semidet.
 %

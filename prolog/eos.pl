@@ -28,6 +28,8 @@ the actual state (`env`) to report it.
 :- use_module(hand).
 :- use_module(controller).
 :- use_module(sim).
+:- use_module(learned).
+:- use_module(extensions).
 
 :- meta_predicate pycall(0, -).
 
@@ -72,12 +74,18 @@ eos_reset :-
 %   fingers' [Theta1, Theta2, Theta3]), `finger` (the finger in contact),
 %   `contact` (its contact point), `weights` ([Wd, Wo]), `seed`,
 %   `max_cycles`, and optionally `params` (Name-Value overrides of
-%   params.pl for this run, default []) and `trace`: `memory` (the
-%   default: every entry kept, for trace_json/1), `none` (no per-cycle
-%   snapshot at all; the result needs none) or `file(Path)` (each entry
-%   written to Path as one JSON line when its cycle ends, as trace_json/1
-%   would give it, nothing kept).  Outcome is `tip_grasp`, `ended` or
-%   `cycle_limit`.
+%   params.pl for this run, default []), `learned` (the file of a table of
+%   learned sub-ratings, Equation 24, read by learned:load_table/2; no
+%   key: an empty table), `context` (`true`: the trace records each
+%   cycle's learned context, see trace_json/1), `extra_agents` (agents
+%   from outside the package, declared by agents:extra_agent/3, put after
+%   the others on the `agents` list for this run; extensions.pl) and
+%   `trace`: `memory` (the default: every entry kept, for trace_json/1),
+%   `none` (no per-cycle snapshot at all; the result needs none) or
+%   `file(Path)` (each entry written to Path as one JSON line when its
+%   cycle ends, as trace_json/1 would give it, nothing kept).  `weights`
+%   may be `[Wd, Wo, Wl]` (Equation 24).  Outcome is `tip_grasp`, `ended`
+%   or `cycle_limit`.
 %
 %   @error existence_error(setup_key, Key) for a missing key.
 %   @error domain_error(trace_mode, Trace) for another `trace`.
@@ -119,6 +127,11 @@ run_episode(Setup, TraceMode, Outcome) :-
         set_progress(eos:progress_line)
     ;   true
     ),
+    (   memberchk(learned-TableFile, Setup)
+    ->  load_table(TableFile, Table)
+    ;   Table = []
+    ),
+    set_table(Table),
     bb_put(env, Env),
     bb_put(env_history, [0-Env]),
     bb_put(wrist_target, Wrist),
@@ -135,17 +148,27 @@ run_episode(Setup, TraceMode, Outcome) :-
     forall(member(Agent-D, Defaults), bb_put(Agent:default, D)),
     param(initial_opportunistic, Opportunistic),
     forall(member(Agent-O, Opportunistic), bb_put(Agent:opportunistic, O)),
+    setup_agents(Setup),                        % extra_agents; Listing 1 checked
     bb_put(stage, info),
     bb_put(est_shape, []),
     bb_put(pshape, []),
     bb_put(foreign_pts, []),
-    bb_put(simulation, [sim:simulate]),
-    bb_put(trace_labels,
-           [ wrist_coord, f1_angles, f2_angles, f3_angles,
-             f1_contact, f2_contact, f3_contact, tip1, tip2, tip3
-           ]),
+    TraceLabels = [ wrist_coord, f1_angles, f2_angles, f3_angles,
+                    f1_contact, f2_contact, f3_contact, tip1, tip2, tip3
+                  ],
+    (   observing(Setup, Weights)                % Equation (24): learned.pl
+    ->  bb_put(simulation, [sim:simulate, learned:observe]),
+        append(TraceLabels, [learned:seen], AllLabels),
+        bb_put(trace_labels, AllLabels)
+    ;   bb_put(simulation, [sim:simulate]),
+        bb_put(trace_labels, TraceLabels)
+    ),
     bb_put(cycle, 0),
     simulate,                                   % what the hand feels at the start
+    (   observing(Setup, Weights)
+    ->  observe                                 % the context of cycle 1
+    ;   true
+    ),
     run(MaxCycles, Outcome),
     end_progress,
     bb_put(outcome, Outcome).
@@ -173,6 +196,16 @@ end_progress :-
     ;   true
     ).
 
+%   observing(+Setup, +Weights): the run needs the learned context each
+%   cycle, for its ratings (Wl not 0) or for its trace (`context-true`).
+
+observing(Setup, Weights) :-
+    (   memberchk(context-true, Setup)
+    ->  true
+    ;   Weights = [_, _, LearnedWeight],
+        LearnedWeight =\= 0
+    ).
+
 setup_value(Key, Setup, Value) :-
     (   memberchk(Key-Value0, Setup)
     ->  Value = Value0
@@ -182,8 +215,10 @@ setup_value(Key, Setup, Value) :-
 %!  result_json(-Json) is det.
 %
 %   The result of the last episode as a JSON string: outcome, cycles per
-%   stage, executions per agent, the final contacts and grasp quality, the
-%   estimated shapes and every constant that decided the run (`config`).
+%   stage, executions per agent, the final contacts and grasp quality
+%   (with `objects`, the true objects at the end of the run, read from
+%   `env` as the driver may, and `estimated`, the best estimated shape:
+%   the one the last active-closure test used), the estimated shapes and every constant that decided the run (`config`).
 
 result_json(Json) :-
     bb_get(outcome, Outcome),
@@ -204,7 +239,7 @@ result_json(Json) :-
     with_output_to(string(Json), json_write_dict(current_output, Dict, [width(0)])).
 
 executions(Dict) :-
-    param(agents, Agents),
+    bb_get(agents, Agents),
     findall(Agent-N,
             ( member(Agent, Agents),
               executed_count(Agent, N)
@@ -216,7 +251,14 @@ final_state(_{ contacts: Contacts,
                grasp_triangle_deg: Angles,
                plane_offset: D,
                plane_offset_max: DMax,
-               active_closure: Verdict }) :-
+               active_closure: Verdict,
+               objects: Objects,
+               estimated: Estimated }) :-
+    bb_get(env, Objects),
+    (   best_shape(Best)
+    ->  shape_json(Best, Estimated)
+    ;   Estimated = null
+    ),
     findall(_{finger: N, link: Link, point: Point, tip: Tip},
             ( member(N, [1, 2, 3]),
               finger_label(N, contact, Label),
@@ -263,13 +305,35 @@ json_value(Value, Json) :-
 %   per cycle, `cycle`, `stage`, `agent` (the agent executed), `ratings`
 %   (of every agent that passed its pre-condition), `wrist`, `angles`,
 %   `contacts`, `tips` and `objects` (the environment as the orientation
-%   agent had moved it by the end of that cycle).
+%   agent had moved it by the end of that cycle).  A run that observes the
+%   learned context (setup key `context-true`, or a learned weight Wl not
+%   0) adds `context`, the learned context (learned.pl) in
+%   which the cycle's agent was chosen: `stage`, `shape`, `contacts` (each
+%   finger's `none`, `link` or `tip`) and `verified` (true or false).
 
 trace_json(Json) :-
     trace_entries(Entries),
     bb_get(env_history, History),
     maplist(entry_json(History), Entries, Dicts),
     with_output_to(string(Json), json_write_dict(current_output, Dicts, [width(0)])).
+
+%   with_context(+Stage, +Snapshot, +Dict0, -Dict): a cycle's context is its
+%   stage and `learned:seen`, what observe/0 saw at the end of the cycle
+%   before (before cycle 1: after the first simulation), as the learned
+%   sub-rating reads it (learned:learned_context/1).  No `learned:seen` in
+%   the snapshot: Dict is Dict0.
+
+with_context(Stage, Snapshot, Dict0, Dict) :-
+    (   memberchk([learned:seen, [Shape, Contacts, Verified]], Snapshot)
+    ->  (   Verified == verified
+        ->  Flag = true
+        ;   Flag = false
+        ),
+        put_dict(context, Dict0,
+                 _{stage: Stage, shape: Shape, contacts: Contacts, verified: Flag},
+                 Dict)
+    ;   Dict = Dict0
+    ).
 
 entry_json(History, trace(Cycle, Stage, Agent, Rating, Snapshot), Dict) :-
     findall(A-R, member([A, R], Rating), RatingPairs),
@@ -285,12 +349,13 @@ entry_json(History, trace(Cycle, Stage, Agent, Rating, Snapshot), Dict) :-
     snap(tip2, Snapshot, T2),
     snap(tip3, Snapshot, T3),
     objects_at(History, Cycle, Objects),
-    Dict = _{ cycle: Cycle, stage: Stage, agent: Agent, ratings: Ratings,
-              wrist: Wrist,
-              angles: _{'1': A1, '2': A2, '3': A3},
-              contacts: _{'1': C1, '2': C2, '3': C3},
-              tips: _{'1': T1, '2': T2, '3': T3},
-              objects: Objects }.
+    Dict0 = _{ cycle: Cycle, stage: Stage, agent: Agent, ratings: Ratings,
+               wrist: Wrist,
+               angles: _{'1': A1, '2': A2, '3': A3},
+               contacts: _{'1': C1, '2': C2, '3': C3},
+               tips: _{'1': T1, '2': T2, '3': T3},
+               objects: Objects },
+    with_context(Stage, Snapshot, Dict0, Dict).
 
 snap(Label, Snapshot, Value) :-
     (   memberchk([Label, Value0], Snapshot)

@@ -197,6 +197,13 @@ def test_write_trace_writes_one_line_per_cycle(fake, tmp_path):
     assert [json.loads(line) for line in lines] == ep.trace
 
 
+def test_plot_of_an_episode_without_a_trace_is_refused(fake, tmp_path):
+    ep = run_episode()                  # trace=False: nothing to draw the profile from
+    with pytest.raises(ValueError, match="no trace to plot"):
+        ep.plot(tmp_path / "figs")
+    assert not (tmp_path / "figs").exists()
+
+
 def test_plot_writes_the_figures(fake, tmp_path):
     ep = run_episode(trace=True)
     paths = ep.plot(tmp_path / "figs")

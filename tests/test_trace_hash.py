@@ -9,6 +9,13 @@ Besides the baseline (seed 0), three more episodes guard the paths the speed wor
 touches: the cylinder (its contact kernel), weights 1,0 (ep1 acting every cycle, the
 growing ``pshape`` of Listing 21) and composite case sphere-IV (several objects, the
 orientation agent moving them).
+
+Main's result has since gained fields that p10's pins predate: ``final.objects``,
+``final.estimated`` and ``final.quality`` (issue 12), ``config.extra_agents`` (issue 13)
+and ``config.learned_unseen`` (Equation 24).  So each episode is pinned twice: PINNED, as
+p10 pinned it, hashes the document without those fields (the speed work's episodes, bit
+for bit); FULL hashes the whole document, its values computed by main's code at b4488d2
+alone (without the speed work), so the lean path also gives main's new fields exactly.
 """
 
 import hashlib
@@ -28,10 +35,25 @@ PINNED = {
                   "da50366bcb83fff61f060a3b954f6b79976132959dec7fd9dd279870fc3e1d73"),
 }
 
+#: the whole document (``episode_hash(episode, full=True)``), from main's code at b4488d2.
+FULL = {
+    "baseline": "a00fa6b9b7443aaf21fca9f08f7dcc2c05364d36dc52ecee6d141bfdbcfa4cdf",
+    "cylinder": "1348697be35416ef01737b3ec2f78f43658d673d9b9486876592ec3b1fbe2119",
+    "weights_1_0": "83493b2f9107d924e38754e1a0b9c8ed51dd7b7a7270f9d9bae0d1a7742314fa",
+    "sphere_IV": "a2e2e944b19c6cfe9cfc7d32f5ff4e523922b6ad5f8fb6d058638ee84f7eff9c",
+}
 
-def episode_hash(episode) -> str:
+#: the result's fields that main added after PINNED's values were taken.
+LATER_FIELDS = {"final": ("objects", "estimated", "quality"),
+                "config": ("extra_agents", "learned_unseen")}
+
+
+def episode_hash(episode, full=False) -> str:
     doc = episode.to_json()
     doc.pop("wall_s")
+    if not full:
+        for key, fields in LATER_FIELDS.items():
+            doc[key] = {k: v for k, v in doc[key].items() if k not in fields}
     text = json.dumps({"result": doc, "trace": episode.trace}, sort_keys=True,
                       separators=(",", ":"))
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
@@ -43,3 +65,4 @@ def test_episode_is_pinned_by_hash(name):
     episode = run_episode(seed=0, trace=True, **kwargs)
     assert len(episode.trace) == episode.cycles["total"] > 0
     assert episode_hash(episode) == expected
+    assert episode_hash(episode, full=True) == FULL[name]
