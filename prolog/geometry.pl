@@ -3,14 +3,15 @@
             rotate/5,                   % +P, +Centre, +Degrees, +Axis, -P1
             rotate_axis/4,              % +CylAxis, +Degrees, +RotAxis, -CylAxis1
             axis_value/3,               % +Axis, +P, -V
-            axis_put/4                  % +Axis, +P, +V, -P1
+            axis_put/4,                 % +Axis, +P, +V, -P1
+            move_shape/6                % +Transition, +Centre, +Angle, +Axis, +Shape, -Moved
           ]).
 
 /** <module> Small vector arithmetic shared by the simulation and the agents
 
 Points are `[X, Y, Z]`; axes are the atoms `x`, `y`, `z`.  Used by the
-simulation module to move the objects (Listing 11's env_mod) and by the
-orientation agent to move its estimated shapes the same way.
+simulation module to move the objects (Listing 11's env_mod) and to move
+the estimated shapes the same way (move_shape/6).
 */
 
 %!  add(+P, +D, -P1) is det.
@@ -90,3 +91,28 @@ axis_vector(x, [1, 0, 0]).
 axis_vector(y, [0, 1, 0]).
 axis_vector(z, [0, 0, 1]).
 
+
+%!  move_shape(+Transition, +Centre, +RotAngle, +RotAxis, +Shape, -Moved) is det.
+%
+%   Moved is the estimated shape Shape, `[Class, Params, Confidence,
+%   OldContactPoints]`, displaced by Transition and turned by RotAngle
+%   degrees about RotAxis through Centre + Transition: the move env_mod
+%   makes of the objects (Listing 11), applied to what the hand knows of
+%   them.
+
+move_shape(Transition, Centre, RotAngle, RotAxis, [Class, Params, C, Points],
+           [Class, Moved, C, MovedPoints]) :-
+    Params = [X, Y, Z, R|Rest],
+    add([X, Y, Z], Transition, P1),
+    add(Centre, Transition, C1),
+    rotate(P1, C1, RotAngle, RotAxis, [X2, Y2, Z2]),
+    (   Rest = [Axis]
+    ->  rotate_axis(Axis, RotAngle, RotAxis, Axis2),
+        Moved = [X2, Y2, Z2, R, Axis2]
+    ;   Moved = [X2, Y2, Z2, R|Rest]
+    ),
+    maplist(move_point(Transition, C1, RotAngle, RotAxis), Points, MovedPoints).
+
+move_point(Transition, C1, RotAngle, RotAxis, P, P2) :-
+    add(P, Transition, P1),
+    rotate(P1, C1, RotAngle, RotAxis, P2).

@@ -185,6 +185,8 @@ constant(max_overlap, 10.0,
          "assumed: MaxDOverlap of Listing 19, how deep a fingertip contact may reach").
 constant(centre_offset, 120,
          "assumed: [Xc, Yc, Zc] of Listing 11 is the wrist centre moved to the open fingertips, 120 units ahead (links 20 + 50 + 50)").
+constant(orientation_centre, object,
+         "Listing 11, seed lines 1433-1444: the hand is centred on the true object, member([sphere,[Xo,Yo,Zo,Radius]],Objects), and the transition applied to the Objects in the environment (the simulation computes it, the agent may not read env); 'estimate' centres on the estimated shape instead (Section 2.3.1, seed lines 985-987), a named setting for the ablation").
 constant(wrist_push, 13,
          "Listing 11, seed line 1451: eval(Wx + Radius - 13, NewWx)").
 

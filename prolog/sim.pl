@@ -22,7 +22,9 @@ run's seed and the probe's index) and probe_slide/4 (the fingertip sliding
 to the next contact point, Listing 9).
 
 The orientation agent moves the objects rather than the hand (Listing 11);
-it records the move in `env_mod`, which simulate/0 applies to `env` once.
+it records the move in `env_mod`, which simulate/0 applies to `env` once,
+computing the Transition from the true object when the agent asks it to
+centre on the object (apply_env_mod/0).
 
 IB labels written here (N = 1, 2, 3):
 
@@ -169,11 +171,25 @@ either(_, _, fail).
 %   about the axis RotationAxis through the displaced point [Xo, Yo, Zo].
 %   Rotations are multiples of 90 degrees (Table 6), so a cylinder stays
 %   aligned with a coordinate axis.  Applied once (env_mod_pending).
+%
+%   When orientation centres on the true object (`orientation_centre` =
+%   `object`, Listing 11's `member([sphere, [Xo, Yo, Zo, Radius]],
+%   Objects)`), it cannot compute Transition itself, since it may not read
+%   `env`; it writes `[centre_on(Class, Estimate), [Wx, Wy, Wz], RotAngle,
+%   RotAxis]`.  This module, which may read the objects, takes the true
+%   object of the estimated class nearest the estimated centre (or, if none
+%   has that class, the nearest object), and computes Listing 11's
+%   Transition = [Wx + centre_offset + Radius, Wy, Wz] - [Xo, Yo, Zo] from it;
+%   env_mod then holds the move as Listing 11 writes it.  The estimated
+%   shapes move with the objects, as the agent moves them in the
+%   `estimate` setting: the hand knows how far it moved.
 
 apply_env_mod :-
     (   bb_get(env_mod_pending, true)
-    ->  bb_get(env_mod, [Transition, Centre, RotAngle, Axis]),
+    ->  bb_get(env_mod, Mod0),
         bb_get(env, Objects),
+        resolve_env_mod(Mod0, Objects, Mod),
+        Mod = [Transition, Centre, RotAngle, Axis],
         maplist(move_object(Transition, Centre, RotAngle, Axis), Objects, Moved),
         bb_put(env, Moved),
         bb_put(env_mod_pending, false),
@@ -183,6 +199,56 @@ apply_env_mod :-
         bb_put(env_history, NewHistory)
     ;   true
     ).
+
+resolve_env_mod([centre_on(Class, Estimate), [Wx, Wy, Wz], RotAngle, Axis],
+                Objects, Mod) :-
+    !,
+    true_object(Class, Estimate, Objects, [Xo, Yo, Zo], Radius),
+    param(centre_offset, Offset),
+    NewXc is Wx + Offset + Radius,
+    add([NewXc, Wy, Wz], [-Xo, -Yo, -Zo], Transition),
+    Mod = [Transition, [Xo, Yo, Zo], RotAngle, Axis],
+    bb_put(env_mod, Mod),
+    bb_get(est_shape, Shapes),
+    maplist(move_shape(Transition, [Xo, Yo, Zo], RotAngle, Axis), Shapes, MovedShapes),
+    bb_put(est_shape, MovedShapes).
+resolve_env_mod(Mod, _, Mod).
+
+%   true_object(+Class, +Estimate, +Objects, -Centre, -Radius): the object
+%   the estimated shape of Class centred at Estimate is.  A cylinder's
+%   centre is the middle of its axis.
+
+true_object(Class, Estimate, Objects, Centre, Radius) :-
+    class_kind(Class, Kind),
+    findall(D-[C, R],
+            ( member(Object, Objects),
+              Object = [Kind|_],
+              object_centre(Object, C, R),
+              distance(C, Estimate, D) ),
+            Pairs0),
+    (   Pairs0 == []
+    ->  findall(D-[C, R],
+                ( member(Object, Objects),
+                  object_centre(Object, C, R),
+                  distance(C, Estimate, D) ),
+                Pairs)
+    ;   Pairs = Pairs0
+    ),
+    keysort(Pairs, [_-[Centre, Radius]|_]).
+
+class_kind(sphere, sphere) :- !.
+class_kind(cylinder, cyl) :- !.
+class_kind(_, none).
+
+object_centre([sphere, [X, Y, Z, R]], [X, Y, Z], R).
+object_centre([cyl, Params|Tag], Centre, R) :-
+    Params = [X, Y, Z, R, Min, Max],
+    cyl_axis(Params, Tag, Axis),
+    Mid is (Min + Max) / 2,
+    axis_put(Axis, [X, Y, Z], Mid, Centre).
+
+distance([X, Y, Z], [X1, Y1, Z1], D) :-
+    D is sqrt((X - X1)**2 + (Y - Y1)**2 + (Z - Z1)**2).
 
 move_object(Transition, Centre, RotAngle, Axis, [sphere, [X, Y, Z, R]],
             [sphere, [X2, Y2, Z2, R]]) :-

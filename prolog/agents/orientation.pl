@@ -20,7 +20,10 @@ estimated shapes the same way.  Listing 11 for a sphere:
     bb_put(wrist_target, [NewWx, Yc, Zc])
 
 `[Xc, Yc, Zc]` is read as the wrist centre moved forward to the open
-fingertips (`centre_offset`, 120 units).  The orientation: a simple sphere
+fingertips (`centre_offset`, 120 units).  `[Xo, Yo, Zo, Radius]` is the
+true object's (the setting `orientation_centre` = `object`, the default):
+the agent cannot read `env`, so the simulation computes the Transition;
+`orientation_centre` = `estimate` centres on the estimated shape instead.  The orientation: a simple sphere
 gets a Front Grasp (no rotation); a simple cylinder a Front Side Grasp, the
 object turned by 90 degrees so that its axis lies along y, across the
 fingers (Section 5.2.2: "cylinders are grasped by default head-on and by
@@ -51,15 +54,10 @@ orientation:body :-
     maplist(orientation_agent:secondary_location([Xo, Yo, Zo]), Secondaries, Locations),
     orientation_agent:grasp_choice(Primary, Locations, grasp(Grasp, RotAngle, RotAxis)),
     bb_get(wrist_coord, [Wx, Wy, Wz]),
-    param(centre_offset, Offset),
-    Xc is Wx + Offset,
-    NewXc is Xc + Radius,
-    add([NewXc, Wy, Wz], [-Xo, -Yo, -Zo], Transition),
-    bb_put(env_mod, [Transition, [Xo, Yo, Zo], RotAngle, RotAxis]),
+    param(orientation_centre, Centre),
+    must_be(oneof([object, estimate]), Centre),
+    orientation_agent:centre(Centre, Primary, [Wx, Wy, Wz], RotAngle, RotAxis),
     bb_put(env_mod_pending, true),
-    maplist(orientation_agent:move_shape(Transition, [Xo, Yo, Zo], RotAngle, RotAxis),
-            Shapes, Moved),
-    bb_put(est_shape, Moved),
     param(wrist_push, Push),
     NewWx is Wx + Radius - Push,
     bb_put(wrist_target, [NewWx, Wy, Wz]),
@@ -68,6 +66,31 @@ orientation:body :-
     bb_put(orientation:class, Class),
     bb_put(shape_matching, true),
     bb_put(orientation:opportunistic, 0.0).
+
+%   centre(+Centre, +Primary, +Wrist, +RotAngle, +RotAxis): write env_mod.
+%
+%   `object` (Listing 11): the hand is centred on the true object the
+%   primary feature is, `member([sphere, [Xo, Yo, Zo, Radius]], Objects)`.
+%   The agent may not read `env`, so it hands the move to the simulation:
+%   env_mod is `[centre_on(Class, [Xo, Yo, Zo]), Wrist, RotAngle, RotAxis]`,
+%   which sim:apply_env_mod/0 turns into the Transition of the true object
+%   and applies to the objects and to the estimated shapes.
+%
+%   `estimate` (Section 2.3.1, seed lines 985-987; the named setting): the
+%   hand is centred on the estimated shape; the agent computes the
+%   Transition itself and moves its estimated shapes.
+
+centre(object, [Class, [Xo, Yo, Zo|_], _, _], Wrist, RotAngle, RotAxis) :-
+    bb_put(env_mod, [centre_on(Class, [Xo, Yo, Zo]), Wrist, RotAngle, RotAxis]).
+centre(estimate, [_, [Xo, Yo, Zo, Radius|_], _, _], [Wx, Wy, Wz], RotAngle, RotAxis) :-
+    param(centre_offset, Offset),
+    Xc is Wx + Offset,
+    NewXc is Xc + Radius,
+    add([NewXc, Wy, Wz], [-Xo, -Yo, -Zo], Transition),
+    bb_put(env_mod, [Transition, [Xo, Yo, Zo], RotAngle, RotAxis]),
+    bb_get(est_shape, Shapes),
+    maplist(move_shape(Transition, [Xo, Yo, Zo], RotAngle, RotAxis), Shapes, Moved),
+    bb_put(est_shape, Moved).
 
 %!  secondary_location(+PrimaryCentre, +Shape, -Class) is det.
 %
@@ -137,22 +160,3 @@ table6(behind,   grasp(front_side, 180, z)).
 table6(right,    grasp(front_side, -90, z)).
 table6(left,     grasp(front_side, 90, z)).
 table6(other,    grasp(front_side, 0, z)).
-
-%   Move an estimated shape as the objects are moved.
-
-move_shape(Transition, Centre, RotAngle, RotAxis, [Class, Params, C, Points],
-           [Class, Moved, C, MovedPoints]) :-
-    Params = [X, Y, Z, R|Rest],
-    add([X, Y, Z], Transition, P1),
-    add(Centre, Transition, C1),
-    rotate(P1, C1, RotAngle, RotAxis, [X2, Y2, Z2]),
-    (   Rest = [Axis]
-    ->  rotate_axis(Axis, RotAngle, RotAxis, Axis2),
-        Moved = [X2, Y2, Z2, R, Axis2]
-    ;   Moved = [X2, Y2, Z2, R|Rest]
-    ),
-    maplist(move_point(Transition, C1, RotAngle, RotAxis), Points, MovedPoints).
-
-move_point(Transition, C1, RotAngle, RotAxis, P, P2) :-
-    add(P, Transition, P1),
-    rotate(P1, C1, RotAngle, RotAxis, P2).

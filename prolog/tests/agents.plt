@@ -277,7 +277,10 @@ test(quarter_turns) :-
     rotate_axis(z, 90, x, A), A == y,
     rotate_axis(x, 90, z, B), B == y.
 
-test(centres_on_the_hand_listing11, [setup(hand_ib)]) :-
+test(centres_on_the_estimate_named_setting,
+     [ setup((hand_ib, set_overrides([orientation_centre-estimate]))),
+       cleanup(set_overrides([]))
+     ]) :-
     bb_put(stage, info),
     bb_put(wrist_coord, [0, 0, 0]),
     bb_put(est_shape, [[sphere, [150, 5, -40, 30], 0.8, [[120, 5, -40]]]]),
@@ -291,6 +294,44 @@ test(centres_on_the_hand_listing11, [setup(hand_ib)]) :-
     close_to(Wx, 30 - Push),
     bb_get(shape_matching, true),
     bb_get(env_mod_pending, true).
+
+%   Listing 11 (the default): the transition is computed from the true
+%   sphere, [160, 8, -35] r 32, by the simulation; the agent only asks.  The
+%   estimated shape moves by the same transition.
+
+test(centres_on_the_object_listing11, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    bb_put(cycle, 7),
+    eos:bb_put(env, [[sphere, [160, 8, -35, 32]]]),
+    eos:bb_put(env_history, [0-[]]),
+    bb_put(est_shape, [[sphere, [150, 5, -40, 30], 0.8, [[120, 5, -40]]]]),
+    orientation:body,
+    bb_get(env_mod, [centre_on(sphere, [150, 5, -40]), [0, 0, 0], 0, x]),
+    param(wrist_push, Push),
+    bb_get(wrist_target, [Wx, 0, 0]),
+    close_to(Wx, 30 - Push),
+    sim:apply_env_mod,
+    bb_get(env_mod, [[Dx, Dy, Dz], [160, 8, -35], 0, x]),
+    close_to(Dx, 120 + 32 - 160), close_to(Dy, -8), close_to(Dz, 35),
+    eos:bb_get(env, [[sphere, [Xs, Ys, Zs, 32]]]),
+    close_to(Xs, 152), close_to(Ys, 0), close_to(Zs, 0),
+    bb_get(est_shape, [[sphere, [X, Y, Z, 30], _, [[Px, Py, Pz]]]]),
+    close_to(X, 142), close_to(Y, -3), close_to(Z, -5),
+    close_to(Px, 112), close_to(Py, -3), close_to(Pz, -5),
+    bb_get(env_mod_pending, false).
+
+%   A standing cylinder is centred on the middle of its axis.
+
+test(centres_on_the_cylinders_middle, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    bb_put(cycle, 3),
+    eos:bb_put(env, [[sphere, [400, 0, 0, 10]], [cyl, [150, 5, 0, 30, -40, 40]]]),
+    eos:bb_put(env_history, [0-[]]),
+    bb_put(est_shape, [[cylinder, [149, 6, -20, 29, z], 0.9, [[120, 6, -20]]]]),
+    orientation:body,
+    sim:apply_env_mod,
+    bb_get(env_mod, [[Dx, Dy, Dz], [150, 5, 0], 90, x]),
+    close_to(Dx, 120 + 30 - 150), close_to(Dy, -5), close_to(Dz, 0).
 
 :- end_tests(orientation).
 
