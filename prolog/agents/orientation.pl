@@ -132,17 +132,25 @@ box_about([X, Y, Z], R, [X0, Y0, Z0], [X1, Y1, Z1]) :-
 %!  grasp_choice(+Primary, +Locations, -Choice) is det.
 %
 %   Choice is `grasp(Grasp, RotAngle, RotAxis)`.  A simple sphere gets the
-%   Front Grasp.  A cylinder gets the Front Side Grasp, turned so that its
-%   axis lies along y, whatever its secondary features (one rotation: the
-%   Table 6 turns about z would turn it away again).  A complex sphere: the
-%   grasps of Table 6 in its order of preference, the first whose
-%   secondary-feature class occurs; `below` is never chosen ("can't be
-%   done"); the Front Side variants turn the objects about z.
+%   Front Grasp.  A cylinder gets the Front Side Grasp, turned by a quarter
+%   turn so that its axis lies along y, across the fingers (Section 5.2.2,
+%   seed lines 3222-3224).  A standing cylinder (axis z) is turned by -90
+%   degrees about x, which brings what lies on its left (+y) under it, where
+%   finger 3 meets it (Figure 38, cylinder cases II and III: "Sphere Contact
+%   (Finger 3)").  "If secondary features are encountered, then alternate
+%   rotation schemes are contemplated" (seed lines 3224-3225): a secondary
+%   feature already known on the left is turned the other way, +90 degrees,
+%   up between fingers 1 and 2, off the fingers' paths; a cylinder along x
+%   turns about z so that a known feature goes behind it.  A complex
+%   sphere: the grasps of Table 6 in its order of preference, the first
+%   whose secondary-feature class occurs; `below` is never chosen ("can't
+%   be done"); the Front Side variants turn the objects about z.
 
 grasp_choice([sphere|_], [], grasp(front, 0, x)) :- !.
-grasp_choice([cylinder, [_, _, _, _, Axis]|_], _, grasp(front_side, Angle, RotAxis)) :-
+grasp_choice([cylinder, [_, _, _, _, Axis]|_], Locations,
+             grasp(front_side, Angle, RotAxis)) :-
     !,
-    axis_to_y(Axis, Angle, RotAxis).
+    axis_to_y(Axis, Locations, Angle, RotAxis).
 grasp_choice(_, [], grasp(front, 0, x)) :- !.
 grasp_choice(_, Locations, Choice) :-
     table6(Class, Choice),
@@ -150,9 +158,17 @@ grasp_choice(_, Locations, Choice) :-
     !.
 grasp_choice(_, _, grasp(front_side, 0, z)).
 
-axis_to_y(y, 0, x).
-axis_to_y(z, 90, x).
-axis_to_y(x, 90, z).
+axis_to_y(y, _, 0, x).
+axis_to_y(z, Locations, Angle, x) :-
+    (   memberchk(left, Locations)
+    ->  Angle = 90
+    ;   Angle = -90
+    ).
+axis_to_y(x, Locations, Angle, z) :-
+    (   memberchk(left, Locations)
+    ->  Angle = -90
+    ;   Angle = 90
+    ).
 
 table6(above,    grasp(top, -90, y)).
 table6(in_front, grasp(front_side, 0, z)).

@@ -262,8 +262,24 @@ test(table5, Classes == [above, below, in_front, behind, right, left, other]) :-
 test(simple_sphere_front_grasp, G == grasp(front, 0, x)) :-
     grasp_choice([sphere, [0, 0, 0, 30], 1, []], [], G).
 
-test(standing_cylinder_turned_to_y, G == grasp(front_side, 90, x)) :-
+%   Figure 38: a standing cylinder turns -90 degrees about x, so that what
+%   lies on its left (+y) comes under it, where finger 3 meets it; a known
+%   feature on the left is turned up instead (seed lines 3224-3225).
+
+test(standing_cylinder_turned_to_y, G == grasp(front_side, -90, x)) :-
     grasp_choice([cylinder, [0, 0, 0, 30, z], 1, []], [], G).
+
+test(turn_brings_the_left_under, P == [0.0, 0.0, -1.0]) :-
+    grasp_choice([cylinder, [0, 0, 0, 30, z], 1, []], [], grasp(_, Angle, Axis)),
+    rotate([0, 1, 0], [0, 0, 0], Angle, Axis, P).
+
+test(known_left_feature_turned_up, P == [0.0, 0.0, 1.0]) :-
+    grasp_choice([cylinder, [0, 0, 0, 30, z], 1, []], [left], grasp(_, Angle, Axis)),
+    rotate([0, 1, 0], [0, 0, 0], Angle, Axis, P).
+
+test(lying_cylinder_known_left_goes_behind, P == [1.0, 0.0, 0.0]) :-
+    grasp_choice([cylinder, [0, 0, 0, 30, x], 1, []], [left], grasp(_, Angle, Axis)),
+    rotate([0, 1, 0], [0, 0, 0], Angle, Axis, P).
 
 test(table6_behind, G == grasp(front_side, 180, z)) :-
     grasp_choice([sphere, [0, 0, 0, 30], 1, []], [behind], G).
@@ -330,7 +346,7 @@ test(centres_on_the_cylinders_middle, [setup(hand_ib)]) :-
     bb_put(est_shape, [[cylinder, [149, 6, -20, 29, z], 0.9, [[120, 6, -20]]]]),
     orientation:body,
     sim:apply_env_mod,
-    bb_get(env_mod, [[Dx, Dy, Dz], [150, 5, 0], 90, x]),
+    bb_get(env_mod, [[Dx, Dy, Dz], [150, 5, 0], -90, x]),
     close_to(Dx, 120 + 30 - 150), close_to(Dy, -5), close_to(Dz, 0).
 
 :- end_tests(orientation).
