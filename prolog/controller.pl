@@ -186,13 +186,38 @@ cycle(Cycle) :-
     rate_agents(AgentsPre, Rating),
     bb_put(rating, Rating),
     (   choose_agent(Rating, ExecuteAgent)
-    ->  agent_body(ExecuteAgent)
-    ;   ExecuteAgent = none
+    ->  run_body(ExecuteAgent, Changes)
+    ;   ExecuteAgent = none,
+        Changes = 0
     ),
     bb_put(executed, ExecuteAgent),
     simulate,
     intervene,
-    record(Cycle, Stage, ExecuteAgent, Rating).
+    record(Cycle, Stage, ExecuteAgent, Rating, Changes).
+
+%   run_body(+Agent, -Changes): run Agent's body.  Changes is the number of
+%   IB changes the body made other than to Agent's own opportunistic
+%   sub-rating (which an agent lowers each time it acts): what it did.
+%   An agent whose pre-condition holds has something to do (Listing 1), so
+%   Changes > 0 in every cycle; the trace records it (a test checks it).
+
+run_body(Agent, Changes) :-
+    ib_changes(Before),
+    (   bb_get(Agent:opportunistic, Own0)
+    ->  true
+    ;   Own0 = none
+    ),
+    agent_body(Agent),
+    ib_changes(After),
+    (   bb_get(Agent:opportunistic, Own1)
+    ->  true
+    ;   Own1 = none
+    ),
+    (   Own0 == Own1
+    ->  Own = 0
+    ;   Own = 1
+    ),
+    Changes is After - Before - Own.
 
 %!  prune_agents(+Agents, -AgentsPre) is det.
 %
@@ -232,17 +257,19 @@ intervene :-
     !.
 intervene.
 
-%   record(+Cycle, +Stage, +Executed, +Rating): one trace entry.  Stage is
+%   record(+Cycle, +Stage, +Executed, +Rating, +Changes): one trace entry.  Stage is
 %   the stage the cycle ran in (the stage at its start).  Besides the
 %   cycle, stage, executed agent and ratings, it holds the value of each
 %   label of the IB's `trace_labels`, as `[Label, Value]` (Value `none` if the
-%   label has no value).
+%   label has no value), after `[changes, Changes]`, what the body did
+%   (run_body/2).
 
-record(Cycle, Stage, Executed, Rating) :-
+record(Cycle, Stage, Executed, Rating, Changes) :-
     (   bb_get(trace_labels, Labels)
-    ->  snapshot(Labels, Snapshot)
-    ;   Snapshot = []
+    ->  snapshot(Labels, Snapshot0)
+    ;   Snapshot0 = []
     ),
+    Snapshot = [[changes, Changes]|Snapshot0],
     assertz(trace_entry(trace(Cycle, Stage, Executed, Rating, Snapshot))).
 
 snapshot([], []).

@@ -258,8 +258,10 @@ json_value(Value, Json) :-
 %   The trace of the last episode as a JSON string: a list with one object
 %   per cycle, `cycle`, `stage`, `agent` (the agent executed), `ratings`
 %   (of every agent that passed its pre-condition), `wrist`, `angles`,
-%   `contacts`, `tips` and `objects` (the environment as the orientation
-%   agent had moved it by the end of that cycle).  A run that observes the
+%   `contacts`, `tips`, `changes` (how many IB values the executed agent's
+%   body changed, besides its own opportunistic sub-rating) and `objects`
+%   (the environment as the orientation agent had moved it by the end of
+%   that cycle).  A run that observes the
 %   learned context (setup key `context-true`, or a learned weight Wl not
 %   0) adds `context`, the learned context (learned.pl) in
 %   which the cycle's agent was chosen: `stage`, `shape`, `contacts` (each
@@ -302,12 +304,14 @@ entry_json(History, trace(Cycle, Stage, Agent, Rating, Snapshot), Dict) :-
     snap(tip1, Snapshot, T1),
     snap(tip2, Snapshot, T2),
     snap(tip3, Snapshot, T3),
+    snap(changes, Snapshot, Changes),
     objects_at(History, Cycle, Objects),
     Dict0 = _{ cycle: Cycle, stage: Stage, agent: Agent, ratings: Ratings,
                wrist: Wrist,
                angles: _{'1': A1, '2': A2, '3': A3},
                contacts: _{'1': C1, '2': C2, '3': C3},
                tips: _{'1': T1, '2': T2, '3': T3},
+               changes: Changes,
                objects: Objects },
     with_context(Stage, Snapshot, Dict0, Dict).
 

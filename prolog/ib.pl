@@ -3,7 +3,8 @@
             bb_get/2,                   % +Label, -Value
             bb_del/1,                   % +Label
             ib_reset/0,
-            ib_labels/1                 % -Labels
+            ib_labels/1,                % -Labels
+            ib_changes/1                % -Count
           ]).
 
 /** <module> The information board (IB)
@@ -105,7 +106,8 @@ put_value(Caller, Label, Value) :-
         Old == Value
     ->  true                                    % the one clause holds it already
     ;   retractall(value(Owner, Name, _)),
-        assertz(value(Owner, Name, Value))
+        assertz(value(Owner, Name, Value)),
+        flag(ib_changes, Count, Count + 1)
     ).
 
 get_value(Caller, Label, Value) :-
@@ -118,7 +120,22 @@ get_value(Caller, Label, Value) :-
 del_value(Caller, Label) :-
     label_key(Label, Owner, Name),
     check_access(modify, Label, Caller),
-    retractall(value(Owner, Name, _)).
+    (   retract(value(Owner, Name, _))
+    ->  flag(ib_changes, Count, Count + 1)
+    ;   true
+    ).
+
+%!  ib_changes(-Count) is det.
+%
+%   Count is the number of changes made to the IB so far in this process:
+%   one for each bb_put/2 that replaced a value by a different one (or gave
+%   a label its first value) and each bb_del/1 that removed one.  A bb_put/2
+%   of the value a label already holds is no change.  The controller takes
+%   the difference over an agent's body to tell whether the body did
+%   anything (Listing 1: an agent acts only when triggered).
+
+ib_changes(Count) :-
+    flag(ib_changes, Count, Count).
 
 %!  ib_reset is det.
 %

@@ -24,13 +24,33 @@ same direction along each axis until the object ends, then turns back.
 :- use_module('../hand').
 :- use_module('../sim').
 
+%   ep1_set acts when there is a next point to find: a finger touches with
+%   link 3 and its fingertip can slide to a new contact along one of the
+%   axis's two directions (Listing 1's triggering condition; with nothing
+%   to slide on its body would do nothing).
+
 ep1_set:pre :-
-    bb_get(stage, info).
+    bb_get(stage, info),
+    ep1_set_agent:plan(_).
 
 ep1_set:rating(Rating) :-
     agent_rating(ep1_set, Rating).
 
 ep1_set:body :-
+    (   ep1_set_agent:plan(slide(Axis, Sign, Contact, NewPoint))
+    ->  ep1_set_agent:direction_label(Axis, Label),
+        bb_put(Label, Sign),
+        ep1_set_agent:follow(Contact, NewPoint)
+    ;   true                                    % nothing to slide on
+    ),
+    bb_put(ep1_set:opportunistic, 0.0).
+
+%   plan(-Slide): the move Listing 9 picks now, `slide(Axis, Sign, Contact,
+%   NewPoint)`.  Fails if there is none.  The sensor's answer is kept
+%   (`ep1_set:plan`) for as long as the contact and the direction are the
+%   same, since the pre-condition asks it every cycle.
+
+plan(Slide) :-
     (   bb_get(ep1:probes, Probes)
     ->  true
     ;   Probes = 0
@@ -40,33 +60,39 @@ ep1_set:body :-
     ->  Axis = z                                % vertical move
     ;   Axis = y                                % horizontal move
     ),
-    (   ep1_set_agent:probing_tip(N, Tip, Contact),
-        ep1_set_agent:next_point(Axis, Contact, NewPoint)
-    ->  ep1_set_agent:follow(N, Tip, Contact, NewPoint)
-    ;   true                                    % nothing to slide on
-    ),
-    bb_put(ep1_set:opportunistic, 0.0).
-
-%   The probing finger: the first finger whose link 3 touches.
-
-probing_tip(N, Tip, Contact) :-
-    member(N, [1, 2, 3]),
-    finger_contact(N, [_, _, _, [[_, Contact]|_]]),
-    finger_label(N, coord, Label),
-    bb_get(Label, Tip),
-    !.
-
-next_point(Axis, Contact, NewPoint) :-
-    param(ep1_step, Step),
+    probing_tip(Contact),
     direction_label(Axis, Label),
     (   bb_get(Label, Sign0)
     ->  true
     ;   Sign0 = 1
     ),
-    (   try_slide(Axis, Sign0, Contact, Step, NewPoint)
+    Key = [Axis, Sign0, Contact],
+    (   bb_get(ep1_set:plan, Key-Slide0)
     ->  true
+    ;   (   next_point(Axis, Sign0, Contact, Sign, NewPoint)
+        ->  Slide0 = slide(Axis, Sign, Contact, NewPoint)
+        ;   Slide0 = none
+        ),
+        bb_put(ep1_set:plan, Key-Slide0)
+    ),
+    Slide0 \== none,
+    Slide = Slide0.
+
+%   The probing finger: the first finger whose link 3 touches.
+
+probing_tip(Contact) :-
+    member(N, [1, 2, 3]),
+    finger_contact(N, [_, _, _, [[_, Contact]|_]]),
+    !.
+
+%   Keep going along the axis in the last direction; turn back when the
+%   slide leaves the object.
+
+next_point(Axis, Sign0, Contact, Sign, NewPoint) :-
+    param(ep1_step, Step),
+    (   try_slide(Axis, Sign0, Contact, Step, NewPoint)
+    ->  Sign = Sign0
     ;   Sign is -Sign0,
-        bb_put(Label, Sign),
         try_slide(Axis, Sign, Contact, Step, NewPoint)
     ).
 
@@ -80,7 +106,7 @@ try_slide(z, Sign, Contact, Step, NewPoint) :-
 
 %   Move the wrist with the fingertip from Contact to NewPoint.
 
-follow(_N, _Tip, [X0, Y0, Z0], [X1, Y1, Z1]) :-
+follow([X0, Y0, Z0], [X1, Y1, Z1]) :-
     bb_get(wrist_target, [Wx, Wy, Wz]),
     Wx1 is Wx + X1 - X0,
     Wy1 is Wy + Y1 - Y0,

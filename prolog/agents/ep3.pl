@@ -22,10 +22,21 @@ The skeleton of Listing 7:
 :- use_module('../agents').
 :- use_module('../hand').
 
+%   ep3 acts in shape matching until the shape is verified, unless all it
+%   would do is keep the fingers going when their sub-ratings are at
+%   finger_keep_going already (Listing 1's triggering condition).
+
 ep3:pre :-
     bb_get(stage, info),
     bb_get(shape_matching, true),
-    \+ bb_get(shape_verify, true).
+    \+ bb_get(shape_verify, true),
+    (   forall(member(N, [1, 2, 3]), finger_contact(N, [true|_]))
+    ->  true
+    ;   param(finger_keep_going, O),
+        member(Finger, [finger1, finger2, finger3]),
+        \+ bb_get(Finger:opportunistic, O)
+    ->  true
+    ).
 
 ep3:rating(Rating) :-
     agent_rating(ep3, Rating).

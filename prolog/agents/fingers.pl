@@ -21,68 +21,81 @@ sub-rating is too low to win (Figure 27).
 :- use_module('../agents').
 :- use_module('../hand').
 
-finger1:pre :- fingers:finger_pre.
+finger1:pre :- fingers:finger_pre(1).
 finger1:rating(Rating) :- agent_rating(finger1, Rating).
 finger1:body :- fingers:finger_body(1).
 
-finger2:pre :- fingers:finger_pre.
+finger2:pre :- fingers:finger_pre(2).
 finger2:rating(Rating) :- agent_rating(finger2, Rating).
 finger2:body :- fingers:finger_body(2).
 
-finger3:pre :- fingers:finger_pre.
+finger3:pre :- fingers:finger_pre(3).
 finger3:rating(Rating) :- agent_rating(finger3, Rating).
 finger3:body :- fingers:finger_body(3).
 
-finger_pre :-
-    bb_get(stage, S),
-    memberchk(S, [info, grasp]).
+%   A finger acts in either stage (Section 2.3.2) when Listing 2 or 3 gives
+%   it something to do (Listing 1's triggering condition): not when its
+%   links 2 and 3 touch in the info stage, nor when its fingertip touches in
+%   the grasp stage, nor when the move would leave everything as it is (a
+%   joint at its limit; a start over of an open finger with the wrist's
+%   sub-rating at 1.0).
+
+finger_pre(N) :-
+    bb_get(stage, Stage),
+    memberchk(Stage, [info, grasp]),
+    finger_action(Stage, N, Action),
+    effective(N, Action).
 
 finger_body(N) :-
     bb_get(stage, Stage),
-    finger_contact(N, [_Status, L1contact, L2contact, L3contact]),
-    stage_body(Stage, N, L1contact, L2contact, L3contact),
+    finger_action(Stage, N, Action),
+    act(Action, N),
     finger_agent(N, Finger),
     param(finger_decay, Decay),
     decay_opportunistic(Finger, Decay).
 
+finger_action(Stage, N, Action) :-
+    finger_contact(N, [_Status, L1contact, L2contact, L3contact]),
+    stage_action(Stage, N, L1contact, L2contact, L3contact, Action).
+
 %   Listing 2: the info stage.
 
-stage_body(info, N, _L1contact, L2contact, L3contact) :-
-    (   L2contact \== [], L3contact == []       % only link 2 has made contact
+stage_action(info, N, _L1contact, L2contact, L3contact, Action) :-
+    (   L2contact \== [], L3contact == []      % only link 2 has made contact
     ->  actuation(N, [A2, A3]),
         param(joint_step, Step),
         NewA3 is A3 + Step,
-        set_actuation(N, A2, NewA3)
-    ;   L2contact == [], L3contact \== []       % only link 3 has made contact
-    ->  start_over(N)
+        Action = actuate(A2, NewA3)
+    ;   L2contact == [], L3contact \== []      % only link 3 has made contact
+    ->  Action = start_over
     ;   L2contact == [], L3contact == []        % neither has made contact
     ->  actuation(N, [A2, A3]),
         param(joint_step, Step),
         param(joint_limit, Limit),
         (   A2 + Step =< Limit
         ->  NewA2 is A2 + Step,
-            set_actuation(N, NewA2, A3)
-        ;   start_over(N)                       % closed on nothing
+            Action = actuate(NewA2, A3)
+        ;   Action = start_over                 % closed on nothing
         )
-    ;   true                                    % links 2 and 3: done
+    ;   Action = none                           % links 2 and 3: done
     ).
 
 %   Listing 3: the grasp stage.
 
-stage_body(grasp, N, L1contact, L2contact, L3contact) :-
+stage_action(grasp, N, L1contact, L2contact, L3contact, Action) :-
     (   ( L1contact \== [] ; L2contact \== [] ) % link 1 or link 2 touches
-    ->  start_over(N)
-    ;   L3contact \== []                        % link 3 touches
+    ->  Action = start_over
+    ;   L3contact \== []                       % link 3 touches
     ->  atom_concat(tip, N, TipLabel),
         bb_get(TipLabel, TipContact),
         (   TipContact =:= 1                    % fingertip contact: done
-        ->  true
+        ->  Action = none
         ;   actuation(N, [A2, A3]),             % back joint 2 off
             param(joint_back_step, Back),
             (   A2 - Back >= 0
             ->  NewA2 is A2 - Back,
-                set_actuation(N, NewA2, A3)
-            ;   start_over(N)                   % joint 2 is open already
+                Action = actuate(NewA2, A3)
+            ;   Action = start_over             % joint 2 is open already
             )
         )
     ;   actuation(N, [A2, A3]),                 % no contact: close
@@ -91,9 +104,34 @@ stage_body(grasp, N, L1contact, L2contact, L3contact) :-
         (   A2 + Step =< Limit
         ->  NewA2 is A2 + Step,
             NewA3 is A3 + Step,
-            set_actuation(N, NewA2, NewA3)
-        ;   start_over(N)                       % closed on nothing
+            Action = actuate(NewA2, NewA3)
+        ;   Action = start_over                 % closed on nothing
         )
+    ).
+
+act(actuate(A2, A3), N) :-
+    set_actuation(N, A2, A3).
+act(start_over, N) :-
+    start_over(N).
+act(none, _).
+
+%   effective(+N, +Action): Action changes the IB.
+
+effective(N, actuate(A2, A3)) :-
+    param(joint_limit, Limit),
+    actuation(N, [B2, B3]),
+    (   B2 =\= max(0, min(Limit, A2))
+    ;   B3 =\= max(0, min(Limit, A3))
+    ),
+    !.
+effective(N, start_over) :-
+    (   open_angles(N, Open),
+        finger_label(N, angles, Label),
+        bb_get(Label, Angles),
+        Angles \== Open
+    ->  true
+    ;   bb_get(wrist:opportunistic, WristO),
+        WristO < 1.0
     ).
 
 %   Reset the finger and increase the wrist's opportunistic sub-rating.

@@ -32,8 +32,19 @@ entries of `pshape` already translated.
 :- use_module('../params').
 :- use_module('../agents').
 
+%   post_shape acts when there is EP1 data it has not translated (Listing
+%   10's "there is no EP1 data" is its do-nothing branch, so it is not
+%   triggered then, Listing 1).
+
 post_shape:pre :-
-    bb_get(stage, info).
+    bb_get(stage, info),
+    bb_get(pshape, EP1data),
+    (   bb_get(post_shape:read, Read)
+    ->  true
+    ;   Read = 0
+    ),
+    length(EP1data, Length),
+    Length > Read.
 
 post_shape:rating(Rating) :-
     agent_rating(post_shape, Rating).

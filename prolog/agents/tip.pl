@@ -19,44 +19,70 @@ The triangle's corners are the three fingertips (Figure 7).
 :- use_module('../agents').
 :- use_module('../hand').
 
+%   tip acts when one of its tasks would change something: the grasp plane
+%   found to pass through the centre or not, the wrist to wake, a finger's
+%   sub-rating to set (Listing 1's triggering condition).
+
 tip:pre :-
-    bb_get(stage, grasp).
+    bb_get(stage, grasp),
+    tip_agent:updates(Updates),
+    member(Label-Value, Updates),
+    \+ ( bb_get(Label, Old),
+         Old == Value
+       ),
+    !.
 
 tip:rating(Rating) :-
     agent_rating(tip, Rating).
 
 tip:body :-
-    tip_agent:grasp_plane_task,
-    tip_agent:grasp_triangle_task,
+    tip_agent:updates(Updates),
+    forall(member(Label-Value, Updates), bb_put(Label, Value)),
     param(tip_decay, Decay),
     decay_opportunistic(tip, Decay).
 
-grasp_plane_task :-
+%   updates(-Updates): the Label-Value pairs tasks (i) and (ii) write.
+
+updates(Updates) :-
+    grasp_plane_task(Plane),
+    grasp_triangle_task(Triangle),
+    append(Plane, Triangle, Updates).
+
+%   Task (i), Listing 14: if(GraspPlane, true, bb_put(wrist:opportunistic, 0.7)).
+
+grasp_plane_task(Updates) :-
     best_shape([_Class, [Xo|_], _, _]),
     wrist_agent:grasp_plane(PlaneX),
     param(centre_tolerance, Tol),
     (   abs(PlaneX - Xo) =< Tol
-    ->  GraspPlane = true
-    ;   GraspPlane = false
-    ),
-    bb_put(grasp_plane, GraspPlane),
-    (   GraspPlane == true
-    ->  true
-    ;   bb_put(wrist:opportunistic, 0.7)
+    ->  Updates = [grasp_plane-true]
+    ;   Updates = [grasp_plane-false, (wrist:opportunistic)-0.7]
     ).
 
-grasp_triangle_task :-
+%   Task (ii), Listing 8.
+
+%   The angles are kept (`tip:triangle`) while the fingertips stay where
+%   they are, since the pre-condition asks every cycle.
+
+grasp_triangle_task(Updates) :-
     bb_get(f1_coord, P1),
     bb_get(f2_coord, P2),
     bb_get(f3_coord, P3),
+    (   bb_get(tip:triangle, [P1, P2, P3]-Updates0)
+    ->  Updates = Updates0
+    ;   triangle_rates(P1, P2, P3, Updates),
+        bb_put(tip:triangle, [P1, P2, P3]-Updates)
+    ).
+
+triangle_rates(P1, P2, P3, Updates) :-
     (   catch(foreign:grasp_triangle(P1, P2, P3, [Angle1, Angle2, Angle3]),
               error(python_error(_, 'ValueError', _), _),
               fail)
     ->  Rate1 is 1 - abs(Angle1 - 60) / 60,
         Rate2 is 1 - abs(Angle2 - 60) / 60,
         Rate3 is 1 - abs(Angle3 - 60) / 60,
-        bb_put(finger1:opportunistic, Rate1),
-        bb_put(finger2:opportunistic, Rate2),
-        bb_put(finger3:opportunistic, Rate3)
-    ;   true                                    % the tips are collinear
+        Updates = [ (finger1:opportunistic)-Rate1,
+                    (finger2:opportunistic)-Rate2,
+                    (finger3:opportunistic)-Rate3 ]
+    ;   Updates = []                            % the tips are collinear
     ).

@@ -46,13 +46,19 @@ After a move the wrist lowers its own opportunistic sub-rating.
 %   the grasp stage (Section 2.3.2: "in either stage"; Listing 12 prints
 %   only the form of a pre-condition, see docs/fidelity.md).
 
+%   It acts only when Table 3 or 4 gives it a move (Listing 1's
+%   triggering condition): in the grasp stage, not when the hand is centred
+%   on the object within centre_tolerance (no row of Table 4 holds).
+
 wrist:pre :-
     bb_get(stage, S),
     (   S == grasp
     ->  true
     ;   S == info,
         bb_get(shape_matching, true)
-    ).
+    ),
+    wrist_agent:direction(S, Direction),
+    Direction \== none.
 
 wrist:rating(Rating) :-
     agent_rating(wrist, Rating).

@@ -80,6 +80,28 @@ test(links2_and_3_done, [setup(hand_ib), A == [30, 20]]) :-
     finger2:body,
     actuation(2, A).
 
+% Listing 1: a finger with nothing to do is not triggered.
+
+test(links2_and_3_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, info),
+    set_actuation(2, 30, 20),
+    pt([60, 15, 20], C2),
+    pt([100, 15, 10], C3),
+    touch(2, [], C2, C3),
+    finger2:pre.
+
+test(joint3_at_its_limit_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, info),
+    param(joint_limit, Limit),
+    set_actuation(3, 20, Limit),
+    pt([60, 0, -20], C),
+    touch(3, [], C, []),
+    finger3:pre.
+
+test(open_finger_triggered, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    finger1:pre.
+
 test(body_decreases_own_sub_rating, [setup(hand_ib)]) :-
     bb_put(stage, info),
     bb_put(finger1:opportunistic, 0.85),
@@ -108,6 +130,14 @@ test(grasp_fingertip_done, [setup(hand_ib), A == [10, 10]]) :-
     bb_put(tip1, 1),
     finger1:body,
     actuation(1, A).
+
+test(grasp_fingertip_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, grasp),
+    set_actuation(1, 10, 10),
+    pt([150, -15, 30], C),
+    touch(1, [], [], C),
+    bb_put(tip1, 1),
+    finger1:pre.
 
 test(grasp_link3_side_back_off_joint2, [setup(hand_ib), A == [9.0, 10]]) :-
     bb_put(stage, grasp),
@@ -241,9 +271,14 @@ test(body_listing10, [setup(hand_ib)]) :-
     bb_get(est_shape, [[sphere|_]]),
     bb_get(ep1_set:opportunistic, 1.0),
     bb_get(post_shape:opportunistic, 0.0),
-    post_shape:body,                                    % nothing new to read
+    \+ post_shape:pre,                                  % nothing new to read
+    post_shape:body,
     bb_get(est_shape, [[sphere, _, C, _]]),
     close_to(C, 0.2).
+
+test(no_ep1_data_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, info),
+    post_shape:pre.
 
 :- end_tests(post_shape).
 
@@ -384,7 +419,52 @@ test(grasp_backward_when_plane_beyond_centre, [setup(hand_ib), D == backward]) :
     wrist:body,
     bb_get(wrist:direction, D).
 
+%   No row of Table 4 holds when the hand is centred: the wrist is not
+%   triggered (Listing 1), where before it won every cycle doing nothing.
+
+test(grasp_centred_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, grasp),
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 1, []]]),
+    bb_put(f1_coord, [100, -15, 20]),
+    bb_put(f2_coord, [100, 15, 20]),
+    bb_put(f3_coord, [100, 0, -20]),
+    wrist:pre.
+
 :- end_tests(wrist).
+
+:- begin_tests(triggering, [cleanup(ib_reset)]).
+
+%   ep1_set has nothing to slide on without a link-3 contact.
+
+test(ep1_set_no_contact_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, info),
+    ep1_set:pre.
+
+%   tip, once it has written what its tasks give, has nothing to do until
+%   a fingertip moves.
+
+test(tip_after_acting_not_triggered, [setup(hand_ib)]) :-
+    bb_put(stage, grasp),
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 1, []]]),
+    bb_put(f1_coord, [100, -15, 20]),
+    bb_put(f2_coord, [100, 15, 20]),
+    bb_put(f3_coord, [100, 0, -20]),
+    tip:pre,
+    tip:body,
+    \+ tip:pre,
+    bb_put(f3_coord, [100, 0, -30]),
+    tip:pre.
+
+%   ep3 does not keep the fingers going when they are going already.
+
+test(ep3_keep_going_once, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    bb_put(shape_matching, true),
+    ep3:pre,
+    ep3:body,
+    \+ ep3:pre.
+
+:- end_tests(triggering).
 
 :- begin_tests(plan, [cleanup(ib_reset)]).
 

@@ -137,7 +137,7 @@ test(empty_rating_fails, [setup(table7), fail]) :-
 test(one_cycle_trace, [setup(table7)]) :-
     bb_put(toy_tip:active, false),
     run(1, cycle_limit),
-    trace_entries([trace(1, toy, toy_wrist, Rating, [])]),
+    trace_entries([trace(1, toy, toy_wrist, Rating, [[changes, _]])]),
     length(Rating, 5),                  % every agent that passed its pre
     memberchk([toy_finger1, R1], Rating),
     close_to(R1, 0.40),
@@ -219,7 +219,9 @@ test(plan_sets_sub_rating,
     findall(A, member(trace(_, _, A, _, _), Entries), Executed).
 
 test(trace_snapshot,
-     [setup(table7), Snapshot == [[toy_worker:count, 1], [absent, none]]]) :-
+     [ setup(table7),
+       Snapshot == [[changes, 1], [toy_worker:count, 1], [absent, none]]
+     ]) :-
     with_worker,
     bb_put(trace_labels, [toy_worker:count, absent]),
     run(1, _),

@@ -37,6 +37,31 @@ test(agent_labels_are_separate) :-
     bb_get(finger2:opportunistic, F2), F2 =:= 0.9,
     bb_get(opportunistic, G), G =:= 0.5.
 
+%   ib_changes/1 counts real changes only: a first value, a different
+%   value, a deletion of a value; not the same value again, nor deleting a
+%   label that has none.
+
+test(changes_counted, D == [1, 0, 1, 0, 1, 0]) :-
+    ib_reset,
+    ib_changes(C0),
+    bb_put(stage, info),
+    ib_changes(C1),
+    bb_put(stage, info),
+    ib_changes(C2),
+    bb_put(stage, grasp),
+    ib_changes(C3),
+    bb_put(weight, [0.30, 0.70]),
+    ib_changes(C3a),
+    bb_put(weight, [0.30, 0.70]),
+    ib_changes(C4),
+    bb_del(stage),
+    ib_changes(C5),
+    bb_del(stage),
+    ib_changes(C6),
+    D0 = [C1 - C0, C2 - C1, C3 - C2, C4 - C3a, C5 - C4, C6 - C5],
+    maplist([E, V]>>(V is E), D0, D),
+    C3a - C3 =:= 1.
+
 test(missing_label_fails, [fail]) :-
     bb_get(no_such_label, _).
 
