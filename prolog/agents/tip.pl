@@ -9,7 +9,9 @@ through the centre of the object, wake the wrist (Listing 14:
 each finger's opportunistic sub-rating from the offset of its grasp-triangle
 angle from the optimum 60 degrees (Listing 8):
 
-    rateK = 1 - absolute(angleK - 60) / 60,  fingerK:opportunistic = rateK.
+    rateK = 1 - absolute(angleK - 60) / 60,  fingerK:opportunistic = rateK,
+
+kept at 0 for an angle above 120 degrees (Equation (II-3): 0 =< P =< 1).
 
 The triangle's corners are the three fingertips (Figure 7).
 */
@@ -78,11 +80,18 @@ triangle_rates(P1, P2, P3, Updates) :-
     (   catch(foreign:grasp_triangle(P1, P2, P3, [Angle1, Angle2, Angle3]),
               error(python_error(_, 'ValueError', _), _),
               fail)
-    ->  Rate1 is 1 - abs(Angle1 - 60) / 60,
-        Rate2 is 1 - abs(Angle2 - 60) / 60,
-        Rate3 is 1 - abs(Angle3 - 60) / 60,
+    ->  rate(Angle1, Rate1),
+        rate(Angle2, Rate2),
+        rate(Angle3, Rate3),
         Updates = [ (finger1:opportunistic)-Rate1,
                     (finger2:opportunistic)-Rate2,
                     (finger3:opportunistic)-Rate3 ]
     ;   Updates = []                            % the tips are collinear
     ).
+
+%   rateK = 1 - absolute(angleK - 60) / 60, kept within the bounds of
+%   Equation (II-3), 0 =< P =< 1: an angle above 120 degrees rates 0, not
+%   below it (a sub-rating is a probability, Section 2.4).
+
+rate(Angle, Rate) :-
+    Rate is max(0.0, 1 - abs(Angle - 60) / 60).

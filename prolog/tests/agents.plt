@@ -464,6 +464,21 @@ test(ep3_keep_going_once, [setup(hand_ib)]) :-
     ep3:body,
     \+ ep3:pre.
 
+%   Listing 8 within Equation (II-3)'s bounds: a grasp-triangle angle near
+%   180 degrees rates 0, not 1 - 120/60 = -1.
+
+test(triangle_rates_stay_in_0_1, [setup(hand_ib)]) :-
+    bb_put(stage, grasp),
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 1, []]]),
+    bb_put(f1_coord, [100, -15, 20]),
+    bb_put(f2_coord, [100, 15, 20]),
+    bb_put(f3_coord, [100, 0, 19]),
+    tip:body,
+    bb_get(finger3:opportunistic, R3),
+    R3 == 0.0,
+    forall(member(F, [finger1, finger2]),
+           ( bb_get(F:opportunistic, R), R >= 0, R =< 1 )).
+
 :- end_tests(triggering).
 
 :- begin_tests(plan, [cleanup(ib_reset)]).
