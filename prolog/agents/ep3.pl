@@ -90,11 +90,38 @@ verify_shape :-
     contact_points(Contacts),
     find_foreign(Contacts, EstimatedShapes, ForeignPts),
     bb_put(foreign_pts, ForeignPts),
+    contact_confidence(Contacts, EstimatedShapes, Confirmed),
+    bb_put(est_shape, Confirmed),
     set_opportunistic(ep1, 1.0),
     set_opportunistic(ep3, 0.0),
     set_opportunistic(finger1, 0.0),
     set_opportunistic(finger3, 0.0),
     bb_put(shape_verify, true).
+
+%!  contact_confidence(+Contacts, +EstShapes, -Confirmed) is det.
+%
+%   Equation (16): n is "the number of contacts of the hand with ShapeX",
+%   and the confidence "is increased whenever the robotic hand comes in
+%   contact with the object again" (seed lines 2379-2381, 2419).  Each
+%   contact point of the wrap that a shape claims (Listing 24, in the order
+%   of find_foreign/3: a point belongs to the first shape it satisfies) adds
+%   c_d x c_i to that shape's confidence, c_i that of the class the shape was
+%   postulated as.  The shape's parameters and readings stay as they are.
+
+contact_confidence(_, [], []).
+contact_confidence(Contacts, [Shape|Shapes], [Confirmed|Rest]) :-
+    partition([Point]>>belongs(Point, Shape), Contacts, Claimed, Others),
+    length(Claimed, N),
+    Shape = [Class, Params, C0, Points],
+    param(confidence_contact, Cd),
+    param(confidence_reading, Readings),
+    (   memberchk(Class-Ci, Readings)
+    ->  true
+    ;   Ci = 0
+    ),
+    C is C0 + N * Cd * Ci,
+    Confirmed = [Class, Params, C, Points],
+    contact_confidence(Others, Shapes, Rest).
 
 %!  find_foreign(+Contacts, +EstShapes, -Foreign) is det.
 %

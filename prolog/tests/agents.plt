@@ -214,6 +214,21 @@ test(verify_listing6, [setup(hand_ib), Foreign == [[100, 0, 80]]]) :-
     bb_get(finger3:opportunistic, 0.0),
     bb_get(shape_verify, true).
 
+%   Equation (16): each wrap contact the shape claims is a contact with it,
+%   n + 1, adding c_d x c_i (0.25 x 0.80); the five points on the sphere
+%   raise 0.8 to 1.8, the point off it adds nothing.
+
+test(verify_counts_contacts_equation16, [setup(hand_ib)]) :-
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 0.8, []]]),
+    pt([100, 0, 30], On),
+    pt([100, 0, 80], Off),
+    touch(1, [], On, On),
+    touch(2, [], On, On),
+    touch(3, [], On, Off),
+    ep3:body,
+    bb_get(est_shape, [[sphere, [100, 0, 0, 30], C, []]]),
+    close_to(C, 0.8 + 5 * 0.25 * 0.80).
+
 test(find_foreign_no_shapes, F == [[1, 2, 3]]) :-       % case (i)
     find_foreign([[1, 2, 3]], [], F).
 
