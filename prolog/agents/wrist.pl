@@ -30,9 +30,15 @@ docs/fidelity.md, Table 3).
 Grasp stage (Table 4), about the estimated centre of the grasped object:
   backward if the wrist touches the object (as in the info stage);
   up/down if the wrist is off-centre to the bottom/top;
-  forward/backward if the grasp plane (the y-z plane through the mean
-  fingertip x) is behind/in front of the object's centre;
+  forward if the grasp plane (the y-z plane through the mean fingertip x)
+  is in front of the object's centre (x < Xo), backward if it is behind
+  it (x > Xo);
   left/right if the wrist is off-centre to the right/left.
+"Behind" is read as Table 5 reads it ("behind: Xmin > Xo", farther from the
+hand), so the forward and backward rows are swapped against Table 4 as
+printed ("forward if the grasp plane is behind the center"), as Table 3's
+left and right rows are: as printed the wrist would push the plane further
+past the centre (the baseline then never grasps; docs/fidelity.md, Table 4).
 
 After a move the wrist lowers its own opportunistic sub-rating.
 */
@@ -122,9 +128,9 @@ grasp_direction(Direction) :-
     ->  Direction = up
     ;   Wz > Zo + Tol
     ->  Direction = down
-    ;   PlaneX < Xo - Tol
+    ;   PlaneX < Xo - Tol                       % the plane in front of the centre
     ->  Direction = forward
-    ;   PlaneX > Xo + Tol
+    ;   PlaneX > Xo + Tol                       % the plane behind the centre
     ->  Direction = backward
     ;   Wy > Yo + Tol                           % off-centre to the left
     ->  Direction = right

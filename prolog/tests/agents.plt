@@ -434,6 +434,18 @@ test(grasp_backward_when_plane_beyond_centre, [setup(hand_ib), D == backward]) :
     wrist:body,
     bb_get(wrist:direction, D).
 
+%   Table 4 with Table 5's "behind" (x > Xo): the plane in front of the
+%   centre moves the wrist forward.
+
+test(grasp_forward_when_plane_in_front_of_centre, [setup(hand_ib), D == forward]) :-
+    bb_put(stage, grasp),
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 1, []]]),
+    bb_put(f1_coord, [80, -15, 20]),
+    bb_put(f2_coord, [80, 15, 20]),
+    bb_put(f3_coord, [80, 0, -20]),
+    wrist:body,
+    bb_get(wrist:direction, D).
+
 %   No row of Table 4 holds when the hand is centred: the wrist is not
 %   triggered (Listing 1), where before it won every cycle doing nothing.
 
