@@ -171,9 +171,9 @@ constant(joint_back_step, 1.0,
          "assumed: degrees per decrease of joint 2 when link 3 touches without the fingertip (Listing 3); smaller than joint_step so that the finger settles").
 constant(joint_limit, 110.0,
          "assumed: largest actuation of joints 2 and 3 from straight, degrees").
-constant(wrist_step, 0.85,
+constant(wrist_step, 0.80,
          "assumed: wrist move per execution in the info stage (Table 3); calibrated on the baseline").
-constant(grasp_wrist_step, 2.6,
+constant(grasp_wrist_step, 2.5,
          "assumed: wrist move per execution in the grasp stage (Table 4); calibrated on the baseline").
 constant(much_more, 20.0,
          "assumed: 'much more actuated' of Table 3, a difference of summed joint actuation in degrees").
