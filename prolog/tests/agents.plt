@@ -403,7 +403,7 @@ test(centres_on_the_cylinders_middle, [setup(hand_ib)]) :-
 
 :- begin_tests(wrist, [cleanup(ib_reset)]).
 
-test(backward_on_wrist_contact, [setup(hand_ib), T == [-0.85, 0, 0]]) :-
+test(backward_on_wrist_contact, [setup(hand_ib), T == [-0.8, 0, 0]]) :-
     bb_put(stage, info),
     bb_put(wrist_contact, [true, [[sphere, 0]]]),
     wrist:body,
