@@ -91,14 +91,27 @@ def _parser() -> argparse.ArgumentParser:
     verify_cli.add_options(verify, with_flag=False)
     bench = commands.add_parser("bench", help="what a cycle costs, beside an empty foreign call")
     bench.add_argument("--json", action="store_true", help="print the figures as one JSON object")
+    bench.add_argument("--sweep", action="store_true",
+                       help="instead: episodes per second of sweeps at 1 and 2 workers, local "
+                            "and on a LocalCluster, and the store's and Dask's overhead")
+    from .sweep import add_commands
+
+    add_commands(commands)
     reproduce = commands.add_parser("reproduce", help="rerun every Chapter 5 experiment, "
                                                       "compared with the thesis")
     reproduce.add_argument("--out", metavar="DIR", default="out/reproduce",
                            help="where to write results.json, findings.json, report.md "
                                 "(default out/reproduce)")
     reproduce.add_argument("--only", metavar="NAME,...", help="only these experiments: "
-                           "behaviour, table8, complex, table9, positions, table12")
+                           "behaviour, table8, complex, table9, positions, table12, jaw")
     reproduce.add_argument("--jobs", metavar="N", help="worker processes (default: the cores)")
+    reproduce.add_argument("--seeds", metavar="N", help="run every experiment at seeds 0..N-1 "
+                           "and judge each finding over them (default 10)")
+    reproduce.add_argument("--store", metavar="FILE", help="the results store (default "
+                           "DIR/store.sqlite); a rerun resumes from it")
+    reproduce.add_argument("--ablations", metavar="NAME,...|none", help="the ablations to run "
+                           "(default all that this model has)")
+    reproduce.add_argument("--quiet", action="store_true", help="no progress bar")
     learn = commands.add_parser("learn", help="learn the third sub-rating of Equation (24) "
                                               "from finished episodes; --evaluate tests it")
     learn.add_argument("store", metavar="STORE", nargs="?",
@@ -474,7 +487,14 @@ def _main(argv: list[str] | None) -> int:
         from .reproduce import main_reproduce
 
         bad = _check_out(args.out)
-        return bad if bad is not None else main_reproduce(args.out, args.only, args.jobs)
+        if bad is not None:
+            return bad
+        return main_reproduce(args.out, args.only, args.jobs, seeds=args.seeds,
+                              store=args.store, ablations=args.ablations, quiet=args.quiet)
+    if args.command in ("sweep", "results"):
+        from .sweep import main_results, main_sweep
+
+        return main_sweep(args) if args.command == "sweep" else main_results(args)
     if args.command == "learn":
         from .learning import main_learn
 
@@ -486,6 +506,10 @@ def _main(argv: list[str] | None) -> int:
     if args.command == "bench":
         from .bench import main_bench
 
+        if args.sweep:
+            from .bench_sweep import main_bench_sweep
+
+            return main_bench_sweep(args.json)
         return main_bench(args.json)
     parser.print_usage(sys.stderr)
     return 2

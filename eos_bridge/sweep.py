@@ -1,0 +1,911 @@
+"""``eos sweep``: a grid of episodes into a results store, locally or on a Dask cluster.
+
+A sweep spec is a TOML file (design.md §10)::
+
+    name = "radius-demo"
+    seeds = [0, 1]
+    [fixed]
+    shape = "sphere"
+    finger = 3
+    [axes]
+    radius = [25.0, 27.5, 30.0, 32.5]
+
+``[fixed]`` and ``[axes]`` take ``eos run``'s option names (``shape``, ``radius``,
+``axis``, ``length``, ``center``, ``case``, ``finger``, ``position``, ``weights``,
+``max_cycles`` or ``max-cycles``) and ``allow_other_contacts``; the grid is every
+combination of the axes' values (in the order written) times ``seeds``.  Constants of
+``prolog/params.pl`` go in ``[params]`` (fixed) or as axes named ``params.NAME``.
+Optional keys: ``description``, ``trace = true`` (keep each episode's trace in the
+store) and ``kind = "jaw"`` (Chapter 6's gripper: options ``face``, ``weights``,
+``max_cycles``; it has no seed, so ``seeds`` is ignored).
+
+Every grid point is checked in the parent before anything runs (pure Python, no
+Prolog): a spec that names an unknown option or gives a value of the wrong kind is
+refused with one line naming it; a point whose scene does not fit (a contact
+position where the object would overlap another finger, say) is recorded as an error
+row (outcome ``refused``) and the sweep goes on, as is a run that raises.
+
+The episodes run on local worker processes (:mod:`eos_bridge.worker`, one embedded
+engine each; ``--jobs``, default the cores) or on a Dask ``distributed`` cluster
+(``--scheduler ADDRESS``; ``local:N`` starts a ``LocalCluster`` of N one-thread
+worker processes on the loopback interface).  Either way the parent process is the
+store's one writer and commits each episode as it finishes (:mod:`eos_bridge.store`).
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import os
+import selectors
+import socket
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Callable, Optional
+
+__all__ = ["Spec", "SpecError", "load_spec", "shipped_specs", "spec_tasks", "execute",
+           "run_tasks", "run_sweep", "SweepInterrupted", "main_sweep", "main_results"]
+
+#: The options of an episode spec, with the kind of value each takes.
+EPISODE_OPTIONS = {
+    "shape": "str", "radius": "number", "axis": "str", "length": "number",
+    "center": "numbers3", "case": "str", "finger": "int", "position": "position",
+    "weights": "numbers2", "max_cycles": "int", "allow_other_contacts": "bool",
+}
+
+#: The options of a jaw spec.
+JAW_OPTIONS = {"face": "str", "weights": "numbers2", "max_cycles": "int"}
+
+_KINDS = ("episode", "jaw")
+_TOP_KEYS = ("name", "description", "kind", "seeds", "trace", "fixed", "axes", "params")
+
+
+class SpecError(ValueError):
+    """A bad sweep spec: the message names the file and the key."""
+
+
+class SweepInterrupted(Exception):
+    """The sweep was interrupted (SIGINT): ``done`` of ``total`` episodes are in the store."""
+
+    def __init__(self, done: int, total: int):
+        super().__init__(f"{done} of {total} done")
+        self.done, self.total = done, total
+
+
+@dataclass
+class Spec:
+    """A parsed sweep spec (see the module docstring)."""
+
+    name: str
+    kind: str = "episode"
+    seeds: list = field(default_factory=lambda: [0])
+    fixed: dict = field(default_factory=dict)
+    axes: dict = field(default_factory=dict)
+    params: dict = field(default_factory=dict)
+    trace: object = False  # True, False or a list of seeds
+    description: str = ""
+    source: str = "<spec>"
+
+    def size(self) -> int:
+        n = 1
+        for values in self.axes.values():
+            n *= len(values)
+        return n * (1 if self.kind == "jaw" else len(self.seeds))
+
+
+# ---------------------------------------------------------------------------
+# Specs
+# ---------------------------------------------------------------------------
+
+
+def _kind_ok(kind: str, value) -> bool:
+    number = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if kind == "str":
+        return isinstance(value, str)
+    if kind == "number":
+        return number
+    if kind == "int":
+        return isinstance(value, int) and not isinstance(value, bool)
+    if kind == "bool":
+        return isinstance(value, bool)
+    if kind == "position":
+        return isinstance(value, str) or (isinstance(value, int) and not isinstance(value, bool))
+    if kind.startswith("numbers"):
+        n = int(kind[-1])
+        return isinstance(value, list) and len(value) == n and all(
+            isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)
+    return False
+
+
+_WHAT = {"str": "a string", "number": "a number", "int": "an integer", "bool": "true or false",
+         "position": "a position such as \"1\" or \"3f\"", "numbers3": "a list of 3 numbers",
+         "numbers2": "a list of 2 numbers"}
+
+
+def _option(name: str) -> str:
+    return name.replace("-", "_")
+
+
+def _check_value(source: str, where: str, kind: str, value) -> None:
+    if not _kind_ok(kind, value):
+        raise SpecError(f"{source}: {where} must be {_WHAT[kind]}, got {_short(value)}")
+
+
+def _short(value) -> str:
+    text = json.dumps(value) if not isinstance(value, str) else repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def parse_spec(data: dict, source: str = "<spec>") -> Spec:
+    """Check a spec's table (as ``tomllib`` reads it) and return the :class:`Spec`.
+
+    Raises
+    ------
+    SpecError
+        Naming ``source`` and the first bad key or value.
+    """
+    if not isinstance(data, dict):
+        raise SpecError(f"{source}: a spec is a TOML table")
+    unknown = [k for k in data if k not in _TOP_KEYS]
+    if unknown:
+        raise SpecError(f"{source}: unknown key {unknown[0]!r}; a spec has "
+                        f"{', '.join(_TOP_KEYS)}")
+    name = data.get("name")
+    if not isinstance(name, str) or not name.strip():
+        raise SpecError(f"{source}: name must be a non-empty string, got {_short(name)}")
+    kind = data.get("kind", "episode")
+    if kind not in _KINDS:
+        raise SpecError(f"{source}: kind must be episode or jaw, got {_short(kind)}")
+    seeds = data.get("seeds", [0])
+    if not isinstance(seeds, list) or not seeds or not all(
+            isinstance(s, int) and not isinstance(s, bool) and 0 <= s < 2 ** 31 for s in seeds):
+        raise SpecError(f"{source}: seeds must be a non-empty list of integers in "
+                        f"[0, 2^31), got {_short(seeds)}")
+    if len(set(seeds)) != len(seeds):
+        raise SpecError(f"{source}: seeds lists a seed twice: {_short(seeds)}")
+    trace = data.get("trace", False)
+    if not isinstance(trace, bool) and not (isinstance(trace, list) and all(
+            isinstance(s, int) and not isinstance(s, bool) for s in trace)):
+        raise SpecError(f"{source}: trace must be true, false or a list of seeds, "
+                        f"got {_short(trace)}")
+    description = data.get("description", "")
+    if not isinstance(description, str):
+        raise SpecError(f"{source}: description must be a string")
+    options = JAW_OPTIONS if kind == "jaw" else EPISODE_OPTIONS
+    fixed, axes, params = {}, {}, {}
+    for table in ("fixed", "axes", "params"):
+        if not isinstance(data.get(table, {}), dict):
+            raise SpecError(f"{source}: [{table}] must be a table")
+    for key, value in data.get("fixed", {}).items():
+        name_ = _option(key)
+        if name_ not in options:
+            raise SpecError(f"{source}: [fixed] has no option {key!r}; expected one of "
+                            f"{', '.join(options)}")
+        _check_value(source, f"[fixed] {key}", options[name_], value)
+        fixed[name_] = value
+    for key, value in data.get("params", {}).items():
+        params[key] = value
+    for key, values in data.get("axes", {}).items():
+        if key == "params" and isinstance(values, dict):  # [axes.params] NAME = [...]
+            for pname, pvalues in values.items():
+                if not isinstance(pvalues, list) or not pvalues:
+                    raise SpecError(f"{source}: [axes] params.{pname} must be a non-empty list")
+                axes[f"params.{pname}"] = pvalues
+            continue
+        if not isinstance(values, list) or not values:
+            raise SpecError(f"{source}: [axes] {key} must be a non-empty list of values, "
+                            f"got {_short(values)}")
+        if key.startswith("params."):
+            axes[key] = values
+            continue
+        name_ = _option(key)
+        if name_ not in options:
+            raise SpecError(f"{source}: [axes] has no option {key!r}; expected one of "
+                            f"{', '.join(options)} or params.NAME")
+        if name_ in fixed:
+            raise SpecError(f"{source}: {key} is both fixed and an axis")
+        for value in values:
+            _check_value(source, f"[axes] {key}", options[name_], value)
+        axes[name_] = values
+    return Spec(name=name.strip(), kind=kind, seeds=list(seeds), fixed=fixed, axes=axes,
+                params=params, trace=trace, description=description, source=source)
+
+
+def _load_data(path) -> tuple:
+    """``(table, source)`` of a spec file, or of a shipped spec by name."""
+    import tomllib
+
+    p, source = Path(path), str(path)
+    if p.is_dir():
+        raise SpecError(f"{path} is a directory, not a spec file")
+    if not p.is_file() and not (not p.suffix and str(path) in shipped_specs()):
+        raise SpecError(f"{path}: no such spec file or shipped spec (see eos sweep --list)")
+    try:
+        if p.is_file():
+            text = p.read_text(encoding="utf-8")
+        else:
+            text = _spec_file(str(path)).read_text(encoding="utf-8")
+            source = f"{path} (shipped)"
+        return tomllib.loads(text), source
+    except OSError as error:
+        raise SpecError(f"{source}: cannot be read ({error.strerror})") from None
+    except tomllib.TOMLDecodeError as error:
+        raise SpecError(f"{source}: not valid TOML: {error}") from None
+    except UnicodeDecodeError:
+        raise SpecError(f"{source}: not a text file") from None
+
+
+def load_spec(path) -> Spec:
+    """Read a spec file (TOML), or a shipped spec by name (``eos sweep --list``)."""
+    return parse_spec(*_load_data(path))
+
+
+def _specs_dir():
+    return resources.files("eos_bridge") / "specs"
+
+
+def _spec_file(name: str):
+    return _specs_dir() / f"{name}.toml"
+
+
+def shipped_specs() -> list:
+    """The names of the specs shipped in the package (``eos_bridge/specs/*.toml``)."""
+    return sorted(p.name[:-5] for p in _specs_dir().iterdir() if p.name.endswith(".toml"))
+
+
+# ---------------------------------------------------------------------------
+# Tasks
+# ---------------------------------------------------------------------------
+
+
+def _episode_kwargs(point: dict, seed: int) -> dict:
+    kwargs = {k: v for k, v in point.items() if k != "params"}
+    if "position" in kwargs:
+        kwargs["position"] = str(kwargs["position"])
+    for key in ("weights", "center"):
+        if key in kwargs:
+            kwargs[key] = [float(v) for v in kwargs[key]]
+    kwargs["seed"] = seed
+    return kwargs
+
+
+def _normal_params(kind: str, point: dict, seed: int) -> tuple:
+    """``(params, kwargs, refusal)``: the point's parameters as the run has them.
+
+    ``params`` has every option with its default filled in (so the same episode
+    has the same key whatever the spec left out), without the seed.
+    """
+    from .scene import ArgumentError
+
+    overrides = dict(sorted(point.get("params", {}).items()))
+    if kind == "jaw":
+        from .jaw import _face, _max_cycles, _weights
+
+        kwargs = {"face": point.get("face", "square1"),
+                  "weights": [float(v) for v in point.get("weights", (0.4, 0.6))],
+                  "max_cycles": point.get("max_cycles", 631)}
+        try:
+            params = {"face": _face(kwargs["face"]), "weights": _weights(kwargs["weights"]),
+                      "max_cycles": _max_cycles(kwargs["max_cycles"])}
+        except ArgumentError as error:
+            return dict(kwargs), kwargs, str(error)
+        return params, kwargs, None
+    from .api import validate_run
+
+    kwargs = _episode_kwargs(point, seed)
+    try:
+        _, params = validate_run(**kwargs)
+    except ArgumentError as error:
+        raw = {k: v for k, v in kwargs.items() if k != "seed"}
+        if overrides:
+            raw["params"] = overrides
+        return raw, dict(kwargs, params=overrides or None), str(error)
+    params.pop("seed")
+    if overrides:
+        params["params"] = overrides
+    kwargs["params"] = overrides or None
+    return params, kwargs, None
+
+
+def spec_tasks(spec: Spec, model: Optional[str] = None) -> list:
+    """Every episode of a spec as a task dict, in grid order (axes as written, then seed).
+
+    A task has ``key``, ``sweep``, ``kind``, ``params`` (without the seed),
+    ``seed``, ``kwargs`` (of :func:`eos_bridge.api.run_episode` or
+    :func:`eos_bridge.jaw.run_jaw`), ``trace`` and ``refused`` (None, or why the
+    scene does not fit).
+    """
+    from .store import episode_key, model_version
+
+    model = model or model_version()
+    names = list(spec.axes)
+    seeds = [0] if spec.kind == "jaw" else spec.seeds
+    tasks = []
+    for combo in itertools.product(*(spec.axes[n] for n in names)):
+        point = dict(spec.fixed)
+        overrides = dict(spec.params)
+        for name, value in zip(names, combo):
+            if name.startswith("params."):
+                overrides[name[len("params."):]] = value
+            else:
+                point[name] = value
+        if overrides:
+            point["params"] = overrides
+        for seed in seeds:
+            params, kwargs, refused = _normal_params(spec.kind, point, seed)
+            tasks.append({"key": episode_key(spec.kind, params, seed, model), "sweep": spec.name,
+                          "kind": spec.kind, "params": params, "seed": seed, "kwargs": kwargs,
+                          "trace": spec.trace is True or (isinstance(spec.trace, list)
+                                                          and seed in spec.trace),
+                          "refused": refused, "model": model})
+    return tasks
+
+
+def execute(task: dict) -> dict:
+    """Run one task in this process's engine; never raises (an error is a reply).
+
+    Returns
+    -------
+    dict
+        ``key``, ``status`` (``done`` or ``error``), ``result``, ``error``,
+        ``wall_s``, ``host``, ``pid`` and, if the task asks, ``trace``.
+    """
+    start = time.perf_counter()
+    reply = {"key": task["key"], "host": socket.gethostname(), "pid": os.getpid()}
+    try:
+        if task["kind"] == "jaw":
+            from .jaw import run_jaw
+
+            run = run_jaw(**task["kwargs"])
+        else:
+            from .api import run_episode
+
+            run = run_episode(**task["kwargs"])
+        reply.update(status="done", result=run.to_json(), error=None)
+        if task.get("trace"):
+            reply["trace"] = run.trace
+    except Exception as error:  # noqa: BLE001 - a run that raises is an error row
+        message = " ".join(f"{type(error).__name__}: {error}".split())
+        reply.update(status="error", result=None, error=message[:2000])
+    reply["wall_s"] = time.perf_counter() - start
+    return reply
+
+
+# ---------------------------------------------------------------------------
+# Running: local worker processes
+# ---------------------------------------------------------------------------
+
+
+class _Worker:
+    def __init__(self):
+        env = dict(os.environ, EOS_PARENT_PID=str(os.getpid()))
+        self.proc = subprocess.Popen([sys.executable, "-m", "eos_bridge.worker"],
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     env=env, bufsize=0)
+        self.reader = self.proc.stdout
+        self.buffer = b""
+        self.task = None
+
+    def send(self, task: dict) -> None:
+        self.task = task
+        self.proc.stdin.write((json.dumps(task, separators=(",", ":")) + "\n").encode())
+        self.proc.stdin.flush()
+
+    def lines(self):
+        """The complete lines read so far (reads what is there; None at EOF)."""
+        chunk = os.read(self.reader.fileno(), 1 << 20)
+        if not chunk:
+            return None
+        self.buffer += chunk
+        *lines, self.buffer = self.buffer.split(b"\n")
+        return lines
+
+    def stop(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.kill()
+        self.proc.wait()
+        for stream in (self.proc.stdin, self.proc.stdout):
+            try:
+                stream.close()
+            except OSError:
+                pass
+
+
+def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
+    """Run ``tasks`` on ``min(jobs, len(tasks))`` worker processes; ``on_reply`` each reply.
+
+    A worker that dies takes only its one task in flight: the task goes back in
+    the queue once, on a new worker; if that one dies too, it is an error reply.
+    """
+    queue = list(reversed(tasks))
+    attempts: dict = {}
+    selector = selectors.DefaultSelector()
+    workers = []
+    try:
+        for _ in range(min(jobs, len(tasks))):
+            w = _Worker()
+            workers.append(w)
+            selector.register(w.reader, selectors.EVENT_READ, w)
+        for w in workers:
+            if queue:
+                w.send(queue.pop())
+        pending = len(tasks)
+        while pending:
+            for event, _ in selector.select(timeout=5.0):
+                w = event.data
+                lines = w.lines()
+                if lines is None:  # the worker died
+                    selector.unregister(w.reader)
+                    w.stop()
+                    workers.remove(w)
+                    task = w.task
+                    if task is not None:
+                        attempts[task["key"]] = attempts.get(task["key"], 0) + 1
+                        if attempts[task["key"]] >= 2:
+                            pending -= 1
+                            on_reply({"key": task["key"], "status": "error", "result": None,
+                                      "error": f"the worker died (exit {w.proc.returncode}) "
+                                               "twice running it", "wall_s": None,
+                                      "host": socket.gethostname(), "pid": w.proc.pid})
+                        else:
+                            queue.append(task)
+                    if queue:
+                        nw = _Worker()
+                        workers.append(nw)
+                        selector.register(nw.reader, selectors.EVENT_READ, nw)
+                        nw.send(queue.pop())
+                    continue
+                for line in lines:
+                    reply = json.loads(line)
+                    w.task = None
+                    pending -= 1
+                    on_reply(reply)
+                    if queue:
+                        w.send(queue.pop())
+    finally:
+        for w in workers:
+            w.stop()
+        selector.close()
+
+
+# ---------------------------------------------------------------------------
+# Running: a Dask cluster
+# ---------------------------------------------------------------------------
+
+_ENGINE_THREAD: list = []
+
+
+def dask_execute(task: dict) -> dict:
+    """:func:`execute` on a Dask worker, always on the same thread of the worker process.
+
+    pyswip's engine belongs to the thread that started it, and a Dask worker's
+    task thread is not guaranteed to be the same one run after run, so each
+    worker process keeps one thread of its own for the engine.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    if not _ENGINE_THREAD:
+        _ENGINE_THREAD.append(ThreadPoolExecutor(max_workers=1, thread_name_prefix="eos-engine"))
+    return _ENGINE_THREAD[0].submit(execute, task).result()
+
+
+def _cluster(scheduler: str):
+    """``(client, cluster or None)`` for ``--scheduler`` (``local:N`` or an address)."""
+    import logging
+
+    from distributed import Client, LocalCluster
+
+    if scheduler.startswith("local:"):
+        n = int(scheduler.split(":", 1)[1])
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                               host="127.0.0.1", dashboard_address=None,
+                               silence_logs=logging.ERROR)
+        return Client(cluster), cluster
+    return Client(scheduler, timeout=30), None
+
+
+def _run_dask(tasks: list, scheduler: str, on_reply: Callable) -> None:
+    from distributed import as_completed
+
+    client, cluster = _cluster(scheduler)
+    try:
+        futures = client.map(dask_execute, tasks, key=[f"eos-{t['key']}" for t in tasks],
+                             pure=False)
+        by_key = {f.key: t for f, t in zip(futures, tasks)}
+        try:
+            for future in as_completed(futures):
+                try:
+                    reply = future.result()
+                except Exception as error:  # noqa: BLE001 - e.g. KilledWorker: an error row
+                    task = by_key[future.key]
+                    reply = {"key": task["key"], "status": "error", "result": None,
+                             "error": " ".join(f"{type(error).__name__}: {error}".split())[:2000],
+                             "wall_s": None, "host": None, "pid": None}
+                on_reply(reply)
+                future.release()
+        except BaseException:
+            client.cancel(futures)
+            raise
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+# ---------------------------------------------------------------------------
+# The sweep
+# ---------------------------------------------------------------------------
+
+
+def _progress(total: int, quiet: bool, desc: str):
+    from tqdm import tqdm
+
+    silent = quiet or not sys.stdout.isatty() or not sys.stderr.isatty()
+    return tqdm(total=total, desc=desc, unit="ep", disable=silent, file=sys.stderr,
+                dynamic_ncols=True, smoothing=0.1)
+
+
+def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Optional[str] = None,
+              force: bool = False, quiet: bool = True, desc: str = "episodes",
+              note: Optional[Callable] = None) -> dict:
+    """Run the tasks not yet done into ``store``, committing each as it finishes.
+
+    Parameters
+    ----------
+    tasks : list of dict
+        From :func:`spec_tasks` (several specs' tasks may be joined; a key that
+        appears twice runs once).
+    store : eos_bridge.store.Store
+    jobs : int, optional
+        Local worker processes (default the cores), capped at the tasks to run.
+    scheduler : str, optional
+        ``local:N`` or a Dask scheduler's address: run there instead.
+    force : bool
+        Rerun what is done.
+    quiet : bool
+        No progress bar (it is also silent when stdout is not a terminal).
+    note : callable, optional
+        Called with one line saying what is about to run.
+
+    Returns
+    -------
+    dict
+        ``total`` (distinct episodes), ``skipped`` (done before), ``ran``,
+        ``errors`` (error rows written now, refusals included), ``workers``,
+        ``capped`` (the ``--jobs`` asked, if more than the runs), ``wall_s``.
+
+    Raises
+    ------
+    SweepInterrupted
+        On SIGINT, after stopping the workers; what finished is in the store.
+    """
+    start = time.perf_counter()
+    unique = {}
+    for t in tasks:
+        first = unique.setdefault(t["key"], t)
+        if t["trace"] and not first["trace"]:
+            unique[t["key"]] = dict(first, trace=True)
+    have = store.statuses(unique)
+    traced = store.traced([k for k, t in unique.items() if t["trace"]])
+    todo, refused = [], []
+    for key, t in unique.items():
+        status = have.get(key)
+        if not force and status is not None and (
+                (status[0] == "done" and (not t["trace"] or key in traced))
+                or status[1] == "refused"):
+            continue
+        (refused if t["refused"] else todo).append(t)
+    skipped = len(unique) - len(todo) - len(refused)
+    errors = [0]
+    by_key = {t["key"]: t for t in todo}
+
+    def write(t: dict, reply: dict) -> None:
+        result = reply.get("result")
+        store.put(t["key"], sweep=t["sweep"], kind=t["kind"], params=t["params"],
+                  seed=t["seed"], model=t["model"], status=reply["status"], result=result,
+                  error=reply.get("error"), wall_s=reply.get("wall_s"), host=reply.get("host"),
+                  pid=reply.get("pid"), trace=reply.get("trace"))
+        errors[0] += reply["status"] == "error"
+
+    for t in refused:
+        write(t, {"status": "error", "result": {"outcome": "refused", "reason": t["refused"]},
+                  "error": t["refused"], "host": socket.gethostname(), "pid": os.getpid(),
+                  "wall_s": 0.0})
+    n_jobs = jobs or os.cpu_count() or 1
+    workers = min(n_jobs, len(todo)) if scheduler is None else None
+    where = (f"on {workers} local worker process{'es' if workers != 1 else ''}"
+             + (f" (--jobs {n_jobs} capped at the {len(todo)} to run)" if n_jobs > len(todo)
+                and todo else "")) if scheduler is None else f"on the Dask cluster {scheduler}"
+    if note:
+        note(f"{len(todo)} of {len(unique)} episodes to run {where}"
+             + (f"; {skipped} done before" if skipped else "")
+             + (f"; {len(refused)} refused" if refused else ""))
+    bar = _progress(len(todo), quiet, desc)
+    ran = [0]
+
+    def on_reply(reply: dict) -> None:
+        write(by_key[reply["key"]], reply)
+        ran[0] += 1
+        bar.update(1)
+
+    try:
+        if todo:
+            if scheduler is None:
+                _run_local(todo, n_jobs, on_reply)
+            else:
+                _run_dask(todo, scheduler, on_reply)
+    except KeyboardInterrupt:
+        bar.close()
+        done = sum(1 for s in store.statuses(unique).values() if s[0] == "done")
+        raise SweepInterrupted(done, len(unique)) from None
+    bar.close()
+    return {"total": len(unique), "skipped": skipped, "ran": ran[0], "errors": errors[0],
+            "workers": workers, "capped": n_jobs if scheduler is None and n_jobs > len(todo)
+            else None, "wall_s": time.perf_counter() - start}
+
+
+def run_sweep(spec, store_path, **options) -> dict:
+    """Run a spec (a :class:`Spec`, a file or a shipped name) into the store at ``store_path``.
+
+    Keywords as :func:`run_tasks`.  Returns its summary.
+    """
+    from .store import Store
+
+    if not isinstance(spec, Spec):
+        spec = load_spec(spec)
+    tasks = spec_tasks(spec)
+    with Store(store_path) as store:
+        return run_tasks(tasks, store, desc=spec.name, **options)
+
+
+# ---------------------------------------------------------------------------
+# The commands
+# ---------------------------------------------------------------------------
+
+
+def add_commands(commands) -> None:
+    """Add ``eos sweep`` and ``eos results`` to the ``eos`` command's subparsers."""
+    sweep = commands.add_parser("sweep", help="run a grid of episodes (a TOML spec) into a "
+                                              "results store, locally or on a Dask cluster")
+    sweep.add_argument("spec", nargs="?", metavar="SPEC",
+                       help="a spec file (TOML), or the name of a shipped spec (--list)")
+    sweep.add_argument("--list", action="store_true", help="list the shipped specs")
+    sweep.add_argument("--store", metavar="FILE", default="out/eos.sqlite",
+                       help="the SQLite results store (default out/eos.sqlite)")
+    sweep.add_argument("--jobs", metavar="N", help="local worker processes (default: the cores)")
+    sweep.add_argument("--scheduler", metavar="local:N|ADDRESS",
+                       help="run on a Dask cluster: local:N starts a LocalCluster of N "
+                            "workers on 127.0.0.1; else a scheduler's address")
+    sweep.add_argument("--force", action="store_true", help="rerun episodes already done")
+    sweep.add_argument("--quiet", action="store_true", help="no progress bar, no notes")
+    sweep.add_argument("--seeds", metavar="LIST", help="replace the spec's seeds: 0,1,2 or 0-9")
+    sweep.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
+                       help="fix an option (VALUE as JSON or a word; params.NAME for a "
+                            "constant); repeatable")
+    sweep.add_argument("--vary", metavar="NAME=V1,V2,...", action="append", default=[],
+                       help="make an option an axis; repeatable")
+    results = commands.add_parser("results", help="read a results store back")
+    results.add_argument("store", metavar="STORE", help="the SQLite results store")
+    results.add_argument("--where", metavar="NAME=VALUE", action="append", default=[],
+                         help="only rows whose column (sweep, status, outcome, seed, kind, "
+                              "host, model) or parameter equals VALUE; repeatable")
+    results.add_argument("--json", metavar="FILE", nargs="?", const="-",
+                         help="one JSON object per episode (default: on stdout)")
+    results.add_argument("--csv", metavar="FILE", nargs="?", const="-",
+                         help="one CSV row per episode (default: on stdout)")
+    results.add_argument("--parquet", metavar="FILE", help="a Parquet file (through pyarrow)")
+
+
+def _error(message: str) -> int:
+    print(f"eos: error: {message}", file=sys.stderr)
+    return 2
+
+
+def _parse_value(text: str):
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError:
+        return text.strip()
+
+
+def _seeds(text: str) -> list:
+    """``0,1,2`` or ``0-9`` (inclusive) or a mix."""
+    seeds = []
+    for part in text.split(","):
+        part = part.strip()
+        lo, sep, hi = part.partition("-")
+        if sep:
+            seeds.extend(range(int(lo), int(hi) + 1))
+        else:
+            seeds.append(int(part))
+    return seeds
+
+
+def _cli_spec(args) -> Spec:
+    """The spec with ``--set``, ``--vary`` and ``--seeds`` applied (SpecError if bad)."""
+    data, source = _load_data(args.spec)
+    for item in args.set:
+        name, sep, raw = item.partition("=")
+        if not sep or not name.strip():
+            raise SpecError(f"--set must be NAME=VALUE, got {_short(item)}")
+        name = name.strip()
+        if name.startswith("params."):
+            data.setdefault("params", {})[name[7:]] = _parse_value(raw)
+        else:
+            data.setdefault("fixed", {})[name] = _parse_value(raw)
+            data.get("axes", {}).pop(name, None)
+            data.get("axes", {}).pop(name.replace("_", "-"), None)
+    for item in args.vary:
+        name, sep, raw = item.partition("=")
+        if not sep or not name.strip():
+            raise SpecError(f"--vary must be NAME=V1,V2,..., got {_short(item)}")
+        name = name.strip()
+        values = _parse_value(raw) if raw.strip().startswith("[") else \
+            [_parse_value(v) for v in raw.split(",")]
+        data.setdefault("axes", {})[name] = values
+        data.get("fixed", {}).pop(name, None)
+    if args.seeds is not None:
+        try:
+            data["seeds"] = _seeds(args.seeds)
+        except ValueError:
+            raise SpecError(f"--seeds must be a list such as 0,1,2 or 0-9, got "
+                            f"{_short(args.seeds)}") from None
+    return parse_spec(data, source)
+
+
+def main_sweep(args) -> int:
+    """``eos sweep``: check everything (exit 2 with one line if bad), then run."""
+    if args.list:
+        for name in shipped_specs():
+            spec = load_spec(name)
+            print(f"{name:<22} {spec.size():>5} episodes  {spec.description}")
+        return 0
+    if args.spec is None:
+        return _error("sweep needs a SPEC file (or --list)")
+    if args.jobs is not None and args.scheduler is not None:
+        return _error("--jobs and --scheduler exclude each other")
+    jobs = None
+    if args.jobs is not None:
+        try:
+            jobs = int(str(args.jobs).strip())
+        except ValueError:
+            jobs = 0
+        if jobs < 1:
+            return _error(f"--jobs must be an integer >= 1, got {_short(args.jobs)}")
+    if args.scheduler is not None:
+        sched = args.scheduler.strip()
+        if sched.startswith("local:"):
+            n = sched[6:]
+            if not n.isdigit() or int(n) < 1:
+                return _error(f"--scheduler local:N needs N >= 1, got {_short(args.scheduler)}")
+        elif not sched or " " in sched:
+            return _error(f"--scheduler must be local:N or a scheduler address such as "
+                          f"tcp://host:8786, got {_short(args.scheduler)}")
+    try:
+        spec = _cli_spec(args)
+        from .store import Store, StoreError
+
+        tasks = spec_tasks(spec)
+        if all(t["refused"] for t in tasks):
+            return _error(f"{spec.source}: every episode is refused; the first: "
+                          f"{tasks[0]['refused']}")
+    except SpecError as error:
+        return _error(str(error))
+    store_path = Path(args.store)
+    try:
+        store = Store(store_path)
+    except StoreError as error:
+        return _error(f"--store {error}")
+    try:
+        summary = run_tasks(tasks, store, jobs=jobs, scheduler=args.scheduler, force=args.force,
+                            quiet=args.quiet, desc=spec.name,
+                            note=None if args.quiet else (lambda line: print(line,
+                                                                              file=sys.stderr)))
+    except SweepInterrupted as stop:
+        print(f"eos: interrupted: {stop.done} of {stop.total} done (in {store_path}; rerun to "
+              "finish the rest)", file=sys.stderr)
+        return 130
+    finally:
+        store.close()
+    print(f"{spec.name}: {summary['total']} episodes, {summary['ran']} run now, "
+          f"{summary['skipped']} done before, {summary['errors']} errors; "
+          f"{summary['wall_s']:.1f} s; store {store_path}")
+    return 0
+
+
+def _where(items: list) -> dict:
+    where = {}
+    for item in items:
+        name, sep, raw = item.partition("=")
+        if not sep or not name.strip():
+            raise SpecError(f"--where must be NAME=VALUE, got {_short(item)}")
+        where[name.strip()] = _parse_value(raw)
+    return where
+
+
+def _result_object(row: dict) -> dict:
+    return {"key": row["key"], "sweep": row["sweep"], "kind": row["kind"],
+            "params": row["params"], "seed": row["seed"], "status": row["status"],
+            "outcome": row["outcome"],
+            "cycles": (row.get("result") or {}).get("cycles")
+            if row["kind"] != "jaw" else row["total"],
+            "error": row["error"], "wall_s": row["wall_s"], "host": row["host"],
+            "model": row["model"], "result": row["result"]}
+
+
+def main_results(args) -> int:
+    """``eos results STORE``: read a store back (a summary, or JSON lines, CSV, Parquet)."""
+    from .store import Store, StoreError, iter_export
+
+    path = Path(args.store)
+    if not path.is_file():
+        return _error(f"STORE must be an existing store file, got {_short(args.store)}")
+    chosen = [f for f in ("json", "csv", "parquet") if getattr(args, f) is not None]
+    if len(chosen) > 1:
+        return _error("give one of --json, --csv, --parquet")
+    try:
+        where = _where(args.where)
+    except SpecError as error:
+        return _error(str(error))
+    for flag in chosen:
+        target = getattr(args, flag)
+        if target != "-":
+            t = Path(target)
+            if t.is_dir() or not t.parent.is_dir():
+                return _error(f"--{flag} must name a file in an existing folder, got "
+                              f"{_short(target)}")
+        elif flag == "parquet":
+            return _error("--parquet needs a FILE")
+    try:
+        store = Store(path)
+    except StoreError as error:
+        return _error(f"STORE {error}")
+    with store:
+        rows = store.rows(where=where)
+    fmt = chosen[0] if chosen else None
+    target = getattr(args, fmt) if fmt else None
+    if fmt == "json":
+        lines = [json.dumps(_result_object(r)) for r in rows]
+        _write_text(target, "".join(line + "\n" for line in lines))
+    elif fmt == "csv":
+        import csv
+        import io
+
+        flat = list(iter_export(rows))
+        buf = io.StringIO()
+        names = list(flat[0]) if flat else ["key"]
+        writer = csv.DictWriter(buf, fieldnames=names)
+        writer.writeheader()
+        writer.writerows(flat)
+        _write_text(target, buf.getvalue())
+    elif fmt == "parquet":
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        flat = list(iter_export(rows))
+        table = pa.Table.from_pylist(flat) if flat else pa.table({"key": pa.array([], pa.string())})
+        tmp = Path(target).with_name(Path(target).name + ".tmp")
+        pq.write_table(table, tmp)
+        os.replace(tmp, target)
+    else:
+        from collections import Counter
+
+        by = Counter((r["sweep"], r["status"], r["outcome"]) for r in rows)
+        print(f"{path}: {len(rows)} episodes" + (f" where {args.where}" if where else ""))
+        for (sweep, status, outcome), n in sorted(by.items(), key=lambda kv: tuple(
+                str(x) for x in kv[0])):
+            print(f"  {sweep:<20} {status:<6} {str(outcome):<12} {n}")
+    return 0
+
+
+def _write_text(target: str, text: str) -> None:
+    if target == "-":
+        sys.stdout.write(text)
+        return
+    tmp = Path(target).with_name(Path(target).name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, target)
