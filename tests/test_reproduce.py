@@ -1,15 +1,21 @@
-"""``eos reproduce`` (issue 4): the command on one small experiment, and findings().
+"""``eos reproduce`` (issues 4, 8, 9, 11): the command end to end, and findings().
 
-The full reproduce is not run here (about 40 s): ``--only table9`` (6 runs) checks
-the command's outputs end to end, and :func:`eos_bridge.reproduce.findings` is
-tested on small synthetic record lists, one where each claim holds and one where
-it differs, so the verdict logic is tested without long runs.
+The reproduction runs its shipped sweep specs into a results store and draws its
+records, findings and report from the store.  Here: the whole reproduction at one
+seed once (a module fixture, which also makes every ``--only`` cheap: the store
+already holds their runs), ``--only table9`` at two seeds with the EP1-noise
+ablation, the signals, and :func:`eos_bridge.reproduce.findings` on small synthetic
+record lists, one where each claim holds and one where it differs.
 """
 
 import json
+import os
 import re
+import signal
 import subprocess
 import sys
+import time
+from pathlib import Path
 
 import pytest
 
@@ -18,7 +24,7 @@ from eos_bridge.api import JSON_KEYS
 from eos_bridge.scene import positions
 
 
-def eos(*args, timeout=180):
+def eos(*args, timeout=900):
     return subprocess.run([sys.executable, "-m", "eos_bridge.cli", *args],
                           capture_output=True, text=True, timeout=timeout)
 
@@ -29,19 +35,31 @@ def eos(*args, timeout=180):
 
 
 @pytest.fixture(scope="module")
-def table9(tmp_path_factory):
-    out = tmp_path_factory.mktemp("reproduce") / "tmp"
-    done = eos("reproduce", "--only", "table9", "--out", str(out), "--jobs", "2")
+def full(tmp_path_factory):
+    """The whole reproduction at seed 0, without ablations."""
+    out = tmp_path_factory.mktemp("full") / "out"
+    done = eos("reproduce", "--seeds", "1", "--ablations", "none", "--out", str(out),
+               "--jobs", "2")
     assert done.returncode == 0, done.stderr
     return out, done
 
 
-def test_results_json_has_six_records_with_the_schema(table9):
+@pytest.fixture(scope="module")
+def table9(full):
+    """``--only table9`` at seeds 0 and 1 with the ablations, into the same store."""
+    out = full[0].parent / "table9"
+    done = eos("reproduce", "--only", "table9", "--seeds", "2",
+               "--out", str(out), "--store", str(full[0] / "store.sqlite"), "--jobs", "2")
+    assert done.returncode == 0, done.stderr
+    return out, done
+
+
+def test_results_json_has_a_record_per_run_and_seed(table9):
     out, _ = table9
     records = json.loads((out / "results.json").read_text())
-    assert len(records) == 6
-    assert {(r["params"]["shape"], r["params"]["finger"]) for r in records} == \
-        {(s, f) for s in ("sphere", "cylinder") for f in (1, 2, 3)}
+    assert len(records) == 12
+    assert {(r["params"]["shape"], r["params"]["finger"], r["params"]["seed"]) for r in records} \
+        == {(s, f, seed) for s in ("sphere", "cylinder") for f in (1, 2, 3) for seed in (0, 1)}
     for r in records:
         assert set(r) == {"experiment", "params", "result"}
         assert r["experiment"] == "table9"
@@ -57,6 +75,7 @@ def test_results_json_has_six_records_with_the_schema(table9):
             assert r["result"]["verify"]["directions_held"] in range(15)
         assert r["result"]["outcome"] in ("tip_grasp", "ended", "cycle_limit")
         assert r["result"]["config"]["max_cycles"] == rp.MAX_CYCLES
+        assert r["result"]["seed"] == p["seed"]
     assert records == sorted(records, key=rp.record_key)
 
 
@@ -75,6 +94,8 @@ def test_report_and_its_figures_exist(table9):
         assert (out / name).is_file(), name
     assert "## 5.3.1 The finger in initial contact (Table 9)" in report
     assert "Not run (`--only`)." in report  # the other experiments say so
+    assert "(median; " in report            # two seeds: cells give the spread
+    assert "## Agrees by construction" in report and "## Ablations" in report
 
 
 def test_report_verdicts_are_findings_of_results_json(table9):
@@ -85,15 +106,141 @@ def test_report_verdicts_are_findings_of_results_json(table9):
     printed = dict(re.findall(r"^\*\*(F\d+) [^*]+\*\* — verdict: (.+)$", report, re.M))
     assert printed == {f["id"]: f["verdict"] for f in expected}
     assert json.loads((out / "findings.json").read_text()) == expected
-    assert printed["F4"] in ("holds", "differs")  # table9 gives F4 its data
+    f4 = next(f for f in expected if f["id"] == "F4")
+    assert printed["F4"] in ("holds", "differs", "mixed") and f4["seeds"]["of"] == 2
+    assert set(f4["seeds"]["by_seed"]) == {"0", "1"}
     assert printed["F3"] == "no data"             # no table8 in this run
 
 
-def test_progress_goes_to_stderr_not_stdout(table9):
+def test_ablation_verdicts_are_findings_of_its_runs(table9, full):
+    """The ablation's verdicts recomputed from the store: the same runs with ep1_noise 0."""
+    from eos_bridge.store import Store
+
+    out, _ = table9
+    (noise,) = [a for a in json.loads((out / "ablations.json").read_text())
+                if a["name"] == "ep1_noise_0"]
+    assert noise["available"] and noise["seeds"] == [0]
+    with Store(full[0] / "store.sqlite") as st:
+        rows = st.rows(where={"sweep": "table9+ep1_noise_0"})
+    assert len(rows) == 6 and all(r["params"]["params"] == {"ep1_noise": 0} for r in rows)
+    records = [{"experiment": "table9", "params": dict(r["params"], seed=r["seed"]),
+                "result": r["result"]} for r in rows]
+    by_id = {f["id"]: f["verdict"] for f in rp.findings(records)}
+    assert {f["id"]: f["verdict"] for f in noise["found"]}["F4"] == by_id["F4"]
+    assert all(r["result"]["config"]["ep1_noise"] == 0 for r in rows)
+
+
+def test_the_centring_ablation_waits_for_its_constant(table9):
+    out, _ = table9
+    report = (out / "report.md").read_text()
+    centre = [a for a in rp.ABLATIONS if a["name"] == "centre_estimate"][0]
+    if rp._constant_exists("orientation_centre"):
+        assert "**centring on the estimate**" in report
+    else:  # until #8's constant lands, the report says why it did not run
+        assert "no constant orientation_centre yet" in report
+    assert centre["params"] == {"orientation_centre": "estimate"}
+
+
+def test_notes_go_to_stderr_and_no_bar_off_a_terminal(table9):
     _, done = table9
-    assert "[6/6] table9" in done.stderr
-    assert "[" not in done.stdout.splitlines()[0]
-    assert "wrote" in done.stdout
+    assert "episodes to run" in done.stderr
+    assert "\r" not in done.stderr and "ep/s" not in done.stderr  # the bar is silent off a tty
+    assert "wrote" in done.stdout and "runs at 2 seeds" in done.stdout.splitlines()[0]
+
+
+@pytest.mark.parametrize("only", list(rp.EXPERIMENTS) + ["behaviour,jaw", "table12,jaw,table9"])
+def test_every_only_value_writes_its_report(full, only):
+    """Issue 9, defect 1: every ``--only`` (jaw's integer cycles included) gives a report."""
+    out = full[0].parent / ("only-" + only.replace(",", "-"))
+    done = eos("reproduce", "--only", only, "--seeds", "1", "--ablations", "none", "--out",
+               str(out), "--store", str(full[0] / "store.sqlite"), "--jobs", "1000")
+    assert done.returncode == 0, done.stderr
+    assert "Traceback" not in done.stderr
+    assert "0 run now" in done.stdout  # the store had every run
+    assert "(--jobs 1000 capped at the runs to do)" in done.stdout
+    records = json.loads((out / "results.json").read_text())
+    assert {r["experiment"] for r in records} == set(only.split(","))
+    report = (out / "report.md").read_text()
+    assert "## Run time" in report
+    printed = dict(re.findall(r"^\*\*(F\d+) [^*]+\*\* — verdict: (.+)$", report, re.M))
+    assert printed == {f["id"]: f["verdict"] for f in rp.findings(records)}
+
+
+def test_the_full_reproduction_at_one_seed(full):
+    out, done = full
+    records = json.loads((out / "results.json").read_text())
+    counts = {}
+    for r in records:
+        counts[r["experiment"]] = counts.get(r["experiment"], 0) + 1
+    assert counts == {"behaviour": 1, "table8": 26, "complex": 10, "table9": 6,
+                      "positions": 66, "table12": 21, "jaw": 9}
+    found = json.loads((out / "findings.json").read_text())
+    assert found == rp.findings(records)
+    assert {f["id"] for f in found if f["construction"]} == {"F0", "F23", "F24"}
+    assert all(f["seeds"]["of"] <= 1 for f in found)  # one seed: today's single-seed verdicts
+    # the baseline's trace came from the store: the behaviour figures exist
+    assert (out / "behaviour" / "profile.png").is_file()
+    assert (out / "behaviour" / "trace.jsonl").is_file()
+    assert "agree by construction" in done.stdout
+
+
+def _worker_children(pid):
+    out = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                stat = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+                cmd = (entry / "cmdline").read_bytes().decode(errors="replace")
+            except OSError:
+                continue
+            if int(stat[1]) == pid and stat[0] != "Z" and "eos_bridge.worker" in cmd:
+                out.append(int(entry.name))
+    return out
+
+
+def _alive(pid):
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _start_reproduce(tmp_path):
+    proc = subprocess.Popen([sys.executable, "-m", "eos_bridge.cli", "reproduce", "--only",
+                             "table9", "--seeds", "1", "--ablations", "none", "--quiet",
+                             "--out", str(tmp_path / "out"), "--jobs", "2"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    deadline = time.monotonic() + 120
+    workers = []
+    while len(workers) < 2 and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.1)
+        workers = _worker_children(proc.pid)
+    assert len(workers) == 2, "the workers never started"
+    return proc, workers
+
+
+def test_sigkill_of_reproduce_leaves_no_worker(tmp_path):
+    """Issue 9, defect 5: the workers die with their parent (PR_SET_PDEATHSIG)."""
+    proc, workers = _start_reproduce(tmp_path)
+    proc.kill()
+    proc.wait(timeout=30)
+    deadline = time.monotonic() + 15
+    while any(_alive(p) for p in workers) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not any(_alive(p) for p in workers)
+
+
+def test_sigint_of_reproduce_is_one_line_and_130(tmp_path):
+    """Issue 9, defect 4: Ctrl-C (SIGINT to the process group) gives one line and exit 130."""
+    proc, workers = _start_reproduce(tmp_path)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("eos: interrupted"), err
+    assert "Traceback" not in err
+    assert not any(_alive(p) for p in workers)
 
 
 @pytest.mark.parametrize("args,flag", [
@@ -101,6 +248,9 @@ def test_progress_goes_to_stderr_not_stdout(table9):
     (["--only", ","], "--only"),
     (["--jobs", "0"], "--jobs"),
     (["--jobs", "two"], "--jobs"),
+    (["--seeds", "0"], "--seeds"),
+    (["--seeds", "ten"], "--seeds"),
+    (["--ablations", "nosuch"], "--ablations"),
 ])
 def test_bad_options_are_one_line_exit_2_and_nothing_written(tmp_path, args, flag):
     out = tmp_path / "never"
@@ -125,32 +275,13 @@ def test_plan_counts_and_order():
     wds = [p["weights"][0] for e, p in runs if e == "table12"]
     assert wds == [round(0.05 * k, 2) for k in range(21)]
     assert all(abs(sum(p["weights"]) - 1) < 1e-12 for _, p in runs)
-    assert rp.run_kwargs("positions", runs[0][1])["allow_other_contacts"] is True
-    assert rp.run_kwargs("table8", runs[0][1])["allow_other_contacts"] is False
+    first = {e: p for e, p in reversed(runs)}
+    assert rp.run_kwargs("positions", first["positions"])["allow_other_contacts"] is True
+    assert rp.run_kwargs("table8", first["table8"])["allow_other_contacts"] is False
+    assert all(p["seed"] == 0 for e, p in runs if e != "jaw")
+    assert len(rp.plan(["table9"], seeds=[0, 1, 2])) == 18
     with pytest.raises(ValueError):
         rp.plan(["nosuch"])
-
-
-def test_progress_line(capsys):
-    import io
-
-    class Tty(io.StringIO):
-        def isatty(self):
-            return True
-
-    tty = Tty()
-    bar = rp.Progress(3, stream=tty)
-    for k in range(3):
-        bar.update(f"table9 finger={k}")
-    bar.close()
-    text = tty.getvalue()
-    assert text.count("\r") == 3 and text.endswith("\n") and "[3/3] table9 finger=2" in text
-    plain = io.StringIO()
-    bar = rp.Progress(30, stream=plain)
-    for k in range(30):
-        bar.update("x")
-    lines = plain.getvalue().splitlines()
-    assert lines[-1] == "[30/30] x" and 1 < len(lines) < 30
 
 
 # ---------------------------------------------------------------------------
@@ -233,7 +364,8 @@ def table9_recs(cyl=None):
 
 def verdict(records, fid):
     (found,) = [f for f in rp.findings(records) if f["id"] == fid]
-    assert set(found) == {"id", "claim", "thesis", "ours", "verdict", "evidence"}
+    assert set(found) == {"id", "claim", "thesis", "ours", "verdict", "evidence", "seeds",
+                          "construction"}
     json.dumps(found)  # JSON-ready
     return found["verdict"]
 
@@ -353,3 +485,58 @@ def test_jaw_is_an_experiment_of_the_plan():
     runs = plan(["jaw"])
     assert [p["face"] for _, p in runs] == ["triangle1", "triangle2", "triangle3", "square1", "square2",
                                             "square3", "pentagon1", "pentagon2", "pentagon3"]
+
+
+# --- over seeds ---------------------------------------------------------------------
+
+
+def _at_seed(records, seed):
+    return [dict(r, params=dict(r["params"], seed=seed)) for r in records]
+
+
+def test_a_finding_is_judged_over_the_seeds():
+    good, bad = places(3), places(3, **{"4c": ok(460, 229)})
+    def f8(records):
+        return next(f for f in rp.findings(records) if f["id"] == "F8")
+
+    every = f8(_at_seed(good, 0) + _at_seed(good, 1) + _at_seed(good, 2) + _at_seed(good, 3)
+               + _at_seed(bad, 4))
+    assert every["verdict"] == "holds" and every["seeds"]["holds"] == 4
+    assert every["seeds"]["of"] == 5 and every["ours"].startswith("holds at 4 of 5 seeds")
+    half = f8(_at_seed(good, 0) + _at_seed(bad, 1))
+    assert half["verdict"] == "mixed" and half["seeds"]["by_seed"] == {"0": "holds", "1": "differs"}
+    none = f8(_at_seed(bad, 0) + _at_seed(bad, 1) + _at_seed(bad, 2))
+    assert none["verdict"] == "differs" and none["seeds"]["holds"] == 0
+    # one seed: exactly the single-seed verdict
+    assert f8(good)["verdict"] == "holds" and f8(good)["seeds"] == \
+        {"holds": 1, "of": 1, "by_seed": {"0": "holds"}}
+
+
+def test_judge_over_seeds_thresholds():
+    from eos_bridge.findings import judge_over_seeds
+
+    assert judge_over_seeds(["holds"] * 8 + ["differs"] * 2) == ("holds", 8, 10)
+    assert judge_over_seeds(["holds"] * 7 + ["differs"] * 3) == ("mixed", 7, 10)
+    assert judge_over_seeds(["holds"] * 2 + ["differs"] * 8) == ("differs", 2, 10)
+    assert judge_over_seeds(["no data", "holds"]) == ("holds", 1, 1)
+    assert judge_over_seeds(["no data"]) == ("no data", 0, 0)
+
+
+def test_jaw_findings_are_judged_once_whatever_the_seeds():
+    records = _jaw_records() + _at_seed([rec("table9", ok(450, 229))], 0) + \
+        _at_seed([rec("table9", ok(450, 229))], 1)
+    f23 = next(f for f in rp.findings(records) if f["id"] == "F23")
+    assert f23["seeds"]["of"] == 1 and f23["construction"]
+
+
+def test_collapse_gives_medians_and_the_spread():
+    from eos_bridge.report import _fmt, collapse
+
+    runs = [rec("table9", ok(400 + 10 * s, 200), seed=s) for s in range(3)] + \
+        [rec("table9", fail(), seed=3)]
+    (cell,) = collapse(runs)
+    assert cell["result"]["outcome"] == "tip_grasp"
+    assert cell["result"]["cycles"] == {"info": 410, "grasp": 200, "total": 610}
+    assert cell["result"]["spread"]["grasped"] == 3 and cell["result"]["spread"]["n"] == 4
+    assert _fmt(cell["result"]) == "410/200/610 (median; 3/4 grasped, total 600-620)"
+    assert collapse(runs[:1]) == runs[:1]  # one seed: the record itself
