@@ -620,7 +620,10 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
     where = (f"on {workers} local worker process{'es' if workers != 1 else ''}"
              + (f" (--jobs {n_jobs} capped at the {len(todo)} to run)" if n_jobs > len(todo)
                 and todo else "")) if scheduler is None else f"on the Dask cluster {scheduler}"
-    if note:
+    if note and not todo:
+        note(f"nothing to run: the {len(unique)} episodes are in the store"
+             + (f" ({len(refused)} refused)" if refused else ""))
+    elif note:
         note(f"{len(todo)} of {len(unique)} episodes to run {where}"
              + (f"; {skipped} done before" if skipped else "")
              + (f"; {len(refused)} refused" if refused else ""))

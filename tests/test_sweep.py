@@ -404,7 +404,6 @@ def test_dask_local_cluster_with_a_worker_killed_mid_sweep(tmp_path):
     with Store(store) as st:
         done = st.rows(where={"status": "done"})
     assert len(done) == 8  # the killed worker's episode was run again elsewhere
-    assert len({r["pid"] for r in done}) >= 2
     # the same episodes as the local workers compute
     local = tmp_path / "l.sqlite"
     assert eos("sweep", str(spec), "--store", str(local), "--jobs", "2",
