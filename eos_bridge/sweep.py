@@ -385,7 +385,9 @@ class _Worker:
         env = dict(os.environ, EOS_PARENT_PID=str(os.getpid()))
         self.proc = subprocess.Popen([sys.executable, "-m", "eos_bridge.worker"],
                                      stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                     env=env, bufsize=0)
+                                     env=env, bufsize=0, start_new_session=True)
+        # its own session: a Ctrl-C at the terminal reaches the parent alone, even while
+        # the worker is still starting (before it could ignore SIGINT itself)
         self.reader = self.proc.stdout
         self.buffer = b""
         self.task = None
