@@ -116,14 +116,30 @@ def test_bad_verify_input_is_one_line_exit_2(args, stdin, message):
     assert done.stdout == ""
 
 
-def test_fragile_cylinder_r15_is_reported_dropping(eng):
-    from eos_bridge import run_episode
+#   The final grasp of `eos run --shape cylinder --radius 15` (seed 0) under the readings of
+#   issue 3 (commit 6e62e3d): the thesis's test accepted it with d at 95% of its limit.  Since
+#   issue 8's readings that run ends without a grasp, so its grasp is kept here as an input.
+R15_FINAL = {
+    "contacts": [
+        {"finger": 1, "link": 3, "tip": True,
+         "point": [135.9041382858053, -2.4139937363773463, 18.811467874167366]},
+        {"finger": 2, "link": 3, "tip": True,
+         "point": [135.9041382858053, 27.586006263622654, 18.811467874167366]},
+        {"finger": 3, "link": 3, "tip": True,
+         "point": [135.83573701457556, 12.586006263622654, -8.3527381985228]},
+    ],
+    "objects": [["cyl", [142.23586652751482, 0, 5.213335007, 15.0,
+                         -24.913993736377346, 55.08600626362265], "y"]],
+}
 
-    ep = run_episode(shape="cylinder", radius=15)
-    assert ep.final["active_closure"]  # the thesis's test accepts it ...
-    q = ep.final["quality"]
+
+def test_fragile_cylinder_r15_is_reported_dropping():
+    from eos_bridge import quality
+
+    q = quality.final_quality(R15_FINAL, 0.5)
+    assert q["thesis_true"]["active_closure"]  # the thesis's test accepts it ...
     assert q["thesis_true"]["plane_offset"] > 0.9 * q["thesis_true"]["plane_offset_max"]
-    v = ph.verify_final(ep.final, ep.config["mu"], find_grip=False)
+    v = ph.verify_final(R15_FINAL, 0.5, find_grip=False)
     assert not v["held"] and v["directions_held"] < 14  # ... physics does not
 
 
