@@ -7,7 +7,8 @@
             bb_items/3,                 % +Label, +Skip, -Items
             bb_version/2,               % +Label, -Version
             ib_reset/0,
-            ib_labels/1                 % -Labels
+            ib_labels/1,                % -Labels
+            ib_changes/1                % -Count
           ]).
 
 /** <module> The information board (IB)
@@ -195,10 +196,12 @@ put(Owner, Name, Value) :-
         ->  true                                % the one clause holds it already
         ;   erase(Ref),
             assertz(value(Owner, Name, Value)),
-            new_version(Owner, Name)
+            new_version(Owner, Name),
+            flag(ib_changes, Count, Count + 1)
         )
     ;   assertz(value(Owner, Name, Value)),
-        new_version(Owner, Name)
+        new_version(Owner, Name),
+        flag(ib_changes, Count, Count + 1)
     ).
 
 new_version(Owner, Name) :-
@@ -241,9 +244,12 @@ get(Owner, Name, Value) :-
 del_value(Caller, Label) :-
     label_key(Label, Owner, Name),
     check_access(modify, Label, Caller),
-    retractall(value(Owner, Name, _)),
     retractall(version(Owner, Name, _)),
-    retractall(item(_, Name, Owner, _)).
+    retractall(item(_, Name, Owner, _)),
+    (   retract(value(Owner, Name, _))
+    ->  flag(ib_changes, Count, Count + 1)
+    ;   true
+    ).
 
 append_value(Caller, Label, Items) :-
     label_key(Label, Owner, Name),
@@ -293,7 +299,8 @@ add_items(Items, Owner, Name) :-
 
 add_item(Owner, Name, Item, Index0, Index) :-
     Index is Index0 + 1,
-    assertz(item(Index, Name, Owner, Item)).
+    assertz(item(Index, Name, Owner, Item)),
+    flag(ib_changes, Count, Count + 1).
 
 %   sequence_items(+Owner, +Name, +Skip, +Length, -Items): items Skip+1..Length.
 
@@ -396,6 +403,18 @@ owner_key(Owner, Name, Action, Caller) :-
     ->  check_access(Action, Owner:Name, Caller)
     ;   true
     ).
+
+%!  ib_changes(-Count) is det.
+%
+%   Count is the number of changes made to the IB so far in this process:
+%   one for each bb_put/2 that replaced a value by a different one (or gave
+%   a label its first value) and each bb_del/1 that removed one.  A bb_put/2
+%   of the value a label already holds is no change.  The controller takes
+%   the difference over an agent's body to tell whether the body did
+%   anything (Listing 1: an agent acts only when triggered).
+
+ib_changes(Count) :-
+    flag(ib_changes, Count, Count).
 
 %!  ib_reset is det.
 %

@@ -20,7 +20,10 @@ estimated shapes the same way.  Listing 11 for a sphere:
     bb_put(wrist_target, [NewWx, Yc, Zc])
 
 `[Xc, Yc, Zc]` is read as the wrist centre moved forward to the open
-fingertips (`centre_offset`, 120 units).  The orientation: a simple sphere
+fingertips (`centre_offset`, 120 units).  `[Xo, Yo, Zo, Radius]` is the
+true object's (the setting `orientation_centre` = `object`, the default):
+the agent cannot read `env`, so the simulation computes the Transition;
+`orientation_centre` = `estimate` centres on the estimated shape instead.  The orientation: a simple sphere
 gets a Front Grasp (no rotation); a simple cylinder a Front Side Grasp, the
 object turned by 90 degrees so that its axis lies along y, across the
 fingers (Section 5.2.2: "cylinders are grasped by default head-on and by
@@ -51,15 +54,10 @@ orientation:body :-
     maplist(orientation_agent:secondary_location([Xo, Yo, Zo]), Secondaries, Locations),
     orientation_agent:grasp_choice(Primary, Locations, grasp(Grasp, RotAngle, RotAxis)),
     bb_get(wrist_coord, [Wx, Wy, Wz]),
-    param(centre_offset, Offset),
-    Xc is Wx + Offset,
-    NewXc is Xc + Radius,
-    add([NewXc, Wy, Wz], [-Xo, -Yo, -Zo], Transition),
-    bb_put(env_mod, [Transition, [Xo, Yo, Zo], RotAngle, RotAxis]),
+    param(orientation_centre, Centre),
+    must_be(oneof([object, estimate]), Centre),
+    orientation_agent:centre(Centre, Primary, [Wx, Wy, Wz], RotAngle, RotAxis),
     bb_put(env_mod_pending, true),
-    maplist(orientation_agent:move_shape(Transition, [Xo, Yo, Zo], RotAngle, RotAxis),
-            Shapes, Moved),
-    bb_put(est_shape, Moved),
     param(wrist_push, Push),
     NewWx is Wx + Radius - Push,
     bb_put(wrist_target, [NewWx, Wy, Wz]),
@@ -68,6 +66,31 @@ orientation:body :-
     bb_put(orientation:class, Class),
     bb_put(shape_matching, true),
     bb_put(orientation:opportunistic, 0.0).
+
+%   centre(+Centre, +Primary, +Wrist, +RotAngle, +RotAxis): write env_mod.
+%
+%   `object` (Listing 11): the hand is centred on the true object the
+%   primary feature is, `member([sphere, [Xo, Yo, Zo, Radius]], Objects)`.
+%   The agent may not read `env`, so it hands the move to the simulation:
+%   env_mod is `[centre_on(Class, [Xo, Yo, Zo]), Wrist, RotAngle, RotAxis]`,
+%   which sim:apply_env_mod/0 turns into the Transition of the true object
+%   and applies to the objects and to the estimated shapes.
+%
+%   `estimate` (Section 2.3.1, seed lines 985-987; the named setting): the
+%   hand is centred on the estimated shape; the agent computes the
+%   Transition itself and moves its estimated shapes.
+
+centre(object, [Class, [Xo, Yo, Zo|_], _, _], Wrist, RotAngle, RotAxis) :-
+    bb_put(env_mod, [centre_on(Class, [Xo, Yo, Zo]), Wrist, RotAngle, RotAxis]).
+centre(estimate, [_, [Xo, Yo, Zo, Radius|_], _, _], [Wx, Wy, Wz], RotAngle, RotAxis) :-
+    param(centre_offset, Offset),
+    Xc is Wx + Offset,
+    NewXc is Xc + Radius,
+    add([NewXc, Wy, Wz], [-Xo, -Yo, -Zo], Transition),
+    bb_put(env_mod, [Transition, [Xo, Yo, Zo], RotAngle, RotAxis]),
+    bb_get(est_shape, Shapes),
+    maplist(move_shape(Transition, [Xo, Yo, Zo], RotAngle, RotAxis), Shapes, Moved),
+    bb_put(est_shape, Moved).
 
 %!  secondary_location(+PrimaryCentre, +Shape, -Class) is det.
 %
@@ -109,17 +132,25 @@ box_about([X, Y, Z], R, [X0, Y0, Z0], [X1, Y1, Z1]) :-
 %!  grasp_choice(+Primary, +Locations, -Choice) is det.
 %
 %   Choice is `grasp(Grasp, RotAngle, RotAxis)`.  A simple sphere gets the
-%   Front Grasp.  A cylinder gets the Front Side Grasp, turned so that its
-%   axis lies along y, whatever its secondary features (one rotation: the
-%   Table 6 turns about z would turn it away again).  A complex sphere: the
-%   grasps of Table 6 in its order of preference, the first whose
-%   secondary-feature class occurs; `below` is never chosen ("can't be
-%   done"); the Front Side variants turn the objects about z.
+%   Front Grasp.  A cylinder gets the Front Side Grasp, turned by a quarter
+%   turn so that its axis lies along y, across the fingers (Section 5.2.2,
+%   seed lines 3222-3224).  A standing cylinder (axis z) is turned by -90
+%   degrees about x, which brings what lies on its left (+y) under it, where
+%   finger 3 meets it (Figure 38, cylinder cases II and III: "Sphere Contact
+%   (Finger 3)").  "If secondary features are encountered, then alternate
+%   rotation schemes are contemplated" (seed lines 3224-3225): a secondary
+%   feature already known on the left is turned the other way, +90 degrees,
+%   up between fingers 1 and 2, off the fingers' paths; a cylinder along x
+%   turns about z so that a known feature goes behind it.  A complex
+%   sphere: the grasps of Table 6 in its order of preference, the first
+%   whose secondary-feature class occurs; `below` is never chosen ("can't
+%   be done"); the Front Side variants turn the objects about z.
 
 grasp_choice([sphere|_], [], grasp(front, 0, x)) :- !.
-grasp_choice([cylinder, [_, _, _, _, Axis]|_], _, grasp(front_side, Angle, RotAxis)) :-
+grasp_choice([cylinder, [_, _, _, _, Axis]|_], Locations,
+             grasp(front_side, Angle, RotAxis)) :-
     !,
-    axis_to_y(Axis, Angle, RotAxis).
+    axis_to_y(Axis, Locations, Angle, RotAxis).
 grasp_choice(_, [], grasp(front, 0, x)) :- !.
 grasp_choice(_, Locations, Choice) :-
     table6(Class, Choice),
@@ -127,9 +158,17 @@ grasp_choice(_, Locations, Choice) :-
     !.
 grasp_choice(_, _, grasp(front_side, 0, z)).
 
-axis_to_y(y, 0, x).
-axis_to_y(z, 90, x).
-axis_to_y(x, 90, z).
+axis_to_y(y, _, 0, x).
+axis_to_y(z, Locations, Angle, x) :-
+    (   memberchk(left, Locations)
+    ->  Angle = 90
+    ;   Angle = -90
+    ).
+axis_to_y(x, Locations, Angle, z) :-
+    (   memberchk(left, Locations)
+    ->  Angle = -90
+    ;   Angle = 90
+    ).
 
 table6(above,    grasp(top, -90, y)).
 table6(in_front, grasp(front_side, 0, z)).
@@ -137,22 +176,3 @@ table6(behind,   grasp(front_side, 180, z)).
 table6(right,    grasp(front_side, -90, z)).
 table6(left,     grasp(front_side, 90, z)).
 table6(other,    grasp(front_side, 0, z)).
-
-%   Move an estimated shape as the objects are moved.
-
-move_shape(Transition, Centre, RotAngle, RotAxis, [Class, Params, C, Points],
-           [Class, Moved, C, MovedPoints]) :-
-    Params = [X, Y, Z, R|Rest],
-    add([X, Y, Z], Transition, P1),
-    add(Centre, Transition, C1),
-    rotate(P1, C1, RotAngle, RotAxis, [X2, Y2, Z2]),
-    (   Rest = [Axis]
-    ->  rotate_axis(Axis, RotAngle, RotAxis, Axis2),
-        Moved = [X2, Y2, Z2, R, Axis2]
-    ;   Moved = [X2, Y2, Z2, R|Rest]
-    ),
-    maplist(move_point(Transition, C1, RotAngle, RotAxis), Points, MovedPoints).
-
-move_point(Transition, C1, RotAngle, RotAxis, P, P2) :-
-    add(P, Transition, P1),
-    rotate(P1, C1, RotAngle, RotAxis, P2).
