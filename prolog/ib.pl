@@ -295,12 +295,15 @@ items_value(Caller, Label, Skip, Items) :-
 add_items(Items, Owner, Name) :-
     retract(value(Owner, Name, '$sequence'(Length0))),
     foldl(add_item(Owner, Name), Items, Length0, Length),
-    assertz(value(Owner, Name, '$sequence'(Length))).
+    assertz(value(Owner, Name, '$sequence'(Length))),
+    (   Items == []
+    ->  true
+    ;   flag(ib_changes, Count, Count + 1)      % one change, as one bb_put/2 of the list
+    ).
 
 add_item(Owner, Name, Item, Index0, Index) :-
     Index is Index0 + 1,
-    assertz(item(Index, Name, Owner, Item)),
-    flag(ib_changes, Count, Count + 1).
+    assertz(item(Index, Name, Owner, Item)).
 
 %   sequence_items(+Owner, +Name, +Skip, +Length, -Items): items Skip+1..Length.
 

@@ -30,7 +30,7 @@ RUNS = [
 @pytest.mark.parametrize("kwargs", RUNS, ids=[",".join(f"{k}={v}" for k, v in r.items()) or "baseline"
                                               for r in RUNS])
 def test_every_executed_body_changes_the_ib(kwargs):
-    episode = run_episode(max_cycles=800, **kwargs)
+    episode = run_episode(max_cycles=800, trace=True, **kwargs)
     idle = [(e["cycle"], e["agent"]) for e in episode.trace
             if e["agent"] != "none" and e["changes"] < 1]
     assert idle == [], idle[:10]
@@ -41,7 +41,7 @@ def test_the_counter_sees_a_body_that_does_nothing():
     # the same runs' counts are not vacuous: the baseline's bodies change several
     # values in the cycles that move the hand (ep1 writes pshape, post_shape
     # ep1_set's sub-rating, orientation the objects' move and more)
-    episode = run_episode(max_cycles=50)
+    episode = run_episode(max_cycles=50, trace=True)
     by_agent = {}
     for e in episode.trace:
         by_agent.setdefault(e["agent"], []).append(e["changes"])

@@ -29,7 +29,7 @@ def first_touches(episode, secondary):
 def test_cylinder_case_iii_sphere_met_by_finger_3_in_the_wrap():
     # the -90 degree turn about x (Table 6's Front Side Grasp of a cylinder) brings
     # the sphere on the left (+y) under the cylinder, in finger 3's path
-    episode = run_episode(case="cylinder-III", max_cycles=150)
+    episode = run_episode(case="cylinder-III", max_cycles=150, trace=True)
     touched = first_touches(episode, "sphere")
     assert set(touched) == {3}, touched
     cycle, stage = touched[3]
@@ -39,18 +39,18 @@ def test_cylinder_case_iii_sphere_met_by_finger_3_in_the_wrap():
 
 
 def test_cylinder_case_iv_sphere_not_met():
-    episode = run_episode(case="cylinder-IV")
+    episode = run_episode(case="cylinder-IV", trace=True)
     assert first_touches(episode, "sphere") == {}
     assert episode.outcome == "tip_grasp"
 
 
 def test_sphere_case_iii_cylinder_not_met():
-    episode = run_episode(case="sphere-III")
+    episode = run_episode(case="sphere-III", trace=True)
     assert first_touches(episode, "cyl") == {}
 
 
 def test_sphere_case_iv_cylinder_met_by_fingers_1_and_2_early_in_shape_matching():
-    episode = run_episode(case="sphere-IV")
+    episode = run_episode(case="sphere-IV", trace=True)
     touched = first_touches(episode, "cyl")
     assert set(touched) == {1, 2}, touched
     matching = next(e["cycle"] for e in episode.trace if e["agent"] == "orientation")
