@@ -24,3 +24,5 @@
    directory_file_path(Dir, agents, AgentDir),
    load_agents(AgentDir).
 :- use_module(jaw/jaw).
+:- use_module(stansfield/stansfield).
+:- use_module(stansfield/cases).

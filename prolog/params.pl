@@ -252,3 +252,21 @@ constant(jaw_edge_band, 0.10,
          "Listing 28, seed line 3911: abs(Diff) < 0.10 for an edge contact").
 constant(jaw_vertical, 0.01,
          "Listing 28, seed line 3875: DeltaX < 0.01 is a vertical edge (read as abs(DeltaX) < 0.01, see docs/fidelity.md)").
+
+% --- Stansfield's rules (seed 001, prolog/stansfield/) ----------------------
+%   Seed 001 line numbers.  Lengths in Stansfield's units (never stated) for
+%   her cases; the EOS-fed polyhedra use the EOS hand's span (stansfield_eos).
+constant(stansfield_span, 185,
+         "assumed: the span S of the hand (192: 'the span of the hand be known'; never given); the six printed cases bound it to 139 =< S < 232 (Fig 16/17: 139 fits front/back, 232 does not fit left/right); 185, the middle of that interval").
+constant(stansfield_large_enough, 60,
+         "assumed: the size T a one-extended part must reach in the top view for a wrap from the top (265: 'not large enough in that aspect'); the cases bound it to 43 < T =< 77 (Fig 9's 43 is not, Fig 28's 77 is); 60, about the middle").
+constant(stansfield_support, table,
+         "Seed 001 line 467: the objects stand on a table (or a base), so no opposition is top/bottom and no view is the bottom (109); named setting: none admits top/bottom oppositions, as the EOS hand's fingers 1-2 against finger 3").
+constant(stansfield_views, sensed,
+         "Seed 001 lines 188, 457: no fingers on unsensed parts, so a view of an EOS shape counts only where some contact's outward normal is within stansfield_sense_angle of it; named setting: all treats every view as sensed (the object as modelled)").
+constant(stansfield_sense_angle, 45,
+         "assumed: degrees between a contact's outward normal and a view's direction for the view to count as sensed (issue 15); half the 90 degrees between neighbouring views, so every normal senses at least one view").
+constant(stansfield_part_elongation, 2.0,
+         "assumed: an EOS part is one-extended in a view when its longer extent there is at least this many times its shorter, else two-extended (136: 'dimension in only one direction' / 'in two'); Stansfield's vision labels are not rebuilt (Fig 9's 37 x 43 top view is labelled one-extended)").
+constant(stansfield_extent, component,
+         "Seed 001 lines 216, 238, read: 'object fits into span of hand' measures the component grasped across the opposition pair; Fig 28 forces it (the object's 247 across would refuse the printed grip opposed left/right, the body's 98 fits); named setting: object, the literal reading").
