@@ -89,6 +89,8 @@ def _parser() -> argparse.ArgumentParser:
     verify.add_argument("--plot", metavar="FILE.png",
                         help="draw the grasp with its contact forces into FILE.png")
     verify_cli.add_options(verify, with_flag=False)
+    run.add_argument("--stansfield", action="store_true",
+                     help="add Stansfield's grasp sets for the object as sensed and as modelled")
     bench = commands.add_parser("bench", help="what a cycle costs, beside an empty foreign call")
     bench.add_argument("--json", action="store_true", help="print the figures as one JSON object")
     reproduce = commands.add_parser("reproduce", help="rerun every Chapter 5 experiment, "
@@ -120,6 +122,13 @@ def _parser() -> argparse.ArgumentParser:
     learn.add_argument("--jobs", metavar="N", help="worker processes (default 2)")
     learn.add_argument("--quick", action="store_true",
                        help="a tiny evaluation (a few short episodes), to check the pipeline")
+    stansfield = commands.add_parser("stansfield", help="Stansfield's grasp set (seed 001) of an "
+                                                        "aspect polyhedron in FILE")
+    stansfield.add_argument("file", metavar="FILE", help="a .json file or a Prolog term")
+    stansfield.add_argument("--support", metavar="table|none",
+                            help="none admits top/bottom oppositions (default table)")
+    stansfield.add_argument("--span", metavar="S", help="the hand's span (default 185)")
+    stansfield.add_argument("--json", action="store_true", help="print the result as JSON")
     jaw = commands.add_parser("jaw", help="the jaw gripper's EOS (Chapter 6) on one object face")
     jaw.add_argument("--face", metavar="NAME", required=True,
                      help="triangle1..3, square1..3, pentagon1..3 (Section 6.3), or quad1")
@@ -379,6 +388,14 @@ def _run(args) -> int:
         episode = run_episode(**kwargs)
     except PrologError as error:
         return _error(f"the Prolog side failed: {error}", 1)
+    stansfield = None
+    if args.stansfield:
+        from .stansfield import episode_stansfield
+
+        try:
+            stansfield = episode_stansfield()
+        except PrologError as error:
+            return _error(f"Stansfield's rules failed: {error}", 1)
     figures = []
     try:
         with Outputs() as out:  # the trace and the figures appear together, or not at all
@@ -396,12 +413,18 @@ def _run(args) -> int:
     result = episode.to_json()
     if args.verify:
         result["verify"] = verify_cli.verify_result(result, grip, density)
+    if stansfield is not None:
+        result["stansfield"] = stansfield
     if args.json:
         print(json.dumps(result))
     else:
         print(_summary(episode))
         if args.verify:
             print(verify_cli.summary_line(result["verify"]))
+        if stansfield is not None:
+            from .stansfield import summary_lines
+
+            print("\n".join(summary_lines(stansfield)))
         if args.trace:
             print(f"trace: {args.trace}")
         for path in figures:
@@ -479,6 +502,10 @@ def _main(argv: list[str] | None) -> int:
         from .learning import main_learn
 
         return main_learn(args)
+    if args.command == "stansfield":
+        from .stansfield import stansfield_command
+
+        return stansfield_command(args)
     if args.command == "jaw":
         from .jaw import jaw_command
 

@@ -26,3 +26,5 @@
 :- use_module(jaw/jaw).
 :- use_module(stansfield/stansfield).
 :- use_module(stansfield/cases).
+:- use_module(stansfield/eos_aspects).
+:- use_module(stansfield/files).
