@@ -103,7 +103,7 @@ def file_grasp_set(path, support: Optional[str] = None, span: Optional[float] = 
         For a missing file, a bad option, or a file that is not an aspect polyhedron
         (the message is SWI-Prolog's).
     """
-    from .foreign import Compound, PrologError, Var
+    from .foreign import Compound, Var
 
     path = Path(path)
     if not path.is_file():
@@ -117,12 +117,11 @@ def file_grasp_set(path, support: Optional[str] = None, span: Optional[float] = 
         if not span > 0:
             raise ValueError(f"--span must be a number > 0, got {span}")
         options.append(Compound("span", (float(span),)))
-    try:
-        (_, _, text) = _engine().once("stansfield_files", "file_grasp_set_json",
-                                      str(path), options, Var())
-    except PrologError as error:
-        raise ValueError(f"{path}: {' '.join(str(error).split())}") from None
-    return json.loads(text)
+    (_, _, result) = _engine().once("stansfield_files", "file_grasp_set_result",
+                                    str(path), options, Var())
+    if result.name == "error":
+        raise ValueError(f"{path}: {' '.join(str(result.args[0]).split())}")
+    return json.loads(result.args[0])
 
 
 _PRESHAPE = {"wrap": "Wrap", "grip": "Grip", "pinch": "Pinch"}

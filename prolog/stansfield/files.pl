@@ -1,7 +1,8 @@
 :- module(stansfield_files,
           [ read_polyhedron/2,          % +File, -AspectPolyhedron
             polyhedron_dict/2,          % ?AspectPolyhedron, ?Dict
-            file_grasp_set_json/3       % +File, +Options, -Json
+            file_grasp_set_json/3,      % +File, +Options, -Json
+            file_grasp_set_result/3     % +File, +Options, -Result
           ]).
 
 /** <module> Aspect polyhedra from files, as a Prolog term or as JSON
@@ -182,3 +183,28 @@ file_grasp_set_json(File, Options, Json) :-
                    json_write_dict(current_output,
                                    _{aspect_polyhedron: APDict, grasps: GraspDicts},
                                    [width(0)])).
+
+%!  file_grasp_set_result(+File, +Options, -Result) is det.
+%
+%   Result is `ok(Json)` (file_grasp_set_json/3) or `error(Message)`, the
+%   string SWI-Prolog prints for the error, so that the caller gets plain
+%   text whatever the error term holds (a stream, a position).
+
+file_grasp_set_result(File, Options, Result) :-
+    catch(( file_grasp_set_json(File, Options, Json),
+            Result = ok(Json)
+          ),
+          Error,
+          ( error_message(Error, Message),
+            Result = error(Message)
+          )).
+
+error_message(Error, Message) :-
+    (   catch('$messages':translate_message(Error, Lines, []), _, fail)
+    ->  with_output_to(string(Message0),
+                       print_message_lines(current_output, '', Lines)),
+        split_string(Message0, "", "\n ", [Message1]),
+        split_string(Message1, "\n", " ", Parts),
+        atomic_list_concat(Parts, ' ', Message)
+    ;   term_string(Error, Message)
+    ).

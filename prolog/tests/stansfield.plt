@@ -436,3 +436,140 @@ next(X, Y, Cycle) :-
     length(Cycle, N),
     J is (I + 1) mod N,
     nth0(J, Cycle, Y).
+
+%   The aspect polyhedron from what the EOS perceived (eos_aspects.pl).
+
+:- use_module('../stansfield/eos_aspects').
+
+:- begin_tests(stansfield_eos).
+
+eos_sphere([sphere, [100, 0, 0, 30], 1.0, [[70, 0, 0]]]).
+
+views_of(aspect_polyhedron(_, _, Views, _), Names) :-
+    findall(V, member(view(V, _), Views), Names).
+
+features_of(aspect_polyhedron(_, _, Views, _), View, Features) :-
+    memberchk(view(View, Features), Views).
+
+test(sphere_curved_in_every_view, Views == [top, front, back, left, right]) :-
+    eos_sphere(S),
+    aspects_from_eos([S], [], [views(all)], AP),
+    views_of(AP, Views),
+    forall(member(V, Views),
+           features_of(AP, V, [surface(body, curved)])).
+
+test(sphere_volume, Volume == [60, 60, 60]) :-
+    eos_sphere(S),
+    aspects_from_eos([S], [], [views(all)], aspect_polyhedron(object(Volume, 3, [body]), _, _, _)).
+
+test(cylinder_across_y, [Left, Right, Top, Front] ==
+                        [[surface(body, planar)], [surface(body, planar)],
+                         [surface(body, curved)], [surface(body, curved)]]) :-
+    aspects_from_eos([[cylinder, [100, 0, 0, 30, y], 1.0, [[70, -10, 0], [70, 10, 0]]]],
+                     [], [views(all)], AP),
+    features_of(AP, left, Left),
+    features_of(AP, right, Right),
+    features_of(AP, top, Top),
+    features_of(AP, front, Front).
+
+test(standing_cylinder_cap_on_top, [Top, Front, Volume] ==
+                                   [[surface(body, planar)], [surface(body, curved)], [60, 60, 20]]) :-
+    aspects_from_eos([[cylinder, [100, 0, 0, 30, z], 1.0, [[70, 0, -10], [70, 0, 10]]]],
+                     [], [views(all)], AP),
+    features_of(AP, top, Top),
+    features_of(AP, front, Front),
+    AP = aspect_polyhedron(_, [component(body, _, Volume)], _, _).
+
+test(front_contact_senses_the_front, Views == [front]) :-
+    eos_sphere(S),
+    aspects_from_eos([S], [], [views(sensed)], AP),
+    views_of(AP, Views).
+
+test(contact_at_45_degrees_senses_two_views, Views == [top, front]) :-
+    X is 100 - 30 * cos(pi / 4),
+    Z is 30 * sin(pi / 4),
+    aspects_from_eos([[sphere, [100, 0, 0, 30], 1.0, []]], [[X, 0, Z]],
+                     [views(sensed)], AP),
+    views_of(AP, Views).
+
+test(contact_at_50_degrees_senses_one_view, Views == [top]) :-
+    X is 100 - 30 * cos(50 * pi / 180),
+    Z is 30 * sin(50 * pi / 180),
+    aspects_from_eos([[sphere, [100, 0, 0, 30], 1.0, []]], [[X, 0, Z]],
+                     [views(sensed)], AP),
+    views_of(AP, Views).
+
+test(setting_views_all_is_the_default_override, Views == [top, front, back, left, right]) :-
+    eos_sphere(S),
+    setup_call_cleanup(set_overrides([stansfield_views-all]),
+                       aspects_from_eos([S], [], AP),
+                       set_overrides([])),
+    views_of(AP, Views).
+
+test(part_left_is_left_of_and_hidden_from_the_right,
+     [Relations, Right] == [[left_of(part, body)], [surface(body, curved)]]) :-
+    aspects_from_eos([[sphere, [0, 0, 0, 30], 1.0, []],
+                      [sphere, [0, 45, 0, 10], 0.5, []]],
+                     [], [views(all)], AP),
+    AP = aspect_polyhedron(_, _, _, Relations),
+    features_of(AP, right, Right).
+
+test(best_shape_is_the_body, Names == [body, part]) :-
+    aspects_from_eos([[sphere, [0, 0, 40, 10], 0.5, []],
+                      [sphere, [0, 0, 0, 30], 1.0, []]],
+                     [], [views(all)],
+                     aspect_polyhedron(object(_, _, Names), [component(body, _, [60, 60, 60]) | _], _, _)).
+
+test(part_above_is_above, Relations == [above(part, body)]) :-
+    aspects_from_eos([[sphere, [0, 0, 0, 30], 1.0, []],
+                      [cylinder, [0, 0, 35, 10, y], 0.6, [[0, -20, 45], [0, 20, 45]]]],
+                     [], [views(all)], aspect_polyhedron(_, _, _, Relations)).
+
+test(part_extension_by_view, [Top, Left] == [one_extended, two_extended]) :-
+    aspects_from_eos([[sphere, [0, 0, 0, 30], 1.0, []],
+                      [cylinder, [0, 0, 35, 5, y], 0.6, [[0, -20, 40], [0, 20, 40]]]],
+                     [], [views(all)], AP),
+    features_of(AP, top, TopF),
+    memberchk(part(part, Top), TopF),
+    features_of(AP, left, LeftF),
+    memberchk(part(part, Left), LeftF).
+
+test(support_none_adds_the_bottom, Views == [top, front, back, left, right, bottom]) :-
+    eos_sphere(S),
+    aspects_from_eos([S], [], [views(all), support(none)], AP),
+    views_of(AP, Views).
+
+test(contacts_go_to_the_nearest_shape, Views == [front, back]) :-
+    aspects_from_eos([[sphere, [0, 0, 0, 30], 1.0, []],
+                      [sphere, [0, 0, 60, 10], 0.5, []]],
+                     [[-30, 0, 0], [0, 0, 70], [30, 0, 0]],
+                     [views(sensed)], AP),
+    findall(V, ( member(V, [top, front, back, left, right]),
+                 features_of(AP, V, F),
+                 memberchk(surface(body, curved), F) ),
+            Views).
+
+test(eos_sphere_modelled_only_wraps, Preshapes == [wrap]) :-
+    eos_sphere(S),
+    aspects_from_eos([S], [], [views(all)], AP),
+    eos_hand_span(Span),
+    grasp_set(AP, [span(Span)], Grasps),
+    findall(P, member(grasp(P, _, _, _, _), Grasps), Ps),
+    sort(Ps, Preshapes).
+
+test(eos_sphere_sensed_front_only_no_grasp, Grasps == []) :-
+    eos_sphere(S),
+    aspects_from_eos([S], [], [views(sensed)], AP),
+    grasp_set(AP, Grasps).
+
+test(eos_hand_span, Span =:= 76) :-
+    eos_hand_span(Span).
+
+test(no_solid_shape, [error(domain_error(est_shape_with_sphere_or_cylinder, _))]) :-
+    aspects_from_eos([[flat, [0, 0, 0, 1.0e9], 0.2, []]], [], _).
+
+test(not_an_actual_reader) :-                   % Section 2.3.1: perceived state only
+    \+ ib:actual_reader(stansfield_eos),
+    \+ ib:actual_reader(stansfield).
+
+:- end_tests(stansfield_eos).

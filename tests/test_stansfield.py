@@ -1,0 +1,182 @@
+"""Stansfield's rules from Python and the command line (issue 15).
+
+The rules and the six printed cases are plunit tests (prolog/tests/stansfield.plt);
+here: ``eos stansfield FILE`` on a Prolog term and on JSON, its bad input, the grasp
+set in ``eos prolog``'s engine, ``eos run --stansfield`` on the baseline and the
+reproduction's section.
+"""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from eos_bridge.foreign import Compound, Var
+
+ROOT = Path(__file__).parents[1]
+FIG9 = ROOT / "examples" / "stansfield_fig9.pl"
+
+#: Figure 14 (seed 001, lines 275-300), in grasp_dict's words.
+FIG14 = {
+    ("wrap", "body", "right", "center_of(curved_surface)",
+     ("from(curved_surface,front)", "from(curved_surface,back)")),
+    ("pinch", "body", "top", "point_on(rim_contour)",
+     ("point_inside(rim_contour)", "point_outside(rim_contour)")),
+    ("grip", "body", "top", "center_of(contour)", ("from(contour,left)", "from(contour,right)")),
+    ("grip", "body", "top", "center_of(contour)", ("from(contour,front)", "from(contour,back)")),
+    ("wrap", "part", "left", "center_of(part)", ("from(part,front)", "from(part,back)")),
+}
+
+
+def eos(*args):
+    return subprocess.run([sys.executable, "-m", "eos_bridge.cli", *args],
+                          capture_output=True, text=True, timeout=120)
+
+
+def as_set(grasps):
+    return {(g["preshape"], g["component"], g["approach"], g["target"], tuple(g["oppositions"]))
+            for g in grasps}
+
+
+def test_example_fig9_is_figure_14():
+    from eos_bridge.stansfield import file_grasp_set
+
+    result = file_grasp_set(FIG9)
+    assert as_set(result["grasps"]) == FIG14
+    assert len(result["grasps"]) == 5
+
+
+def test_json_round_trip_gives_the_same_set(tmp_path):
+    from eos_bridge.stansfield import file_grasp_set
+
+    first = file_grasp_set(FIG9)
+    path = tmp_path / "fig9.json"
+    path.write_text(json.dumps(first["aspect_polyhedron"]))
+    second = file_grasp_set(path)
+    assert second["aspect_polyhedron"] == first["aspect_polyhedron"]
+    assert as_set(second["grasps"]) == FIG14
+
+
+def test_span_option_narrows_the_set():
+    from eos_bridge.stansfield import file_grasp_set
+
+    # the body is 81 front/back and 80 left/right: with span 80 only the left/right grip
+    # and the wraps... of which the body wrap (81 across front/back) is lost too
+    grasps = as_set(file_grasp_set(FIG9, span=80)["grasps"])
+    assert {g[2] for g in grasps if g[0] == "grip"} == {"top"}
+    assert [g[4] for g in grasps if g[0] == "grip"] == [("from(contour,left)", "from(contour,right)")]
+    assert not any(g[0] == "wrap" and g[1] == "body" for g in grasps)
+
+
+def test_cli_prints_the_papers_words():
+    proc = eos("stansfield", str(FIG9))
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.count("Use hand preshape") == 5
+    assert "Use hand preshape Wrap for component Part\n" \
+           "Approach target is the center of the part from left\n" \
+           "Opposition 1: part from front\nOpposition 2: part from back" in proc.stdout
+
+
+def test_cli_json():
+    proc = eos("stansfield", str(FIG9), "--json")
+    assert proc.returncode == 0, proc.stderr
+    assert as_set(json.loads(proc.stdout)["grasps"]) == FIG14
+
+
+@pytest.mark.parametrize("content,suffix,message", [
+    (None, ".pl", "no such file"),
+    ("aspect_polyhedron(object([1,2,3], 3, [body]),", ".pl", "Syntax error"),
+    ("foo(bar).\n", ".pl", "aspect_polyhedron"),
+    ('{"object": {}}', ".json", "enclosing_volume"),
+    ("{not json", ".json", "json"),
+    ("aspect_polyhedron(object([1,2,3], 3, [body]), [component(body, 1, [1,2,3])], "
+     "[view(under, [])], []).", ".pl", "view"),
+])
+def test_cli_bad_file(tmp_path, content, suffix, message):
+    path = tmp_path / f"ap{suffix}"
+    if content is not None:
+        path.write_text(content)
+    proc = eos("stansfield", str(path))
+    assert proc.returncode == 2
+    assert proc.stdout == ""
+    assert "Traceback" not in proc.stderr
+    assert proc.stderr.startswith("eos: error:") and proc.stderr.count("\n") == 1
+    assert message.lower() in proc.stderr.lower()
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--support", "floor"], "--support must be table or none"),
+    (["--span", "abc"], "--span must be a number"),
+    (["--span", "-1"], "--span must be a number > 0"),
+])
+def test_cli_bad_option(args, message):
+    proc = eos("stansfield", str(FIG9), *args)
+    assert proc.returncode == 2
+    assert message in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_grasp_set_in_the_engine(eng):
+    """stansfield:grasp_set/2 is loaded with the EOS (load.pl), as in ``eos prolog``."""
+    (_, ap, _) = eng.once("stansfield_cases", "printed_case", "fig16", Var(), Var())
+    (_, grasps) = eng.once("stansfield", "grasp_set", ap, Var())
+    assert [g.args[0] for g in grasps] == ["grip", "pinch"]
+
+
+@pytest.fixture(scope="module")
+def baseline():
+    proc = eos("run", "--stansfield", "--json")
+    assert proc.returncode == 0, proc.stderr
+    return json.loads(proc.stdout)
+
+
+def test_run_stansfield_baseline(baseline):
+    st = baseline["stansfield"]
+    assert baseline["outcome"] == "tip_grasp"
+    assert st["eos"] == {"outcome": "tip_grasp", "preshape": "tip_prehension",
+                         "approach": "front", "oppositions": ["top", "bottom"]}
+    assert st["span"] == pytest.approx(76.0)
+    # the sphere as modelled: only wraps (no rim, no planar surface), from every view
+    assert st["modelled"]["preshapes"] == ["wrap"]
+    assert {g["approach"] for g in st["modelled"]["grasps"]} == {"top", "front", "back",
+                                                                 "left", "right"}
+    # as sensed: the front (first contact, EP1) and the top (fingers 1-2 in the wrap)
+    assert st["sensed"]["views"] == ["top", "front"]
+    assert st["sensed"]["grasps"] == []
+    # on a table, no top/bottom opposition
+    assert not any("top)" in g["oppositions"][0] for g in st["modelled"]["grasps"])
+
+
+def test_run_stansfield_support_none_admits_top_bottom():
+    proc = eos("run", "--stansfield", "--json", "--param", "stansfield_support=none")
+    assert proc.returncode == 0, proc.stderr
+    st = json.loads(proc.stdout)["stansfield"]
+    assert st["support"] == "none"
+    assert "bottom" in st["modelled"]["views"]
+    assert any(g["approach"] == "front" and g["oppositions"] == ["from(curved_surface,top)",
+                                                                 "from(curved_surface,bottom)"]
+               for g in st["modelled"]["grasps"])
+
+
+def test_run_without_flag_has_no_stansfield():
+    proc = eos("run", "--json", "--max-cycles", "5")
+    assert proc.returncode == 0, proc.stderr
+    assert "stansfield" not in json.loads(proc.stdout)
+
+
+def test_section_sphere_and_cylinder(tmp_path):
+    from eos_bridge.stansfield import compare_objects, stansfield_section
+
+    rows = compare_objects(["sphere-I", "cylinder-I"])
+    lines = stansfield_section([], tmp_path, rows=rows)
+    text = "\n".join(lines)
+    assert (tmp_path / "stansfield.json").is_file()
+    assert "| sphere-I | tip_grasp" in text and "| cylinder-I | tip_grasp" in text
+    sphere, cylinder = rows
+    assert sphere["stansfield"]["modelled"]["preshapes"] == ["wrap"]
+    # the cylinder, turned to lie across the hand, shows its caps left and right
+    assert "grip" in cylinder["stansfield"]["modelled"]["preshapes"]
+    assert {g["approach"] for g in cylinder["stansfield"]["modelled"]["grasps"]
+            if g["preshape"] == "grip"} == {"left", "right"}
+    assert "0 of 1 sphere objects get a grip" in text
