@@ -278,6 +278,11 @@ def _run_task(task: tuple) -> tuple:
     except PrologError as error:
         return index, {"outcome": "error", "reason": " ".join(str(error).split())}, \
             {"seconds": time.perf_counter() - start}
+    result = episode.to_json()
+    if experiment == "complex":  # Stansfield's rules on what the EOS perceived (issue 15)
+        from .stansfield import episode_stansfield
+
+        result["stansfield"] = episode_stansfield()
     extra = {"seconds": time.perf_counter() - start, "cpu_seconds": time.process_time() - cpu,
              "pid": os.getpid()}
     if plot_dir is not None:
@@ -292,7 +297,7 @@ def _run_task(task: tuple) -> tuple:
         episode.write_trace(directory / "trace.jsonl")
         extra["figures"] = [str(p) for p in figures]
         extra["plot_seconds"] = time.perf_counter() - plot_start
-    return index, episode.to_json(), extra
+    return index, result, extra
 
 
 class Progress:
@@ -1687,6 +1692,9 @@ def write_report(out: Path, records: list, found: list, *, extras=None, wall_s=N
     _behaviour_section(records, out, lines)
     _table8_section(records, out, figs["table8"], lines)
     _complex_section(records, out, figs["complex"], lines)
+    from .stansfield import stansfield_section
+
+    lines += stansfield_section(records, out)
     _table9_section(records, out, figs["table9"], lines)
     _positions_section(records, out, figs["positions"], lines)
     _table12_section(records, out, figs["table12"], lines)

@@ -201,7 +201,7 @@ def _grasp_words(g: dict) -> str:
 
 
 def _records_by_case(records) -> dict:
-    """The ``complex`` records by case name, if the records hold them."""
+    """The ``complex`` records' results by case name."""
     found = {}
     for r in records or []:
         if r.get("experiment") == "complex":
@@ -211,105 +211,116 @@ def _records_by_case(records) -> dict:
     return found
 
 
-def compare_objects(objects: Iterable[str] = SECTION_OBJECTS, records=None) -> list:
-    """For each Chapter 5 object, the EOS's outcome and Stansfield's grasp sets.
+def compare_objects(objects: Iterable[str] = SECTION_OBJECTS) -> list:
+    """Run each Chapter 5 object here and ask Stansfield: records like the reproduction's.
 
-    Each object is run once (the baseline's finger, position, weights and seed, as the
-    ``complex`` experiment runs it) in this process, since only a live engine holds
-    what the EOS perceived; where ``records`` hold a ``complex`` record for it, the
-    row also says whether the rerun reached the same outcome and cycles.
+    Each object is run as the ``complex`` experiment runs it (the baseline's finger
+    2 at position 1, weights and seed); only a live engine holds what the EOS
+    perceived, so :func:`episode_stansfield` is called right after each run.
 
     Returns
     -------
     list of dict
-        ``case``, ``outcome``, ``cycles``, ``stansfield`` (of
-        :func:`episode_stansfield`), ``matches_record`` (True, False or None).
+        ``{"experiment": "complex", "params": {"case": ...}, "result": ...}`` with the
+        ``eos run --stansfield --json`` object as ``result``.
     """
-    recorded = _records_by_case(records)
-    rows = []
+    records = []
     for case in objects:
         episode, st = run_with_stansfield(case=case)
-        rec = recorded.get(case)
-        same = None
-        if rec:
-            same = rec.get("outcome") == episode.outcome and rec.get("cycles") == episode.cycles
-        rows.append({"case": case, "outcome": episode.outcome, "cycles": episode.cycles,
-                     "stansfield": st, "matches_record": same})
-    return rows
+        result = episode.to_json()
+        result["stansfield"] = st
+        records.append({"experiment": "complex", "params": {"case": case}, "result": result})
+    return records
 
 
-def stansfield_section(records, out, rows: Optional[list] = None) -> list:
+def _eos_words(eos: dict) -> str:
+    if eos.get("preshape", "none") == "none":
+        return "none"
+    opp = "/".join(v[0].upper() for v in eos.get("oppositions", []))
+    return f"{eos['preshape'].replace('_', ' ')} from {eos['approach']} ({opp or '-'})"
+
+
+def stansfield_section(records, out=None) -> list:
     """The reproduction's section: Stansfield's rules against the EOS, as Markdown lines.
+
+    A pure function of the records: the ``complex`` runs (the Chapter 5 objects,
+    Figures 33 and 36, cases I the simple sphere and cylinder) carry, under
+    ``result["stansfield"]``, what :func:`episode_stansfield` read in the worker right
+    after the run.
 
     Parameters
     ----------
     records : list of dict
-        The reproduction's records (``{"experiment", "params", "result"}``); used to
-        check the reruns against the ``complex`` runs.
-    out : Path
-        The reproduction's directory; ``stansfield.json`` (the rows) is written there.
-    rows : list, optional
-        :func:`compare_objects`'s rows, if already computed.
+        The reproduction's records (``{"experiment", "params", "result"}``).
+    out : Path, optional
+        The reproduction's directory (unused: the section has no figure).
 
     Returns
     -------
     list of str
     """
-    if rows is None:
-        rows = compare_objects(records=records)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "stansfield.json").write_text(json.dumps(rows, indent=1))
-    lines = [
-        "## Stansfield's rules beside the EOS (seed 001, issue 15)",
-        "",
-        "Stansfield's knowledge-based rules (prolog/stansfield/) asked about each Chapter 5 "
-        "object as the EOS perceived it at the end of its info stage: the best estimated "
-        "shape is the body, the others parts; a view counts as sensed only where a contact's "
-        "outward normal lies within 45 degrees of it (*sensed*), or every view (*modelled*). "
-        "Span: the EOS hand's 76 units (80 less 5%, Section 5.5); support: "
-        f"{rows[0]['stansfield']['support'] if rows else 'table'}.",
+    lines = ["## Stansfield's rules beside the EOS (seed 001)", ""]
+    by_case = _records_by_case(records)
+    if not by_case:
+        return lines + ["Not run (`--only`): the `complex` runs carry the comparison.", ""]
+    rows = [(case, by_case[case]) for case in SECTION_OBJECTS if case in by_case]
+    with_data = [(case, res) for case, res in rows if "stansfield" in res]
+    support = with_data[0][1]["stansfield"]["support"] if with_data else "table"
+    lines += [
+        "Stansfield's knowledge-based rules (`prolog/stansfield/`, seed 001) asked about each "
+        "Chapter 5 object as the EOS perceived it at the end of its info stage "
+        "(`aspects_from_eos/3`): the best estimated shape is the body, the other estimated "
+        "shapes parts, related by Table 5's location classes. *Sensed*: a view counts only "
+        "where some contact's outward normal lies within 45 degrees of it (her system places "
+        "no fingers on unsensed parts, seed 001 lines 188, 457); *modelled*: every view "
+        "sensed. Span: the EOS hand's, 76 units (80 less 5%, Section 5.5); support: "
+        f"{support}. Each grasp is preshape, component, approach and (opposition pair).",
         "",
         "| object | EOS | EOS grasp | views sensed | Stansfield, sensed | Stansfield, modelled |",
         "| --- | --- | --- | --- | --- | --- |",
     ]
-    for row in rows:
-        st = row["stansfield"]
-        eos = st["eos"]
-        eos_grasp = (f"{eos['preshape'].replace('_', ' ')} from {eos['approach']} "
-                     f"({'/'.join(v[0].upper() for v in eos['oppositions'])})"
-                     if eos["preshape"] != "none" else "none")
+    for case, res in rows:
+        c = res.get("cycles") or {}
+        head = f"| {case} | {res.get('outcome')} {c.get('info')}+{c.get('grasp')} | "
+        st = res.get("stansfield")
+        if st is None:
+            lines.append(head + "no data | | | |")
+            continue
         sensed = "; ".join(_grasp_words(g) for g in st["sensed"]["grasps"]) or "none"
         modelled = "; ".join(_grasp_words(g) for g in st["modelled"]["grasps"]) or "none"
-        c = row["cycles"]
-        lines.append(f"| {row['case']} | {row['outcome']} {c.get('info')}+{c.get('grasp')} | "
-                     f"{eos_grasp} | {', '.join(st['sensed']['views'])} | {sensed} | "
-                     f"{modelled} |")
-    n_tip = sum(r["stansfield"]["eos"]["preshape"] == "tip_prehension" for r in rows)
-    spheres = [r for r in rows if r["case"].startswith("sphere")]
-    sphere_grips = sum(any(g["preshape"] == "grip" for g in r["stansfield"]["modelled"]["grasps"])
-                       for r in spheres)
-    sensed_any = sum(bool(r["stansfield"]["sensed"]["grasps"]) for r in rows)
-    tb = sum(any(g["oppositions"][0].endswith("top)") for g in
-                 r["stansfield"]["modelled"]["grasps"]) for r in rows)
-    mismatched = [r["case"] for r in rows if r["matches_record"] is False]
+        lines.append(head + f"{_eos_words(st['eos'])} | {', '.join(st['sensed']['views'])} | "
+                     f"{sensed} | {modelled} |")
+    sts = [res["stansfield"] for _, res in with_data]
+    n_tip = sum(st["eos"]["preshape"] == "tip_prehension" for st in sts)
+    spheres = [res["stansfield"] for case, res in with_data if case.startswith("sphere")]
+    cylinders = [res["stansfield"] for case, res in with_data if case.startswith("cylinder")]
+    sphere_grips = sum(any(g["preshape"] == "grip" for g in st["modelled"]["grasps"])
+                       for st in spheres)
+    sphere_wraps = sum(st["modelled"]["preshapes"] == ["wrap"] for st in spheres)
+    sphere_none = sum(not st["modelled"]["grasps"] for st in spheres)
+    cap_grips = sum(any(g["preshape"] == "grip" and g["approach"] in ("left", "right")
+                        for g in st["modelled"]["grasps"]) for st in cylinders)
+    sensed_any = sum(bool(st["sensed"]["grasps"]) for st in sts)
+    most_views = max((len(st["sensed"]["views"]) for st in sts), default=0)
+    tb = sum(any(g["oppositions"][0].endswith("top)") for g in st["modelled"]["grasps"])
+             for st in sts)
     lines += [
         "",
-        f"The basic difference: the EOS ends in tip prehension on {n_tip} of {len(rows)} "
-        "objects, fingertips 1 and 2 above against finger 3 below, approached from the "
-        "front. Stansfield's grip needs a rim contour or a planar surface (Figure 11), so "
-        f"for a sphere her rules only wrap: {sphere_grips} of {len(spheres)} sphere objects "
-        "get a grip even as modelled. A cylinder, turned by orientation to lie across the "
-        "hand, shows its flat caps left and right, and gets grips from there as modelled. "
-        f"Her table support excludes the EOS's top/bottom opposition ({tb} objects get one "
-        "with support table; `--param stansfield_support=none` admits it). As the EOS "
-        f"sensed them, {sensed_any} of {len(rows)} objects get any grasp at all: the EOS "
-        "touches the front (the first contact and EP1's probes) and the top (fingers 1 and 2 "
-        "in the wrap), never both views of a pair beside the approach, and her rules place "
-        "no fingers on unsensed parts (seed 001, 188, 457).",
+        f"The basic difference. The EOS ends in tip prehension on {n_tip} of {len(sts)} "
+        "objects: fingertips 1 and 2 above against finger 3 below, the palm facing the "
+        "object's front. Stansfield's grip needs a rim contour or a planar surface (Figure 11), "
+        f"so for a sphere her rules only wrap: as modelled, {sphere_wraps} of {len(spheres)} "
+        f"sphere objects get only wraps, {sphere_grips} a grip, and {sphere_none} nothing (a "
+        "part shows in every view the wrap would come from, and her wrap wants the approach "
+        f"view clear, Figure 12). {cap_grips} of {len(cylinders)} cylinder objects, turned by "
+        "orientation to lie across the hand, show their flat caps left and right and get grips "
+        "from there. Her objects stand on a table, so she never opposes top to bottom, the EOS "
+        f"hand's opposition ({tb} of {len(sts)} objects get such a pair with support "
+        f"{support}; `--param stansfield_support=none` admits it). As the EOS sensed them, "
+        f"{sensed_any} of {len(sts)} objects get any grasp: at most {most_views} views are "
+        "sensed (the front, from the first contact and EP1's probes, and one more from the "
+        "wrap), never an approach view together with both views of its pair, which every wrap "
+        "and grip of hers needs (seed 001, 188, 457: no fingers on unsensed parts).",
+        "",
     ]
-    if mismatched:
-        lines.append("")
-        lines.append("Reruns that differ from the records: " + ", ".join(mismatched) + ".")
-    lines.append("")
     return lines

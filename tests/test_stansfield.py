@@ -165,18 +165,39 @@ def test_run_without_flag_has_no_stansfield():
     assert "stansfield" not in json.loads(proc.stdout)
 
 
-def test_section_sphere_and_cylinder(tmp_path):
+def test_section_sphere_and_cylinder():
     from eos_bridge.stansfield import compare_objects, stansfield_section
 
-    rows = compare_objects(["sphere-I", "cylinder-I"])
-    lines = stansfield_section([], tmp_path, rows=rows)
-    text = "\n".join(lines)
-    assert (tmp_path / "stansfield.json").is_file()
+    records = compare_objects(["sphere-I", "cylinder-I"])
+    text = "\n".join(stansfield_section(records))
     assert "| sphere-I | tip_grasp" in text and "| cylinder-I | tip_grasp" in text
-    sphere, cylinder = rows
-    assert sphere["stansfield"]["modelled"]["preshapes"] == ["wrap"]
+    sphere, cylinder = (r["result"]["stansfield"] for r in records)
+    assert sphere["modelled"]["preshapes"] == ["wrap"]
     # the cylinder, turned to lie across the hand, shows its caps left and right
-    assert "grip" in cylinder["stansfield"]["modelled"]["preshapes"]
-    assert {g["approach"] for g in cylinder["stansfield"]["modelled"]["grasps"]
+    assert "grip" in cylinder["modelled"]["preshapes"]
+    assert {g["approach"] for g in cylinder["modelled"]["grasps"]
             if g["preshape"] == "grip"} == {"left", "right"}
-    assert "0 of 1 sphere objects get a grip" in text
+    assert "1 of 1 sphere objects get only wraps, 0 a grip, and 0 nothing" in text
+    assert "1 of 1 cylinder objects" in text
+    assert "tip prehension on 2 of 2 objects" in text
+    assert "0 of 2 objects get such a pair with support table" in text
+
+
+def test_section_without_complex_runs():
+    from eos_bridge.stansfield import stansfield_section
+
+    lines = stansfield_section([{"experiment": "table9", "params": {}, "result": {}}])
+    assert "Not run (`--only`)" in "\n".join(lines)
+
+
+def test_reproduce_complex_carries_the_comparison(tmp_path):
+    out = tmp_path / "rep"
+    proc = eos("reproduce", "--only", "complex", "--out", str(out), "--jobs", "2")
+    assert proc.returncode == 0, proc.stderr
+    records = json.loads((out / "results.json").read_text())
+    assert len(records) == 10
+    assert all("stansfield" in r["result"] for r in records)
+    report = (out / "report.md").read_text()
+    assert "## Stansfield's rules beside the EOS (seed 001)" in report
+    for case in ("sphere-I", "sphere-V", "cylinder-I", "cylinder-V"):
+        assert f"| {case} |" in report
