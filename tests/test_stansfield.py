@@ -201,3 +201,12 @@ def test_reproduce_complex_carries_the_comparison(tmp_path):
     assert "## Stansfield's rules beside the EOS (seed 001)" in report
     for case in ("sphere-I", "sphere-V", "cylinder-I", "cylinder-V"):
         assert f"| {case} |" in report
+
+
+def test_eos_prolog_top_level_has_grasp_set():
+    goal = ("stansfield_cases:printed_case(fig16, AP, _), stansfield:grasp_set(AP, G), "
+            "length(G, N), format('grasps=~w~n', [N]).\nhalt.\n")
+    proc = subprocess.run([sys.executable, "-m", "eos_bridge.cli", "prolog"], input=goal,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "grasps=2" in proc.stdout

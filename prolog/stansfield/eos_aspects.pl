@@ -425,7 +425,9 @@ eos_grasp(EstShapes, _{ outcome: Outcome, preshape: Preshape, approach: front,
         bb_get(f1_coord, [_, _, Z1]),
         bb_get(f2_coord, [_, _, Z2]),
         bb_get(f3_coord, [_, _, Z3]),
-        Z1 > Zo, Z2 > Zo, Z3 < Zo
+        Z1 > Zo,
+        Z2 > Zo,
+        Z3 < Zo
     ->  Opp = [top, bottom]
     ;   Opp = []
     ).

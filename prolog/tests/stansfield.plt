@@ -148,8 +148,10 @@ test(large_enough_interval, Holds-Fails == [43.5, 77]-[43, 77.5]) :-
 test(chosen_values_inside, [S, T] == [185, 60]) :-
     param(stansfield_span, S),
     param(stansfield_large_enough, T),
-    S >= 139, S < 232,
-    T > 43, T =< 77.
+    S >= 139,
+    S < 232,
+    T > 43,
+    T =< 77.
 
 %   Fig 11 read as Rim OR (Planar AND fits): Fig 16's rim would get a grip
 %   from the top opposed left/right, which Fig 17 does not print.
