@@ -111,6 +111,14 @@ test(support_none_adds_only_top_bottom, Added == Expected) :-
                  grasp(grip, body, right, center_of(contour),
                        from(contour, top)-from(contour, bottom)) ].
 
+test(fig9_part_in_the_left_aspect_blocks_the_left_wrap) :-
+    all_rules(Rules),
+    check_holds(fig9_left_blocked, Rules).
+
+test(fig16_on_its_side_too_large) :-
+    all_rules(Rules),
+    check_holds(fig16_on_its_side, Rules).
+
 test(fig13_needs_only_the_front) :-
     all_rules(Rules),
     check_holds(fig13_front_only, Rules).
@@ -309,6 +317,8 @@ check(rotate(Name, T)) :-
     member(T, [1, 2, 3]).
 check(support_none).
 check(fig13_front_only).
+check(fig9_left_blocked).
+check(fig16_on_its_side).
 
 check_holds(printed(Name), Rules) :-
     printed_case(Name, AP, P),
@@ -351,6 +361,32 @@ check_holds(fig13_front_only, Rules) :-
                     from(part, front)-from(part, back)),
               Grasps).
 
+%   The part in the left aspect is "in the way of the desired grasp" (228,
+%   259, 265): Figure 9 with a left aspect that shows the part beside the
+%   body's curved surface gets no wrap of the body from the left, and keeps
+%   the one from the right.
+check_holds(fig9_left_blocked, Rules) :-
+    fig9_left_blocked(AP),
+    grasp_set_with(Rules, AP, [], Grasps),
+    \+ memberchk(grasp(wrap, body, left, _, _), Grasps),
+    memberchk(grasp(wrap, body, right, _, _), Grasps).
+%   Figure 16's object "too large to fit into the hand in any other
+%   orientation" (326): turned so that its rim faces right, 232 across
+%   front/back, it gets no grip (and, its rim not on top, no pinch).
+check_holds(fig16_on_its_side, Rules) :-
+    fig16_on_its_side(AP),
+    grasp_set_with(Rules, AP, [], []).
+
+fig9_left_blocked(aspect_polyhedron(O, C, [Left|Views], R)) :-
+    printed_case(fig9, aspect_polyhedron(O, C, Views, R), _),
+    Left = view(left, [surface(body, curved), part(part, two_extended)]).
+
+fig16_on_its_side(aspect_polyhedron(
+                      object([232, 79, 139], 3, [body]),
+                      [component(body, 255, [232, 79, 139])],
+                      [view(right, [contour(body, rim, undetermined)])],
+                      [])).
+
 fig9_without_back(aspect_polyhedron(O, C, Views, R)) :-
     printed_case(fig9, aspect_polyhedron(O, C, Views0, R), _),
     exclude([view(V, _)]>>(V == back), Views0, Views).
@@ -359,6 +395,10 @@ symmetry_case(Name, AP) :-
     printed_case(Name, AP, _).
 symmetry_case(fig9_without_back, AP) :-
     fig9_without_back(AP).
+symmetry_case(fig9_left_blocked, AP) :-
+    fig9_left_blocked(AP).
+symmetry_case(fig16_on_its_side, AP) :-
+    fig16_on_its_side(AP).
 symmetry_case(ellipsoid, AP) :-
     ellipsoid(AP).
 symmetry_case(gear_lying_flat, AP) :-
