@@ -241,6 +241,25 @@ test(altering_any_approach_breaks_a_case, Survivors == []) :-
             ),
             Survivors).
 
+%   Deleting one condition (a conjunct of a rule's body) is not always
+%   caught: the measure docs/fidelity.md reports (36 of 71 survive).
+test(condition_deletions, [Conditions, Survivors] == [71, 36]) :-
+    all_rules(Rules),
+    findall(R-I,
+            ( member(R, Rules),
+              rule_conditions(R, Cs),
+              nth1(I, Cs, _)
+            ),
+            All),
+    length(All, Conditions),
+    findall(R-I,
+            ( member(R-I, All),
+              select(R, Rules, user:condition_deleted(R, I), Mutant),
+              catch(failed_checks(Mutant, []), _, fail)
+            ),
+            Found),
+    length(Found, Survivors).
+
 test(rules_are_one_clause_each) :-
     forall(stansfield_rule(R, _),
            ( functor(Head, R, 2),
@@ -472,6 +491,29 @@ alter(preshape, grasp(P, C, A, T, O), grasp(P1, C, A, T, O)) :-
     next(P, P1, [wrap, grip, pinch]).
 alter(approach, grasp(P, C, A, T, O), grasp(P, C, A1, T, O)) :-
     next(A, A1, [top, front, right, back, left]).
+
+%   A rule with its I-th condition deleted.
+
+rule_conditions(Rule, Conditions) :-
+    functor(Head, Rule, 2),
+    clause(stansfield:Head, Body),
+    conjuncts(Body, Conditions).
+
+condition_deleted(Rule, I, AP, Grasp) :-
+    functor(Head, Rule, 2),
+    clause(stansfield:Head, Body),
+    conjuncts(Body, Conditions),
+    nth1(I, Conditions, _, Rest),
+    foldl([C, B0, (B0, C)]>>true, Rest, true, Mutant),
+    Head =.. [_, AP, Grasp],
+    call(stansfield:Mutant).
+
+conjuncts((A, B), Cs) :-
+    !,
+    conjuncts(A, As),
+    conjuncts(B, Bs),
+    append(As, Bs, Cs).
+conjuncts(A, [A]).
 
 next(X, Y, Cycle) :-
     nth0(I, Cycle, X),
