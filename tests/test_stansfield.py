@@ -210,3 +210,13 @@ def test_eos_prolog_top_level_has_grasp_set():
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert "grasps=2" in proc.stdout
+
+
+def test_run_stansfield_before_any_shape():
+    proc = eos("run", "--stansfield", "--json", "--max-cycles", "1")
+    assert proc.returncode == 0, proc.stderr
+    st = json.loads(proc.stdout)["stansfield"]
+    for side in ("sensed", "modelled"):
+        assert st[side]["grasps"] == [] and st[side]["aspect_polyhedron"] is None
+        assert "no sphere or cylinder" in st[side]["note"]
+    assert st["eos"]["preshape"] == "none"

@@ -380,7 +380,8 @@ eos_hand_span(Span) :-
 %   Stansfield's grasp sets for the last episode's object, as the EOS
 %   sensed it (`sensed`) and as modelled, every view sensed (`modelled`),
 %   with the EOS hand's span and the support of params.pl, beside the grasp
-%   the EOS reached (`eos`).
+%   the EOS reached (`eos`).  If the EOS estimated no sphere or cylinder
+%   (a run stopped early), both sides are empty and say so in `note`.
 
 eos_stansfield(Dict) :-
     eos_perception(EstShapes, Contacts),
@@ -393,6 +394,13 @@ eos_stansfield(Dict) :-
     Dict = _{ span: Span, support: Support,
               sensed: Sensed, modelled: Modelled, eos: Eos }.
 
+side(_Sensing, EstShapes, _Contacts, _Options, Dict) :-
+    \+ ( member(Shape, EstShapes),
+         solid(Shape)
+       ),
+    !,
+    Dict = _{ views: [], preshapes: [], grasps: [], aspect_polyhedron: null,
+              note: "the EOS estimated no sphere or cylinder: no aspect polyhedron" }.
 side(Sensing, EstShapes, Contacts, Options, Dict) :-
     aspects_from_eos(EstShapes, Contacts, [views(Sensing)|Options], AP),
     grasp_set(AP, Options, Grasps),
