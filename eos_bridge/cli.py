@@ -349,6 +349,9 @@ def _check_run(args) -> dict:
         from .overrides import validate_overrides
 
         validate_overrides(kwargs["params"])
+        from .stansfield import check_overrides
+
+        check_overrides(kwargs["params"])
     if "agents_dir" in kwargs:
         from .extensions import load_agents_dirs
 

@@ -29,6 +29,7 @@ __all__ = [
     "stansfield_section",
     "stansfield_command",
     "summary_lines",
+    "check_overrides",
     "SECTION_OBJECTS",
 ]
 
@@ -36,6 +37,34 @@ __all__ = [
 #: baseline (radius 30) and the composite objects of Figures 33 and 36.
 SECTION_OBJECTS = ("sphere-I", "sphere-II", "sphere-III", "sphere-IV", "sphere-V",
                    "cylinder-I", "cylinder-II", "cylinder-III", "cylinder-IV", "cylinder-V")
+
+
+#: The named settings of params.pl that Stansfield's rules read, and their values.
+_CHOICES = {"stansfield_support": ("table", "none"), "stansfield_views": ("sensed", "all"),
+            "stansfield_extent": ("component", "object")}
+_POSITIVE = ("stansfield_span", "stansfield_large_enough", "stansfield_sense_angle",
+             "stansfield_part_elongation")
+
+
+def check_overrides(params) -> None:
+    """Reject a bad value of one of Stansfield's constants before anything runs.
+
+    :func:`eos_bridge.overrides.validate_overrides` checks kinds (an atom takes any
+    word); this checks the values the rules accept.
+
+    Raises
+    ------
+    eos_bridge.scene.ArgumentError
+        (``argument`` ``"params"``) naming the constant and its values.
+    """
+    from .scene import ArgumentError
+
+    for name, value in (params or {}).items():
+        if name in _CHOICES and value not in _CHOICES[name]:
+            raise ArgumentError("params", f"{name} must be {' or '.join(_CHOICES[name])}, "
+                                          f"got {value}")
+        if name in _POSITIVE and not (isinstance(value, (int, float)) and value > 0):
+            raise ArgumentError("params", f"{name} must be a number > 0, got {value}")
 
 
 def _engine():

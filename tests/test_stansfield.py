@@ -220,3 +220,16 @@ def test_run_stansfield_before_any_shape():
         assert st[side]["grasps"] == [] and st[side]["aspect_polyhedron"] is None
         assert "no sphere or cylinder" in st[side]["note"]
     assert st["eos"]["preshape"] == "none"
+
+
+@pytest.mark.parametrize("param,message", [
+    ("stansfield_support=floor", "stansfield_support must be table or none, got floor"),
+    ("stansfield_views=some", "stansfield_views must be sensed or all"),
+    ("stansfield_extent=part", "stansfield_extent must be component or object"),
+    ("stansfield_span=-3", "stansfield_span must be a number > 0, got -3"),
+    ("stansfield_large_enough=0", "stansfield_large_enough must be a number > 0"),
+])
+def test_run_bad_stansfield_setting(param, message):
+    proc = eos("run", "--stansfield", "--param", param)
+    assert proc.returncode == 2 and proc.stdout == ""
+    assert proc.stderr == f"eos: error: --param {message}\n"
