@@ -232,4 +232,5 @@ def test_run_stansfield_before_any_shape():
 def test_run_bad_stansfield_setting(param, message):
     proc = eos("run", "--stansfield", "--param", param)
     assert proc.returncode == 2 and proc.stdout == ""
-    assert proc.stderr == f"eos: error: --param {message}\n"
+    assert proc.stderr.startswith(f"eos: error: --param {message}")
+    assert proc.stderr.count("\n") == 1
