@@ -25,6 +25,6 @@
    load_agents(AgentDir).
 :- use_module(jaw/jaw).
 :- use_module(stansfield/stansfield).
-:- use_module(stansfield/cases).
+:- use_module(stansfield/cases, []).
 :- use_module(stansfield/eos_aspects).
-:- use_module(stansfield/files).
+:- use_module(stansfield/files, []).
