@@ -18,6 +18,7 @@ their Python side:
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Iterable, Optional
 
@@ -63,8 +64,9 @@ def check_overrides(params) -> None:
         if name in _CHOICES and value not in _CHOICES[name]:
             raise ArgumentError("params", f"{name} must be {' or '.join(_CHOICES[name])}, "
                                           f"got {value}")
-        if name in _POSITIVE and not (isinstance(value, (int, float)) and value > 0):
-            raise ArgumentError("params", f"{name} must be a number > 0, got {value}")
+        if name in _POSITIVE and not (isinstance(value, (int, float)) and math.isfinite(value)
+                                      and value > 0):
+            raise ArgumentError("params", f"{name} must be a finite number > 0, got {value}")
 
 
 def _engine():
@@ -143,8 +145,8 @@ def file_grasp_set(path, support: Optional[str] = None, span: Optional[float] = 
             raise ValueError(f"--support must be table or none, got {support}")
         options.append(Compound("support", (support,)))
     if span is not None:
-        if not span > 0:
-            raise ValueError(f"--span must be a number > 0, got {span}")
+        if not (math.isfinite(span) and span > 0):
+            raise ValueError(f"--span must be a finite number > 0, got {span}")
         options.append(Compound("span", (float(span),)))
     (_, _, result) = _engine().once("stansfield_files", "file_grasp_set_result",
                                     str(path), options, Var())
@@ -193,7 +195,8 @@ def stansfield_command(args) -> int:
         try:
             span = float(args.span)
         except ValueError:
-            print(f"eos: error: --span must be a number > 0, got {args.span}", file=sys.stderr)
+            print(f"eos: error: --span must be a finite number > 0, got {args.span}",
+                  file=sys.stderr)
             return 2
     try:
         result = file_grasp_set(args.file, support=args.support, span=span)

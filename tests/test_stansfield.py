@@ -108,8 +108,10 @@ def test_cli_bad_file(tmp_path, content, suffix, message):
 
 @pytest.mark.parametrize("args,message", [
     (["--support", "floor"], "--support must be table or none"),
-    (["--span", "abc"], "--span must be a number"),
-    (["--span", "-1"], "--span must be a number > 0"),
+    (["--span", "abc"], "--span must be a finite number"),
+    (["--span", "-1"], "--span must be a finite number > 0"),
+    (["--span", "inf"], "--span must be a finite number > 0"),
+    (["--span", "nan"], "--span must be a finite number > 0"),
 ])
 def test_cli_bad_option(args, message):
     proc = eos("stansfield", str(FIG9), *args)
@@ -226,8 +228,8 @@ def test_run_stansfield_before_any_shape():
     ("stansfield_support=floor", "stansfield_support must be table or none, got floor"),
     ("stansfield_views=some", "stansfield_views must be sensed or all"),
     ("stansfield_extent=part", "stansfield_extent must be component or object"),
-    ("stansfield_span=-3", "stansfield_span must be a number > 0, got -3"),
-    ("stansfield_large_enough=0", "stansfield_large_enough must be a number > 0"),
+    ("stansfield_span=-3", "stansfield_span must be a finite number > 0, got -3"),
+    ("stansfield_large_enough=0", "stansfield_large_enough must be a finite number > 0"),
 ])
 def test_run_bad_stansfield_setting(param, message):
     proc = eos("run", "--stansfield", "--param", param)
