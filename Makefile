@@ -34,6 +34,7 @@ examples: setup
 	$(VENV)/bin/eos prolog examples/baseline.pl
 	$(VENV)/bin/eos prolog examples/weights_sweep.pl
 	$(VENV)/bin/eos prolog examples/new_agent/run.pl
+	$(VENV)/bin/eos prolog examples/stansfield_fig9.pl
 	$(PY) examples/custom_object.py --out $(EXAMPLES_OUT)/custom_object
 	$(PY) examples/notebook_style.py --out $(EXAMPLES_OUT)/notebook_style
 	$(PY) examples/jaw_face.py --out $(EXAMPLES_OUT)/jaw_face

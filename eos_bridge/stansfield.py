@@ -339,7 +339,7 @@ def stansfield_section(records, out=None) -> list:
     lines += [
         "",
         f"The basic difference. The EOS ends in tip prehension on {n_tip} of {len(sts)} "
-        "objects: fingertips 1 and 2 above against finger 3 below, the palm facing the "
+        "objects: fingertips 1 and 2 above against finger 3 below, the wrist facing the "
         "object's front. Stansfield's grip needs a rim contour or a planar surface (Figure 11), "
         f"so for a sphere her rules only wrap: as modelled, {sphere_wraps} of {len(spheres)} "
         f"sphere objects get only wraps, {sphere_grips} a grip, and {sphere_none} nothing (a "

@@ -21,7 +21,7 @@ the object the EOS grasped:
     class of Table 5 (orientation_agent:secondary_location/3): above, below,
     left (left_of) and right (right_of); in front, behind and other have no
     name among Stansfield's relations (144) and give none;
-  * views are in the hand's frame: front is -x (the side facing the palm),
+  * views are in the hand's frame: front is -x (the side facing the wrist),
     back +x, left +y, right -y, top +z; bottom (-z) only with the setting
     support(none) (Stansfield never has one: her objects stand on a table,
     109, 467);
@@ -414,7 +414,7 @@ side(Sensing, EstShapes, Contacts, Options, Dict) :-
               aspect_polyhedron: APString }.
 
 %   The EOS's own grasp in the same words: its outcome, the approach (the
-%   palm faces the object's front, -x) and its opposition, fingers 1 and 2
+%   wrist faces the object's front, -x) and its opposition, fingers 1 and 2
 %   against finger 3 by where the fingertips are beside the body's centre.
 
 eos_grasp(EstShapes, _{ outcome: Outcome, preshape: Preshape, approach: front,
