@@ -171,9 +171,9 @@ constant(joint_back_step, 1.0,
          "assumed: degrees per decrease of joint 2 when link 3 touches without the fingertip (Listing 3); smaller than joint_step so that the finger settles").
 constant(joint_limit, 110.0,
          "assumed: largest actuation of joints 2 and 3 from straight, degrees").
-constant(wrist_step, 0.85,
+constant(wrist_step, 0.80,
          "assumed: wrist move per execution in the info stage (Table 3); calibrated on the baseline").
-constant(grasp_wrist_step, 2.6,
+constant(grasp_wrist_step, 2.5,
          "assumed: wrist move per execution in the grasp stage (Table 4); calibrated on the baseline").
 constant(much_more, 20.0,
          "assumed: 'much more actuated' of Table 3, a difference of summed joint actuation in degrees").
@@ -185,6 +185,8 @@ constant(max_overlap, 10.0,
          "assumed: MaxDOverlap of Listing 19, how deep a fingertip contact may reach").
 constant(centre_offset, 120,
          "assumed: [Xc, Yc, Zc] of Listing 11 is the wrist centre moved to the open fingertips, 120 units ahead (links 20 + 50 + 50)").
+constant(orientation_centre, object,
+         "Listing 11, seed lines 1433-1444: the hand is centred on the true object, member([sphere,[Xo,Yo,Zo,Radius]],Objects), and the transition applied to the Objects in the environment (the simulation computes it, the agent may not read env); 'estimate' centres on the estimated shape instead (Section 2.3.1, seed lines 985-987), a named setting for the ablation").
 constant(wrist_push, 13,
          "Listing 11, seed line 1451: eval(Wx + Radius - 13, NewWx)").
 

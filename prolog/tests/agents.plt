@@ -80,6 +80,28 @@ test(links2_and_3_done, [setup(hand_ib), A == [30, 20]]) :-
     finger2:body,
     actuation(2, A).
 
+% Listing 1: a finger with nothing to do is not triggered.
+
+test(links2_and_3_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, info),
+    set_actuation(2, 30, 20),
+    pt([60, 15, 20], C2),
+    pt([100, 15, 10], C3),
+    touch(2, [], C2, C3),
+    finger2:pre.
+
+test(joint3_at_its_limit_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, info),
+    param(joint_limit, Limit),
+    set_actuation(3, 20, Limit),
+    pt([60, 0, -20], C),
+    touch(3, [], C, []),
+    finger3:pre.
+
+test(open_finger_triggered, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    finger1:pre.
+
 test(body_decreases_own_sub_rating, [setup(hand_ib)]) :-
     bb_put(stage, info),
     bb_put(finger1:opportunistic, 0.85),
@@ -108,6 +130,14 @@ test(grasp_fingertip_done, [setup(hand_ib), A == [10, 10]]) :-
     bb_put(tip1, 1),
     finger1:body,
     actuation(1, A).
+
+test(grasp_fingertip_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, grasp),
+    set_actuation(1, 10, 10),
+    pt([150, -15, 30], C),
+    touch(1, [], [], C),
+    bb_put(tip1, 1),
+    finger1:pre.
 
 test(grasp_link3_side_back_off_joint2, [setup(hand_ib), A == [9.0, 10]]) :-
     bb_put(stage, grasp),
@@ -184,6 +214,21 @@ test(verify_listing6, [setup(hand_ib), Foreign == [[100, 0, 80]]]) :-
     bb_get(finger3:opportunistic, 0.0),
     bb_get(shape_verify, true).
 
+%   Equation (16): each wrap contact the shape claims is a contact with it,
+%   n + 1, adding c_d x c_i (0.25 x 0.80); the five points on the sphere
+%   raise 0.8 to 1.8, the point off it adds nothing.
+
+test(verify_counts_contacts_equation16, [setup(hand_ib)]) :-
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 0.8, []]]),
+    pt([100, 0, 30], On),
+    pt([100, 0, 80], Off),
+    touch(1, [], On, On),
+    touch(2, [], On, On),
+    touch(3, [], On, Off),
+    ep3:body,
+    bb_get(est_shape, [[sphere, [100, 0, 0, 30], C, []]]),
+    close_to(C, 0.8 + 5 * 0.25 * 0.80).
+
 test(find_foreign_no_shapes, F == [[1, 2, 3]]) :-       % case (i)
     find_foreign([[1, 2, 3]], [], F).
 
@@ -241,9 +286,14 @@ test(body_listing10, [setup(hand_ib)]) :-
     bb_get(est_shape, [[sphere|_]]),
     bb_get(ep1_set:opportunistic, 1.0),
     bb_get(post_shape:opportunistic, 0.0),
-    post_shape:body,                                    % nothing new to read
+    \+ post_shape:pre,                                  % nothing new to read
+    post_shape:body,
     bb_get(est_shape, [[sphere, _, C, _]]),
     close_to(C, 0.2).
+
+test(no_ep1_data_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, info),
+    post_shape:pre.
 
 :- end_tests(post_shape).
 
@@ -262,8 +312,24 @@ test(table5, Classes == [above, below, in_front, behind, right, left, other]) :-
 test(simple_sphere_front_grasp, G == grasp(front, 0, x)) :-
     grasp_choice([sphere, [0, 0, 0, 30], 1, []], [], G).
 
-test(standing_cylinder_turned_to_y, G == grasp(front_side, 90, x)) :-
+%   Figure 38: a standing cylinder turns -90 degrees about x, so that what
+%   lies on its left (+y) comes under it, where finger 3 meets it; a known
+%   feature on the left is turned up instead (seed lines 3224-3225).
+
+test(standing_cylinder_turned_to_y, G == grasp(front_side, -90, x)) :-
     grasp_choice([cylinder, [0, 0, 0, 30, z], 1, []], [], G).
+
+test(turn_brings_the_left_under, P == [0.0, 0.0, -1.0]) :-
+    grasp_choice([cylinder, [0, 0, 0, 30, z], 1, []], [], grasp(_, Angle, Axis)),
+    rotate([0, 1, 0], [0, 0, 0], Angle, Axis, P).
+
+test(known_left_feature_turned_up, P == [0.0, 0.0, 1.0]) :-
+    grasp_choice([cylinder, [0, 0, 0, 30, z], 1, []], [left], grasp(_, Angle, Axis)),
+    rotate([0, 1, 0], [0, 0, 0], Angle, Axis, P).
+
+test(lying_cylinder_known_left_goes_behind, P == [1.0, 0.0, 0.0]) :-
+    grasp_choice([cylinder, [0, 0, 0, 30, x], 1, []], [left], grasp(_, Angle, Axis)),
+    rotate([0, 1, 0], [0, 0, 0], Angle, Axis, P).
 
 test(table6_behind, G == grasp(front_side, 180, z)) :-
     grasp_choice([sphere, [0, 0, 0, 30], 1, []], [behind], G).
@@ -277,7 +343,10 @@ test(quarter_turns) :-
     rotate_axis(z, 90, x, A), A == y,
     rotate_axis(x, 90, z, B), B == y.
 
-test(centres_on_the_hand_listing11, [setup(hand_ib)]) :-
+test(centres_on_the_estimate_named_setting,
+     [ setup((hand_ib, set_overrides([orientation_centre-estimate]))),
+       cleanup(set_overrides([]))
+     ]) :-
     bb_put(stage, info),
     bb_put(wrist_coord, [0, 0, 0]),
     bb_put(est_shape, [[sphere, [150, 5, -40, 30], 0.8, [[120, 5, -40]]]]),
@@ -292,11 +361,49 @@ test(centres_on_the_hand_listing11, [setup(hand_ib)]) :-
     bb_get(shape_matching, true),
     bb_get(env_mod_pending, true).
 
+%   Listing 11 (the default): the transition is computed from the true
+%   sphere, [160, 8, -35] r 32, by the simulation; the agent only asks.  The
+%   estimated shape moves by the same transition.
+
+test(centres_on_the_object_listing11, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    bb_put(cycle, 7),
+    eos:bb_put(env, [[sphere, [160, 8, -35, 32]]]),
+    eos:bb_put(env_history, [0-[]]),
+    bb_put(est_shape, [[sphere, [150, 5, -40, 30], 0.8, [[120, 5, -40]]]]),
+    orientation:body,
+    bb_get(env_mod, [centre_on(sphere, [150, 5, -40]), [0, 0, 0], 0, x]),
+    param(wrist_push, Push),
+    bb_get(wrist_target, [Wx, 0, 0]),
+    close_to(Wx, 30 - Push),
+    sim:apply_env_mod,
+    bb_get(env_mod, [[Dx, Dy, Dz], [160, 8, -35], 0, x]),
+    close_to(Dx, 120 + 32 - 160), close_to(Dy, -8), close_to(Dz, 35),
+    eos:bb_get(env, [[sphere, [Xs, Ys, Zs, 32]]]),
+    close_to(Xs, 152), close_to(Ys, 0), close_to(Zs, 0),
+    bb_get(est_shape, [[sphere, [X, Y, Z, 30], _, [[Px, Py, Pz]]]]),
+    close_to(X, 142), close_to(Y, -3), close_to(Z, -5),
+    close_to(Px, 112), close_to(Py, -3), close_to(Pz, -5),
+    bb_get(env_mod_pending, false).
+
+%   A standing cylinder is centred on the middle of its axis.
+
+test(centres_on_the_cylinders_middle, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    bb_put(cycle, 3),
+    eos:bb_put(env, [[sphere, [400, 0, 0, 10]], [cyl, [150, 5, 0, 30, -40, 40]]]),
+    eos:bb_put(env_history, [0-[]]),
+    bb_put(est_shape, [[cylinder, [149, 6, -20, 29, z], 0.9, [[120, 6, -20]]]]),
+    orientation:body,
+    sim:apply_env_mod,
+    bb_get(env_mod, [[Dx, Dy, Dz], [150, 5, 0], -90, x]),
+    close_to(Dx, 120 + 30 - 150), close_to(Dy, -5), close_to(Dz, 0).
+
 :- end_tests(orientation).
 
 :- begin_tests(wrist, [cleanup(ib_reset)]).
 
-test(backward_on_wrist_contact, [setup(hand_ib), T == [-0.85, 0, 0]]) :-
+test(backward_on_wrist_contact, [setup(hand_ib), T == [-0.8, 0, 0]]) :-
     bb_put(stage, info),
     bb_put(wrist_contact, [true, [[sphere, 0]]]),
     wrist:body,
@@ -327,7 +434,79 @@ test(grasp_backward_when_plane_beyond_centre, [setup(hand_ib), D == backward]) :
     wrist:body,
     bb_get(wrist:direction, D).
 
+%   Table 4 with Table 5's "behind" (x > Xo): the plane in front of the
+%   centre moves the wrist forward.
+
+test(grasp_forward_when_plane_in_front_of_centre, [setup(hand_ib), D == forward]) :-
+    bb_put(stage, grasp),
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 1, []]]),
+    bb_put(f1_coord, [80, -15, 20]),
+    bb_put(f2_coord, [80, 15, 20]),
+    bb_put(f3_coord, [80, 0, -20]),
+    wrist:body,
+    bb_get(wrist:direction, D).
+
+%   No row of Table 4 holds when the hand is centred: the wrist is not
+%   triggered (Listing 1), where before it won every cycle doing nothing.
+
+test(grasp_centred_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, grasp),
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 1, []]]),
+    bb_put(f1_coord, [100, -15, 20]),
+    bb_put(f2_coord, [100, 15, 20]),
+    bb_put(f3_coord, [100, 0, -20]),
+    wrist:pre.
+
 :- end_tests(wrist).
+
+:- begin_tests(triggering, [cleanup(ib_reset)]).
+
+%   ep1_set has nothing to slide on without a link-3 contact.
+
+test(ep1_set_no_contact_not_triggered, [setup(hand_ib), fail]) :-
+    bb_put(stage, info),
+    ep1_set:pre.
+
+%   tip, once it has written what its tasks give, has nothing to do until
+%   a fingertip moves.
+
+test(tip_after_acting_not_triggered, [setup(hand_ib)]) :-
+    bb_put(stage, grasp),
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 1, []]]),
+    bb_put(f1_coord, [100, -15, 20]),
+    bb_put(f2_coord, [100, 15, 20]),
+    bb_put(f3_coord, [100, 0, -20]),
+    tip:pre,
+    tip:body,
+    \+ tip:pre,
+    bb_put(f3_coord, [100, 0, -30]),
+    tip:pre.
+
+%   ep3 does not keep the fingers going when they are going already.
+
+test(ep3_keep_going_once, [setup(hand_ib)]) :-
+    bb_put(stage, info),
+    bb_put(shape_matching, true),
+    ep3:pre,
+    ep3:body,
+    \+ ep3:pre.
+
+%   Listing 8 within Equation (II-3)'s bounds: a grasp-triangle angle near
+%   180 degrees rates 0, not 1 - 120/60 = -1.
+
+test(triangle_rates_stay_in_0_1, [setup(hand_ib)]) :-
+    bb_put(stage, grasp),
+    bb_put(est_shape, [[sphere, [100, 0, 0, 30], 1, []]]),
+    bb_put(f1_coord, [100, -15, 20]),
+    bb_put(f2_coord, [100, 15, 20]),
+    bb_put(f3_coord, [100, 0, 19]),
+    tip:body,
+    bb_get(finger3:opportunistic, R3),
+    R3 == 0.0,
+    forall(member(F, [finger1, finger2]),
+           ( bb_get(F:opportunistic, R), R >= 0, R =< 1 )).
+
+:- end_tests(triggering).
 
 :- begin_tests(plan, [cleanup(ib_reset)]).
 
