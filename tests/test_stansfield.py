@@ -194,7 +194,8 @@ def test_section_without_complex_runs():
 
 def test_reproduce_complex_carries_the_comparison(tmp_path):
     out = tmp_path / "rep"
-    proc = eos("reproduce", "--only", "complex", "--out", str(out), "--jobs", "2")
+    proc = eos("reproduce", "--only", "complex", "--seeds", "1", "--ablations", "none",
+               "--out", str(out), "--jobs", "2")
     assert proc.returncode == 0, proc.stderr
     records = json.loads((out / "results.json").read_text())
     assert len(records) == 10
