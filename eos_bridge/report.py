@@ -795,6 +795,13 @@ def section_quality(ctx: Context) -> list:
     return quality_section(ctx.records, ctx.out)
 
 
+def section_stansfield(ctx: Context) -> list:
+    """Issue 15's section: Stansfield's rules beside the EOS (:mod:`eos_bridge.stansfield`)."""
+    from .stansfield import stansfield_section
+
+    return stansfield_section(ctx.records, ctx.out)
+
+
 def section_details(ctx: Context) -> list:
     lines = ["## The findings in detail", ""]
     for f in ctx.found:
@@ -850,7 +857,8 @@ def section_timing(ctx: Context) -> list:
 #: function here (or pass ``sections=`` to :func:`write_report`) to add a section.
 SECTIONS = [section_header, section_construction, section_ablations, section_behaviour,
             section_table8, section_complex, section_table9, section_positions,
-            section_table12, section_jaw, section_quality, section_details, section_timing]
+            section_table12, section_jaw, section_quality, section_stansfield, section_details,
+            section_timing]
 
 #: The experiments in the order of Chapter 5.
 EXPERIMENT_ORDER = ("behaviour", "table8", "complex", "table9", "positions", "table12", "jaw")

@@ -366,6 +366,10 @@ def execute(task: dict) -> dict:
 
             run = run_episode(**task["kwargs"], trace=bool(task.get("trace")))
         reply.update(status="done", result=run.to_json(), error=None)
+        if task.get("sweep") == "complex":  # the reproduction's Stansfield section (issue 15)
+            from .stansfield import episode_stansfield
+
+            reply["result"]["stansfield"] = episode_stansfield()
         if task.get("trace"):
             reply["trace"] = run.trace
     except Exception as error:  # noqa: BLE001 - a run that raises is an error row
