@@ -11,8 +11,9 @@ growing ``pshape`` of Listing 21) and composite case sphere-IV (several objects,
 orientation agent moving them).
 
 Issue 8's readings (a fidelity change) moved every episode and added ``changes`` to the
-trace, so the hashes were taken again, from main's code at 1455424 alone (without the speed
-work), and the lean path reproduces them bit for bit.
+trace, and issue 15's constants joined the result's ``config``, so the hashes were taken
+again, from main's code (1455424) with issue 15 merged but without the speed work; the lean
+path reproduces them bit for bit.
 """
 
 import hashlib
@@ -23,13 +24,13 @@ import pytest
 from eos_bridge import run_episode
 
 PINNED = {
-    "baseline": ({}, "55d46581c332e7241914fc7c24872b099292a4d83bd6d835c9c8a38ae555c130"),
+    "baseline": ({}, "25ef66c2ffac9a27e7fb5c3ed93f92fb3957a839cbbcb1814b5cbe2132960c6e"),
     "cylinder": ({"shape": "cylinder"},
-                 "f4f71a56c65b3a09c775c302078b69f8baa64187517008a47cdb477e92b84a50"),
+                 "1f524dd934109fa9a34668a1eb3ef3d1d329ace938660f9ffd937653236d12da"),
     "weights_1_0": ({"weights": (1, 0), "max_cycles": 400},
-                    "6399b6899c8f6ecbd94000d392a5e6af095015b5249733496942c8590b4a56ac"),
+                    "e928f3cd0b03299555a95128875c9758de6b2046b04f29047432f6a1e2412c39"),
     "sphere_IV": ({"case": "sphere-IV"},
-                  "5f00f9e008164ffdb7fc243f709acf00a27ad78839779eda94b9a779acced0a5"),
+                  "0facfd319d43be89fb75bdea25323617e1003615452dfb2b1aa2b34db59b376e"),
 }
 
 

@@ -21,9 +21,9 @@
          pushes the grasp plane ahead of the object's estimated centre, and
          the wrist (Table 4: backward when the plane is in front of the
          centre) and the fingers must undo it before all three tips hold.
-    Measured at seed 0: 450 + 229 = 679 cycles without palm, 450 + 259 = 709
-    with it (palm 3, wrist 94 -> 97); seeds 1-4 likewise (+1 to +63 grasp
-    cycles).
+    Measured at seed 0: 475 + 188 = 663 cycles without palm, 475 + 206 = 681
+    with it (palm 3, wrist 102 -> 104; measured after issue 8's readings; before
+    them seeds 0-4 gave +1 to +63 grasp cycles).
 
     What it prints:
 
@@ -32,7 +32,7 @@
         ...
         palm                -          3
         ...
-        cycles: info 450 -> 450, grasp 229 -> 259, total 679 -> 709
+        cycles: info 475 -> 475, grasp 188 -> 206, total 663 -> 681
         prediction holds: info unchanged, palm 3 times in the grasp stage, grasp stage longer
 
     Its own check: if any of 1-3 fails it says which and exits 1.
