@@ -88,6 +88,41 @@ def test_epsilon_positive_exactly_when_lp_resists_every_unit_wrench(dirs, mu, ed
     assert (eps > 0) == q.lp_closure(w)
 
 
+def _lp_closure_12(w):
+    """The definition: each of the 12 unit wrenches +-e_k is a non-negative combination."""
+    from scipy.optimize import linprog
+
+    for k in range(6):
+        for sign in (1.0, -1.0):
+            target = np.zeros(6)
+            target[k] = sign
+            res = linprog(np.ones(len(w)), A_eq=w.T, b_eq=target, bounds=(0, None),
+                          method="highs")
+            if res.status != 0:
+                return False
+    return True
+
+
+def test_one_lp_closure_agrees_with_the_twelve_unit_wrench_lps():
+    rng = np.random.default_rng(7)
+    cyl = ["cyl", [0.0, 0.0, 0.0, R, -40.0, 40.0], "z"]
+    verdicts = []
+    for k in range(120):
+        if k % 2:
+            obj, v = SPHERE, rng.normal(size=(3, 3))
+            pts = R * v / np.linalg.norm(v, axis=1)[:, None]
+        else:
+            obj, a = cyl, rng.uniform(0, 2 * np.pi, 3)
+            pts = np.column_stack([R * np.cos(a), R * np.sin(a), rng.uniform(-30, 30, 3)])
+        mu = float(rng.choice([0.0, 0.2, 0.5, 1.0]))
+        centre, rho = q.object_frame(obj)
+        w = q.edge_wrenches(pts, q.contact_normals(pts, obj), centre, rho, mu, 8)
+        fast = q.lp_closure(w)
+        assert fast == _lp_closure_12(w)
+        verdicts.append(fast)
+    assert 20 < sum(verdicts) < 100  # both verdicts were tried
+
+
 def test_li_angle_agrees_with_epsilon_away_from_the_boundary():
     rng = np.random.default_rng(12)
     checked = 0
