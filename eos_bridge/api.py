@@ -377,7 +377,8 @@ def _learned_table(learned, weights) -> Optional[str]:
 def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, case=None,
                 finger=None, position="1", weights=(0.30, 0.70), seed=0, max_cycles=2000,
                 *, allow_other_contacts=False, params=None, trace=False,
-                trace_file=None, learned=None, context=False, agents_dir=None) -> Episode:
+                trace_file=None, learned=None, context=False, agents_dir=None,
+                closure=None) -> Episode:
     """Run one EOS episode in the embedded Prolog.
 
     Parameters
@@ -443,6 +444,14 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
         :mod:`eos_bridge.extensions`); their agents join this run's list, after
         the thesis's, and appear in ``executions`` and
         ``config["extra_agents"]``.
+    closure : {"thesis", "epsilon:E", "physics"}, optional
+        Beyond the thesis (issue 12, :mod:`eos_bridge.acceptance`): what the
+        grasp stage asks besides the thesis's active-closure test before the
+        goal is reached.  ``"thesis"`` (the default) nothing; ``"epsilon:E"``
+        (0 < E <= 1) the Ferrari-Canny epsilon of the contacts on the estimated
+        shape >= E; ``"physics"`` the MuJoCo check holding the true object.  It
+        sets the constants ``closure_acceptance`` and ``closure_epsilon``
+        (in ``config`` and ``config["overrides"]``).
 
     A run on a terminal that takes over 5 s shows a progress line on standard error.
 
@@ -463,7 +472,9 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     from .extensions import agents_dirs, load_agents_dirs
     from .overrides import validate_overrides
 
-    run_params["overrides"] = validate_overrides(params)
+    from .acceptance import merge
+
+    run_params["overrides"] = validate_overrides(merge(params, closure))
     table = _learned_table(learned, run_params["weights"])
     if table is not None:
         run_params["learned"] = table

@@ -75,6 +75,11 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
                      help="change a constant of prolog/params.pl for this run (VALUE as JSON, "
                           "or a word); repeatable, e.g. --param ep1_noise=0")
+    run.add_argument("--closure", metavar="thesis|epsilon:E|physics",
+                     help="beyond the thesis: what the grasp stage asks besides the thesis's "
+                          "active-closure test (default thesis; epsilon:E, 0 < E <= 1: the "
+                          "Ferrari-Canny epsilon on the estimate >= E; physics: the MuJoCo "
+                          "check holds the true object)")
     run.add_argument("--agents-dir", metavar="DIR", action="append", default=[],
                      help="load the agent files of DIR and add their agents to this run "
                           "(examples/new_agent); repeatable")
@@ -109,7 +114,9 @@ def _parser() -> argparse.ArgumentParser:
                            help="where to write results.json, findings.json, report.md "
                                 "(default out/reproduce)")
     reproduce.add_argument("--only", metavar="NAME,...", help="only these experiments: "
-                           "behaviour, table8, complex, table9, positions, table12, jaw")
+                           "behaviour, table8, complex, table9, positions, table12, jaw; "
+                           "and, beyond the default, closure (Table 8's radii under every "
+                           "--closure acceptance)")
     reproduce.add_argument("--jobs", metavar="N", help="worker processes (default: the cores)")
     reproduce.add_argument("--seeds", metavar="N", help="run every experiment at seeds 0..N-1 "
                            "and judge each finding over them (default 10)")
@@ -291,8 +298,22 @@ def _run_arguments(args) -> dict:
         "learned": args.learned,
         "context": True if args.context else None,
         "agents_dir": args.agents_dir or None,
+        "closure": _closure(args.closure, args.param),
     }
     return {k: v for k, v in kwargs.items() if v is not None}
+
+
+def _closure(text: str | None, items: list):
+    """``--closure`` checked (with ``--param``'s acceptance), or a ``_BadOption``."""
+    from .acceptance import merge
+
+    if text is None:
+        return None
+    try:
+        merge(_params(items), text)
+    except ArgumentError as error:
+        raise _BadOption("--closure", error.reason) from None
+    return text
 
 
 def _finger(text: str | None):
@@ -353,7 +374,7 @@ def _check_run(args) -> dict:
     kwargs = _run_arguments(args)
     scene, run_params = validate_run(**{k: v for k, v in kwargs.items()
                                         if k not in ("params", "learned", "context",
-                                                     "agents_dir")})
+                                                     "agents_dir", "closure")})
     from .api import _learned_table
 
     _learned_table(kwargs.get("learned"), run_params["weights"])
@@ -366,6 +387,9 @@ def _check_run(args) -> dict:
         from .overrides import validate_overrides
 
         validate_overrides(kwargs["params"])
+        from .acceptance import merge
+
+        merge(kwargs["params"], None)  # a named acceptance (issue 12)
         from .stansfield import check_overrides
 
         check_overrides(kwargs["params"])

@@ -23,6 +23,10 @@ center         each coordinate within +-10000          the hand's workspace arou
                                                        origin, where the wrist starts
 weights        each in [0, 1], summing to 1            Equation (2)
 finger         1, 2 or 3                               the three fingers
+closure        thesis, physics or epsilon:E with       epsilon (the Ferrari-Canny
+               0 < E <= 1                              measure, sum of normal forces
+                                                       <= 1) never exceeds 1; E = 0
+                                                       would accept what no closure is
 =============  ======================================  ==============================
 
 Nothing here imports numpy or starts Prolog; :class:`ArgumentError` lives here so
@@ -37,7 +41,7 @@ import numbers
 __all__ = [
     "ArgumentError", "clip", "check_int", "check_real",
     "SEED_MAX", "MAX_CYCLES_MAX", "RADIUS_MIN", "RADIUS_MAX",
-    "LENGTH_MIN", "LENGTH_MAX", "CENTER_MAX", "INT64_MIN", "INT64_MAX",
+    "LENGTH_MIN", "LENGTH_MAX", "CENTER_MAX", "INT64_MIN", "INT64_MAX", "EPSILON_MAX",
 ]
 
 #: The largest seed (numpy's customary ``2**32 - 1``).
@@ -50,6 +54,9 @@ RADIUS_MIN, RADIUS_MAX = 0.01, 1000.0
 LENGTH_MIN, LENGTH_MAX = 0.01, 10000.0
 #: The largest absolute value of a centre coordinate.
 CENTER_MAX = 10000.0
+#: The largest epsilon goal of ``closure="epsilon:E"`` (0 < E <= EPSILON_MAX): the
+#: Ferrari-Canny epsilon of unit-normal pyramids is below 1.
+EPSILON_MAX = 1.0
 #: What a Prolog integer can be on its way through the bridge (C ``int64_t``).
 INT64_MIN, INT64_MAX = -2**63, 2**63 - 1
 

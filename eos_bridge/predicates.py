@@ -29,6 +29,10 @@ Prolog                                                 Python (``eos_bridge.sim`
 -Reading)``
 ``next_contact(+Point, +Env, +Direction, +Step,        :func:`~eos_bridge.sim.next_contact`
 -Point)``                                              (fails off the object)
+``grasp_epsilon(+Contacts, +Centre, +Radius, +Mu,      :func:`eos_bridge.acceptance.grasp_epsilon`
++Axis, -Epsilon)``                                     (beyond the thesis, issue 12)
+``grasp_holds(+Contacts, +Env, +Mu, -Held)``           :func:`eos_bridge.acceptance.grasp_holds`
+                                                       (``true``/``false``; MuJoCo)
 =====================================================  ==================================
 
 Points and angles are flat lists of numbers; objects are the thesis's terms,
@@ -87,6 +91,18 @@ def _ep1_reading(point, env, seed, roll, noise):
     return sim.ep1_reading(point, env, seed, rolls=roll, noise=noise)
 
 
+def _grasp_epsilon(contacts, centre, radius, mu, axis):
+    from .acceptance import grasp_epsilon
+
+    return grasp_epsilon(contacts, centre, radius, mu, axis)
+
+
+def _grasp_holds(contacts, env, mu):
+    from .acceptance import grasp_holds
+
+    return "true" if grasp_holds(contacts, env, mu) else "false"
+
+
 #: (name, function, input kinds, output names, semidet)
 PREDICATES = (
     ("fingertip", _fingertip, ("int", "floats", "floats"), ("Joints",), False),
@@ -101,6 +117,9 @@ PREDICATES = (
     ("wrist_touching", sim.wrist_touching, ("floats", "float", "data"), ("Contacts",), False),
     ("ep1_reading", _ep1_reading, ("floats", "data", "int", "float", "float"), ("Reading",), False),
     ("next_contact", sim.next_contact, ("floats", "data", "floats", "float"), ("Point",), True),
+    # beyond the thesis (issue 12): the stricter acceptances of prolog/acceptance.pl, trial.pl
+    ("grasp_epsilon", _grasp_epsilon, ("term", "floats", "float", "float", "term"), ("Epsilon",), False),
+    ("grasp_holds", _grasp_holds, ("term", "term", "float"), ("Held",), False),
 )
 
 _DONE: list[bool] = []

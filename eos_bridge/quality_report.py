@@ -22,7 +22,7 @@ __all__ = ["grasped", "verify_records", "quality_section"]
 def grasped(records: list) -> list:
     """The records of runs that ended in a tip grasp with a quality block."""
     return [r for r in records
-            if r.get("experiment") != "jaw"
+            if r.get("experiment") not in ("jaw", "closure")  # closure: its own section
             and r.get("result", {}).get("outcome") == "tip_grasp"
             and (r["result"].get("final") or {}).get("quality")]
 

@@ -795,6 +795,14 @@ def section_quality(ctx: Context) -> list:
     return quality_section(ctx.records, ctx.out)
 
 
+def section_closure(ctx: Context) -> list:
+    """Issue 12's stricter acceptances (:func:`eos_bridge.closure_report.closure_section`);
+    nothing unless the closure experiment ran (``eos reproduce --only closure``)."""
+    from .closure_report import closure_records, closure_section
+
+    return closure_section(ctx.records, ctx.out) if closure_records(ctx.records) else []
+
+
 def section_stansfield(ctx: Context) -> list:
     """Issue 15's section: Stansfield's rules beside the EOS (:mod:`eos_bridge.stansfield`)."""
     from .stansfield import stansfield_section
@@ -857,7 +865,8 @@ def section_timing(ctx: Context) -> list:
 #: function here (or pass ``sections=`` to :func:`write_report`) to add a section.
 SECTIONS = [section_header, section_construction, section_ablations, section_behaviour,
             section_table8, section_complex, section_table9, section_positions,
-            section_table12, section_jaw, section_quality, section_stansfield, section_details,
+            section_table12, section_jaw, section_quality, section_closure, section_stansfield,
+            section_details,
             section_timing]
 
 #: The experiments in the order of Chapter 5.

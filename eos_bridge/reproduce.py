@@ -54,6 +54,10 @@ __all__ = ["EXPERIMENTS", "ABLATIONS", "MAX_CYCLES", "plan", "record_key", "find
 #: The experiments, in the order of Chapter 5 (each a shipped spec of that name).
 EXPERIMENTS = ("behaviour", "table8", "complex", "table9", "positions", "table12", "jaw")
 
+#: Experiments beyond the default reproduction, run only when ``--only`` names them:
+#: ``closure`` (issue 12), Table 8's radii under every ``--closure`` acceptance.
+OPTIONAL_EXPERIMENTS = ("closure",)
+
 #: The default number of seeds (0 ... N-1) of every seeded run.
 DEFAULT_SEEDS = 10
 
@@ -90,8 +94,9 @@ def experiment_spec(name: str, seeds: Optional[list] = None, params: Optional[di
     """The shipped spec of one experiment, at ``seeds`` and with ``params`` added."""
     from .sweep import load_spec
 
-    if name not in EXPERIMENTS:
-        raise ValueError(f"unknown experiment {name!r}; expected one of {', '.join(EXPERIMENTS)}")
+    if name not in EXPERIMENTS + OPTIONAL_EXPERIMENTS:
+        raise ValueError(f"unknown experiment {name!r}; expected one of "
+                         f"{', '.join(EXPERIMENTS + OPTIONAL_EXPERIMENTS)}")
     spec = load_spec(name)
     if seeds is not None and spec.kind != "jaw":
         spec.seeds = list(seeds)
@@ -244,7 +249,8 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
     start = time.perf_counter()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    names = [n for n in EXPERIMENTS if only is None or n in set(only)]
+    names = [n for n in EXPERIMENTS + OPTIONAL_EXPERIMENTS
+             if (n in EXPERIMENTS if only is None else n in set(only))]
     seed_list = list(range(seeds))
     main = [(name, spec_tasks(experiment_spec(name, seed_list))) for name in names]
     chosen = [a for a in ABLATIONS if ablations is None or a["name"] in set(ablations)]
@@ -252,9 +258,10 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
     for ab in chosen:
         available = _constant_exists(ab["requires"])
         ab_seeds = seed_list[:ab["seeds"]]
-        tasks = [(name, spec_tasks(experiment_spec(name, ab_seeds, ab["params"],
+        tasks = ([(name, spec_tasks(experiment_spec(name, ab_seeds, ab["params"],
                                                    suffix="+" + ab["name"])))
-                 for name in names if name not in ("jaw", "behaviour")] if available else []
+                 for name in names if name not in ("jaw", "behaviour") + OPTIONAL_EXPERIMENTS]
+                if available else [])
         ablation_runs.append((ab, available, ab_seeds, tasks))
     all_tasks = [t for _, tasks in main for t in tasks]
     all_tasks += [t for _, ok, _, runs in ablation_runs if ok for _, tasks in runs for t in tasks]
@@ -265,6 +272,10 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
         from .quality_report import verify_records
 
         verify_records(records, jobs or os.cpu_count() or 1)  # issue 12: the physics check
+        if "closure" in names:  # issue 12: the stricter acceptances' grasps, verdicts only
+            from .closure_report import verify_closure_records
+
+            verify_closure_records(records, jobs or os.cpu_count() or 1)
         trace = None
         if "behaviour" in names:
             first = next(t for t in main[names.index("behaviour")][1] if t["seed"] == 0)
@@ -321,10 +332,10 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
     names = None
     if only is not None:
         names = [n.strip() for n in only.split(",") if n.strip()]
-        unknown = [n for n in names if n not in EXPERIMENTS]
+        unknown = [n for n in names if n not in EXPERIMENTS + OPTIONAL_EXPERIMENTS]
         if not names or unknown:
-            return _error(f"--only must be a comma-separated list of {', '.join(EXPERIMENTS)}, "
-                          f"got {only[:80]}")
+            return _error(f"--only must be a comma-separated list of "
+                          f"{', '.join(EXPERIMENTS + OPTIONAL_EXPERIMENTS)}, got {only[:80]}")
         names = list(dict.fromkeys(names))
     n_jobs = None
     if jobs is not None:

@@ -55,6 +55,7 @@ EPISODE_OPTIONS = {
     "shape": "str", "radius": "number", "axis": "str", "length": "number",
     "center": "numbers3", "case": "str", "finger": "int", "position": "position",
     "weights": "numbers2", "max_cycles": "int", "allow_other_contacts": "bool",
+    "closure": "str",
 }
 
 #: The options of a jaw spec.
@@ -296,6 +297,14 @@ def _normal_params(kind: str, point: dict, seed: int) -> tuple:
         return params, kwargs, None
     from .api import validate_run
 
+    if "closure" in point:  # issue 12: the acceptance is a setting of params.pl
+        from .acceptance import merge
+
+        try:
+            overrides = dict(sorted((merge(overrides, point["closure"]) or {}).items()))
+        except ArgumentError as error:
+            return dict(point), dict(point, seed=seed), str(error)
+        point = {k: v for k, v in point.items() if k != "closure"}
     kwargs = _episode_kwargs(point, seed)
     try:
         _, params = validate_run(**kwargs)

@@ -76,7 +76,9 @@ run needs no more than that.
 %
 %   Grasp stage (Section 4.4): every cycle in which every finger has a
 %   fingertip contact, check active closure on the estimated shape; when it
-%   holds, the goal is reached (`tip_grasp`) and end is raised.
+%   holds, the goal is reached (`tip_grasp`) and end is raised.  Beyond the
+%   thesis, `closure_acceptance` may ask more first (acceptance.pl; the
+%   default, `thesis`, asks nothing).
 
 plan(info) :-
     best_confidence(Prob),
@@ -113,6 +115,7 @@ plan(grasp) :-
     foreign:active_closure(Contacts, Centre, Radius, Mu, Axis, Closure),
     bb_put(closure, Closure),
     Closure = closure(_, _, _, _, _, true),
+    acceptance:grasp_accepted(Contacts, Centre, Radius, Mu, Axis),
     bb_put(goal, tip_grasp),
     param(end_trigger, End),
     bb_put(end:opportunistic, End).

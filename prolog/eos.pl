@@ -283,6 +283,7 @@ shape_json([Class, Params, Confidence, _], _{shape: Class, params: Params, confi
 config(Config) :-
     findall(Name-Json,
             ( param(Name, Value),
+              \+ params:quiet_default(Name, Value),
               json_value(Value, Json)
             ),
             Pairs0),

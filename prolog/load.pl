@@ -15,6 +15,8 @@
 :- use_module(hand).
 :- use_module(sim).
 :- use_module(controller).
+:- use_module(acceptance).
+:- use_module(trial).
 :- use_module(foreign).
 :- use_module(eos).
 :- use_module(script).

@@ -30,6 +30,18 @@ param(Name, Value) :-
     ;   Value = Value0
     ).
 
+%!  quiet_default(?Name, ?Value) is nondet.
+%
+%   Name is a constant of the stricter acceptance (issue 12, beyond the
+%   thesis) at its default Value, in a run whose `closure_acceptance` is
+%   `thesis`: a result's `config` leaves these out, so that a thesis run's
+%   result stays as it was before they existed.
+
+quiet_default(Name, Value) :-
+    member(Name, [closure_acceptance, closure_epsilon, closure_physics_checks]),
+    constant(Name, Value, _),
+    param(closure_acceptance, thesis).
+
 %!  param_default(?Name, ?Value) is nondet.
 %
 %   Value is the value of the constant Name as this file gives it,
@@ -211,6 +223,15 @@ constant(max_opening, 80,
          "Section 5.5: the hand can grasp objects under 80 units tall").
 constant(graspable_margin, 0.05,
          "Section 5.5: within 5% of the opening the object is deemed not graspable").
+% --- Beyond the thesis: a stricter acceptance of the grasp (issue 12) --------
+%   Left out of a result's `config` while at their defaults (quiet_default/2),
+%   so that a thesis run's result is what it was before they existed.
+constant(closure_acceptance, thesis,
+         "beyond the thesis (issue 12): the test that ends the grasp stage besides active closure (19)(22) on the estimate (Section 4.4); thesis: none; epsilon: the Ferrari-Canny epsilon of the contacts on the estimated shape reaches closure_epsilon; physics: the MuJoCo check of eos verify holds the true object (a simulated trial)").
+constant(closure_epsilon, 0.05,
+         "assumed (issue 12): the epsilon goal of closure_acceptance = epsilon; eos run --closure epsilon:E sets it; 0.05 is about a third of the baseline's 0.13").
+constant(closure_physics_checks, 25,
+         "assumed (issue 12): the most physics trials in one episode with closure_acceptance = physics (one trial costs about 1 s); beyond it no grasp is accepted").
 constant(tip_decay, 0.90,
          "assumed: tip lowers its own opportunistic sub-rating by this factor each time it acts, as ep1 does (Listing 21); without it a finger whose grasp-triangle angle is far from 60 degrees never acts (its rate of Listing 8 stays below tip's)").
 constant(tip_start, 0.50,
