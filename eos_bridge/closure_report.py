@@ -14,7 +14,7 @@ and the grasps that hold in physics it wins or loses.
 from __future__ import annotations
 
 import statistics
-import time
+from collections import Counter
 from .acceptance import closure_label
 
 __all__ = ["EXPERIMENT", "closure_records", "verify_closure_records", "closure_section"]
@@ -36,42 +36,14 @@ def _grasped(record: dict) -> bool:
     return record.get("result", {}).get("outcome") == "tip_grasp"
 
 
-def _verify_task(task: tuple) -> tuple:
-    index, final, mu = task
-    from .physics import verify_final
+def verify_closure_records(records: list, jobs: int = 1, cache=None) -> float:
+    """Add ``verify`` (the 14-direction verdict only, no grip search) to every grasped
+    closure record (:func:`eos_bridge.quality_report.verify_results`); the seconds."""
+    from .quality_report import verify_results
 
-    start = time.perf_counter()
-    out = verify_final(final, mu, find_grip=False)
-    if out is not None:
-        out["wall_s"] = time.perf_counter() - start
-    return index, out
-
-
-def verify_closure_records(records: list, jobs: int = 1) -> float:
-    """Add ``verify`` (the 14-direction verdict only) to every grasped closure record.
-
-    Returns the wall-clock seconds; without MuJoCo the records stay as they are.
-    """
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
-    try:
-        from . import physics
-
-        physics._mujoco()
-    except Exception:  # the [physics] extra is missing
-        return 0.0
-    start = time.perf_counter()
     todo = [r for r in closure_records(records) if _grasped(r)
             and (r["result"].get("final") or {}).get("quality")]
-    tasks = [(i, r["result"]["final"], r["result"]["config"]["mu"]) for i, r in enumerate(todo)]
-    if not tasks:
-        return 0.0
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(tasks))), mp_context=context) as pool:
-        for i, out in pool.map(_verify_task, tasks):
-            todo[i]["result"]["verify"] = out
-    return time.perf_counter() - start
+    return verify_results(todo, jobs, cache, find_grip=False)
 
 
 def _held(record: dict) -> bool:
@@ -121,26 +93,31 @@ def closure_section(records: list, out=None) -> list:
         "MuJoCo check" + ("" if checked else " (MuJoCo not installed: not checked)") + ".",
         "",
     ]
-    header = ["acceptance", "runs", "grasped", "lost", "held", "held won", "held lost",
-              "cycles (grasped, median)", "extra grasp cycles (median)"]
+    header = ["acceptance", "runs", "grasped", "lost", "lost runs end", "held", "held won",
+              "held lost", "cycles (grasped, median)", "extra cycles where the thesis grasps "
+              "(median, max)"]
     table = []
     for label in labels:
         runs = by[label]
         grasped = [k for k, r in runs.items() if _grasped(r)]
         lost = [k for k in runs if k in base and _grasped(base[k]) and not _grasped(runs[k])]
+        ends = Counter(runs[k]["result"].get("outcome") for k in lost)
         held = [k for k in grasped if _held(runs[k])]
         won_h = [k for k in held if k in base and not _held(base[k])]
         lost_h = [k for k in runs if k in base and _held(base[k]) and not _held(runs[k])]
         cycles = [runs[k]["result"]["cycles"]["total"] for k in grasped]
-        extra = [runs[k]["result"]["cycles"]["grasp"] - base[k]["result"]["cycles"]["grasp"]
-                 for k in grasped if k in base and _grasped(base[k])]
+        extra = [runs[k]["result"]["cycles"]["total"] - base[k]["result"]["cycles"]["total"]
+                 for k in runs if k in base and _grasped(base[k])]
+        thesis = label == "thesis"
         table.append([f"`{label}`", str(len(runs)), str(len(grasped)),
-                      "" if label == "thesis" else str(len(lost)),
+                      "" if thesis else str(len(lost)),
+                      "" if thesis else ", ".join(f"{o} {n}" for o, n in sorted(ends.items())),
                       str(len(held)) if checked else "",
-                      "" if label == "thesis" or not checked else str(len(won_h)),
-                      "" if label == "thesis" or not checked else str(len(lost_h)),
+                      "" if thesis or not checked else str(len(won_h)),
+                      "" if thesis or not checked else str(len(lost_h)),
                       f"{statistics.median(cycles):g}" if cycles else "",
-                      "" if label == "thesis" or not extra else f"{statistics.median(extra):g}"])
+                      "" if thesis or not extra
+                      else f"{statistics.median(extra):g}, {max(extra):g}"])
     lines += _md(header, table)
     # per radius: grasped (held) of the seeds, under each acceptance
     lines += ["By shape and radius: grasped runs of the seeds, with those that hold in "

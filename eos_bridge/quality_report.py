@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 from typing import Optional
 
-__all__ = ["grasped", "verify_records", "quality_section"]
+__all__ = ["grasped", "verify_results", "verify_records", "quality_section"]
 
 
 def grasped(records: list) -> list:
@@ -28,22 +28,66 @@ def grasped(records: list) -> list:
 
 
 def _verify_task(task: tuple) -> tuple:
-    index, final, mu = task
+    index, final, mu, kwargs = task
     from .physics import verify_final
 
     start = time.perf_counter()
-    out = verify_final(final, mu)
+    out = verify_final(final, mu, **kwargs)
     if out is not None:
         out["wall_s"] = time.perf_counter() - start
     return index, out
 
 
-def verify_records(records: list, jobs: int = 1) -> float:
-    """Add ``verify`` to every grasped record's result, over ``jobs`` processes.
+def _cache_key(final: dict, mu, kwargs: dict) -> Optional[str]:
+    """The physics check's inputs as a hash: the grasp (contacts, the object they touch),
+    mu, the options, ``physics.py``'s own text and MuJoCo's version; None without a grasp."""
+    import hashlib
+    import json
 
-    Returns the wall-clock seconds.  A machine without MuJoCo leaves the records
-    as they are (the section then says so).
-    """
+    from . import physics, quality
+
+    grasp = quality.final_grasp(final)
+    if grasp is None:
+        return None
+    pts, index, obj, _ = grasp
+    doc = {"contacts": pts.tolist(), "object": obj, "index": index, "mu": mu,
+           "options": kwargs, "mujoco": physics._mujoco().__version__,
+           "physics": hashlib.sha256(Path(physics.__file__).read_bytes()).hexdigest()}
+    return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
+
+
+class _Cache:
+    """Physics verdicts by :func:`_cache_key`, in a table ``physics`` of an SQLite file
+    (the reproduction's store): a rerun of the reproduction checks only new grasps."""
+
+    def __init__(self, path):
+        import sqlite3
+
+        self.db = sqlite3.connect(str(path), timeout=60.0, isolation_level=None)
+        self.db.execute("CREATE TABLE IF NOT EXISTS physics "
+                        "(key TEXT PRIMARY KEY, verify TEXT NOT NULL)")
+
+    def get(self, key: str):
+        import json
+
+        row = self.db.execute("SELECT verify FROM physics WHERE key = ?", (key,)).fetchone()
+        return None if row is None else json.loads(row[0])
+
+    def put(self, key: str, verify) -> None:
+        import json
+
+        self.db.execute("INSERT OR REPLACE INTO physics (key, verify) VALUES (?, ?)",
+                        (key, json.dumps(verify)))
+
+    def close(self) -> None:
+        self.db.close()
+
+
+def verify_results(todo: list, jobs: int = 1, cache=None, **kwargs) -> float:
+    """Add ``verify`` (:func:`eos_bridge.physics.verify_final` with ``kwargs``) to each
+    record of ``todo``, over ``jobs`` processes; with ``cache`` (an SQLite file) a grasp
+    checked before, with the same inputs and the same ``physics.py``, is read back instead.
+    Returns the wall-clock seconds (0 without MuJoCo: the records stay as they are)."""
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
@@ -54,15 +98,39 @@ def verify_records(records: list, jobs: int = 1) -> float:
     except Exception:  # the [physics] extra is missing: no check, said in the report
         return 0.0
     start = time.perf_counter()
-    todo = grasped(records)
-    tasks = [(i, r["result"]["final"], r["result"]["config"]["mu"]) for i, r in enumerate(todo)]
-    if not tasks:
-        return 0.0
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(tasks))), mp_context=context) as pool:
-        for i, out in pool.map(_verify_task, tasks):
-            todo[i]["result"]["verify"] = out
+    store = _Cache(cache) if cache is not None else None
+    try:
+        tasks, keys = [], {}
+        for i, r in enumerate(todo):
+            final, mu = r["result"]["final"], r["result"]["config"]["mu"]
+            key = _cache_key(final, mu, kwargs) if store is not None else None
+            known = store.get(key) if key is not None else None
+            if known is not None:
+                r["result"]["verify"] = known
+                continue
+            keys[i] = key
+            tasks.append((i, final, mu, kwargs))
+        if tasks:
+            context = multiprocessing.get_context("spawn")
+            with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(tasks))),
+                                     mp_context=context) as pool:
+                for i, out in pool.map(_verify_task, tasks):
+                    todo[i]["result"]["verify"] = out
+                    if store is not None and keys.get(i) is not None and out is not None:
+                        store.put(keys[i], out)
+    finally:
+        if store is not None:
+            store.close()
     return time.perf_counter() - start
+
+
+def verify_records(records: list, jobs: int = 1, cache=None) -> float:
+    """Add ``verify`` to every grasped record's result, over ``jobs`` processes.
+
+    Returns the wall-clock seconds.  A machine without MuJoCo leaves the records
+    as they are (the section then says so).  ``cache``: see :func:`verify_results`.
+    """
+    return verify_results(grasped(records), jobs, cache)
 
 
 def _label(record: dict) -> str:

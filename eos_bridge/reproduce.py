@@ -271,11 +271,12 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
         records, seconds = _records(st, main)
         from .quality_report import verify_records
 
-        verify_records(records, jobs or os.cpu_count() or 1)  # issue 12: the physics check
-        if "closure" in names:  # issue 12: the stricter acceptances' grasps, verdicts only
+        # issue 12: the physics check, each grasp once (its verdict kept in the store)
+        verify_records(records, jobs or os.cpu_count() or 1, cache=store_path)
+        if "closure" in names:  # the stricter acceptances' grasps, verdicts only
             from .closure_report import verify_closure_records
 
-            verify_closure_records(records, jobs or os.cpu_count() or 1)
+            verify_closure_records(records, jobs or os.cpu_count() or 1, cache=store_path)
         trace = None
         if "behaviour" in names:
             first = next(t for t in main[names.index("behaviour")][1] if t["seed"] == 0)

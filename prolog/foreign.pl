@@ -51,6 +51,12 @@ The modes, documented here for PlDoc; the definitions are Python's:
   - next_contact(+Point, +Env, +Direction, +Step, -NewPoint) is semidet:
     the fingertip slid Step along Direction over the object; fails off its
     front face.
+  - grasp_epsilon(+Contacts, +Centre, +Radius, +Mu, +Axis, -Epsilon) is det:
+    the Ferrari-Canny epsilon of three contacts on an estimated shape
+    (beyond the thesis, issue 12; acceptance.pl).
+  - grasp_holds(+Contacts, +Env, +Mu, -Held) is det: `true` if the MuJoCo
+    check holds the object of Env the contacts touch, else `false` (beyond
+    the thesis, issue 12; trial.pl).
 */
 
 :- multifile prolog:error_message//1.

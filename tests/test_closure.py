@@ -166,5 +166,36 @@ def test_the_closure_section_counts_lost_grasps():
                              rec("epsilon:0.1", "ended", False, 150),
                              rec("physics", "tip_grasp", True, 130)])
     text = "\n".join(lines)
-    assert "| `epsilon:0.1` | 1 | 0 | 1 | 0 | 0 | 0 |  |  |" in text
-    assert "| `physics` | 1 | 1 | 0 | 1 | 1 | 0 | 730 | 30 |" in text
+    assert "| `epsilon:0.1` | 1 | 0 | 1 | ended 1 | 0 | 0 | 0 |  | 50, 50 |" in text
+    assert "| `physics` | 1 | 1 | 0 |  | 1 | 1 | 0 | 730 | 30, 30 |" in text
+
+
+# --- the reproduction's physics verdicts, each grasp once -----------------------------------
+
+
+def test_physics_verdicts_are_kept_by_the_grasp_and_read_back(tmp_path):
+    import sqlite3
+
+    from eos_bridge.quality_report import verify_results
+
+    a = np.radians([0.0, 120.0, 240.0])
+    final = {"contacts": [{"finger": i + 1, "link": 3, "tip": True,
+                           "point": [R * math.cos(a[i]), R * math.sin(a[i]), 0.0]}
+                          for i in range(3)],
+             "objects": [["sphere", [0.0, 0.0, 0.0, R]]]}
+
+    def record(mu):
+        return {"result": {"final": final, "config": {"mu": mu}}}
+
+    cache = tmp_path / "store.sqlite"
+    first = [record(0.5)]
+    verify_results(first, 1, cache, find_grip=False)
+    assert first[0]["result"]["verify"]["held"]
+    again = [record(0.5)]
+    seconds = verify_results(again, 1, cache, find_grip=False)
+    assert again[0]["result"]["verify"] == first[0]["result"]["verify"]
+    assert seconds < 1.0  # read back: no worker process, no simulation
+    other = [record(0.05)]  # another mu is another grasp
+    verify_results(other, 1, cache, find_grip=False)
+    with sqlite3.connect(cache) as db:
+        assert db.execute("SELECT count(*) FROM physics").fetchone()[0] == 2
