@@ -124,6 +124,10 @@ def _parser() -> argparse.ArgumentParser:
                            "DIR/store.sqlite); a rerun resumes from it")
     reproduce.add_argument("--ablations", metavar="NAME,...|none", help="the ablations to run "
                            "(default all that this model has)")
+    reproduce.add_argument("--physics", metavar="table8|all|none",
+                           help="which grasped runs the MuJoCo check covers (default table8: "
+                                "Table 8's at every seed, the grip needed searched at the first; "
+                                "all: every grasped run, hours of CPU at 10 seeds)")
     reproduce.add_argument("--quiet", action="store_true", help="no progress bar")
     learn = commands.add_parser("learn", help="learn the third sub-rating of Equation (24) "
                                               "from finished episodes; --evaluate tests it")
@@ -543,7 +547,8 @@ def _main(argv: list[str] | None) -> int:
         if bad is not None:
             return bad
         return main_reproduce(args.out, args.only, args.jobs, seeds=args.seeds,
-                              store=args.store, ablations=args.ablations, quiet=args.quiet)
+                              store=args.store, ablations=args.ablations, quiet=args.quiet,
+                              physics=args.physics)
     if args.command in ("sweep", "results"):
         from .sweep import main_results, main_sweep
 

@@ -293,6 +293,7 @@ def verify_grasp(contacts, obj, mu, *, grip=GRIP, density=DENSITY, find_grip=Tru
         "worst_turn_deg": max(r["turn_deg"] for r in rows),
         "grip_n": grip,
         "grip_needed_n": needed,
+        "grip_searched": bool(find_grip),
         "contact_forces_n": forces,
         "density_kg_m3": density,
         "mass_kg": object_mass(obj, density),

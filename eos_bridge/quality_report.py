@@ -16,7 +16,8 @@ import time
 from pathlib import Path
 from typing import Optional
 
-__all__ = ["grasped", "verify_results", "verify_records", "quality_section"]
+__all__ = ["PHYSICS_SCOPES", "grasped", "physics_todo", "verify_results", "verify_records",
+           "quality_section"]
 
 
 def grasped(records: list) -> list:
@@ -124,13 +125,41 @@ def verify_results(todo: list, jobs: int = 1, cache=None, **kwargs) -> float:
     return time.perf_counter() - start
 
 
-def verify_records(records: list, jobs: int = 1, cache=None) -> float:
-    """Add ``verify`` to every grasped record's result, over ``jobs`` processes.
+#: What ``eos reproduce --physics`` checks: ``table8`` (the default) Table 8's grasped
+#: runs at every seed, the grip needed searched at the first seed only; ``all`` every
+#: grasped run of every experiment with the search; ``none`` no physics check.  One
+#: check with the search costs about 3-17 s, so ``all`` at 10 seeds (about 1,100
+#: grasps) is hours of CPU where ``table8`` is minutes.
+PHYSICS_SCOPES = ("table8", "all", "none")
+
+
+def physics_todo(records: list, scope: str = "table8") -> list:
+    """``[(record, find_grip)]``: the grasped records that ``scope`` checks in physics."""
+    if scope not in PHYSICS_SCOPES:
+        raise ValueError(f"physics scope must be one of {', '.join(PHYSICS_SCOPES)}, "
+                         f"got {scope!r}")
+    rows = grasped(records)
+    if scope == "none":
+        return []
+    if scope == "all":
+        return [(r, True) for r in rows]
+    rows = [r for r in rows if r["experiment"] == "table8"]
+    first = min((r["params"].get("seed", 0) for r in rows), default=0)
+    return [(r, r["params"].get("seed", 0) == first) for r in rows]
+
+
+def verify_records(records: list, jobs: int = 1, cache=None, scope: str = "table8") -> float:
+    """Add ``verify`` to the grasped records that ``scope`` names (:data:`PHYSICS_SCOPES`),
+    over ``jobs`` processes.
 
     Returns the wall-clock seconds.  A machine without MuJoCo leaves the records
     as they are (the section then says so).  ``cache``: see :func:`verify_results`.
     """
-    return verify_results(grasped(records), jobs, cache)
+    todo = physics_todo(records, scope)
+    seconds = verify_results([r for r, grip in todo if grip], jobs, cache)
+    seconds += verify_results([r for r, grip in todo if not grip], jobs, cache,
+                              find_grip=False)
+    return seconds
 
 
 def _label(record: dict) -> str:
@@ -192,12 +221,15 @@ def quality_section(records: list, out: Optional[Path] = None) -> list:
                             "yes" if t["active_closure"] else "no", d,
                             _held(v),
                             "" if v is None else f"{v['worst_shift_mm']:.3g}",
-                            "" if v is None or v.get("grip_needed_n") is None
+                            "" if v is None or not v.get("grip_searched", True)
+                            else "none" if v.get("grip_needed_n") is None
                             else f"{v['grip_needed_n']:.2g}"])
     lines += ["Every grasped run (sorted by shape and radius): epsilon, the thesis's test on the "
               "estimate and on the true object, d / d_max on the true object, the physics "
               "verdict, the worst shift (mm) and the grip that holds all 14 directions (N, "
-              "empty if none up to 100 N).", ""]
+              "'none' if none up to 100 N, empty where not searched: `eos reproduce "
+              "--physics table8`, the default, searches it at the first seed only, and "
+              "checks Table 8's runs alone; `--physics all` checks every grasped run).", ""]
     header = ["run", "epsilon", "thesis (estimate)", "thesis (true)", "d/dmax", "physics",
               "worst shift", "grip needed"]
     lines.append("| " + " | ".join(header) + " |")

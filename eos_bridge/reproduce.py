@@ -216,7 +216,7 @@ def _write_json(path: Path, value) -> None:
 
 
 def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
-              ablations=None, quiet: bool = True, note=None) -> dict:
+              ablations=None, quiet: bool = True, note=None, physics: str = "table8") -> dict:
     """Run the experiments into the store and write ``results.json``, ``findings.json``
     and ``report.md``.
 
@@ -236,6 +236,9 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
         Names of :data:`ABLATIONS` to run (default all; ``[]`` for none).
     quiet : bool
         No progress bar.
+    physics : str
+        Which grasped runs the MuJoCo check covers
+        (:data:`eos_bridge.quality_report.PHYSICS_SCOPES`; default ``table8``).
 
     Returns
     -------
@@ -272,7 +275,7 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
         from .quality_report import verify_records
 
         # issue 12: the physics check, each grasp once (its verdict kept in the store)
-        verify_records(records, jobs or os.cpu_count() or 1, cache=store_path)
+        verify_records(records, jobs or os.cpu_count() or 1, cache=store_path, scope=physics)
         if "closure" in names:  # the stricter acceptances' grasps, verdicts only
             from .closure_report import verify_closure_records
 
@@ -328,7 +331,8 @@ def _error(message: str) -> int:
 
 def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
                    seeds: Optional[str] = None, store: Optional[str] = None,
-                   ablations: Optional[str] = None, quiet: bool = False) -> int:
+                   ablations: Optional[str] = None, quiet: bool = False,
+                   physics: Optional[str] = None) -> int:
     """``eos reproduce``: check the options (one line and exit 2 if bad), then run."""
     names = None
     if only is not None:
@@ -362,6 +366,12 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
         if ablations.strip() != "none" and (not chosen or any(a not in known for a in chosen)):
             return _error(f"--ablations must be none or a comma-separated list of "
                           f"{', '.join(known)}, got {ablations[:80]}")
+    from .quality_report import PHYSICS_SCOPES
+
+    scope = "table8" if physics is None else physics.strip()
+    if scope not in PHYSICS_SCOPES:
+        return _error(f"--physics must be one of {', '.join(PHYSICS_SCOPES)}, "
+                      f"got {physics[:80]}")
     target = Path(out or "out/reproduce")
     if target.exists() and not target.is_dir():
         return _error(f"--out must name a directory, got the file {target}")
@@ -374,7 +384,7 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
 
     try:
         done = reproduce(target, names, n_jobs, seeds=n_seeds, store=store, ablations=chosen,
-                         quiet=quiet, note=None if quiet else
+                         quiet=quiet, physics=scope, note=None if quiet else
                          (lambda line: print(line, file=sys.stderr)))
     except SweepInterrupted as stop:
         print(f"eos: interrupted: {stop.done} of {stop.total} done (in the store; rerun to "

@@ -173,3 +173,33 @@ def test_quality_section_counts_and_lists_disagreements(tmp_path):
     assert "held in all 14 directions in physics: **2** of 3" in text
     disagreements = text.split("### Where the thesis's test and physics disagree")[1]
     assert "r 15" in disagreements and "r 20" not in disagreements
+
+
+def test_physics_scope_picks_table8_and_searches_the_grip_at_the_first_seed():
+    from eos_bridge.quality_report import physics_todo
+
+    def record(experiment, seed, outcome="tip_grasp"):
+        return {"experiment": experiment, "params": {"seed": seed, "radius": 20},
+                "result": {"outcome": outcome, "final": {"quality": {"epsilon": 0.1}}}}
+
+    records = [record("table8", 0), record("table8", 1), record("table8", 2, "cycle_limit"),
+               record("positions", 0), record("complex", 1), record("jaw", 0)]
+    todo = physics_todo(records, "table8")
+    assert [(r["experiment"], r["params"]["seed"], grip) for r, grip in todo] == \
+        [("table8", 0, True), ("table8", 1, False)]
+    assert [(r["experiment"], grip) for r, grip in physics_todo(records, "all")] == \
+        [("table8", True), ("table8", True), ("positions", True), ("complex", True)]
+    assert physics_todo(records, "none") == []
+    with pytest.raises(ValueError, match="physics scope"):
+        physics_todo(records, "everything")
+
+
+def test_reproduce_rejects_a_bad_physics_scope(tmp_path):
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "eos_bridge.cli", "reproduce", "--physics",
+                          "most", "--out", str(tmp_path / "r")], capture_output=True, text=True)
+    assert out.returncode == 2
+    assert out.stderr.count("\n") == 1 and "--physics must be one of" in out.stderr
+    assert not (tmp_path / "r").exists()
