@@ -68,11 +68,9 @@ def test_results_json_has_a_record_per_run_and_seed(table9):
             assert key in p
         assert p["position"] == "1" and p["radius"] == 30.0 and p["case"] is None
         assert isinstance(p["weights"], list) and p["weights"] == [0.3, 0.7]
-        # the `eos run --json` object; a grasped run's with `verify` (`eos run --verify --json`)
-        grasped = r["result"]["outcome"] == "tip_grasp"
-        assert list(r["result"]) == list(JSON_KEYS) + (["verify"] if grasped else [])
-        if grasped:
-            assert r["result"]["verify"]["directions_held"] in range(15)
+        # the `eos run --json` object; no `verify`: the default `--physics table8` checks
+        # Table 8's grasped runs alone (quality_report.physics_todo, tests/test_physics.py)
+        assert list(r["result"]) == list(JSON_KEYS)
         assert r["result"]["outcome"] in ("tip_grasp", "ended", "cycle_limit")
         assert r["result"]["config"]["max_cycles"] == rp.MAX_CYCLES
         assert r["result"]["seed"] == p["seed"]
