@@ -21,9 +21,11 @@ from typing import Any, Mapping
 
 from .limits import INT64_MAX, INT64_MIN, ArgumentError
 
-__all__ = ["param_defaults", "validate_overrides", "override_terms", "parse_param"]
+__all__ = ["param_defaults", "setting_values", "validate_overrides", "override_terms",
+           "parse_param"]
 
 _DEFAULTS: dict = {}
+_SETTINGS: dict = {}
 
 
 def param_defaults() -> dict:
@@ -37,6 +39,23 @@ def param_defaults() -> dict:
             name, value = pair.args
             _DEFAULTS[name] = _plain(value)
     return _DEFAULTS
+
+
+def setting_values() -> dict:
+    """The named settings of ``params.pl`` as ``{name: (default, *others)}``; starts the engine.
+
+    A named setting is a constant that chooses between readings of the thesis
+    (``params:setting_values/2``); an override must give one of its values.
+    """
+    if not _SETTINGS:
+        from .engine import engine
+        from .foreign import Var
+
+        (pairs,) = engine().once("params", "setting_pairs", Var())
+        for pair in pairs:
+            name, values = pair.args
+            _SETTINGS[str(name)] = tuple(str(v) for v in values)
+    return _SETTINGS
 
 
 def _is_pair(value) -> bool:
@@ -123,6 +142,10 @@ def validate_overrides(params: Mapping[str, Any] | None) -> dict:
             raise ArgumentError("params", f"has no constant {_show(name)} "
                                           "(see prolog/params.pl for the names)")
         checked[name] = _check(name, defaults[name], params[name], name)
+        allowed = setting_values().get(name)
+        if allowed is not None and checked[name] not in allowed:
+            raise ArgumentError("params", f"{name} must be one of {', '.join(allowed)}, "
+                                          f"got {_show(checked[name])}")
     return checked
 
 

@@ -218,7 +218,8 @@ setup_value(Key, Setup, Value) :-
 %   stage, executions per agent, the final contacts and grasp quality
 %   (with `objects`, the true objects at the end of the run, read from
 %   `env` as the driver may, and `estimated`, the best estimated shape:
-%   the one the last active-closure test used), the estimated shapes and every constant that decided the run (`config`).
+%   the one the last active-closure test used), the estimated shapes and every constant that decided the run (`config`;
+%   a named setting only when it departs from its default, params:in_config/1).
 
 result_json(Json) :-
     bb_get(outcome, Outcome),
@@ -284,6 +285,7 @@ config(Config) :-
     findall(Name-Json,
             ( param(Name, Value),
               \+ params:quiet_default(Name, Value),
+              in_config(Name),                  % a named setting at its default is not listed
               json_value(Value, Json)
             ),
             Pairs0),

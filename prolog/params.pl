@@ -4,7 +4,11 @@
             param_default/2,            % ?Name, ?Value
             param_defaults/1,           % -Pairs
             set_overrides/1,            % +Pairs
-            overrides/1                 % -Pairs
+            overrides/1,                % -Pairs
+            named_setting/2,            % ?Name, ?Value
+            setting_values/2,           % ?Name, ?Values
+            setting_pairs/1,            % -Pairs
+            in_config/1                 % ?Name
           ]).
 
 /** <module> Every constant of the EOS, with its source
@@ -83,7 +87,70 @@ set_overrides(Pairs) :-
            ;   type_error(pair, Pair)
            )),
     forall(member(Name-Value, Pairs),
-           assertz(override(Name, Value))).
+           assertz(override(Name, Value))),
+    fix_readings.
+
+%!  named_setting(?Name, ?Value) is nondet.
+%
+%   Value is the value in force of the named setting Name (setting_values/2),
+%   fixed by set_overrides/1 at the start of each episode, so that an
+%   agent's pre-condition asks it by one fact lookup per cycle rather than
+%   through param/2.
+
+named_setting(Name, Value) :-
+    reading_value(Name, Value).
+
+:- dynamic reading_value/2.
+
+fix_readings :-
+    retractall(reading_value(_, _)),
+    forall(setting_values(Name, _),
+           (   param(Name, Value)
+           ->  assertz(reading_value(Name, Value))
+           ;   true
+           )).
+
+%!  setting_values(?Name, ?Values) is nondet.
+%
+%   Name is a named setting: a constant below that chooses between readings
+%   of the thesis, Values its allowed values, the first the default (the
+%   thesis's reading, issue 8).  The other value of each restores the
+%   reading of the first pass, so that each change can be measured alone
+%   (`eos reproduce --ablations readings`; docs/fidelity.md, "Named
+%   settings").
+
+setting_values(orientation_centre, [object, estimate]).
+setting_values(table6_turn, [figure38, plus90]).
+setting_values(idle_agents, [never, noop]).
+setting_values(rating_clamp, [clamp, none]).
+setting_values(eq16_count, [contacts, readings]).
+setting_values(table4_behind, [table5, printed]).
+
+%!  setting_pairs(-Pairs) is det.
+%
+%   Pairs is every named setting as Name-Values (setting_values/2).
+
+setting_pairs(Pairs) :-
+    findall(Name-Values, setting_values(Name, Values), Pairs).
+
+%!  in_config(?Name) is nondet.
+%
+%   Name is a constant that the result's `config` records (eos:config/1).
+%   Every constant is, except the named settings added for issue 8's
+%   attribution (all but orientation_centre, which config held before) while
+%   they hold their default: a run at the thesis's readings keeps the config,
+%   and the pinned results, it had before these settings were named, and a
+%   run that departs from a reading records it (in `config` and in its
+%   `overrides`).
+
+in_config(Name) :-
+    constant(Name, Default, _),
+    (   setting_values(Name, _),
+        Name \== orientation_centre,
+        param(Name, Default)
+    ->  fail
+    ;   true
+    ).
 
 %!  overrides(-Pairs) is det.
 %
@@ -105,6 +172,8 @@ param_source(Name, Source) :-
 %   script can try values (design.md section 8); runs never change it.
 
 :- dynamic constant/3.
+
+:- initialization(fix_readings).
 
 % --- The simulated hand (Chapter 3) ---------------------------------------
 constant(wrist_radius, 40,
@@ -199,8 +268,20 @@ constant(centre_offset, 120,
          "assumed: [Xc, Yc, Zc] of Listing 11 is the wrist centre moved to the open fingertips, 120 units ahead (links 20 + 50 + 50)").
 constant(orientation_centre, object,
          "Listing 11, seed lines 1433-1444: the hand is centred on the true object, member([sphere,[Xo,Yo,Zo,Radius]],Objects), and the transition applied to the Objects in the environment (the simulation computes it, the agent may not read env); 'estimate' centres on the estimated shape instead (Section 2.3.1, seed lines 985-987), a named setting for the ablation").
+constant(table6_turn, figure38,
+         "Table 6 and Section 5.2.2, seed lines 3201-3202, 3224-3225, 3258-3264, 3286: a standing cylinder turns -90 degrees about x, bringing a feature on its left under it to finger 3 (Figure 38: 'Sphere Contact (Finger 3)'), +90 if a secondary feature is known on its left (alternate rotation schemes); a cylinder along x turns +90 about z, -90 with a feature on its left; 'plus90' is the first pass's reading, always +90 about x (axis z) and +90 about z (axis x), a named setting for the ablation").
 constant(wrist_push, 13,
          "Listing 11, seed line 1451: eval(Wx + Radius - 13, NewWx)").
+
+% --- Readings of the controller and the agents (issue 8) ------------------
+constant(idle_agents, never,
+         "Listing 1, seed lines 1043-1052: an agent's pre-condition is if(<triggering condition>, true, fail), so no agent passes it when its body would change nothing ('never'); 'noop' is the first pass's reading, in which the fingers, wrist, ep3, tip, ep1_set and post_shape passed their pre-conditions whenever their stage held and then ran a no-op, a named setting for the ablation").
+constant(rating_clamp, clamp,
+         "Equation (II-3), seed lines 4888-4890, 1612-1614: 0 =< P =< 1, so Listing 8's rate 1 - |angle - 60|/60 is kept at 0 above 120 degrees ('clamp'); 'none' is the first pass's reading, the listing's expression unbounded (negative above 120 degrees), a named setting for the ablation").
+constant(eq16_count, contacts,
+         "Equation (16), seed lines 2379-2381, 2419: n counts the contacts of the hand with ShapeX, so each wrap contact ep3 finds on an estimated shape when verifying adds c_d x c_i ('contacts'); 'readings' is the first pass's reading, only matched EP1 readings count, a named setting for the ablation").
+constant(table4_behind, table5,
+         "Table 4 with Table 5's 'behind: Xmin > Xo' (seed lines 1201-1202, 1495): forward when the grasp plane is in front of the centre (x < Xo), backward when behind it; this is also the first pass's motion (issue 8 changed only its reading); 'printed' moves forward when the plane is behind (x > Xo) as Table 4 prints it with Table 5's convention, which pushes the plane further past the centre (the baseline then never grasps), a named setting to show it").
 
 % --- Shape estimation (Section 4.1.3, 4.2) ---------------------------------
 constant(confidence_contact, 0.25,

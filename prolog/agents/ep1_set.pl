@@ -31,7 +31,10 @@ same direction along each axis until the object ends, then turns back.
 
 ep1_set:pre :-
     bb_get(stage, info),
-    ep1_set_agent:plan(_).
+    (   params:named_setting(idle_agents, noop)  % the first pass: the stage alone
+    ->  true
+    ;   ep1_set_agent:plan(_)
+    ).
 
 ep1_set:rating(Rating) :-
     agent_rating(ep1_set, Rating).
@@ -41,6 +44,8 @@ ep1_set:body :-
     ->  ep1_set_agent:direction_label(Axis, Label),
         bb_put(Label, Sign),
         ep1_set_agent:follow(Contact, NewPoint)
+    ;   params:named_setting(idle_agents, noop)  % the first pass: nothing to
+    ->  ep1_set_agent:turn_back                 % slide on, yet it turned back
     ;   true                                    % nothing to slide on
     ),
     bb_put(ep1_set:opportunistic, 0.0).
@@ -77,6 +82,31 @@ plan(Slide) :-
     ),
     Slide0 \== none,
     Slide = Slide0.
+
+%   turn_back: what the first pass's body did with nothing to slide on
+%   (named setting `idle_agents` = `noop`): if a finger touches with link 3,
+%   the direction along the axis is reversed, since it had tried the last
+%   direction, turned back and found nothing that way either.
+
+turn_back :-
+    (   bb_get(ep1:probes, Probes)
+    ->  true
+    ;   Probes = 0
+    ),
+    (   Probes mod 3 =:= 0
+    ->  Axis = z
+    ;   Axis = y
+    ),
+    (   probing_tip(_)
+    ->  direction_label(Axis, Label),
+        (   bb_get(Label, Sign0)
+        ->  true
+        ;   Sign0 = 1
+        ),
+        Sign is -Sign0,
+        bb_put(Label, Sign)
+    ;   true
+    ).
 
 %   The probing finger: the first finger whose link 3 touches.
 

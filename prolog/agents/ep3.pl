@@ -30,7 +30,9 @@ ep3:pre :-
     bb_get(stage, info),
     bb_get(shape_matching, true),
     \+ bb_get(shape_verify, true),
-    (   forall(member(N, [1, 2, 3]), finger_contact(N, [true|_]))
+    (   params:named_setting(idle_agents, noop)  % the first pass: no more
+    ->  true
+    ;   forall(member(N, [1, 2, 3]), finger_contact(N, [true|_]))
     ->  true
     ;   param(finger_keep_going, O),
         member(Finger, [finger1, finger2, finger3]),
@@ -90,8 +92,11 @@ verify_shape :-
     contact_points(Contacts),
     find_foreign(Contacts, EstimatedShapes, ForeignPts),
     bb_put(foreign_pts, ForeignPts),
-    contact_confidence(Contacts, EstimatedShapes, Confirmed),
-    bb_put(est_shape, Confirmed),
+    (   named_setting(eq16_count, readings)     % the first pass: EP1 readings only
+    ->  true
+    ;   contact_confidence(Contacts, EstimatedShapes, Confirmed),
+        bb_put(est_shape, Confirmed)
+    ),
     set_opportunistic(ep1, 1.0),
     set_opportunistic(ep3, 0.0),
     set_opportunistic(finger1, 0.0),
@@ -107,6 +112,8 @@ verify_shape :-
 %   of find_foreign/3: a point belongs to the first shape it satisfies) adds
 %   c_d x c_i to that shape's confidence, c_i that of the class the shape was
 %   postulated as.  The shape's parameters and readings stay as they are.
+%   The named setting `eq16_count` = `readings` restores the first pass's
+%   count, matched EP1 readings only (verify_shape/0 then skips this).
 
 contact_confidence(_, [], []).
 contact_confidence(Contacts, [Shape|Shapes], [Confirmed|Rest]) :-

@@ -43,8 +43,11 @@ finger3:body :- fingers:finger_body(3).
 finger_pre(N) :-
     bb_get(stage, Stage),
     memberchk(Stage, [info, grasp]),
-    finger_action(Stage, N, Action),
-    effective(N, Action).
+    (   named_setting(idle_agents, noop)        % the first pass: the stage alone
+    ->  true
+    ;   finger_action(Stage, N, Action),
+        effective(N, Action)
+    ).
 
 finger_body(N) :-
     bb_get(stage, Stage),

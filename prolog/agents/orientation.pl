@@ -145,6 +145,8 @@ box_about([X, Y, Z], R, [X0, Y0, Z0], [X1, Y1, Z1]) :-
 %   sphere: the grasps of Table 6 in its order of preference, the first
 %   whose secondary-feature class occurs; `below` is never chosen ("can't
 %   be done"); the Front Side variants turn the objects about z.
+%   The named setting `table6_turn` = `plus90` restores the first pass's
+%   turn, +90 degrees whatever the secondary features.
 
 grasp_choice([sphere|_], [], grasp(front, 0, x)) :- !.
 grasp_choice([cylinder, [_, _, _, _, Axis]|_], Locations,
@@ -160,12 +162,16 @@ grasp_choice(_, _, grasp(front_side, 0, z)).
 
 axis_to_y(y, _, 0, x).
 axis_to_y(z, Locations, Angle, x) :-
-    (   memberchk(left, Locations)
+    (   named_setting(table6_turn, plus90)      % the first pass: always +90
+    ->  Angle = 90
+    ;   memberchk(left, Locations)
     ->  Angle = 90
     ;   Angle = -90
     ).
 axis_to_y(x, Locations, Angle, z) :-
-    (   memberchk(left, Locations)
+    (   named_setting(table6_turn, plus90)
+    ->  Angle = 90
+    ;   memberchk(left, Locations)
     ->  Angle = -90
     ;   Angle = 90
     ).

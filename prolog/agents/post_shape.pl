@@ -38,6 +38,12 @@ entries of `pshape` already translated.
 
 post_shape:pre :-
     bb_get(stage, info),
+    (   params:named_setting(idle_agents, noop)  % the first pass: the stage alone
+    ->  true
+    ;   post_shape_agent:new_data
+    ).
+
+new_data :-
     bb_get(pshape, EP1data),
     (   bb_get(post_shape:read, Read)
     ->  true

@@ -27,7 +27,13 @@ The triangle's corners are the three fingertips (Figure 7).
 
 tip:pre :-
     bb_get(stage, grasp),
-    tip_agent:updates(Updates),
+    (   params:named_setting(idle_agents, noop)  % the first pass: the stage alone
+    ->  true
+    ;   tip_agent:tip_triggered
+    ).
+
+tip_triggered :-
+    updates(Updates),
     member(Label-Value, Updates),
     \+ ( bb_get(Label, Old),
          Old == Value
@@ -93,5 +99,11 @@ triangle_rates(P1, P2, P3, Updates) :-
 %   Equation (II-3), 0 =< P =< 1: an angle above 120 degrees rates 0, not
 %   below it (a sub-rating is a probability, Section 2.4).
 
+%   The named setting `rating_clamp` = `none` restores the first pass's
+%   unbounded rate.
+
 rate(Angle, Rate) :-
-    Rate is max(0.0, 1 - abs(Angle - 60) / 60).
+    (   named_setting(rating_clamp, none)
+    ->  Rate is 1 - abs(Angle - 60) / 60
+    ;   Rate is max(0.0, 1 - abs(Angle - 60) / 60)
+    ).

@@ -63,8 +63,11 @@ wrist:pre :-
     ;   S == info,
         bb_get(shape_matching, true)
     ),
-    wrist_agent:direction(S, Direction),
-    Direction \== none.
+    (   params:named_setting(idle_agents, noop)  % the first pass: a no-op move
+    ->  true
+    ;   wrist_agent:direction(S, Direction),
+        Direction \== none
+    ).
 
 wrist:rating(Rating) :-
     agent_rating(wrist, Rating).
@@ -129,9 +132,9 @@ grasp_direction(Direction) :-
     ;   Wz > Zo + Tol
     ->  Direction = down
     ;   PlaneX < Xo - Tol                       % the plane in front of the centre
-    ->  Direction = forward
+    ->  plane_direction(front, Direction)
     ;   PlaneX > Xo + Tol                       % the plane behind the centre
-    ->  Direction = backward
+    ->  plane_direction(behind, Direction)
     ;   Wy > Yo + Tol                           % off-centre to the left
     ->  Direction = right
     ;   Wy < Yo - Tol                           % off-centre to the right
@@ -147,6 +150,21 @@ grasp_direction(none).
 %   agent); it lies at the mean x of the three fingertips.
 
 :- public grasp_plane/1.
+
+%   plane_direction(+Where, -Direction): Table 4's forward/backward rows with
+%   Table 5's "behind" (x > Xo), or as printed (named setting
+%   `table4_behind` = `printed`: forward if the plane is behind the centre).
+
+plane_direction(front, Direction) :-
+    (   named_setting(table4_behind, printed)
+    ->  Direction = backward
+    ;   Direction = forward
+    ).
+plane_direction(behind, Direction) :-
+    (   named_setting(table4_behind, printed)
+    ->  Direction = forward
+    ;   Direction = backward
+    ).
 
 grasp_plane(X) :-
     bb_get(f1_coord, [X1|_]),

@@ -1,0 +1,91 @@
+"""The named settings of issue 8's six readings (``prolog/params.pl``, docs/fidelity.md).
+
+Each reading has a named setting whose default is the thesis's reading and whose other
+value restores the first pass's behaviour.  With all of them reverted and the constants of
+the calibration before issue 8 (``wrist_step`` 0.85, ``grasp_wrist_step`` 2.6, commit
+2e97645's parent), an episode is the first pass's: the numbers below are those of main at
+c1a8163 (its README: the baseline seed 0 450 + 229 with these executions, the cylinder
+395 + 177), and cylinder case III's tip grasp in 397 + 187 that docs/fidelity-pass2.md
+quotes from before.  They were checked against c1a8163's own code run beside this tree
+(every cycle's agent, wrist, angles, tips and objects equal for the baseline, the cylinder
+and sphere-IV; cycles and executions equal for 14 episodes).
+"""
+
+import pytest
+
+from eos_bridge import run_episode
+from eos_bridge.cli import main
+from eos_bridge.overrides import param_defaults, setting_values, validate_overrides
+from eos_bridge.scene import ArgumentError
+
+FIRST_PASS = {
+    "orientation_centre": "estimate", "table6_turn": "plus90", "idle_agents": "noop",
+    "rating_clamp": "none", "eq16_count": "readings", "table4_behind": "table5",
+    "wrist_step": 0.85, "grasp_wrist_step": 2.6,
+}
+
+NAMES = ["orientation_centre", "table6_turn", "idle_agents", "rating_clamp", "eq16_count",
+         "table4_behind"]
+
+
+def test_every_reading_has_a_setting_with_the_thesis_as_default():
+    values = setting_values()
+    defaults = param_defaults()
+    assert sorted(values) == sorted(NAMES)
+    for name in NAMES:
+        assert len(values[name]) == 2
+        assert defaults[name] == values[name][0]
+
+
+@pytest.mark.parametrize("kwargs,cycles,executions", [
+    ({}, (450, 229), {"end": 1, "ep1": 5, "ep1_set": 4, "ep3": 19, "finger1": 184,
+                      "finger2": 185, "finger3": 174, "orientation": 1, "post_shape": 5,
+                      "tip": 7, "wrist": 94}),
+    ({"shape": "cylinder"}, (395, 177), None),
+    ({"case": "cylinder-III"}, (397, 187), None),
+])
+def test_all_reverted_is_the_first_pass(kwargs, cycles, executions):
+    ep = run_episode(seed=0, params=FIRST_PASS, **kwargs)
+    assert ep.outcome == "tip_grasp"
+    assert (ep.cycles["info"], ep.cycles["grasp"]) == cycles
+    if executions is not None:
+        assert ep.executions == executions
+
+
+def test_default_config_does_not_list_the_new_settings():
+    ep = run_episode(max_cycles=5)
+    for name in ("table6_turn", "idle_agents", "rating_clamp", "eq16_count", "table4_behind"):
+        assert name not in ep.config
+    assert ep.config["orientation_centre"] == "object"
+
+
+def test_a_departure_is_recorded_in_config():
+    ep = run_episode(max_cycles=5, params={"idle_agents": "noop"})
+    assert ep.config["idle_agents"] == "noop"
+    assert ep.config["overrides"] == {"idle_agents": "noop"}
+    assert "rating_clamp" not in ep.config
+
+
+def test_idle_agents_noop_brings_back_the_livelock():
+    """Sphere r 20 grasps at the defaults; with the first pass's no-op agents the wrist
+    wins cycle after cycle doing nothing, to the cycle limit (issue 8, change 3)."""
+    ep = run_episode(seed=0, radius=20.0, params={"idle_agents": "noop"}, trace=True)
+    assert ep.outcome == "cycle_limit"
+    idle = [t for t in ep.trace if t["agent"] == "wrist" and t["changes"] == 0]
+    assert len(idle) > 100
+    assert run_episode(seed=0, radius=20.0).outcome == "tip_grasp"
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_a_setting_takes_only_its_values(name):
+    with pytest.raises(ArgumentError, match=f"{name} must be one of"):
+        validate_overrides({name: "sideways"})
+    assert validate_overrides({name: setting_values()[name][1]}) == {
+        name: setting_values()[name][1]}
+
+
+def test_bad_setting_on_the_command_line_exits_2(capsys, tmp_path):
+    assert main(["run", "--param", "table6_turn=minus45"]) == 2
+    err = capsys.readouterr().err
+    assert "table6_turn must be one of figure38, plus90" in err
+    assert err.count("\n") == 1
