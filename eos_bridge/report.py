@@ -737,6 +737,8 @@ def section_ablations(ctx: Context) -> list:
              "The same experiments with one setting changed (`run_episode(params=...)`); a "
              "finding *depends on* an ablation when its verdict changes under it.", ""]
     for ab in ctx.ablations:
+        if ab.get("group"):  # issue 8's readings: their own section (eos_bridge/readings.py)
+            continue
         lines.append(f"**{ab['label']}** (`params={json.dumps(ab['params'])}`): "
                      + (ab.get("reason") or ""))
         lines.append("")
@@ -861,9 +863,12 @@ def section_timing(ctx: Context) -> list:
     return lines
 
 
+from .readings import section_readings  # noqa: E402 - issue 8's readings, reverted alone
+
 #: The report's sections, in order: each ``section(ctx) -> list of lines``.  Append a
 #: function here (or pass ``sections=`` to :func:`write_report`) to add a section.
-SECTIONS = [section_header, section_construction, section_ablations, section_behaviour,
+SECTIONS = [section_header, section_construction, section_ablations, section_readings,
+            section_behaviour,
             section_table8, section_complex, section_table9, section_positions,
             section_table12, section_jaw, section_quality, section_closure, section_stansfield,
             section_details,

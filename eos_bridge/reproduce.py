@@ -46,6 +46,7 @@ from typing import Iterable, Optional
 from .findings import (  # noqa: F401 - re-exported: the thesis's numbers and the rules
     BASELINE, BY_CONSTRUCTION, DOUBLE_CONTACT, MAX_CYCLES, SPECIAL_3FG, THESIS_BASELINE,
     THESIS_GRASPED, THESIS_TABLE9, TITLES, _face_index, _position_index, findings)
+from .readings import EXTRA, GROUP, READINGS
 from .report import describe, write_report  # noqa: F401
 
 __all__ = ["EXPERIMENTS", "ABLATIONS", "MAX_CYCLES", "plan", "record_key", "findings",
@@ -77,7 +78,7 @@ ABLATIONS = (
      "reason": "orientation centres the hand on the EP1 estimate (Section 2.3.1, seed lines "
                "985-987) instead of on the object (Listing 11, lines 1433-1444, the default); "
                "at the first 3 seeds, against the default at the same seeds."},
-)
+) + READINGS + EXTRA  # opt-in (``optional``): eos reproduce --ablations readings
 
 #: Table 8's radii and Table 12's Wd, as the shipped specs give them.
 TABLE8_RADII = (10.0, 12.5, 15.0, 17.5, 20.0, 22.5, 25.0, 27.5, 30.0, 32.5, 35.0, 37.5, 40.0)
@@ -233,7 +234,8 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
     store : str or Path, optional
         The results store (default ``out/store.sqlite``).
     ablations : iterable of str, optional
-        Names of :data:`ABLATIONS` to run (default all; ``[]`` for none).
+        Names of :data:`ABLATIONS` to run (default all but the ``optional`` ones, issue
+        8's readings; ``[]`` for none).
     quiet : bool
         No progress bar.
     physics : str
@@ -256,7 +258,8 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
              if (n in EXPERIMENTS if only is None else n in set(only))]
     seed_list = list(range(seeds))
     main = [(name, spec_tasks(experiment_spec(name, seed_list))) for name in names]
-    chosen = [a for a in ABLATIONS if ablations is None or a["name"] in set(ablations)]
+    chosen = [a for a in ABLATIONS if (a["name"] in set(ablations) if ablations is not None
+                                       else not a.get("optional"))]
     ablation_runs = []
     for ab in chosen:
         available = _constant_exists(ab["requires"])
@@ -288,6 +291,8 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
         for ab, available, ab_seeds, runs in ablation_runs:
             entry = {"name": ab["name"], "label": ab["label"], "params": ab["params"],
                      "available": available, "seeds": ab_seeds}
+            if ab.get("group"):
+                entry["group"] = ab["group"]
             if not available:
                 entry["reason"] = (ab["reason"] + f" Not run: this model's params.pl has no "
                                    f"constant {ab['requires']} yet.")
@@ -363,9 +368,12 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
         known = [a["name"] for a in ABLATIONS]
         chosen = [] if ablations.strip() == "none" else \
             [a.strip() for a in ablations.split(",") if a.strip()]
-        if ablations.strip() != "none" and (not chosen or any(a not in known for a in chosen)):
+        if ablations.strip() != "none" and (not chosen or any(a not in known + [GROUP]
+                                                              for a in chosen)):
             return _error(f"--ablations must be none or a comma-separated list of "
-                          f"{', '.join(known)}, got {ablations[:80]}")
+                          f"{GROUP}, {', '.join(known)}, got {ablations[:80]}")
+        group = [a["name"] for a in ABLATIONS if a.get("group") == GROUP]
+        chosen = list(dict.fromkeys(n for a in chosen for n in (group if a == GROUP else [a])))
     from .quality_report import PHYSICS_SCOPES
 
     scope = "table8" if physics is None else physics.strip()
