@@ -16,7 +16,7 @@ None of these is part of the default reproduction (each is ``optional``).
 
 from __future__ import annotations
 
-__all__ = ["READINGS", "IDENTICAL", "EXTRA", "GROUP", "section_readings"]
+__all__ = ["READINGS", "IDENTICAL", "EXTRA", "GROUP", "PRE_CALIBRATION", "section_readings"]
 
 #: The name ``--ablations`` expands to the five ablations of :data:`READINGS`.
 GROUP = "readings"
@@ -67,8 +67,25 @@ IDENTICAL = {"reading": 6, "commit": "0615f18", "setting": "table4_behind",
                     "and the ledger, not the code; `table4_behind` has no first-pass value): "
                     "no finding can move."}
 
-#: Opt-in, not a revert: Table 4 as printed with Table 5's "behind".
+#: The calibration before issue 8 (2e97645's parent): wrist_step 0.85, grasp_wrist_step 2.6.
+PRE_CALIBRATION = {"wrist_step": 0.85, "grasp_wrist_step": 2.6}
+
+#: Opt-in, not single reverts: the first pass whole (every reading reverted and the
+#: calibration before issue 8: the episodes of main at c1a8163, tests/test_readings.py),
+#: the six readings before the recalibration, and Table 4 as printed.
 EXTRA = (
+    {"name": "first_pass", "label": "the first pass", "optional": True, "seeds": 1,
+     "params": dict({k: v for ab in READINGS for k, v in ab["params"].items()},
+                    **PRE_CALIBRATION),
+     "requires": "eq16_count",
+     "reason": "every reading reverted and the constants calibrated before issue 8 "
+               "(wrist_step 0.85, grasp_wrist_step 2.6): the first pass's episodes exactly "
+               "(main at c1a8163); at seed 0."},
+    {"name": "uncalibrated", "label": "before the recalibration", "optional": True,
+     "seeds": 1, "params": dict(PRE_CALIBRATION), "requires": "wrist_step",
+     "reason": "the six readings with the constants calibrated before them (wrist_step 0.85, "
+               "grasp_wrist_step 2.6, 2e97645's parent): what the recalibration moved; at "
+               "seed 0."},
     {"name": "table4_printed", "label": "Table 4 as printed", "optional": True, "seeds": 1,
      "params": {"table4_behind": "printed"}, "requires": "table4_behind",
      "reason": "the wrist moves forward when the grasp plane is behind the centre, as Table 4 "
