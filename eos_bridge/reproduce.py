@@ -102,9 +102,10 @@ def experiment_spec(name: str, seeds: Optional[list] = None, params: Optional[di
         spec.seeds = list(seeds)
         if name == "behaviour":
             spec.trace = [seeds[0]]  # the figures need one trace: the first seed's
-    if params:
+    if params:  # an ablation: its findings need neither the trace nor the extras
         spec.params = dict(spec.params, **params)
         spec.trace = False
+        spec.extras = []
     spec.name = name + suffix
     return spec
 

@@ -16,8 +16,13 @@ A sweep spec is a TOML file (design.md §10)::
 combination of the axes' values (in the order written) times ``seeds``.  Constants of
 ``prolog/params.pl`` go in ``[params]`` (fixed) or as axes named ``params.NAME``.
 Optional keys: ``description``, ``trace = true`` (keep each episode's trace in the
-store) and ``kind = "jaw"`` (Chapter 6's gripper: options ``face``, ``weights``,
-``max_cycles``; it has no seed, so ``seeds`` is ignored).
+store), ``kind = "jaw"`` (Chapter 6's gripper: options ``face``, ``weights``,
+``max_cycles``; it has no seed, so ``seeds`` is ignored) and ``extras``, a list of
+what else to read from the engine right after each episode, each into the stored
+result under its own name (:data:`EXTRAS`: ``"stansfield"``, Stansfield's grasp sets
+of :func:`eos_bridge.stansfield.episode_stansfield`; the reproduction's ``complex``
+spec asks for it).  An episode with extras is keyed apart from the same episode
+without them, so a store never answers one with the other.
 
 Every grid point is checked in the parent before anything runs (pure Python, no
 Prolog): a spec that names an unknown option or gives a value of the wrong kind is
@@ -47,7 +52,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Callable, Optional
 
-__all__ = ["Spec", "SpecError", "load_spec", "shipped_specs", "spec_tasks", "execute",
+__all__ = ["Spec", "SpecError", "EXTRAS", "load_spec", "shipped_specs", "spec_tasks", "execute",
            "run_tasks", "run_sweep", "SweepInterrupted", "main_sweep", "main_results"]
 
 #: The options of an episode spec, with the kind of value each takes.
@@ -62,7 +67,20 @@ EPISODE_OPTIONS = {
 JAW_OPTIONS = {"face": "str", "weights": "numbers2", "max_cycles": "int"}
 
 _KINDS = ("episode", "jaw")
-_TOP_KEYS = ("name", "description", "kind", "seeds", "trace", "fixed", "axes", "params")
+_TOP_KEYS = ("name", "description", "kind", "seeds", "trace", "extras", "fixed", "axes",
+             "params")
+
+
+def _stansfield_extra() -> dict:
+    from .stansfield import episode_stansfield
+
+    return episode_stansfield()
+
+
+#: What a spec's ``extras`` may ask for after each episode (episode kind only): the
+#: name, which is also the key of the result it adds, and the function that reads it
+#: from the engine right after the episode, in the same process.
+EXTRAS = {"stansfield": _stansfield_extra}
 
 
 class SpecError(ValueError):
@@ -88,6 +106,7 @@ class Spec:
     axes: dict = field(default_factory=dict)
     params: dict = field(default_factory=dict)
     trace: object = False  # True, False or a list of seeds
+    extras: list = field(default_factory=list)  # names of EXTRAS
     description: str = ""
     source: str = "<spec>"
 
@@ -176,6 +195,18 @@ def parse_spec(data: dict, source: str = "<spec>") -> Spec:
     description = data.get("description", "")
     if not isinstance(description, str):
         raise SpecError(f"{source}: description must be a string")
+    extras = data.get("extras", [])
+    if not isinstance(extras, list) or not all(isinstance(e, str) for e in extras):
+        raise SpecError(f"{source}: extras must be a list of names ({', '.join(EXTRAS)}), "
+                        f"got {_short(extras)}")
+    unknown = [e for e in extras if e not in EXTRAS]
+    if unknown:
+        raise SpecError(f"{source}: extras has no {unknown[0]!r}; expected some of "
+                        f"{', '.join(EXTRAS)}")
+    if len(set(extras)) != len(extras):
+        raise SpecError(f"{source}: extras names {_short(extras)} twice")
+    if extras and kind == "jaw":
+        raise SpecError(f"{source}: extras are for episodes; a jaw spec has none")
     options = JAW_OPTIONS if kind == "jaw" else EPISODE_OPTIONS
     fixed, axes, params = {}, {}, {}
     for table in ("fixed", "axes", "params"):
@@ -213,7 +244,8 @@ def parse_spec(data: dict, source: str = "<spec>") -> Spec:
             _check_value(source, f"[axes] {key}", options[name_], value)
         axes[name_] = values
     return Spec(name=name.strip(), kind=kind, seeds=list(seeds), fixed=fixed, axes=axes,
-                params=params, trace=trace, description=description, source=source)
+                params=params, trace=trace, extras=list(extras), description=description,
+                source=source)
 
 
 def _load_data(path) -> tuple:
@@ -325,8 +357,9 @@ def spec_tasks(spec: Spec, model: Optional[str] = None) -> list:
 
     A task has ``key``, ``sweep``, ``kind``, ``params`` (without the seed),
     ``seed``, ``kwargs`` (of :func:`eos_bridge.api.run_episode` or
-    :func:`eos_bridge.jaw.run_jaw`), ``trace`` and ``refused`` (None, or why the
-    scene does not fit).
+    :func:`eos_bridge.jaw.run_jaw`), ``trace``, ``extras`` (the spec's) and
+    ``refused`` (None, or why the scene does not fit).  The key covers the extras
+    (when there are any): the same episode with and without them are two rows.
     """
     from .store import episode_key, model_version
 
@@ -346,11 +379,12 @@ def spec_tasks(spec: Spec, model: Optional[str] = None) -> list:
             point["params"] = overrides
         for seed in seeds:
             params, kwargs, refused = _normal_params(spec.kind, point, seed)
-            tasks.append({"key": episode_key(spec.kind, params, seed, model), "sweep": spec.name,
+            keyed = dict(params, extras=sorted(spec.extras)) if spec.extras else params
+            tasks.append({"key": episode_key(spec.kind, keyed, seed, model), "sweep": spec.name,
                           "kind": spec.kind, "params": params, "seed": seed, "kwargs": kwargs,
                           "trace": spec.trace is True or (isinstance(spec.trace, list)
                                                           and seed in spec.trace),
-                          "refused": refused, "model": model})
+                          "extras": list(spec.extras), "refused": refused, "model": model})
     return tasks
 
 
@@ -361,7 +395,9 @@ def execute(task: dict) -> dict:
     -------
     dict
         ``key``, ``status`` (``done`` or ``error``), ``result``, ``error``,
-        ``wall_s``, ``host``, ``pid`` and, if the task asks, ``trace``.
+        ``wall_s``, ``host``, ``pid`` and, if the task asks, ``trace``.  The result
+        has each of the task's ``extras`` under its name; an extra that raises makes
+        the whole episode an error row (no result without the extras it was asked for).
     """
     start = time.perf_counter()
     reply = {"key": task["key"], "host": socket.gethostname(), "pid": os.getpid()}
@@ -374,11 +410,10 @@ def execute(task: dict) -> dict:
             from .api import run_episode
 
             run = run_episode(**task["kwargs"], trace=bool(task.get("trace")))
-        reply.update(status="done", result=run.to_json(), error=None)
-        if task.get("sweep") == "complex":  # the reproduction's Stansfield section (issue 15)
-            from .stansfield import episode_stansfield
-
-            reply["result"]["stansfield"] = episode_stansfield()
+        result = run.to_json()
+        for extra in task.get("extras") or ():  # read from the engine right after the episode
+            result[extra] = EXTRAS[extra]()
+        reply.update(status="done", result=result, error=None)
         if task.get("trace"):
             reply["trace"] = run.trace
     except Exception as error:  # noqa: BLE001 - a run that raises is an error row

@@ -157,6 +157,11 @@ def test_the_issue_example_parses_to_eight_tasks():
     ({"name": "x", "axes": {"finger": [1, 2.5]}}, "[axes] finger must be an integer"),
     ({"name": "x", "fixed": {"finger": 1}, "axes": {"finger": [1]}}, "both fixed and an axis"),
     ({"name": "x", "kind": "gripper"}, "kind"),
+    ({"name": "x", "extras": "stansfield"}, "extras must be a list of names (stansfield)"),
+    ({"name": "x", "extras": ["stansfeld"]}, "extras has no 'stansfeld'; expected some of "
+                                             "stansfield"),
+    ({"name": "x", "extras": ["stansfield", "stansfield"]}, "twice"),
+    ({"name": "x", "kind": "jaw", "extras": ["stansfield"]}, "a jaw spec has none"),
 ])
 def test_bad_specs_are_named(data, words):
     with pytest.raises(sw.SpecError) as error:
@@ -191,6 +196,47 @@ def test_list_shows_the_shipped_specs():
                  "table12", "jaw"):
         assert name in names
     assert "radius-demo" in done.stdout and " 8 episodes" in done.stdout
+
+
+def test_extras_are_a_spec_option_that_the_complex_spec_asks_for():
+    """Stansfield's grasp sets come from the spec's ``extras``, not from its name."""
+    complex_ = sw.load_spec("complex")
+    assert complex_.extras == ["stansfield"]
+    tasks = sw.spec_tasks(complex_, model="m")
+    assert len(tasks) == 10 and all(t["extras"] == ["stansfield"] for t in tasks)
+    # the same episodes without the extras are other rows of a store
+    data = {"name": "complex", "fixed": {"finger": 2, "position": "1", "weights": [0.3, 0.7],
+                                         "max_cycles": 2000},
+            "axes": {"case": [t["params"]["case"] for t in tasks]}}
+    plain = sw.spec_tasks(sw.parse_spec(data), model="m")
+    assert [t["params"] for t in plain] == [t["params"] for t in tasks]
+    assert all(t["extras"] == [] for t in plain)
+    assert not {t["key"] for t in plain} & {t["key"] for t in tasks}
+    again = sw.spec_tasks(sw.parse_spec(dict(data, name="other", extras=["stansfield"])),
+                          model="m")
+    assert [t["key"] for t in again] == [t["key"] for t in tasks]  # the name is not the key
+    # the reproduction's ablations run the complex objects without them
+    from eos_bridge.reproduce import experiment_spec
+
+    assert experiment_spec("complex", [0], {"ep1_noise": 0}, "+x").extras == []
+
+
+def test_execute_adds_the_extras_the_task_asks_for_whatever_the_sweep(eng):
+    """One short episode three ways: the stored result has Stansfield's sets only when asked."""
+    data = {"fixed": {"case": "sphere-I", "finger": 2, "max_cycles": 600}}
+    asked = sw.spec_tasks(sw.parse_spec(dict(data, name="mine", extras=["stansfield"])),
+                          model="m")[0]
+    named = sw.spec_tasks(sw.parse_spec(dict(data, name="complex")), model="m")[0]
+    with_extra, by_name = sw.execute(asked), sw.execute(named)
+    assert with_extra["status"] == by_name["status"] == "done", (with_extra, by_name)
+    assert "stansfield" not in by_name["result"]  # no special case for the name "complex"
+    st = with_extra["result"].pop("stansfield")
+    for reply in (with_extra, by_name):
+        reply["result"].pop("wall_s")
+    assert with_extra["result"] == by_name["result"]  # the same episode otherwise
+    assert set(st) == {"span", "support", "sensed", "modelled", "eos"}
+    assert st["eos"]["outcome"] == with_extra["result"]["outcome"]
+    assert st["span"] == pytest.approx(76.0)
 
 
 # ---------------------------------------------------------------------------
