@@ -413,6 +413,10 @@ def _check_run(args) -> dict:
     return kwargs
 
 
+class _StansfieldFailed(Exception):
+    """``eos run --stansfield``: her rules raised; leaving the outputs block aborts them."""
+
+
 def _run(args) -> int:
     from pathlib import Path
 
@@ -444,14 +448,16 @@ def _run(args) -> int:
 
                 try:
                     stansfield = episode_stansfield()
-                except PrologError as error:
-                    return _error(f"Stansfield's rules failed: {error}", 1)
+                except PrologError as error:  # raised out of the block: nothing is committed
+                    raise _StansfieldFailed(error) from None
             if args.plot:
                 from .plot import plot_episode
 
                 stage = out.directory(args.plot)
                 figures = [Path(args.plot) / p.relative_to(stage)
                            for p in plot_episode(episode, stage)]
+    except _StansfieldFailed as failed:
+        return _error(f"Stansfield's rules failed: {failed.args[0]}; nothing was written", 1)
     except PrologError as error:
         return _error(f"the Prolog side failed: {error}", 1)
     except OSError as error:

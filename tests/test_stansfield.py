@@ -225,6 +225,51 @@ def test_run_stansfield_before_any_shape():
     assert st["eos"]["preshape"] == "none"
 
 
+#: An agent from outside the package (as examples/new_agent) that leaves a contact Stansfield's
+#: rules cannot read in `foreign_pts` once in the grasp stage: the episode ends as usual (the
+#: grasp stage never reads it) and her rules, asked afterwards, raise a type error.
+SPOIL_AGENT = """\
+:- module(spoil_agent, []).
+:- use_module(eos(ib)).
+:- use_module(eos(agents)).
+
+agents:extra_agent(spoil, 1.00, 1.00).
+
+spoil:pre :-
+    bb_get(stage, grasp),
+    bb_get(foreign_pts, []).
+
+spoil:rating(Rating) :-
+    agent_rating(spoil, Rating).
+
+spoil:body :-
+    bb_put(foreign_pts, [[not_a_number, 0, 0]]).
+"""
+
+
+def test_run_stansfield_failure_writes_nothing(tmp_path):
+    """Her rules failing after the episode: exit 1, one line, and no trace or figure written."""
+    agents = tmp_path / "agents"
+    agents.mkdir()
+    (agents / "spoil.pl").write_text(SPOIL_AGENT)
+    trace, figures = tmp_path / "trace.jsonl", tmp_path / "figs"
+    trace.write_text("the old trace\n")
+    proc = eos("run", "--stansfield", "--agents-dir", str(agents), "--trace", str(trace),
+               "--plot", str(figures), "--json")
+    assert proc.returncode == 1 and proc.stdout == ""
+    assert proc.stderr.startswith("eos: error: Stansfield's rules failed: Type error: `number' "
+                                  "expected, found `not_a_number'")
+    assert proc.stderr.rstrip().endswith("nothing was written")
+    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
+    assert trace.read_text() == "the old trace\n"  # untouched, not the new run's
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["agents", "trace.jsonl"]  # no temp
+    # the same run without --stansfield writes its trace: the failure is her rules' alone
+    proc = eos("run", "--agents-dir", str(agents), "--trace", str(trace), "--json")
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(proc.stdout)["executions"]["spoil"] == 1
+    assert json.loads(trace.read_text().splitlines()[0])["cycle"] == 1
+
+
 @pytest.mark.parametrize("param,message", [
     ("stansfield_support=floor", "stansfield_support must be table or none, got floor"),
     ("stansfield_views=some", "stansfield_views must be sensed or all"),
