@@ -234,7 +234,9 @@ class Outputs:
         """A temporary folder whose files go into ``target`` on commit.
 
         If ``target`` does not exist the whole folder is renamed into place (the set
-        appears at once); if it does, each file replaces its namesake.
+        appears at once); if it does, each file replaces its namesake, and each
+        folder replaces its namesake whole (the old one is moved aside, then
+        removed), so a folder of figures is always one run's complete set.
         """
         target = Path(target)
         self._folder(target.parent)
@@ -254,7 +256,7 @@ class Outputs:
                 os.rename(tmp, target)
             else:
                 for item in sorted(tmp.iterdir()):
-                    os.replace(item, target / item.name)
+                    _replace(item, target / item.name)
                 tmp.rmdir()
         self._staged.clear()
         self._made.clear()
@@ -273,6 +275,17 @@ class Outputs:
             except OSError:
                 pass
         self._made.clear()
+
+
+def _replace(item: Path, dest: Path) -> None:
+    """Rename ``item`` to ``dest``; an existing folder ``dest`` is replaced whole."""
+    if item.is_dir() and not item.is_symlink() and dest.is_dir() and not dest.is_symlink():
+        aside = Path(tempfile.mkdtemp(dir=dest.parent, prefix=f".{dest.name}.", suffix=".old"))
+        os.rename(dest, aside / dest.name)
+        os.rename(item, dest)
+        shutil.rmtree(aside, ignore_errors=True)
+    else:
+        os.replace(item, dest)
 
 
 @contextmanager

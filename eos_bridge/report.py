@@ -937,20 +937,25 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
         See :class:`Context`.
     sections : list of callables, optional
         Default :data:`SECTIONS`.
+
+    The figures and the report are staged together (:class:`eos_bridge.paths.Outputs`)
+    and renamed into ``out`` only when every section is done: a failure or a Ctrl-C
+    on the way leaves ``out`` as it was, never a part of a figure set.
     """
+    from .paths import Outputs
+
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     if seeds is None:
         seeds = sorted({int((r.get("params") or {}).get("seed") or 0) for r in records
                         if r.get("experiment") != "jaw"}) or [0]
-    ctx = Context(out=out, records=records, cells=collapse(records), found=found,
-                  seeds=list(seeds), ablations=list(ablations or []), timing=timing, trace=trace)
-    _behaviour_figures(ctx)
-    lines: list = []
-    for section in (SECTIONS if sections is None else sections):
-        lines += section(ctx)
-    path = out / "report.md"
-    tmp = out / "report.md.tmp"
-    tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    tmp.replace(path)
-    return path
+    with Outputs() as staged:
+        stage = staged.directory(out)  # the sections draw here, as if it were out
+        ctx = Context(out=stage, records=records, cells=collapse(records), found=found,
+                      seeds=list(seeds), ablations=list(ablations or []), timing=timing,
+                      trace=trace)
+        _behaviour_figures(ctx)
+        lines: list = []
+        for section in (SECTIONS if sections is None else sections):
+            lines += section(ctx)
+        (stage / "report.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return out / "report.md"

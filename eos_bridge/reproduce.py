@@ -308,17 +308,22 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
                 entry["found"] = findings(ab_records + jaw)
                 entry["versus"] = findings(subset + jaw)
             ab_out.append(entry)
-    _write_json(out / "results.json", records)
     found = findings(records)
-    _write_json(out / "findings.json", found)
-    _write_json(out / "ablations.json", ab_out)
     timing = {"wall_s": time.perf_counter() - start, "runs": summary["total"],
               "ran": summary["ran"],
               "workers": (f"{summary['workers']} worker processes" if summary["workers"]
                           else "no worker (everything was in the store)"),
               "seconds": seconds}
-    report_path = write_report(out, records, found, seeds=seed_list,
-                               ablations=ab_out, timing=timing, trace=trace)
+    from .paths import Outputs
+
+    with Outputs() as staged:  # the JSON, the figures and the report appear together or not
+        stage = staged.directory(out)
+        _write_json(stage / "results.json", records)
+        _write_json(stage / "findings.json", found)
+        _write_json(stage / "ablations.json", ab_out)
+        write_report(stage, records, found, seeds=seed_list, ablations=ab_out, timing=timing,
+                     trace=trace)
+    report_path = out / "report.md"
     return {"records": records, "findings": found, "ablations": ab_out,
             "wall_s": time.perf_counter() - start, "summary": summary,
             "results": out / "results.json", "findings_path": out / "findings.json",

@@ -113,6 +113,34 @@ def test_a_set_appears_whole_or_not_at_all(tmp_path):
     assert (tmp_path / "figs" / "profile.png").read_bytes() == b"new"
 
 
+def test_a_staged_subfolder_replaces_its_namesake_whole(tmp_path):
+    """A report folder: its figure subfolder is one run's set, never old and new mixed."""
+    old = tmp_path / "rep" / "behaviour"
+    old.mkdir(parents=True)
+    (old / "snapshot_cycle9.png").write_bytes(b"old")
+    (old / "profile.png").write_bytes(b"old")
+    (tmp_path / "rep" / "store.sqlite").write_bytes(b"kept")
+    with pytest.raises(KeyboardInterrupt):
+        with Outputs() as out:
+            stage = out.directory(tmp_path / "rep")
+            (stage / "behaviour").mkdir()
+            (stage / "behaviour" / "profile.png").write_bytes(b"new")
+            raise KeyboardInterrupt
+    assert _listing(tmp_path) == ["rep", "rep/behaviour", "rep/behaviour/profile.png",
+                                  "rep/behaviour/snapshot_cycle9.png", "rep/store.sqlite"]
+    with Outputs() as out:
+        stage = out.directory(tmp_path / "rep")
+        (stage / "behaviour").mkdir()
+        (stage / "behaviour" / "profile.png").write_bytes(b"new")
+        (stage / "behaviour" / "snapshot_cycle5.png").write_bytes(b"new")
+        (stage / "report.md").write_text("new")
+    assert _listing(tmp_path) == ["rep", "rep/behaviour", "rep/behaviour/profile.png",
+                                  "rep/behaviour/snapshot_cycle5.png", "rep/report.md",
+                                  "rep/store.sqlite"]  # the stale snapshot went with its set
+    assert (old / "profile.png").read_bytes() == b"new"
+    assert (tmp_path / "rep" / "store.sqlite").read_bytes() == b"kept"
+
+
 def test_write_into_a_new_folder_leaves_none_on_failure(tmp_path):
     def draw(stage):
         (stage / "profile.png").write_bytes(b"png")

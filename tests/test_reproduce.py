@@ -243,6 +243,58 @@ def test_sigint_of_reproduce_is_one_line_and_130(tmp_path):
     assert not any(_alive(p) for p in workers)
 
 
+def _files(folder: Path) -> dict:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in folder.rglob("*") if p.is_file()}
+
+
+def test_a_failed_report_leaves_the_last_whole_set(full, tmp_path):
+    """The figures are staged with the report: a section that fails leaves the old set."""
+    from eos_bridge import report
+
+    records = [r for r in json.loads((full[0] / "results.json").read_text())
+               if r["experiment"] in ("behaviour", "table8")]
+    trace = [json.loads(line) for line in
+             (full[0] / "behaviour" / "trace.jsonl").read_text().splitlines()]
+    found = rp.findings(records)
+    out = tmp_path / "rep"
+    assert report.write_report(out, records, found, trace=trace) == out / "report.md"
+    before = _files(out)
+    assert {"report.md", "behaviour/profile.png", "behaviour/trace.jsonl",
+            "fig30_info_vs_radius.png"} <= set(before)
+
+    def broken(ctx):
+        raise RuntimeError("a section that fails after the figures were drawn")
+
+    other = [dict(r, result=dict(r["result"], cycles={"info": 1, "grasp": 1, "total": 2}))
+             for r in records]  # another run's numbers: every figure would differ
+    with pytest.raises(RuntimeError):
+        report.write_report(out, other, rp.findings(other), trace=trace[:50],
+                            sections=report.SECTIONS + [broken])
+    assert _files(out) == before  # the old report and figures, byte for byte
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["rep"]  # no staging left
+
+
+def test_sigint_while_the_figures_are_drawn_leaves_none(full, tmp_path):
+    """Ctrl-C during the figures (every run already in the store): exit 130, no partial set."""
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "eos_bridge.cli", "reproduce", "--only",
+                             "behaviour,table8,positions,table12", "--seeds", "1",
+                             "--ablations", "none", "--quiet", "--out", str(out),
+                             "--store", str(full[0] / "store.sqlite")],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    deadline = time.monotonic() + 300
+    while not list(tmp_path.glob(".out.*.tmp")):  # the staged set is being drawn
+        assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+        time.sleep(0.01)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert err.strip().splitlines() == ["eos: interrupted"] and "Traceback" not in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]  # no staging left
+    assert _files(out) == {}  # neither JSON nor report nor any figure
+
+
 @pytest.mark.parametrize("args,flag", [
     (["--only", "table9,nosuch"], "--only"),
     (["--only", ","], "--only"),
