@@ -415,19 +415,14 @@ def _uniform(pos: dict) -> tuple:
     return pairs, failed
 
 
-def _f8_finger3_uniform(records):
-    fid = "F8"
-    claim = "finger 3: the same cycles at every contact position (Table 11)"
-    thesis = "471/208/679 at every position"
-    pos = _positions(records, 3)
-    if not pos:
-        return _no_data(fid, claim, thesis, "finger 3's positions")
+def _uniform_finding(fid, claim, thesis, pos: dict):
+    """F8 and F16: whether every position of ``pos`` takes position 1's cycles."""
     pairs, failed = _uniform(pos)
-    totals = [_cyc(r)[2] for r in pos.values() if _ok(r)]
     one = pos.get("1")
     ref = _cyc(one)[:2] if _ok(one) else None
     same = sorted((p for p, r in pos.items() if _ok(r) and _cyc(r)[:2] == ref),
                   key=_position_index)
+    totals = [_cyc(r)[2] for r in pos.values() if _ok(r)]
     ours = (f"{len(pairs)} distinct info/grasp pairs over {len(pos)} positions; "
             f"{len(same)} of {len(pos)} equal position 1's {_fmt(one)}"
             + (f"; totals {min(totals)}-{max(totals)} (median {_median(totals):g})"
@@ -441,6 +436,16 @@ def _f8_finger3_uniform(records):
                      "total_max": max(totals) if totals else None})
 
 
+def _f8_finger3_uniform(records):
+    fid = "F8"
+    claim = "finger 3: the same cycles at every contact position (Table 11)"
+    thesis = "471/208/679 at every position"
+    pos = _positions(records, 3)
+    if not pos:
+        return _no_data(fid, claim, thesis, "finger 3's positions")
+    return _uniform_finding(fid, claim, thesis, pos)
+
+
 def _f16_finger2_majority(records):
     fid = "F16"
     claim = ("finger 2: the positions other than 2a, 3a, 3f, 3g, 4f, 4g, 5f, 5g (the "
@@ -451,22 +456,7 @@ def _f16_finger2_majority(records):
     rest = {p: r for p, r in pos.items() if p not in named}
     if not rest:
         return _no_data(fid, claim, thesis, "finger 2's positions")
-    pairs, failed = _uniform(rest)
-    one = rest.get("1")
-    ref = _cyc(one)[:2] if _ok(one) else None
-    same = sorted((p for p, r in rest.items() if _ok(r) and _cyc(r)[:2] == ref),
-                  key=_position_index)
-    totals = [_cyc(r)[2] for r in rest.values() if _ok(r)]
-    ours = (f"{len(pairs)} distinct info/grasp pairs over {len(rest)} positions; {len(same)} of "
-            f"{len(rest)} equal position 1's {_fmt(one)}"
-            + (f"; totals {min(totals)}-{max(totals)} (median {_median(totals):g})"
-               if totals else "")
-            + (f"; not grasped: {', '.join(sorted(failed, key=_position_index))}" if failed else ""))
-    return _finding(fid, claim, thesis, ours, _holds(len(pairs) == 1 and not failed),
-                    {"distinct_pairs": len(pairs), "positions": len(rest),
-                     "equal_to_position_1": same, "not_grasped": failed,
-                     "total_min": min(totals) if totals else None,
-                     "total_max": max(totals) if totals else None})
+    return _uniform_finding(fid, claim, thesis, rest)
 
 
 def _f9_instability(records):
@@ -578,18 +568,32 @@ def _complex(records) -> dict:
     return _by(records, "complex", "case")
 
 
+def _case_pair(records, first: str, second: str):
+    """The results of two complex cases, or None if either was not run."""
+    cx = _complex(records)
+    if first not in cx or second not in cx:
+        return None
+    return cx[first], cx[second]
+
+
+def _cases_text(a, b, first: str, second: str, delta: bool) -> str:
+    """``case I 450/229/679, case III ...``, with the total's difference if ``delta``."""
+    ours = f"case {first.split('-')[1]} {_fmt(a)}, case {second.split('-')[1]} {_fmt(b)}"
+    if delta and _ok(a) and _ok(b):
+        ours += f" (total {_cyc(b)[2] - _cyc(a)[2]:+d})"
+    return ours
+
+
 def _f13_sphere_iii(records):
     fid = "F13"
     claim = "sphere case III (cylinder on the left) never meets the cylinder: the counts of case I (§5.2.2)"
     thesis = "case III = case I at each stage"
-    cx = _complex(records)
-    if "sphere-I" not in cx or "sphere-III" not in cx:
+    pair = _case_pair(records, "sphere-I", "sphere-III")
+    if pair is None:
         return _no_data(fid, claim, thesis, "sphere-I and sphere-III")
-    a, b = cx["sphere-I"], cx["sphere-III"]
+    a, b = pair
     same = _ok(a) and _ok(b) and _cyc(a)[:2] == _cyc(b)[:2]
-    ours = f"case I {_fmt(a)}, case III {_fmt(b)}"
-    if _ok(a) and _ok(b) and not same:
-        ours += f" (total {_cyc(b)[2] - _cyc(a)[2]:+d})"
+    ours = _cases_text(a, b, "sphere-I", "sphere-III", delta=not same)
     return _finding(fid, claim, thesis, ours, _holds(same),
                     {"sphere-I": _fmt(a), "sphere-III": _fmt(b)})
 
@@ -617,14 +621,12 @@ def _f17_cylinder_ii(records):
     fid = "F17"
     claim = "cylinder case II (sphere behind) is grasped, with more cycles than case I (§5.2.2)"
     thesis = "case II succeeds with a higher cycle requirement overall than case I"
-    cx = _complex(records)
-    if "cylinder-I" not in cx or "cylinder-II" not in cx:
+    pair = _case_pair(records, "cylinder-I", "cylinder-II")
+    if pair is None:
         return _no_data(fid, claim, thesis, "cylinder-I and cylinder-II")
-    a, b = cx["cylinder-I"], cx["cylinder-II"]
+    a, b = pair
     holds = _ok(a) and _ok(b) and _cyc(b)[2] > _cyc(a)[2]
-    ours = f"case I {_fmt(a)}, case II {_fmt(b)}"
-    if _ok(a) and _ok(b):
-        ours += f" (total {_cyc(b)[2] - _cyc(a)[2]:+d})"
+    ours = _cases_text(a, b, "cylinder-I", "cylinder-II", delta=True)
     return _finding(fid, claim, thesis, ours, _holds(holds),
                     {"cylinder-I": _fmt(a), "cylinder-II": _fmt(b)})
 
@@ -633,12 +635,13 @@ def _f18_cylinder_iv(records):
     fid = "F18"
     claim = "cylinder case IV (sphere on top) is not detected: similar to case I (§5.2.2)"
     thesis = "case IV performs like case I"
-    cx = _complex(records)
-    if "cylinder-I" not in cx or "cylinder-IV" not in cx:
+    pair = _case_pair(records, "cylinder-I", "cylinder-IV")
+    if pair is None:
         return _no_data(fid, claim, thesis, "cylinder-I and cylinder-IV")
-    a, b = cx["cylinder-I"], cx["cylinder-IV"]
+    a, b = pair
     if not (_ok(a) and _ok(b)):
-        return _finding(fid, claim, thesis, f"case I {_fmt(a)}, case IV {_fmt(b)}", "differs",
+        return _finding(fid, claim, thesis,
+                        _cases_text(a, b, "cylinder-I", "cylinder-IV", delta=False), "differs",
                         {"cylinder-I": _fmt(a), "cylinder-IV": _fmt(b)})
     d = (_cyc(b)[2] - _cyc(a)[2]) / _cyc(a)[2]
     ours = f"case I {_fmt(a)}, case IV {_fmt(b)} (total {d:+.1%}; similar = within {SIMILAR:.0%})"

@@ -347,6 +347,19 @@ def _img(path: Path, out: Path, alt: str) -> str:
     return f"![{alt}]({path.relative_to(out).as_posix()})"
 
 
+def _heading(lines: list, title: str, runs) -> bool:
+    """A section's title; ``Not run`` under it (and False) if it has no ``runs``."""
+    lines += [title, ""]
+    if not runs:
+        lines += ["Not run (`--only`).", ""]
+    return bool(runs)
+
+
+def _figure_lines(figures: list, out: Path) -> list:
+    """Each figure's image line, then a blank line."""
+    return [line for p in figures for line in (_img(p, out, p.stem), "")]
+
+
 def _thesis_table8_cell(shape: str, radius: float) -> str:
     cell = _TABLE8_SEED.get(radius, (None, None))[_SHAPES.index(shape)]
     lo, hi = THESIS_GRASPED[shape]
@@ -364,9 +377,7 @@ def _thesis_table8_cell(shape: str, radius: float) -> str:
 
 def _behaviour_section(records, out: Path, lines: list) -> None:
     runs = _runs(records, "behaviour")
-    lines += ["## 5.1 Resultant behaviour (Figures 24-29)", ""]
-    if not runs:
-        lines += ["Not run (`--only`).", ""]
+    if not _heading(lines, "## 5.1 Resultant behaviour (Figures 24-29)", runs):
         return
     res = runs[0]["result"]
     lines.append(f"The baseline (sphere r 30, finger 3 at position 1, weights 0.30/0.70): "
@@ -405,10 +416,9 @@ def _behaviour_section(records, out: Path, lines: list) -> None:
 
 
 def _table8_section(records, out: Path, figures: list, lines: list) -> None:
-    lines += ["## 5.2.1 Sphere vs. cylinder (Table 8, Figures 30-32)", ""]
     t8 = _table8(records)
-    if not any(t8[s] for s in _SHAPES):
-        lines += ["Not run (`--only`).", ""]
+    if not _heading(lines, "## 5.2.1 Sphere vs. cylinder (Table 8, Figures 30-32)",
+                    any(t8[s] for s in _SHAPES)):
         return
     lines.append("Table 8 as the seed gives it (lines 2988-3008): the row for r 20.0 is lost, "
                  "r 32.5 and 35.0 keep one \"Yes\" each (which column is lost), and the sphere "
@@ -432,15 +442,12 @@ def _table8_section(records, out: Path, figures: list, lines: list) -> None:
                  "the text's trends survive (sphere above cylinder in the info stage, no trend "
                  "in the grasp stage, both falling with radius, not monotonically). Ours:")
     lines.append("")
-    for p in figures:
-        lines += [_img(p, out, p.stem), ""]
+    lines += _figure_lines(figures, out)
 
 
 def _complex_section(records, out: Path, figures: list, lines: list) -> None:
-    lines += ["## 5.2.2 Simple vs. complex (Figures 33-38)", ""]
     cx = _complex(records)
-    if not cx:
-        lines += ["Not run (`--only`).", ""]
+    if not _heading(lines, "## 5.2.2 Simple vs. complex (Figures 33-38)", cx):
         return
     lines.append("Figures 34 and 37 (the bar charts) are lost; what the text says is in the "
                  "thesis column. Finger 2 touches at position 1 (the y-z centre); the "
@@ -467,15 +474,12 @@ def _complex_section(records, out: Path, figures: list, lines: list) -> None:
         rows.append([c, thesis_text[c], res.get("outcome"), i, g, t])
     lines += _md_table(["case", "thesis (text)", "ours outcome", "info", "grasp", "total"], rows)
     lines.append("")
-    for p in figures:
-        lines += [_img(p, out, p.stem), ""]
+    lines += _figure_lines(figures, out)
 
 
 def _table9_section(records, out: Path, figures: list, lines: list) -> None:
-    lines += ["## 5.3.1 The finger in initial contact (Table 9)", ""]
     t9 = _by(records, "table9", "shape", "finger")
-    if not t9:
-        lines += ["Not run (`--only`).", ""]
+    if not _heading(lines, "## 5.3.1 The finger in initial contact (Table 9)", t9):
         return
     lines.append("Table 9 survives whole in the seed (lines 3313-3323).")
     lines.append("")
@@ -492,17 +496,15 @@ def _table9_section(records, out: Path, figures: list, lines: list) -> None:
     lines.append("")
     lines.append("(info/grasp/total cycles)")
     lines.append("")
-    for p in figures:
-        lines += [_img(p, out, p.stem), ""]
+    lines += _figure_lines(figures, out)
 
 
 def _positions_section(records, out: Path, figures: list, lines: list) -> None:
     from .scene import positions
 
-    lines += ["## 5.3.2 Contact location (Tables 10-11, Figure 40)", ""]
     data = {f: _positions(records, f) for f in (2, 3)}
-    if not any(data.values()):
-        lines += ["Not run (`--only`).", ""]
+    if not _heading(lines, "## 5.3.2 Contact location (Tables 10-11, Figure 40)",
+                    any(data.values())):
         return
     lines.append("Sphere r 30. The seed keeps only Table 10's row for position 1 (471/208/679) "
                  "and Table 11's single uniform row (471/208/679 at every position); the other "
@@ -527,15 +529,12 @@ def _positions_section(records, out: Path, figures: list, lines: list) -> None:
         lines.append("Refused scenes: " + "; ".join(f"finger {f} at {p}: {why}"
                                                      for f, p, why in refused))
         lines.append("")
-    for p in figures:
-        lines += [_img(p, out, p.stem), ""]
+    lines += _figure_lines(figures, out)
 
 
 def _table12_section(records, out: Path, figures: list, lines: list) -> None:
-    lines += ["## 5.4 The rating system (Table 12, Figure 45)", ""]
     rows_w = _weights_runs(records)
-    if not rows_w:
-        lines += ["Not run (`--only`).", ""]
+    if not _heading(lines, "## 5.4 The rating system (Table 12, Figure 45)", rows_w):
         return
     lines.append("Table 12's cells are all lost: the seed (lines 3481-3487) keeps only its "
                  "header (Wd, Wo, outcome, info and total cycles). What survives is Equation (23) "
@@ -554,8 +553,7 @@ def _table12_section(records, out: Path, figures: list, lines: list) -> None:
     lines += _md_table(["Wd", "Wo", "thesis (23)", "thesis total", "ours outcome", "info",
                         "grasp", "total"], rows)
     lines.append("")
-    for p in figures:
-        lines += [_img(p, out, p.stem), ""]
+    lines += _figure_lines(figures, out)
 
 
 def _jaw_section(records, lines: list) -> None:
