@@ -35,13 +35,9 @@ def eos(*args, timeout=900):
 
 
 @pytest.fixture(scope="module")
-def full(tmp_path_factory):
-    """The whole reproduction at seed 0, without ablations."""
-    out = tmp_path_factory.mktemp("full") / "out"
-    done = eos("reproduce", "--seeds", "1", "--ablations", "none", "--out", str(out),
-               "--jobs", "2")
-    assert done.returncode == 0, done.stderr
-    return out, done
+def full(full_reproduction):
+    """The whole reproduction at seed 0, without ablations (conftest.py: run once)."""
+    return full_reproduction
 
 
 @pytest.fixture(scope="module")

@@ -192,14 +192,14 @@ def test_section_without_complex_runs():
     assert "Not run (`--only`)" in "\n".join(lines)
 
 
-def test_reproduce_complex_carries_the_comparison(tmp_path):
-    out = tmp_path / "rep"
-    proc = eos("reproduce", "--only", "complex", "--seeds", "1", "--ablations", "none",
-               "--out", str(out), "--jobs", "2")
-    assert proc.returncode == 0, proc.stderr
+def test_reproduce_complex_carries_the_comparison(full_reproduction):
+    """The reproduction (conftest.py, every experiment at seed 0): only complex asks her."""
+    out, _ = full_reproduction
     records = json.loads((out / "results.json").read_text())
-    assert len(records) == 10
-    assert all("stansfield" in r["result"] for r in records)
+    complex_ = [r for r in records if r["experiment"] == "complex"]
+    assert len(complex_) == 10
+    assert all("stansfield" in r["result"] for r in complex_)
+    assert not any("stansfield" in r["result"] for r in records if r["experiment"] != "complex")
     report = (out / "report.md").read_text()
     assert "## Stansfield's rules beside the EOS (seed 001)" in report
     for case in ("sphere-I", "sphere-V", "cylinder-I", "cylinder-V"):
