@@ -64,11 +64,8 @@ def test_results_json_has_a_record_per_run_and_seed(table9):
             assert key in p
         assert p["position"] == "1" and p["radius"] == 30.0 and p["case"] is None
         assert isinstance(p["weights"], list) and p["weights"] == [0.3, 0.7]
-        # the `eos run --json` object; a grasped run's with `verify` (`eos run --verify --json`)
-        grasped = r["result"]["outcome"] == "tip_grasp"
-        assert list(r["result"]) == list(JSON_KEYS) + (["verify"] if grasped else [])
-        if grasped:
-            assert r["result"]["verify"]["directions_held"] in range(15)
+        # the `eos run --json` object; no `verify`: the default --physics checks table8 only
+        assert list(r["result"]) == list(JSON_KEYS)
         assert r["result"]["outcome"] in ("tip_grasp", "ended", "cycle_limit")
         assert r["result"]["config"]["max_cycles"] == rp.MAX_CYCLES
         assert r["result"]["seed"] == p["seed"]
@@ -174,6 +171,17 @@ def test_the_full_reproduction_at_one_seed(full):
     assert found == rp.findings(records)
     assert {f["id"] for f in found if f["construction"]} == {"F0", "F23", "F24"}
     assert all(f["seeds"]["of"] <= 1 for f in found)  # one seed: today's single-seed verdicts
+    # the default --physics table8: Table 8's grasped runs carry `verify` (`eos run --verify
+    # --json`), the other experiments' do not (but for the same episode: the baseline is r 30)
+    table8 = {json.dumps(r["params"], sort_keys=True) for r in records
+              if r["experiment"] == "table8"}
+    for r in records:
+        grasped = json.dumps(r["params"], sort_keys=True) in table8 and \
+            r["result"]["outcome"] == "tip_grasp"
+        assert ("verify" in r["result"]) == grasped, r["params"]
+        if grasped:
+            assert r["result"]["verify"]["directions_held"] in range(15)
+    assert any(r["experiment"] == "table8" and "verify" in r["result"] for r in records)
     # the baseline's trace came from the store: the behaviour figures exist
     assert (out / "behaviour" / "profile.png").is_file()
     assert (out / "behaviour" / "trace.jsonl").is_file()
