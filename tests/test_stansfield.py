@@ -192,14 +192,14 @@ def test_section_without_complex_runs():
     assert "Not run (`--only`)" in "\n".join(lines)
 
 
-def test_reproduce_complex_carries_the_comparison(tmp_path):
-    out = tmp_path / "rep"
-    proc = eos("reproduce", "--only", "complex", "--seeds", "1", "--ablations", "none",
-               "--out", str(out), "--jobs", "2")
-    assert proc.returncode == 0, proc.stderr
+def test_reproduce_complex_carries_the_comparison(full_reproduction):
+    """The reproduction (conftest.py, every experiment at seed 0): only complex asks her."""
+    out, _ = full_reproduction
     records = json.loads((out / "results.json").read_text())
-    assert len(records) == 10
-    assert all("stansfield" in r["result"] for r in records)
+    complex_ = [r for r in records if r["experiment"] == "complex"]
+    assert len(complex_) == 10
+    assert all("stansfield" in r["result"] for r in complex_)
+    assert not any("stansfield" in r["result"] for r in records if r["experiment"] != "complex")
     report = (out / "report.md").read_text()
     assert "## Stansfield's rules beside the EOS (seed 001)" in report
     for case in ("sphere-I", "sphere-V", "cylinder-I", "cylinder-V"):
@@ -223,6 +223,51 @@ def test_run_stansfield_before_any_shape():
         assert st[side]["grasps"] == [] and st[side]["aspect_polyhedron"] is None
         assert "no sphere or cylinder" in st[side]["note"]
     assert st["eos"]["preshape"] == "none"
+
+
+#: An agent from outside the package (as examples/new_agent) that leaves a contact Stansfield's
+#: rules cannot read in `foreign_pts` once in the grasp stage: the episode ends as usual (the
+#: grasp stage never reads it) and her rules, asked afterwards, raise a type error.
+SPOIL_AGENT = """\
+:- module(spoil_agent, []).
+:- use_module(eos(ib)).
+:- use_module(eos(agents)).
+
+agents:extra_agent(spoil, 1.00, 1.00).
+
+spoil:pre :-
+    bb_get(stage, grasp),
+    bb_get(foreign_pts, []).
+
+spoil:rating(Rating) :-
+    agent_rating(spoil, Rating).
+
+spoil:body :-
+    bb_put(foreign_pts, [[not_a_number, 0, 0]]).
+"""
+
+
+def test_run_stansfield_failure_writes_nothing(tmp_path):
+    """Her rules failing after the episode: exit 1, one line, and no trace or figure written."""
+    agents = tmp_path / "agents"
+    agents.mkdir()
+    (agents / "spoil.pl").write_text(SPOIL_AGENT)
+    trace, figures = tmp_path / "trace.jsonl", tmp_path / "figs"
+    trace.write_text("the old trace\n")
+    proc = eos("run", "--stansfield", "--agents-dir", str(agents), "--trace", str(trace),
+               "--plot", str(figures), "--json")
+    assert proc.returncode == 1 and proc.stdout == ""
+    assert proc.stderr.startswith("eos: error: Stansfield's rules failed: Type error: `number' "
+                                  "expected, found `not_a_number'")
+    assert proc.stderr.rstrip().endswith("nothing was written")
+    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
+    assert trace.read_text() == "the old trace\n"  # untouched, not the new run's
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["agents", "trace.jsonl"]  # no temp
+    # the same run without --stansfield writes its trace: the failure is her rules' alone
+    proc = eos("run", "--agents-dir", str(agents), "--trace", str(trace), "--json")
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(proc.stdout)["executions"]["spoil"] == 1
+    assert json.loads(trace.read_text().splitlines()[0])["cycle"] == 1
 
 
 @pytest.mark.parametrize("param,message", [
