@@ -533,6 +533,26 @@ def register(
     exception raised by ``function`` or by a conversion becomes the Prolog exception
     ``error(python_error(Name/Arity, ExceptionClass, Message), _)``.
     """
+    arity = len(inputs) + len(outputs)
+    callback = generic_callback(name, function, inputs, outputs, semidet=semidet)
+    ctype = _FOREIGN_TYPES.get(arity)
+    if ctype is None:
+        ctype = C.CFUNCTYPE(foreign_t, *([term_t] * arity))
+        _FOREIGN_TYPES[arity] = ctype
+    c_callback = ctype(callback)
+    _KEEP_ALIVE.append(c_callback)
+    ok = _register_foreign_in_module(
+        module.encode(), name.encode(), arity, C.cast(c_callback, C.c_void_p), 0
+    )
+    if not ok:
+        raise RuntimeError(f"could not register foreign predicate {module}:{name}/{arity}")
+    _REGISTERED[(name, arity)] = function
+
+
+def generic_callback(name: str, function: Callable, inputs: Sequence[str],
+                     outputs: Sequence[str] = (), *, semidet: bool = False) -> Callable:
+    """The Python callback of :func:`register` (of the term handles, returning 0 or 1),
+    not registered: the lean bridge hands it the calls its fast paths do not take."""
     readers = [_READERS[kind] for kind in inputs]
     n_in = len(readers)
     n_out = len(outputs)
@@ -565,18 +585,7 @@ def register(
                 pass
             return 0
 
-    ctype = _FOREIGN_TYPES.get(arity)
-    if ctype is None:
-        ctype = C.CFUNCTYPE(foreign_t, *([term_t] * arity))
-        _FOREIGN_TYPES[arity] = ctype
-    c_callback = ctype(callback)
-    _KEEP_ALIVE.append(c_callback)
-    ok = _register_foreign_in_module(
-        module.encode(), name.encode(), arity, C.cast(c_callback, C.c_void_p), 0
-    )
-    if not ok:
-        raise RuntimeError(f"could not register foreign predicate {module}:{name}/{arity}")
-    _REGISTERED[(name, arity)] = function
+    return callback
 
 
 def registered() -> list[tuple[str, int]]:

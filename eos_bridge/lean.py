@@ -281,18 +281,23 @@ LEAN_PREDICATES = (
 _KEEP: list = []
 
 
-def _wrap(name: str, arity: int, body: Callable[[int], int]):
+def _wrap(name: str, arity: int, body: Callable[[int], int], generic: Callable = None):
+    """The C callback of ``body`` (of t0, returning 0/1); a body that returns None
+    hands the call to ``generic`` (of the term handles: eos_bridge/rare.py)."""
     def callback(t0, _arity, _context):
         try:
             if foreign._INTERRUPT:  # Ctrl-C during the query (see foreign._on_sigint)
                 raise KeyboardInterrupt("interrupted")
-            return body(t0)
+            answer = body(t0)
         except BaseException as error:  # noqa: BLE001 - every error must reach Prolog
             try:
                 foreign._raise_in_prolog(name, arity, error)
             except BaseException:  # pragma: no cover - conversion of the error failed
                 pass
             return 0
+        if answer is None:
+            return generic(*range(t0, t0 + arity))
+        return int(answer)
 
     return _VARARGS_TYPE(callback)
 

@@ -129,9 +129,12 @@ def register_all() -> None:
     """Register every predicate of :data:`PREDICATES` (once per process)."""
     if _DONE:
         return
-    for name, function, inputs, outputs, semidet in PREDICATES:
-        foreign.register(name, function, inputs, outputs, semidet=semidet)
     from .lean import register_lean
+    from .rare import RARE_NAMES, register_rare
 
+    for name, function, inputs, outputs, semidet in PREDICATES:
+        if name not in RARE_NAMES:                  # those: eos_bridge/rare.py
+            foreign.register(name, function, inputs, outputs, semidet=semidet)
     register_lean()
+    register_rare(PREDICATES)
     _DONE.append(True)

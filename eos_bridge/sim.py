@@ -48,6 +48,8 @@ from typing import NamedTuple, Optional, Sequence
 
 import numpy as np
 
+from .seeding import seeded_normals
+
 __all__ = [
     "LINK_LENGTHS",
     "FINGER_ORIGINS",
@@ -268,12 +270,39 @@ def _cylinder_axis(obj, params: np.ndarray, name: str) -> int:
 # (tests/test_trace_hash.py).
 
 
-def _fma(x: float, y: float, z: float) -> float:
+def _fma_exact(x: float, y: float, z: float) -> float:
     """x * y + z rounded once (a fused multiply-add), exactly, by integer arithmetic."""
     nx, dx = x.as_integer_ratio()
     ny, dy = y.as_integer_ratio()
     nz, dz = z.as_integer_ratio()
     return (nx * ny * dz + nz * dx * dy) / (dx * dy * dz)
+
+
+_SPLIT = 134217729.0  # 2**27 + 1: Veltkamp's split of a double into two halves
+_fsum = math.fsum
+
+
+def _fma(x: float, y: float, z: float) -> float:
+    """:func:`_fma_exact`, the same double, faster where it is safe.
+
+    x * y is split exactly into p + e (Dekker's product, exact while neither
+    overflows nor underflows, hence the range test), and ``math.fsum`` rounds the
+    exact sum p + e + z once, as the integer arithmetic does (a zero result is +0.0
+    there, so here too).
+    """
+    p = x * y
+    if 1e-140 < abs(p) < 1e140 and -1e140 < x < 1e140 and -1e140 < y < 1e140:
+        c = _SPLIT * x
+        xh = c - (c - x)
+        xl = x - xh
+        c = _SPLIT * y
+        yh = c - (c - y)
+        yl = y - yh
+        r = _fsum((p, ((xh * yh - p) + xh * yl + xl * yh) + xl * yl, z))
+        return r if r else 0.0
+    if (x == 0.0 or y == 0.0) and x - x == 0.0 and y - y == 0.0 and z - z == 0.0:
+        return z + 0.0  # exactly z; a zero is +0.0
+    return _fma_exact(x, y, z)
 
 
 def _norm(v) -> float:
@@ -828,7 +857,7 @@ def _ep1_probe_plain(s, p, seed: int, length: float, sig_s: float, sig_t: float,
                          f"(distance {gap:.3g} > tol {tol:g})")
     u, v = _tangent_frame(_surface_normal_plain(s, p))
     ku, kv = _normal_curvature(s, u), _normal_curvature(s, v)
-    draws = np.random.default_rng(seed).standard_normal(4).tolist()
+    draws = seeded_normals(seed)  # default_rng(seed).standard_normal(4), bit for bit
     s_u, s_v = length + sig_s * draws[0], length + sig_s * draws[2]
     theta_u = length * (ku + 1.0 / rf) + sig_t * draws[1]
     theta_v = length * (kv + 1.0 / rf) + sig_t * draws[3]
@@ -1387,7 +1416,10 @@ def _wrist_touches(wx: float, wy: float, wz: float, r: float, s: _Plain) -> bool
 
 
 def _touched_shape(point, objects) -> tuple:
-    shapes = _plain_env(objects)
+    return _touched_shape_plain(point, _plain_env(objects))
+
+
+def _touched_shape_plain(point, shapes) -> tuple:
     if not shapes:
         raise ValueError("objects is empty: there is nothing to touch")
     best, best_distance = 0, abs(_surface_distance_plain(shapes[0], point))
@@ -1419,7 +1451,14 @@ def ep1_reading(point, objects, seed, *, rolls=EP1_ROLL_LENGTH, noise=EP1_NOISE,
         raise ValueError(f"seed must be an integer >= 0, got {seed!r}")
     length = _scalar(rolls, "rolls", positive=True)
     sig_s, sig_t = _noise_pair(noise)
-    _, shape, distance = _touched_shape(p, objects)
+    return _ep1_reading_plain(p, _plain_env(objects), int(seed), length, sig_s, sig_t,
+                              tol, noise)
+
+
+def _ep1_reading_plain(p, shapes, seed: int, length: float, sig_s: float, sig_t: float,
+                       tol: float, noise) -> list:
+    """:func:`ep1_reading` on validated plain floats and parsed objects."""
+    _, shape, distance = _touched_shape_plain(p, shapes)
     if distance > tol:
         raise ValueError(f"point {list(p)} is {distance:.3g} from the nearest object's surface")
     radial = _radial3(shape.axis, (p[0] - shape.cx, p[1] - shape.cy, p[2] - shape.cz))
@@ -1429,7 +1468,7 @@ def ep1_reading(point, objects, seed, *, rolls=EP1_ROLL_LENGTH, noise=EP1_NOISE,
                   shape.cz + normal[2] * shape.radius]
     if shape.axis >= 0:
         on_surface[shape.axis] = p[shape.axis]
-    ku, kv = _ep1_probe_plain(shape, on_surface, int(seed), length, sig_s, sig_t,
+    ku, kv = _ep1_probe_plain(shape, on_surface, seed, length, sig_s, sig_t,
                               PROBE_RADIUS, 1e-6, noise)
     u, v = _tangent_frame(normal)
     return [ku, kv, list(normal), list(u), list(v)]
@@ -1453,7 +1492,12 @@ def next_contact(point, objects, direction, step, *, depth=0.05) -> Optional[lis
     p = _vector(point, "point")
     d = _vector(direction, "direction")
     s_ = _scalar(step, "step", positive=True)
-    _, shape, _ = _touched_shape(p, objects)
+    return _next_contact_plain(p, _plain_env(objects), d, s_, depth)
+
+
+def _next_contact_plain(p, shapes, d, s_: float, depth: float) -> Optional[list]:
+    """:func:`next_contact` on validated plain floats and parsed objects."""
+    _, shape, _ = _touched_shape_plain(p, shapes)
     target = (p[0] + s_ * d[0], p[1] + s_ * d[1], p[2] + s_ * d[2])
     radial = _radial3(shape.axis, (target[0] - shape.cx, target[1] - shape.cy,
                                    target[2] - shape.cz))

@@ -112,6 +112,24 @@ reset_finger(N) :-
 %   Contact is `fN_contact`: `[Status, Link1, Link2, Link3]` (Listing 19),
 %   `[fail, [], [], []]` before the first simulation.
 
+finger_contact(1, Contact) :-                  % each label written out: resolved
+    !,                                          % when this file is compiled (ib.pl)
+    (   bb_get(f1_contact, Contact0)
+    ->  Contact = Contact0
+    ;   Contact = [fail, [], [], []]
+    ).
+finger_contact(2, Contact) :-
+    !,
+    (   bb_get(f2_contact, Contact0)
+    ->  Contact = Contact0
+    ;   Contact = [fail, [], [], []]
+    ).
+finger_contact(3, Contact) :-
+    !,
+    (   bb_get(f3_contact, Contact0)
+    ->  Contact = Contact0
+    ;   Contact = [fail, [], [], []]
+    ).
 finger_contact(N, Contact) :-
     finger_label(N, contact, Label),
     (   bb_get(Label, Contact0)

@@ -191,18 +191,33 @@ put_value(Caller, Label, Value) :-
     ).
 
 put(Owner, Name, Value) :-
-    (   clause(value(Owner, Name, Old), true, Ref)
-    ->  (   Old == Value
-        ->  true                                % the one clause holds it already
-        ;   erase(Ref),
-            assertz(value(Owner, Name, Value)),
-            new_version(Owner, Name),
-            flag(ib_changes, Count, Count + 1)
-        )
+    (   ground(Value),
+        value(Owner, Name, Value)
+    ->  true                                    % the one clause holds it already
+    ;   retract(value(Owner, Name, _))
+    ->  assertz(value(Owner, Name, Value)),
+        new_version(Owner, Name),
+        changed
     ;   assertz(value(Owner, Name, Value)),
         new_version(Owner, Name),
-        flag(ib_changes, Count, Count + 1)
+        changed
     ).
+
+%   put/3 asks first whether the label's one clause holds Value: for a
+%   ground Value, head unification succeeds exactly when the stored value
+%   is ==, and it compares in place, without copying the old value out (as
+%   clause/3 did).  A non-ground Value is stored as given.
+
+%   changed: one more IB change (ib_changes/1).  A global variable, not
+%   flag/3, which takes a mutex at every call; the count is only ever
+%   compared with itself within one cycle of one thread.
+
+changed :-
+    (   nb_current('$ib_changes', Count0)
+    ->  Count is Count0 + 1
+    ;   Count = 1
+    ),
+    nb_setval('$ib_changes', Count).
 
 new_version(Owner, Name) :-
     (   versioned(Owner, Name)
@@ -247,7 +262,7 @@ del_value(Caller, Label) :-
     retractall(version(Owner, Name, _)),
     retractall(item(_, Name, Owner, _)),
     (   retract(value(Owner, Name, _))
-    ->  flag(ib_changes, Count, Count + 1)
+    ->  changed
     ;   true
     ).
 
@@ -298,7 +313,7 @@ add_items(Items, Owner, Name) :-
     assertz(value(Owner, Name, '$sequence'(Length))),
     (   Items == []
     ->  true
-    ;   flag(ib_changes, Count, Count + 1)      % one change, as one bb_put/2 of the list
+    ;   changed                                 % one change, as one bb_put/2 of the list
     ).
 
 add_item(Owner, Name, Item, Index0, Index) :-
@@ -417,7 +432,10 @@ owner_key(Owner, Name, Action, Caller) :-
 %   anything (Listing 1: an agent acts only when triggered).
 
 ib_changes(Count) :-
-    flag(ib_changes, Count, Count).
+    (   nb_current('$ib_changes', Count0)
+    ->  Count = Count0
+    ;   Count = 0
+    ).
 
 %!  ib_reset is det.
 %

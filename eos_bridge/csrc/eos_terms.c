@@ -76,3 +76,38 @@ eos_unify_finger(term_t t, const double *joints, const int *counts,
   }
   return PL_unify_int64(t+4, tip);
 }
+
+/* The rare calls (eos_bridge/rare.py).  Read the nargs arguments at t0, t0+1, ...,
+   each a proper list of exactly n numbers, into out[nargs*n].  Returns 0, or the
+   1-based position of the first argument that is not such a list. */
+int
+eos_get_float_lists(term_t t0, int nargs, int n, double *out)
+{ term_t head = PL_new_term_ref();
+  term_t tail = PL_new_term_ref();
+
+  for(int a = 0; a < nargs; a++)
+  { if ( !PL_put_term(tail, t0+a) )
+      return a+1;
+    for(int k = 0; k < n; k++)
+    { if ( !PL_get_list(tail, head, tail) || !PL_get_float(head, &out[a*n+k]) )
+        return a+1;
+    }
+    if ( !PL_get_nil(tail) )
+      return a+1;
+  }
+  return 0;
+}
+
+/* The list at t of exactly rows lists of exactly n numbers into out[rows*n].
+   Returns 0, or -1 if it is not such a list. */
+int
+eos_get_float_rows(term_t t, int rows, int n, double *out)
+{ term_t row = PL_new_term_ref();
+  term_t rest = PL_copy_term_ref(t);
+
+  for(int r = 0; r < rows; r++)
+  { if ( !PL_get_list(rest, row, rest) || eos_get_float_lists(row, 1, n, &out[r*n]) )
+      return -1;
+  }
+  return PL_get_nil(rest) ? 0 : -1;
+}

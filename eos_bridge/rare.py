@@ -1,0 +1,297 @@
+"""The rare foreign calls on the lean bridge: ``ep1_reading``, ``grasp_triangle``,
+``next_contact``, ``active_closure``, ``wrist_touching`` and ``classify_curvature``.
+
+Through the generic bridge (:func:`eos_bridge.foreign.register`) one of these calls
+cost 300-500 k instructions, almost all of it conversion (each argument read term by
+term, the objects parsed again, the result written as text and parsed by Prolog) and,
+for ``ep1_reading``, numpy's seeding.  Here each is registered ``PL_FA_VARARGS`` under
+its own name and arity, so no Prolog caller changes:
+
+* points and angles (lists of exactly three numbers) are read into a C array by
+  one call of the C helper (``eos_get_float_lists``, ``eos_terms.c``) or, without
+  it, by ctypes calls (the tested fallback, :func:`eos_bridge.lean.use_helper`);
+* the objects are recognised by their serialised form (``PL_record_external``, one
+  C call): the same term gives the same bytes, so each environment is parsed once
+  (:func:`eos_bridge.lean.env_id`'s table);
+* the result is unified by one ``PL_unify_term`` call with a cached prototype;
+* anything that is not of that plain form (a list of another length, a pair for
+  the noise, a non-finite number, an output NaN) goes to the generic callback of
+  the same predicate, so the answers and the error terms are the generic bridge's.
+
+The numbers come from the same kernels as :mod:`eos_bridge.sim`'s public functions.
+``ep1_reading`` seeds its four normal draws as ``numpy.random.default_rng(seed)``
+does, but the seeding (SeedSequence's hash, the PCG64 set-up) is done here, for a
+block of 64 consecutive seeds at a time with numpy's uint32 arithmetic (a run's
+probes take consecutive seeds), and the draws come from one reused Generator whose
+state is set (:func:`seeded_normals`; tests/test_rare.py checks it bit for bit
+against ``default_rng``).
+"""
+
+from __future__ import annotations
+
+import ctypes as C
+import math
+from . import foreign, lean, sim
+
+__all__ = ["register_rare", "RARE_NAMES"]
+
+_lib = foreign._lib
+term_t = foreign.term_t
+_record_external = foreign._c("PL_record_external", C.c_void_p, term_t, C.POINTER(C.c_size_t))
+_erase_external = foreign._c("PL_erase_external", C.c_int, C.c_void_p)
+_get_nil = foreign._c("PL_get_nil", C.c_int, term_t)
+_unify_atom = foreign._c("PL_unify_atom", C.c_int, term_t, foreign.atom_t)
+
+_PL_ATOM, _PL_FLOAT, _PL_LIST, _PL_FUNCTOR = 2, 5, 12, 11
+_I, _D, _A = C.c_int, C.c_double, foreign.atom_t
+
+# ----------------------------------------------------------------------------------
+# Reading the arguments
+
+_floats = (C.c_double * 9)()
+_double = C.c_double()
+_double_ptr = C.pointer(_double)
+_int = C.c_int64()
+_int_ptr = C.pointer(_int)
+_size = C.c_size_t()
+_size_ptr = C.pointer(_size)
+
+
+def _lists_ctypes(t0: int, nargs: int, n: int) -> bool:
+    head = foreign._new_term_ref()
+    for a in range(nargs):
+        rest = foreign._copy_term_ref(t0 + a)
+        for k in range(n):
+            if not foreign._get_list(rest, head, rest) or not foreign._get_float(head, _double_ptr):
+                return False
+            _floats[a * n + k] = _double.value
+        if not _get_nil(rest):
+            return False
+    return True
+
+
+def _read_lists(t0: int, nargs: int, n: int = 3):
+    """The ``nargs`` arguments at t0, each a list of ``n`` finite numbers, as one
+    tuple of floats; None if they are not of that form."""
+    helper = lean._helper
+    if helper is not None:
+        if helper.eos_get_float_lists(t0, nargs, n, _floats):
+            return None
+    elif not _lists_ctypes(t0, nargs, n):
+        return None
+    values = _floats[:nargs * n]
+    for v in values:
+        if v - v != 0.0:  # inf or nan
+            return None
+    return values
+
+
+def _read_rows(t: int, rows: int, n: int = 3):
+    helper = lean._helper
+    if helper is not None:
+        if helper.eos_get_float_rows(t, rows, n, _floats):
+            return None
+    else:
+        head = foreign._new_term_ref()
+        rest = foreign._copy_term_ref(t)
+        for r in range(rows):
+            if not foreign._get_list(rest, head, rest) or not _lists_ctypes(head, 1, n):
+                return None
+            _floats[r * n:r * n + n] = _floats[:n]
+        if not _get_nil(rest):
+            return None
+    values = _floats[:rows * n]
+    for v in values:
+        if v - v != 0.0:
+            return None
+    return values
+
+
+def _float(t: int):
+    if not foreign._get_float(t, _double_ptr):
+        return None
+    v = _double.value
+    return v if v - v == 0.0 else None
+
+
+_ENVS: dict = {}
+
+
+def _shapes(t: int):
+    """The parsed objects of the term at ``t``, recognised by its serialised form."""
+    record = _record_external(t, _size_ptr)
+    if not record:
+        return None
+    try:
+        key = C.string_at(record, _size.value)
+    finally:
+        _erase_external(record)
+    shapes = _ENVS.get(key)
+    if shapes is None:
+        shapes = lean.env_shapes(lean.env_id(foreign.read_term(t)))
+        if len(_ENVS) >= 256:
+            _ENVS.clear()
+        _ENVS[key] = shapes
+    return shapes
+
+
+# ----------------------------------------------------------------------------------
+# Writing the results
+
+_POINT_TYPES = (_I, _I, _I, _D, _I, _D, _I, _D)
+
+
+def _unify_point(t: int, p) -> int:
+    L, F = _PL_LIST, _PL_FLOAT
+    return lean._prototype(_POINT_TYPES)(t, L, 3, F, p[0], F, p[1], F, p[2])
+
+
+_READING_TYPES = (_I, _I, _I, _D, _I, _D) + _POINT_TYPES * 3
+
+
+def _unify_reading(t: int, ku: float, kv: float, n, u, v) -> int:
+    L, F = _PL_LIST, _PL_FLOAT
+    return lean._prototype(_READING_TYPES)(
+        t, L, 5, F, ku, F, kv,
+        L, 3, F, n[0], F, n[1], F, n[2],
+        L, 3, F, u[0], F, u[1], F, u[2],
+        L, 3, F, v[0], F, v[1], F, v[2])
+
+
+_CLOSURE_TYPES = ((_I, C.c_size_t, _I, _D, _I, _D) + _POINT_TYPES
+                  + (_I, _A, _I, _A, _I, _A))
+
+
+def _unify_closure(t: int, result) -> int:
+    L, F, A = _PL_LIST, _PL_FLOAT, _PL_ATOM
+    angles = result.angles
+    true, false = foreign._atom("true"), foreign._atom("false")
+    return lean._prototype(_CLOSURE_TYPES)(
+        t, _PL_FUNCTOR, foreign._functor("closure", 6),
+        F, result.plane_offset, F, result.plane_offset_max,
+        L, 3, F, angles[0], F, angles[1], F, angles[2],
+        A, true if result.angles_ok else false,
+        A, true if result.offset_ok else false,
+        A, true if result.closure else false)
+
+
+# ----------------------------------------------------------------------------------
+# The callbacks: each returns the answer, or None to hand the call to the generic one
+
+_AXES = {"none": -1, "x": 0, "y": 1, "z": 2}
+_axis_atoms: dict = {}
+
+
+def _grasp_triangle(t0: int):
+    v = _read_lists(t0, 3)
+    if v is None:
+        return None
+    angles = sim._grasp_triangle_plain(v[0:3], v[3:6], v[6:9])
+    return _unify_point(t0 + 3, angles)
+
+
+def _next_contact(t0: int):
+    v = _read_lists(t0, 1)
+    if v is None:
+        return None
+    point = tuple(v)
+    d = _read_lists(t0 + 2, 1)
+    step = _float(t0 + 3)
+    if d is None or step is None or not step > 0:
+        return None
+    shapes = _shapes(t0 + 1)
+    if not shapes:
+        return None
+    new = sim._next_contact_plain(point, shapes, d, step, 0.05)
+    return 0 if new is None else _unify_point(t0 + 4, new)
+
+
+def _ep1_reading(t0: int):
+    v = _read_lists(t0, 1)
+    if v is None or not foreign._get_int64(t0 + 2, _int_ptr) or _int.value < 0:
+        return None
+    seed = _int.value
+    roll, noise = _float(t0 + 3), _float(t0 + 4)
+    if roll is None or noise is None or not roll > 0 or noise < 0:
+        return None
+    shapes = _shapes(t0 + 1)
+    if not shapes:
+        return None
+    ku, kv, n, u, w = sim._ep1_reading_plain(tuple(v), shapes, seed, roll, noise, noise, 10.0,
+                                             noise)
+    return _unify_reading(t0 + 5, ku, kv, n, u, w)
+
+
+def _active_closure(t0: int):
+    pts = _read_rows(t0, 3)
+    if pts is None:
+        return None
+    pts = (pts[0:3], pts[3:6], pts[6:9])
+    c = _read_lists(t0 + 1, 1)
+    r, mu = _float(t0 + 2), _float(t0 + 3)
+    if c is None or r is None or mu is None or not r > 0 or mu < 0:
+        return None
+    axis_atom = foreign.atom_t()
+    if not foreign._get_atom(t0 + 4, C.byref(axis_atom)):
+        return None
+    axis = _AXES.get(foreign._atom_name(axis_atom.value))
+    if axis is None:
+        return None
+    result = sim._active_closure_plain(pts, tuple(c), r, mu, axis)
+    if not result.non_collinear:  # NaN in the result: the generic writer's business
+        return None
+    return _unify_closure(t0 + 5, result)
+
+
+def _wrist_touching(t0: int):
+    w = _read_lists(t0, 1)
+    r = _float(t0 + 1)
+    if w is None or r is None or not r > 0:
+        return None
+    shapes = _shapes(t0 + 2)
+    if shapes is None:
+        return None
+    return lean._unify_pairs(t0 + 3, sim._wrist_touching(w[0], w[1], w[2], r, shapes))
+
+
+def _classify_curvature(t0: int):
+    values = [_float(t0 + i) for i in range(4)]
+    if None in values:
+        return None
+    ku, kv, r_max, ratio = values
+    if not r_max > 0 or ratio < 1.0:
+        return None
+    return _unify_atom(t0 + 4, foreign._atom(sim.classify_curvature(ku, kv, r_max=r_max,
+                                                                    ratio=ratio)))
+
+
+#: (name, arity, fast callback of t0)
+RARE = (
+    ("grasp_triangle", 4, _grasp_triangle),
+    ("next_contact", 5, _next_contact),
+    ("ep1_reading", 6, _ep1_reading),
+    ("active_closure", 6, _active_closure),
+    ("wrist_touching", 4, _wrist_touching),
+    ("classify_curvature", 5, _classify_curvature),
+)
+RARE_NAMES = frozenset(name for name, _, _ in RARE)
+
+_KEEP: list = []
+
+
+def register_rare(predicates, module: str = foreign.FOREIGN_MODULE) -> None:
+    """Register the predicates of :data:`RARE` into ``module``; ``predicates`` is
+    :data:`eos_bridge.predicates.PREDICATES`, whose generic callbacks take the calls
+    that are not of the plain form."""
+    table = {entry[0]: entry for entry in predicates}
+    for name, arity, fast in RARE:
+        _, function, inputs, outputs, semidet = table[name]
+        generic = foreign.generic_callback(name, function, inputs, outputs, semidet=semidet)
+        c_callback = lean._wrap(name, arity, fast, generic)
+        _KEEP.append(c_callback)
+        ok = foreign._register_foreign_in_module(
+            module.encode(), name.encode(), arity, C.cast(c_callback, C.c_void_p),
+            lean._PL_FA_VARARGS)
+        if not ok:
+            raise RuntimeError(f"could not register foreign predicate {module}:{name}/{arity}")
+        foreign._REGISTERED[(name, arity)] = function

@@ -1,0 +1,102 @@
+"""Seeded normal draws: ``numpy.random.default_rng(seed).standard_normal(4)``, bit for bit.
+
+The simulated EP1 (:func:`eos_bridge.sim.ep1_probe`) draws four normals from a
+generator seeded by the probe's own seed.  Building that generator
+(``default_rng(seed)``: a SeedSequence, its hash, a PCG64) is most of the cost of a
+reading; here the same seeding is done for a block of 64 consecutive seeds at once
+with numpy's uint32 arithmetic (SeedSequence's hash constants do not depend on the
+data; a run's probes take consecutive seeds), and the draws come from one reused
+Generator whose PCG64 state is set to the seed's.  tests/test_rare.py checks the
+result against ``default_rng`` bit for bit.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+__all__ = ["seeded_normals"]
+
+
+_M32 = 0xFFFFFFFF
+_M128 = (1 << 128) - 1
+_INIT_A, _MULT_A, _INIT_B, _MULT_B = 0x43B0D7E5, 0x931E8875, 0x8B51F9DD, 0x58F38DED
+_MIX_L, _MIX_R = 0xCA01F9DD, 0x4973F715
+_PCG_MULT = 0x2360ED051FC65DA44385DF649FCCF645
+_BLOCK = 64
+
+
+def _hash_consts(start: int, mult: int, n: int) -> list:
+    """The hash constants SeedSequence multiplies in, one per hash (they do not
+    depend on the data)."""
+    out, h = [], start
+    for _ in range(n):
+        h_used = h
+        h = (h * mult) & _M32
+        out.append((h_used, h))
+    return out
+
+
+# mix_entropy: 4 hashes of the entropy words, then 12 of the pool's words (pool size 4)
+_MIX_CONSTS = _hash_consts(_INIT_A, _MULT_A, 16)
+_STATE_CONSTS = _hash_consts(_INIT_B, _MULT_B, 8)
+
+
+def _hashmix(v, consts):
+    xor, mult = consts
+    v = (v ^ np.uint32(xor)) * np.uint32(mult)
+    return v ^ (v >> np.uint32(16))
+
+
+def _mix(x, y):
+    r = np.uint32(_MIX_L) * x - np.uint32(_MIX_R) * y
+    return r ^ (r >> np.uint32(16))
+
+
+def _pcg_block(base: int) -> list:
+    """(state, inc) of PCG64(seed) for the seeds base .. base + 63 (all below 2**64)."""
+    seeds = np.arange(base, base + _BLOCK, dtype=np.uint64)
+    lo = (seeds & np.uint64(_M32)).astype(np.uint32)
+    hi = (seeds >> np.uint64(32)).astype(np.uint32)
+    zero = np.zeros(_BLOCK, dtype=np.uint32)
+    # the entropy's words: one below 2**32, two above (a block never straddles 2**32)
+    entropy = [lo, hi] if base >= 1 << 32 else [lo]
+    consts = iter(_MIX_CONSTS)
+    with np.errstate(over="ignore"):
+        pool = [_hashmix(entropy[i] if i < len(entropy) else zero, next(consts)) for i in range(4)]
+        for src in range(4):
+            for dst in range(4):
+                if src != dst:
+                    pool[dst] = _mix(pool[dst], _hashmix(pool[src], next(consts)))
+        words = [_hashmix(pool[i % 4], _STATE_CONSTS[i]) for i in range(8)]
+    w = [word.astype(np.uint64).tolist() for word in words]
+    out = []
+    for k in range(_BLOCK):
+        u0 = w[0][k] | (w[1][k] << 32)
+        u1 = w[2][k] | (w[3][k] << 32)
+        u2 = w[4][k] | (w[5][k] << 32)
+        u3 = w[6][k] | (w[7][k] << 32)
+        inc = ((((u2 << 64) | u3) << 1) | 1) & _M128
+        state = ((inc + ((u0 << 64) | u1)) * _PCG_MULT + inc) & _M128
+        out.append((state, inc))
+    return out
+
+
+_pcg_block_cached = lru_cache(maxsize=8)(_pcg_block)
+_BITS = np.random.PCG64(0)
+_GENERATOR = np.random.Generator(_BITS)
+_STATE = {"bit_generator": "PCG64", "state": {"state": 0, "inc": 1},
+          "has_uint32": 0, "uinteger": 0}
+
+
+def seeded_normals(seed: int) -> list:
+    """``numpy.random.default_rng(seed).standard_normal(4).tolist()``, for 0 <= seed < 2**64."""
+    if not 0 <= seed < 1 << 64:
+        return np.random.default_rng(seed).standard_normal(4).tolist()
+    base = seed - seed % _BLOCK
+    state, inc = _pcg_block_cached(base)[seed - base]
+    inner = _STATE["state"]
+    inner["state"], inner["inc"] = state, inc
+    _BITS.state = _STATE
+    return _GENERATOR.standard_normal(4).tolist()
