@@ -195,10 +195,13 @@ def _load_helper():
         lib = C.CDLL(str(HELPER_PATH))
     except OSError:
         return None
+    if not all(hasattr(lib, name) for name in ("eos_get_args", "eos_record_key")):
+        return None                                 # built from an older eos_terms.c
     # no argtypes: every argument is a small int (a term handle, a count, the tip
     # status) or a ctypes array, which ctypes passes without its slower conversions
     lib.eos_get_floats.restype = C.c_int
     lib.eos_unify_finger.restype = C.c_int
+    lib.eos_record_key.restype = C.c_long          # the rare calls (eos_bridge/rare.py)
     return lib
 
 

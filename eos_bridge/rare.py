@@ -30,7 +30,6 @@ against ``default_rng``).
 from __future__ import annotations
 
 import ctypes as C
-import math
 from . import foreign, lean, sim
 
 __all__ = ["register_rare", "RARE_NAMES"]
@@ -86,6 +85,51 @@ def _read_lists(t0: int, nargs: int, n: int = 3):
     return values
 
 
+def _args_ctypes(t0: int, spec: bytes) -> bool:
+    k = 0
+    for a, kind in enumerate(spec):
+        if kind == 0x70:                                    # 'p': [X, Y, Z]
+            if not _lists_ctypes(t0 + a, 1, 3):
+                return False
+            _args_out[k:k + 3] = _floats[:3]
+            k += 3
+        elif kind == 0x66:                                  # 'f': a number
+            if not foreign._get_float(t0 + a, _double_ptr):
+                return False
+            _args_out[k] = _double.value
+            k += 1
+        elif kind == 0x69:                                  # 'i': an integer
+            if not foreign._get_int64(t0 + a, _int_ptr) or abs(_int.value) > 2**53:
+                return False
+            _args_out[k] = float(_int.value)
+            k += 1
+    return True
+
+
+_args_out = (C.c_double * 16)()
+_SPEC_SIZES = {}
+
+
+def _args(t0: int, spec: bytes):
+    """The arguments at t0, ... as ``spec`` reads them (``eos_get_args`` of
+    eos_terms.c: ``p`` a list of 3 numbers, ``f`` a number, ``i`` an integer, ``-``
+    skipped) as one list of finite floats; None if one is not of its form."""
+    helper = lean._helper
+    if helper is not None:
+        if helper.eos_get_args(t0, spec, _args_out):
+            return None
+    elif not _args_ctypes(t0, spec):
+        return None
+    size = _SPEC_SIZES.get(spec)
+    if size is None:
+        size = _SPEC_SIZES[spec] = sum({0x70: 3, 0x66: 1, 0x69: 1}.get(c, 0) for c in spec)
+    values = _args_out[:size]
+    for v in values:
+        if v - v != 0.0:  # inf or nan
+            return None
+    return values
+
+
 def _read_rows(t: int, rows: int, n: int = 3):
     helper = lean._helper
     if helper is not None:
@@ -107,25 +151,27 @@ def _read_rows(t: int, rows: int, n: int = 3):
     return values
 
 
-def _float(t: int):
-    if not foreign._get_float(t, _double_ptr):
-        return None
-    v = _double.value
-    return v if v - v == 0.0 else None
-
-
 _ENVS: dict = {}
+_KEY_SIZE = 1 << 16
+_key = C.create_string_buffer(_KEY_SIZE)
 
 
 def _shapes(t: int):
     """The parsed objects of the term at ``t``, recognised by its serialised form."""
-    record = _record_external(t, _size_ptr)
-    if not record:
-        return None
-    try:
-        key = C.string_at(record, _size.value)
-    finally:
-        _erase_external(record)
+    helper = lean._helper
+    if helper is not None:
+        n = helper.eos_record_key(t, _key, _KEY_SIZE)
+        if n < 0:
+            return None
+        key = _key.raw[:n]
+    else:
+        record = _record_external(t, _size_ptr)
+        if not record:
+            return None
+        try:
+            key = C.string_at(record, _size.value)
+        finally:
+            _erase_external(record)
     shapes = _ENVS.get(key)
     if shapes is None:
         shapes = lean.env_shapes(lean.env_id(foreign.read_term(t)))
@@ -191,34 +237,26 @@ def _grasp_triangle(t0: int):
 
 
 def _next_contact(t0: int):
-    v = _read_lists(t0, 1)
-    if v is None:
-        return None
-    point = tuple(v)
-    d = _read_lists(t0 + 2, 1)
-    step = _float(t0 + 3)
-    if d is None or step is None or not step > 0:
+    v = _args(t0, b"p-pf")
+    if v is None or not v[6] > 0:
         return None
     shapes = _shapes(t0 + 1)
     if not shapes:
         return None
-    new = sim._next_contact_plain(point, shapes, d, step, 0.05)
+    new = sim._next_contact_plain(tuple(v[0:3]), shapes, v[3:6], v[6], 0.05)
     return 0 if new is None else _unify_point(t0 + 4, new)
 
 
 def _ep1_reading(t0: int):
-    v = _read_lists(t0, 1)
-    if v is None or not foreign._get_int64(t0 + 2, _int_ptr) or _int.value < 0:
-        return None
-    seed = _int.value
-    roll, noise = _float(t0 + 3), _float(t0 + 4)
-    if roll is None or noise is None or not roll > 0 or noise < 0:
+    v = _args(t0, b"p-iff")
+    if v is None or v[3] < 0 or not v[4] > 0 or v[5] < 0:
         return None
     shapes = _shapes(t0 + 1)
     if not shapes:
         return None
-    ku, kv, n, u, w = sim._ep1_reading_plain(tuple(v), shapes, seed, roll, noise, noise, 10.0,
-                                             noise)
+    noise = v[5]
+    ku, kv, n, u, w = sim._ep1_reading_plain(tuple(v[0:3]), shapes, int(v[3]), v[4], noise,
+                                             noise, 10.0, noise)
     return _unify_reading(t0 + 5, ku, kv, n, u, w)
 
 
@@ -227,9 +265,8 @@ def _active_closure(t0: int):
     if pts is None:
         return None
     pts = (pts[0:3], pts[3:6], pts[6:9])
-    c = _read_lists(t0 + 1, 1)
-    r, mu = _float(t0 + 2), _float(t0 + 3)
-    if c is None or r is None or mu is None or not r > 0 or mu < 0:
+    v = _args(t0 + 1, b"pff")
+    if v is None or not v[3] > 0 or v[4] < 0:
         return None
     axis_atom = foreign.atom_t()
     if not foreign._get_atom(t0 + 4, C.byref(axis_atom)):
@@ -237,28 +274,27 @@ def _active_closure(t0: int):
     axis = _AXES.get(foreign._atom_name(axis_atom.value))
     if axis is None:
         return None
-    result = sim._active_closure_plain(pts, tuple(c), r, mu, axis)
+    result = sim._active_closure_plain(pts, tuple(v[0:3]), v[3], v[4], axis)
     if not result.non_collinear:  # NaN in the result: the generic writer's business
         return None
     return _unify_closure(t0 + 5, result)
 
 
 def _wrist_touching(t0: int):
-    w = _read_lists(t0, 1)
-    r = _float(t0 + 1)
-    if w is None or r is None or not r > 0:
+    v = _args(t0, b"pf")
+    if v is None or not v[3] > 0:
         return None
     shapes = _shapes(t0 + 2)
     if shapes is None:
         return None
-    return lean._unify_pairs(t0 + 3, sim._wrist_touching(w[0], w[1], w[2], r, shapes))
+    return lean._unify_pairs(t0 + 3, sim._wrist_touching(v[0], v[1], v[2], v[3], shapes))
 
 
 def _classify_curvature(t0: int):
-    values = [_float(t0 + i) for i in range(4)]
-    if None in values:
+    v = _args(t0, b"ffff")
+    if v is None:
         return None
-    ku, kv, r_max, ratio = values
+    ku, kv, r_max, ratio = v
     if not r_max > 0 or ratio < 1.0:
         return None
     return _unify_atom(t0 + 4, foreign._atom(sim.classify_curvature(ku, kv, r_max=r_max,

@@ -285,32 +285,57 @@ _fsum = math.fsum
 def _fma(x: float, y: float, z: float) -> float:
     """:func:`_fma_exact`, the same double, faster where it is safe.
 
-    x * y is split exactly into p + e (Dekker's product, exact while neither
-    overflows nor underflows, hence the range test), and ``math.fsum`` rounds the
-    exact sum p + e + z once, as the integer arithmetic does (a zero result is +0.0
-    there, so here too).
+    Veltkamp's split writes x = xh + xl and y = yh + yl exactly with halves of at
+    most 26 bits, so the four partial products are exact (within the range tested:
+    no overflow, no underflow) and ``math.fsum`` rounds their exact sum with z once,
+    as the integer arithmetic does (a zero result is +0.0 there, so here too).
     """
-    p = x * y
-    if 1e-140 < abs(p) < 1e140 and -1e140 < x < 1e140 and -1e140 < y < 1e140:
+    if 1e-60 < abs(x) < 1e60 and 1e-60 < abs(y) < 1e60 and z - z == 0.0:
         c = _SPLIT * x
         xh = c - (c - x)
         xl = x - xh
         c = _SPLIT * y
         yh = c - (c - y)
         yl = y - yh
-        r = _fsum((p, ((xh * yh - p) + xh * yl + xl * yh) + xl * yl, z))
+        r = _fsum((z, xh * yh, xh * yl, xl * yh, xl * yl))
         return r if r else 0.0
     if (x == 0.0 or y == 0.0) and x - x == 0.0 and y - y == 0.0 and z - z == 0.0:
         return z + 0.0  # exactly z; a zero is +0.0
     return _fma_exact(x, y, z)
 
 
-def _norm(v) -> float:
+def _norm_exact(v) -> float:
     """|v| as ``numpy.linalg.norm`` of a (3,) vector rounds it (its BLAS dot)."""
     a, b, c = v
     if a == 0.0 and b == 0.0 and c == 0.0:
         return 0.0
-    return math.sqrt(_fma(c, c, _fma(b, b, a * a)))
+    return math.sqrt(_fma_exact(c, c, _fma_exact(b, b, a * a)))
+
+
+def _norm(v) -> float:
+    """:func:`_norm_exact`, the same double: its two fused multiply-adds as :func:`_fma`
+    does them, a square's split needing one half only."""
+    a, b, c = v
+    s = a * a
+    if s - s != 0.0:  # |a| beyond the doubles' squares: the exact path says so
+        return _norm_exact(v)
+    if b:
+        if 1e-60 < abs(b) < 1e60:
+            t = _SPLIT * b
+            h = t - (t - b)
+            lo = b - h
+            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo))
+        else:
+            s = _fma(b, b, s)
+    if c:
+        if 1e-60 < abs(c) < 1e60:
+            t = _SPLIT * c
+            h = t - (t - c)
+            lo = c - h
+            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo))
+        else:
+            s = _fma(c, c, s)
+    return math.sqrt(s) if s else 0.0
 
 
 def _norm_rows(v) -> float:

@@ -206,7 +206,8 @@ put(Owner, Name, Value) :-
 %   put/3 asks first whether the label's one clause holds Value: for a
 %   ground Value, head unification succeeds exactly when the stored value
 %   is ==, and it compares in place, without copying the old value out (as
-%   clause/3 did).  A non-ground Value is stored as given.
+%   clause/3 did).  A non-ground Value is stored as given.  (retract/1
+%   counts fewer instructions here than clause/3 and erase/1.)
 
 %   changed: one more IB change (ib_changes/1).  A global variable, not
 %   flag/3, which takes a mutex at every call; the count is only ever

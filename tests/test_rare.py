@@ -131,3 +131,17 @@ def test_fast_fma_is_the_exact_one_bit_for_bit(x, y, z, cancel):
     except OverflowError:
         return                                        # the exact sum is beyond the doubles
     assert struct.pack("<d", sim._fma(x, y, z)) == struct.pack("<d", want)
+
+
+@settings(max_examples=3000, deadline=None)
+@given(v=st.tuples(*[st.one_of(finite, scaled, st.just(0.0), st.just(-0.0))] * 3))
+def test_fast_norm_is_the_exact_one_bit_for_bit(v):
+    import struct
+
+    try:
+        want = sim._norm_exact(v)
+    except OverflowError:
+        with pytest.raises(OverflowError):
+            sim._norm(v)
+        return
+    assert struct.pack("<d", sim._norm(v)) == struct.pack("<d", want)

@@ -9,6 +9,8 @@
 */
 
 #include <SWI-Prolog.h>
+#include <stdint.h>
+#include <string.h>
 
 /* Read the n arguments at t0, t0+1, ... as doubles (integers converted).
    Returns 0, or the 1-based position of the first argument that is not a number. */
@@ -110,4 +112,54 @@ eos_get_float_rows(term_t t, int rows, int n, double *out)
       return -1;
   }
   return PL_get_nil(rest) ? 0 : -1;
+}
+
+/* Read the arguments at t0, t0+1, ... as spec says, one character each: 'p' a
+   list of exactly 3 numbers (3 doubles), 'f' a number (1 double), 'i' an integer
+   within +-2^53 (1 double, exact), '-' skipped.  Returns 0, or the 1-based
+   position of the first argument that is not of its form. */
+int
+eos_get_args(term_t t0, const char *spec, double *out)
+{ int k = 0;
+  for(int a = 0; spec[a]; a++)
+  { switch(spec[a])
+    { case 'p':
+        if ( eos_get_float_lists(t0+a, 1, 3, &out[k]) )
+          return a+1;
+        k += 3;
+        break;
+      case 'f':
+        if ( !PL_get_float(t0+a, &out[k++]) )
+          return a+1;
+        break;
+      case 'i':
+      { int64_t v;
+        if ( !PL_get_int64(t0+a, &v) || v > 9007199254740992LL || v < -9007199254740992LL )
+          return a+1;
+        out[k++] = (double)v;
+        break;
+      }
+      default:
+        break;
+    }
+  }
+  return 0;
+}
+
+/* The serialised form of the term at t (PL_record_external) copied into buf of
+   size bytes.  Returns its length, or -1 if it does not fit or cannot be made. */
+long
+eos_record_key(term_t t, char *buf, long size)
+{ size_t len;
+  char *rec = PL_record_external(t, &len);
+  long n = -1;
+
+  if ( rec )
+  { if ( (long)len <= size )
+    { memcpy(buf, rec, len);
+      n = (long)len;
+    }
+    PL_erase_external(rec);
+  }
+  return n;
 }
