@@ -18,7 +18,10 @@ the result read back as JSON and assembled):
 * the rare foreign calls (ep1_reading, grasp_triangle, next_contact,
   active_closure, wrist_touching, wrist_cycle), instructions per call from Prolog;
 * ``extra_16``: the baseline with 16 more spheres out of the hand's reach (behind
-  the wrist), so that ``per_extra_object`` is what one more object costs a cycle.
+  the wrist), so that ``per_extra_object`` is what one more object costs a cycle;
+* ``parts``: where the baseline's ``run_episode`` goes, per cycle: the episode
+  (``eos:episode/2``), ``eos:result_json/1`` and the assembly of the result
+  (:func:`eos_bridge.api.episode_from_json`, with the final grasp's quality).
 
 valgrind comes from Debian's package (``make setup`` installs it when missing).
 """
@@ -99,6 +102,27 @@ def _child(cycles: int) -> None:
         _control("-i", "off")
         _control("-d", f"{path}:{name}")
         out.append({"case": name, "path": path, "cycles": n})
+    # where run_episode's baseline goes: the episode, the result read back, its assembly
+    # (episode_from_json, which measures the final grasp's quality on the true object)
+    from .api import _loads, _run, episode_from_json
+
+    scene, params, max_cycles = prepare((0.30, 0.70), None, 0)
+    setup = setup_terms(scene, params["weights"], params["seed"], max_cycles, trace="none")
+    run_scene(scene, params)                                # warm-up
+    _control("-i", "on")
+    outcome, wall_s = _run(eng, setup)
+    _control("-i", "off")
+    _control("-d", "parts:episode")
+    _control("-i", "on")
+    (text,) = eng.once("eos", "result_json", Var())
+    _control("-i", "off")
+    _control("-d", "parts:result_json")
+    _control("-i", "on")
+    episode = episode_from_json(_loads(text, "result_json"), [], scene, params, wall_s, outcome)
+    _control("-i", "off")
+    _control("-d", "parts:assembly")
+    for part in ("episode", "result_json", "assembly"):
+        out.append({"case": part, "path": "parts", "cycles": episode.cycles["total"]})
     from .bench import _loop_us, _rare_goals
 
     for name, goal in _rare_goals(eng).items():
@@ -141,11 +165,14 @@ def instructions(cycles: int = 4000) -> dict:
                if f"{r['path']}:{r['case']}" not in by_name]
     if missing:
         raise RuntimeError(f"callgrind wrote no dump for {', '.join(missing)}")
-    result: dict = {"episode": {}, "run_episode": {}, "rare": {}}
+    result: dict = {"episode": {}, "run_episode": {}, "rare": {}, "parts": {}}
     for run in runs:
         count = by_name[f"{run['path']}:{run['case']}"]
         if run["path"] == "rare":
             result["rare"][run["case"]] = round(count / run["cycles"])
+            continue
+        if run["path"] == "parts":
+            result["parts"][run["case"]] = round(count / max(run["cycles"], 1))
             continue
         result[run["path"]][run["case"]] = {
             "instructions": count, "cycles": run["cycles"],
@@ -173,6 +200,9 @@ def report(result: dict) -> str:
                      f"{100 * result[path]['per_extra_object']:+.2f} % per cycle")
     lines.append(f"weights 1,0: per-cycle cost of the long run / the short run = "
                  f"{result['flatness']:.3f}")
+    if result.get("parts"):
+        lines.append("run_episode's baseline, instructions per cycle: " + ", ".join(
+            f"{part} {count / 1e3:.1f} k" for part, count in result["parts"].items()))
     lines.append("rare calls (instructions per call, from Prolog): " + ", ".join(
         f"{name} {count / 1e3:.1f} k" for name, count in result["rare"].items()))
     return "\n".join(lines)
