@@ -201,7 +201,14 @@ def _load_helper():
     # status) or a ctypes array, which ctypes passes without its slower conversions
     lib.eos_get_floats.restype = C.c_int
     lib.eos_unify_finger.restype = C.c_int
-    lib.eos_record_key.restype = C.c_long          # the rare calls (eos_bridge/rare.py)
+    # the rare calls (eos_bridge/rare.py): declared, since a size_t or long argument
+    # passed as a C int would leave its upper half undefined
+    doubles = C.POINTER(C.c_double)
+    lib.eos_get_float_lists.argtypes = [term_t, C.c_int, C.c_int, doubles]
+    lib.eos_get_float_rows.argtypes = [term_t, C.c_int, C.c_int, doubles]
+    lib.eos_get_args.argtypes = [term_t, C.c_char_p, doubles]
+    lib.eos_record_key.argtypes = [term_t, C.c_char_p, C.c_long]
+    lib.eos_record_key.restype = C.c_long
     return lib
 
 

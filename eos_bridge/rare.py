@@ -152,7 +152,7 @@ def _read_rows(t: int, rows: int, n: int = 3):
 
 
 _ENVS: dict = {}
-_KEY_SIZE = 1 << 16
+_KEY_SIZE = 1 << 16                  # a larger term's key: by PL_record_external
 _key = C.create_string_buffer(_KEY_SIZE)
 
 
@@ -161,10 +161,8 @@ def _shapes(t: int):
     helper = lean._helper
     if helper is not None:
         n = helper.eos_record_key(t, _key, _KEY_SIZE)
-        if n < 0:
-            return None
-        key = _key.raw[:n]
-    else:
+        key = C.string_at(_key, n) if n >= 0 else None
+    if helper is None or key is None:
         record = _record_external(t, _size_ptr)
         if not record:
             return None
