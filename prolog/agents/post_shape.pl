@@ -38,12 +38,11 @@ entries of `pshape` already translated.
 
 post_shape:pre :-
     bb_get(stage, info),
-    bb_get(pshape, EP1data),
-    (   bb_get(post_shape:read, Read)
-    ->  true
+    bb_length(pshape, Length),                  % EP1data's length, without reading
+    (   bb_get(post_shape:read, Read)           % it whole every cycle (which made
+    ->  true                                    % a long run quadratic)
     ;   Read = 0
     ),
-    length(EP1data, Length),
     Length > Read.
 
 post_shape:rating(Rating) :-
