@@ -195,10 +195,20 @@ def _load_helper():
         lib = C.CDLL(str(HELPER_PATH))
     except OSError:
         return None
+    if not all(hasattr(lib, name) for name in ("eos_get_args", "eos_record_key")):
+        return None                                 # built from an older eos_terms.c
     # no argtypes: every argument is a small int (a term handle, a count, the tip
     # status) or a ctypes array, which ctypes passes without its slower conversions
     lib.eos_get_floats.restype = C.c_int
     lib.eos_unify_finger.restype = C.c_int
+    # the rare calls (eos_bridge/rare.py): declared, since a size_t or long argument
+    # passed as a C int would leave its upper half undefined
+    doubles = C.POINTER(C.c_double)
+    lib.eos_get_float_lists.argtypes = [term_t, C.c_int, C.c_int, doubles]
+    lib.eos_get_float_rows.argtypes = [term_t, C.c_int, C.c_int, doubles]
+    lib.eos_get_args.argtypes = [term_t, C.c_char_p, doubles]
+    lib.eos_record_key.argtypes = [term_t, C.c_char_p, C.c_long]
+    lib.eos_record_key.restype = C.c_long
     return lib
 
 
@@ -281,18 +291,23 @@ LEAN_PREDICATES = (
 _KEEP: list = []
 
 
-def _wrap(name: str, arity: int, body: Callable[[int], int]):
+def _wrap(name: str, arity: int, body: Callable[[int], int], generic: Callable = None):
+    """The C callback of ``body`` (of t0, returning 0/1); a body that returns None
+    hands the call to ``generic`` (of the term handles: eos_bridge/rare.py)."""
     def callback(t0, _arity, _context):
         try:
             if foreign._INTERRUPT:  # Ctrl-C during the query (see foreign._on_sigint)
                 raise KeyboardInterrupt("interrupted")
-            return body(t0)
+            answer = body(t0)
         except BaseException as error:  # noqa: BLE001 - every error must reach Prolog
             try:
                 foreign._raise_in_prolog(name, arity, error)
             except BaseException:  # pragma: no cover - conversion of the error failed
                 pass
             return 0
+        if answer is None:
+            return generic(*range(t0, t0 + arity))
+        return int(answer)
 
     return _VARARGS_TYPE(callback)
 

@@ -44,12 +44,11 @@ post_shape:pre :-
     ).
 
 new_data :-
-    bb_get(pshape, EP1data),
-    (   bb_get(post_shape:read, Read)
-    ->  true
+    bb_length(pshape, Length),                  % EP1data's length, without reading
+    (   bb_get(post_shape:read, Read)           % it whole every cycle (which made
+    ->  true                                    % a long run quadratic)
     ;   Read = 0
     ),
-    length(EP1data, Length),
     Length > Read.
 
 post_shape:rating(Rating) :-
