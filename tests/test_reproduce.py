@@ -211,8 +211,9 @@ def _alive(pid):
 
 
 def _start_reproduce(tmp_path):
+    # 18 episodes (three seeds), so that the run is still going when the signal arrives
     proc = subprocess.Popen([sys.executable, "-m", "eos_bridge.cli", "reproduce", "--only",
-                             "table9", "--seeds", "1", "--ablations", "none", "--quiet",
+                             "table9", "--seeds", "3", "--ablations", "none", "--quiet",
                              "--out", str(tmp_path / "out"), "--jobs", "2"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)

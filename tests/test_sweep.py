@@ -361,7 +361,10 @@ def test_sigkill_leaves_a_valid_store_no_orphans_and_a_rerun_finishes(tmp_path):
 
 
 def test_sigint_to_the_process_group_stops_cleanly(tmp_path):
-    spec = write_spec(tmp_path / "i.toml", name="interrupt")
+    # episodes that run to their end (about 700 cycles), not the 150-cycle default: with
+    # today's cycle cost the seven left after the first row could all finish before the
+    # signal arrives on a loaded machine
+    spec = write_spec(tmp_path / "i.toml", name="interrupt", max_cycles=1500)
     store = tmp_path / "i.sqlite"
     proc = start("sweep", str(spec), "--store", str(store), "--jobs", "2", "--quiet")
     wait_rows(store, 1, proc)
