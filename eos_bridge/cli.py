@@ -414,6 +414,10 @@ def _check_run(args) -> dict:
     return kwargs
 
 
+class _VerifyFailed(Exception):
+    """``eos run --verify``: the physics check raised (the outputs are not committed)."""
+
+
 class _StansfieldFailed(Exception):
     """``eos run --stansfield``: her rules raised; leaving the outputs block aborts them."""
 
@@ -457,16 +461,21 @@ def _run(args) -> int:
                 stage = out.directory(args.plot)
                 figures = [Path(args.plot) / p.relative_to(stage)
                            for p in plot_episode(episode, stage)]
+            result = episode.to_json()
+            if args.verify:  # inside the block: a check that fails leaves nothing written
+                try:
+                    result["verify"] = verify_cli.verify_result(result, grip, density)
+                except Exception as error:  # MuJoCo's own errors have no common base
+                    raise _VerifyFailed(error) from None
     except _StansfieldFailed as failed:
         return _error(f"Stansfield's rules failed: {failed.args[0]}; nothing was written", 1)
+    except _VerifyFailed as failed:
+        return _error(f"the physics check failed: {failed.args[0]}; nothing was written", 1)
     except PrologError as error:
         return _error(f"the Prolog side failed: {error}", 1)
     except OSError as error:
         return _error(f"could not write the outputs ({error.strerror or error}); "
                       f"nothing was written", 1)
-    result = episode.to_json()
-    if args.verify:
-        result["verify"] = verify_cli.verify_result(result, grip, density)
     if stansfield is not None:
         result["stansfield"] = stansfield
     if args.json:

@@ -203,3 +203,24 @@ def test_reproduce_rejects_a_bad_physics_scope(tmp_path):
     assert out.returncode == 2
     assert out.stderr.count("\n") == 1 and "--physics must be one of" in out.stderr
     assert not (tmp_path / "r").exists()
+
+
+def test_run_verify_that_fails_writes_nothing(tmp_path, monkeypatch, capsys):
+    """`eos run --verify --trace F`: the check runs inside the outputs block, so a check
+    that raises (here a MuJoCo error injected into the check itself) leaves no trace file,
+    one line on stderr and exit 1; the same run without the failure writes the trace."""
+    from eos_bridge import cli, verify_cli
+
+    def broken(result, grip, density):
+        raise RuntimeError("mjModel: a simulated MuJoCo failure")
+
+    trace = tmp_path / "t.jsonl"
+    args = ["run", "--max-cycles", "60", "--verify", "--trace", str(trace)]
+    monkeypatch.setattr(verify_cli, "verify_result", broken)
+    assert cli.main(args) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "the physics check failed" in err and "nothing was written" in err
+    assert not trace.exists() and list(tmp_path.iterdir()) == []
+    monkeypatch.undo()
+    assert cli.main(args) == 0
+    assert trace.exists() and trace.read_text().count("\n") == 60
