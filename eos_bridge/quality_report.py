@@ -89,6 +89,12 @@ def verify_results(todo: list, jobs: int = 1, cache=None, **kwargs) -> float:
     record of ``todo``, over ``jobs`` processes; with ``cache`` (an SQLite file) a grasp
     checked before, with the same inputs and the same ``physics.py``, is read back instead.
     Returns the wall-clock seconds (0 without MuJoCo: the records stay as they are)."""
+    return _verify_each([(r, kwargs) for r in todo], jobs, cache)
+
+
+def _verify_each(todo: list, jobs: int, cache) -> float:
+    """:func:`verify_results` of ``[(record, kwargs)]``, each record with its own options,
+    all in one pool of worker processes."""
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
@@ -102,7 +108,7 @@ def verify_results(todo: list, jobs: int = 1, cache=None, **kwargs) -> float:
     store = _Cache(cache) if cache is not None else None
     try:
         tasks, keys = [], {}
-        for i, r in enumerate(todo):
+        for i, (r, kwargs) in enumerate(todo):
             final, mu = r["result"]["final"], r["result"]["config"]["mu"]
             key = _cache_key(final, mu, kwargs) if store is not None else None
             known = store.get(key) if key is not None else None
@@ -116,7 +122,7 @@ def verify_results(todo: list, jobs: int = 1, cache=None, **kwargs) -> float:
             with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(tasks))),
                                      mp_context=context) as pool:
                 for i, out in pool.map(_verify_task, tasks):
-                    todo[i]["result"]["verify"] = out
+                    todo[i][0]["result"]["verify"] = out
                     if store is not None and keys.get(i) is not None and out is not None:
                         store.put(keys[i], out)
     finally:
@@ -155,11 +161,8 @@ def verify_records(records: list, jobs: int = 1, cache=None, scope: str = "table
     Returns the wall-clock seconds.  A machine without MuJoCo leaves the records
     as they are (the section then says so).  ``cache``: see :func:`verify_results`.
     """
-    todo = physics_todo(records, scope)
-    seconds = verify_results([r for r, grip in todo if grip], jobs, cache)
-    seconds += verify_results([r for r, grip in todo if not grip], jobs, cache,
-                              find_grip=False)
-    return seconds
+    return _verify_each([(r, {} if grip else {"find_grip": False})
+                         for r, grip in physics_todo(records, scope)], jobs, cache)
 
 
 def _label(record: dict) -> str:
