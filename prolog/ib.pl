@@ -118,8 +118,13 @@ actual_reader(ib).
 %          actual state and the caller is not a simulation module.
 
 bb_put(Label, Value) :-
-    context_module(Caller),
-    put_value(Caller, Label, Value).
+    (   atom(Label),                            % a plain label that is not actual
+        \+ actual_label(Label),                 % and holds one value
+        \+ sequence_label(Label)
+    ->  put([], Label, Value)
+    ;   context_module(Caller),
+        put_value(Caller, Label, Value)
+    ).
 
 %!  bb_get(+Label, -Value) is semidet.
 %
@@ -130,8 +135,17 @@ bb_put(Label, Value) :-
 %          state and the caller is not a simulation module.
 
 bb_get(Label, Value) :-
-    context_module(Caller),
-    get_value(Caller, Label, Value).
+    (   atom(Label),                            % a plain label that is not actual:
+        \+ actual_label(Label)                  % no access to check
+    ->  (   value([], Label, Value0)
+        ->  (   Value0 = '$sequence'(Length)
+            ->  sequence_items([], Label, 0, Length, Value)
+            ;   Value = Value0
+            )
+        )
+    ;   context_module(Caller),
+        get_value(Caller, Label, Value)
+    ).
 
 %!  bb_del(+Label) is det.
 %
@@ -218,7 +232,7 @@ changed :-
     ->  Count is Count0 + 1
     ;   Count = 1
     ),
-    nb_setval('$ib_changes', Count).
+    nb_linkval('$ib_changes', Count).           % an integer: nothing to copy
 
 new_version(Owner, Name) :-
     (   versioned(Owner, Name)
@@ -341,10 +355,14 @@ sequence_items(Owner, Name, Skip, Length, Items) :-
 :- multifile system:goal_expansion/2.
 :- dynamic system:goal_expansion/2.
 
-system:goal_expansion(bb_get(Label, Value), ib:fast_get(Owner, Name, Value)) :-
+system:goal_expansion(bb_get(Label, Value), ( ib:value(Owner, Name, Value) -> true )) :-
     compiled_label(bb_get, access, Label, Owner, Name).
-system:goal_expansion(bb_put(Label, Value), ib:fast_put(Owner, Name, Value)) :-
-    compiled_label(bb_put, modify, Label, Owner, Name).
+system:goal_expansion(bb_put(Label, Value), Put) :-
+    compiled_label(bb_put, modify, Label, Owner, Name),
+    (   versioned(Owner, Name)
+    ->  Put = ib:fast_put(Owner, Name, Value)
+    ;   Put = ib:plain_put(Owner, Name, Value)
+    ).
 system:goal_expansion(bb_version(Label, Version), ib:fast_version(Owner, Name, Version)) :-
     compiled_label(bb_version, access, Label, Owner, Name).
 system:goal_expansion(bb_get(Owner:Name, Value), ib:owner_get(Owner, Name, Value, Module)) :-
@@ -390,6 +408,23 @@ fast_get(Owner, Name, Value) :-
 fast_put(Owner, Name, Value) :-
     put(Owner, Name, Value).
 
+%!  plain_put(+Owner, +Name, +Value) is det.
+%
+%   put/3 of a label that is not versioned (versioned_label/1), as goal
+%   expansion knows when the calling clause is compiled: the same change,
+%   without the version's bookkeeping.
+
+plain_put(Owner, Name, Value) :-
+    (   ground(Value),
+        value(Owner, Name, Value)
+    ->  true                                    % the one clause holds it already
+    ;   retract(value(Owner, Name, _))
+    ->  assertz(value(Owner, Name, Value)),
+        changed
+    ;   assertz(value(Owner, Name, Value)),
+        changed
+    ).
+
 fast_version(Owner, Name, Version) :-
     version(Owner, Name, Version0),
     !,
@@ -402,14 +437,24 @@ fast_version(Owner, Name, Version) :-
 %   Caller, Name checked already (by goal expansion).
 
 owner_get(Owner, Name, Value, Caller) :-
-    owner_key(Owner, Name, access, Caller),
-    value(Owner, Name, Value0),
-    !,
-    Value = Value0.
+    (   atom(Owner),                            % the common case: nothing actual
+        \+ actual_label(Owner:Name)
+    ->  value(Owner, Name, Value0),
+        !,
+        Value = Value0
+    ;   owner_key(Owner, Name, access, Caller),
+        value(Owner, Name, Value0),
+        !,
+        Value = Value0
+    ).
 
 owner_put(Owner, Name, Value, Caller) :-
-    owner_key(Owner, Name, modify, Caller),
-    put(Owner, Name, Value).
+    (   atom(Owner),
+        \+ actual_label(Owner:Name)
+    ->  plain_put(Owner, Name, Value)           % only a global label is versioned
+    ;   owner_key(Owner, Name, modify, Caller),
+        put(Owner, Name, Value)
+    ).
 
 owner_key(Owner, Name, Action, Caller) :-
     (   atom(Owner)
