@@ -28,11 +28,41 @@ units long), angles in degrees.
 %   by set_overrides/1 if there is one, else the value below.
 
 param(Name, Value) :-
-    constant(Name, Value0, _),
-    (   override(Name, Value1)
-    ->  Value = Value1
-    ;   Value = Value0
-    ).
+    in_force(Name, Value).
+
+%   in_force(?Name, ?Value): the value of each constant in this run, one
+%   fact per constant in file order, rebuilt by set_overrides/1 (the
+%   override if there is one, else the value below), so that a lookup is
+%   one indexed fact.  A param/2 or named_setting/2 goal whose name is an
+%   atom known when the calling clause is compiled becomes that lookup
+%   (goal expansion, below).
+
+:- dynamic in_force/2.
+
+fix_in_force :-
+    retractall(in_force(_, _)),
+    forall(constant(Name, Value0, _),
+           (   override(Name, Value1)
+           ->  assertz(in_force(Name, Value1))
+           ;   assertz(in_force(Name, Value0))
+           )).
+
+:- multifile system:goal_expansion/2.
+:- dynamic system:goal_expansion/2.
+
+system:goal_expansion(param(Name, Value), params:in_force(Name, Value)) :-
+    compiled_name(param, Name),
+    constant(Name, _, _).
+system:goal_expansion(named_setting(Name, Value), params:reading_value(Name, Value)) :-
+    compiled_name(named_setting, Name),
+    setting_values(Name, _).
+
+compiled_name(Predicate, Name) :-
+    atom(Name),
+    prolog_load_context(module, Module),
+    Module \== params,
+    Head =.. [Predicate, _, _],
+    predicate_property(Module:Head, imported_from(params)).
 
 %!  quiet_default(?Name, ?Value) is nondet.
 %
@@ -77,6 +107,17 @@ param_defaults(Pairs) :-
 set_overrides(Pairs) :-
     must_be(list, Pairs),
     retractall(override(_, _)),
+    catch(check_overrides(Pairs), Error,
+          ( fix_in_force,
+            fix_readings,
+            throw(Error)
+          )),
+    forall(member(Name-Value, Pairs),
+           assertz(override(Name, Value))),
+    fix_in_force,
+    fix_readings.
+
+check_overrides(Pairs) :-
     forall(member(Pair, Pairs),
            (   Pair = Name-_,
                atom(Name),
@@ -85,10 +126,7 @@ set_overrides(Pairs) :-
            ;   Pair = Name-_
            ->  existence_error(param, Name)
            ;   type_error(pair, Pair)
-           )),
-    forall(member(Name-Value, Pairs),
-           assertz(override(Name, Value))),
-    fix_readings.
+           )).
 
 %!  named_setting(?Name, ?Value) is nondet.
 %
@@ -173,7 +211,7 @@ param_source(Name, Source) :-
 
 :- dynamic constant/3.
 
-:- initialization(fix_readings).
+:- initialization((fix_in_force, fix_readings)).
 
 % --- The simulated hand (Chapter 3) ---------------------------------------
 constant(wrist_radius, 40,
