@@ -8,6 +8,12 @@
 :- prolog_load_context(directory, Dir),
    asserta(user:file_search_path(eos, Dir)).   % eos(ib) etc. for files outside
 
+%   Compiled with optimise: arithmetic becomes virtual-machine code instead of
+%   calls of is/2 and the comparisons (bit for bit the same results; the
+%   pinned trace hashes hold).  Debugging an agent in `eos prolog` sees is/2
+%   as one step.  The project has no assertion/1 or debug/3 that this would
+%   compile away.
+:- set_prolog_flag(optimise, true).
 :- use_module(ib).
 :- use_module(params).
 :- use_module(geometry).
