@@ -490,7 +490,18 @@ ib_changes(Count) :-
 ib_reset :-
     retractall(value(_, _, _)),
     retractall(version(_, _, _)),
-    retractall(item(_, _, _, _)).
+    retractall(item(_, _, _, _)),
+    forall(memo_key(Key),
+           nb_delete(Key)).
+
+%!  memo_key(?Key) is nondet.
+%
+%   Key is a global variable in which a module keeps a memo of what it
+%   computed from IB values (multifile; sim.pl's finger inputs): not IB
+%   state, but forgotten with it by ib_reset/0.
+
+:- multifile memo_key/1.
+:- dynamic memo_key/1.
 
 %!  ib_labels(-Labels) is det.
 %

@@ -61,10 +61,10 @@ simulate :-
     ->  Grasp = 1
     ;   Grasp = 0
     ),
-    (   bb_get(sim:wrist_seen, WristSeen),
+    (   nb_current('$sim_wrist_seen', WristSeen),
         WristSeen == [Wrist, EnvId]
     ->  true
-    ;   bb_put(sim:wrist_seen, [Wrist, EnvId]),
+    ;   nb_setval('$sim_wrist_seen', [Wrist, EnvId]),
         Wrist = [Wx, Wy, Wz],
         foreign:wrist_cycle(Wx, Wy, Wz, WristRadius, EnvId, WristContacts),
         wrist_contact_status(WristContacts)
@@ -80,18 +80,17 @@ simulate :-
 
 env_id(EnvId) :-
     bb_version(env, Version),
-    (   bb_get(sim:env_id, Version-EnvId0)
+    (   nb_current('$sim_env_id', Version-EnvId0)
     ->  EnvId = EnvId0
     ;   bb_get(env, Objects),
         foreign:env_id(Objects, EnvId),
-        bb_put(sim:env_id, Version-EnvId)
+        nb_setval('$sim_env_id', Version-EnvId)
     ).
 
-%   The simulation's inputs are remembered (`sim:wrist_seen`,
-%   `sim:fN_seen`): when they are those it last computed from, what it
-%   wrote then still holds (its results are a pure function of them).  The
-%   labels sim:* hold actual state (the objects), so only this module may
-%   read them.
+%   The simulation's inputs are remembered (the memo keys below, beside
+%   the IB): when they are those it last computed from, what it wrote then
+%   still holds (its results are a pure function of them).  They hold
+%   actual state (the objects' handle), and only this module reads them.
 
 %   Listing 19's two cases of joint locking: the grasp stage and the start
 %   of info lock joint 1 only; the rest of info locks as the links touch.
@@ -133,33 +132,46 @@ finger_module(N, Wrist, EnvId, Grasp, MaxOverlap, Mode) :-
 
 %   The labels of finger N, written out (so that each is resolved when
 %   this file is compiled): its angles and what the module last computed
-%   from (`sim:fN_seen`, as unchanged/2), and the five labels it writes.
+%   from (its memo key), and the five labels it writes.
 
 finger_inputs(1, Angles, Seen) :-
     bb_get(f1_angles, Angles),
-    (   bb_get(sim:f1_seen, Seen)
+    (   nb_current('$sim_f1_seen', Seen)
     ->  true
     ;   Seen = none
     ).
 finger_inputs(2, Angles, Seen) :-
     bb_get(f2_angles, Angles),
-    (   bb_get(sim:f2_seen, Seen)
+    (   nb_current('$sim_f2_seen', Seen)
     ->  true
     ;   Seen = none
     ).
 finger_inputs(3, Angles, Seen) :-
     bb_get(f3_angles, Angles),
-    (   bb_get(sim:f3_seen, Seen)
+    (   nb_current('$sim_f3_seen', Seen)
     ->  true
     ;   Seen = none
     ).
 
 finger_seen(1, Inputs) :-
-    bb_put(sim:f1_seen, Inputs).
+    nb_setval('$sim_f1_seen', Inputs).
 finger_seen(2, Inputs) :-
-    bb_put(sim:f2_seen, Inputs).
+    nb_setval('$sim_f2_seen', Inputs).
 finger_seen(3, Inputs) :-
-    bb_put(sim:f3_seen, Inputs).
+    nb_setval('$sim_f3_seen', Inputs).
+
+%   What the modules last computed from is a memo, not state: the IB holds
+%   what they wrote, a pure function of those inputs.  It is kept in
+%   global variables of this module's own, which ib_reset/0 forgets
+%   (ib:memo_key/1), so that a new run computes everything afresh.
+
+:- multifile ib:memo_key/1.
+
+ib:memo_key('$sim_wrist_seen').
+ib:memo_key('$sim_env_id').
+ib:memo_key('$sim_f1_seen').
+ib:memo_key('$sim_f2_seen').
+ib:memo_key('$sim_f3_seen').
 
 finger_put(1, FingerTip, Joints, Locked, Contact, Tip) :-
     bb_put(f1_coord, FingerTip),
