@@ -52,8 +52,14 @@ ep1_set:body :-
 
 %   plan(-Slide): the move Listing 9 picks now, `slide(Axis, Sign, Contact,
 %   NewPoint)`.  Fails if there is none.  The sensor's answer is kept
-%   (`ep1_set:plan`) for as long as the contact and the direction are the
-%   same, since the pre-condition asks it every cycle.
+%   (`$ep1_set_plan`) for as long as the contact and the direction are the
+%   same, since the pre-condition asks it every cycle: a memo of a pure
+%   function of IB values, kept beside the IB in a global variable that
+%   ib_reset/0 forgets (ib:memo_key/1), not an IB change.
+
+:- multifile ib:memo_key/1.
+
+ib:memo_key('$ep1_set_plan').
 
 plan(Slide) :-
     (   bb_get(ep1:probes, Probes)
@@ -72,13 +78,13 @@ plan(Slide) :-
     ;   Sign0 = 1
     ),
     Key = [Axis, Sign0, Contact],
-    (   bb_get(ep1_set:plan, Key-Slide0)
+    (   nb_current('$ep1_set_plan', Key-Slide0)
     ->  true
     ;   (   next_point(Axis, Sign0, Contact, Sign, NewPoint)
         ->  Slide0 = slide(Axis, Sign, Contact, NewPoint)
         ;   Slide0 = none
         ),
-        bb_put(ep1_set:plan, Key-Slide0)
+        nb_setval('$ep1_set_plan', Key-Slide0)
     ),
     Slide0 \== none,
     Slide = Slide0.

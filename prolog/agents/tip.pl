@@ -69,17 +69,23 @@ grasp_plane_task(Updates) :-
 
 %   Task (ii), Listing 8.
 
-%   The angles are kept (`tip:triangle`) while the fingertips stay where
-%   they are, since the pre-condition asks every cycle.
+%   The angles are kept (`$tip_triangle`) while the fingertips stay where
+%   they are, since the pre-condition asks every cycle: a memo of a pure
+%   function of IB values, kept beside the IB in a global variable that
+%   ib_reset/0 forgets (ib:memo_key/1), not an IB change.
+
+:- multifile ib:memo_key/1.
+
+ib:memo_key('$tip_triangle').
 
 grasp_triangle_task(Updates) :-
     bb_get(f1_coord, P1),
     bb_get(f2_coord, P2),
     bb_get(f3_coord, P3),
-    (   bb_get(tip:triangle, [P1, P2, P3]-Updates0)
+    (   nb_current('$tip_triangle', [P1, P2, P3]-Updates0)
     ->  Updates = Updates0
     ;   triangle_rates(P1, P2, P3, Updates),
-        bb_put(tip:triangle, [P1, P2, P3]-Updates)
+        nb_setval('$tip_triangle', [P1, P2, P3]-Updates)
     ).
 
 triangle_rates(P1, P2, P3, Updates) :-
