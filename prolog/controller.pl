@@ -100,10 +100,9 @@ plan(info) :-
         bb_put(ep3:opportunistic, Ep3O)
     ).
 plan(grasp) :-
-    forall(member(N, [1, 2, 3]),
-           ( atom_concat(tip, N, TipLabel),
-             bb_get(TipLabel, 1)
-           )),
+    bb_get(tip1, 1),
+    bb_get(tip2, 1),
+    bb_get(tip3, 1),
     findall(Point,
             ( member(N, [1, 2, 3]),
               finger_contact(N, [_, _, _, [[_, Point]|_]])

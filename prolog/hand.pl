@@ -6,6 +6,8 @@
             set_actuation/3,            % +N, +A2, +A3
             reset_finger/1,             % +N
             finger_contact/2,           % +N, -[Status, L1, L2, L3]
+            finger_angles/2,            % +N, -[Theta1, Theta2, Theta3]
+            tip_status/2,               % +N, -Tip
             contact_points/1,           % -Points
             raise_opportunistic/2,      % +Agent, +Amount
             decay_opportunistic/2,      % +Agent, +Factor
@@ -71,8 +73,7 @@ open_angles(_, [0, 360, 360]).
 %   Actuation is `[A2, A3]`, the curl of joints 2 and 3 in degrees.
 
 actuation(N, [A2, A3]) :-
-    finger_label(N, angles, Label),
-    bb_get(Label, [_, T2, T3]),
+    finger_angles(N, [_, T2, T3]),
     (   N =:= 3
     ->  A2 = T2,
         A3 = T3
@@ -89,13 +90,12 @@ set_actuation(N, A2, A3) :-
     param(joint_limit, Limit),
     B2 is max(0, min(Limit, A2)),
     B3 is max(0, min(Limit, A3)),
-    finger_label(N, angles, Label),
-    bb_get(Label, [T1, _, _]),
+    finger_angles(N, [T1, _, _]),
     (   N =:= 3
-    ->  bb_put(Label, [T1, B2, B3])
+    ->  put_finger_angles(N, [T1, B2, B3])
     ;   T2 is 360 - B2,
         T3 is 360 - B3,
-        bb_put(Label, [T1, T2, T3])
+        put_finger_angles(N, [T1, T2, T3])
     ).
 
 %!  reset_finger(+N) is det.
@@ -104,8 +104,36 @@ set_actuation(N, A2, A3) :-
 
 reset_finger(N) :-
     open_angles(N, Angles),
-    finger_label(N, angles, Label),
-    bb_put(Label, Angles).
+    put_finger_angles(N, Angles).
+
+%!  finger_angles(+N, -Angles) is semidet.
+%!  tip_status(+N, -Tip) is semidet.
+%
+%   Finger N's `fN_angles` and `tipN` (sim.pl).  Each label is written out,
+%   so that it is resolved when this file is compiled (ib.pl), as
+%   finger_contact/2's; put_finger_angles/2 writes `fN_angles`.  Fail if
+%   the label has no value or N is not 1, 2 or 3.
+
+finger_angles(1, Angles) :-
+    bb_get(f1_angles, Angles).
+finger_angles(2, Angles) :-
+    bb_get(f2_angles, Angles).
+finger_angles(3, Angles) :-
+    bb_get(f3_angles, Angles).
+
+tip_status(1, Tip) :-
+    bb_get(tip1, Tip).
+tip_status(2, Tip) :-
+    bb_get(tip2, Tip).
+tip_status(3, Tip) :-
+    bb_get(tip3, Tip).
+
+put_finger_angles(1, Angles) :-
+    bb_put(f1_angles, Angles).
+put_finger_angles(2, Angles) :-
+    bb_put(f2_angles, Angles).
+put_finger_angles(3, Angles) :-
+    bb_put(f3_angles, Angles).
 
 %!  finger_contact(+N, -Contact) is det.
 %

@@ -89,8 +89,7 @@ stage_action(grasp, N, L1contact, L2contact, L3contact, Action) :-
     (   ( L1contact \== [] ; L2contact \== [] ) % link 1 or link 2 touches
     ->  Action = start_over
     ;   L3contact \== []                       % link 3 touches
-    ->  atom_concat(tip, N, TipLabel),
-        bb_get(TipLabel, TipContact),
+    ->  tip_status(N, TipContact),             % tipN
         (   TipContact =:= 1                    % fingertip contact: done
         ->  Action = none
         ;   actuation(N, [A2, A3]),             % back joint 2 off
@@ -129,8 +128,7 @@ effective(N, actuate(A2, A3)) :-
     !.
 effective(N, start_over) :-
     (   open_angles(N, Open),
-        finger_label(N, angles, Label),
-        bb_get(Label, Angles),
+        finger_angles(N, Angles),               % fN_angles
         Angles \== Open
     ->  true
     ;   bb_get(wrist:opportunistic, WristO),
