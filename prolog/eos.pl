@@ -41,8 +41,8 @@ the actual state (`env`) to report it.
 %   it gains nothing.
 
 roomy_stack :-
-    prolog_stack_property(global, min_free(Free)),
-    (   Free >= 1000000
+    (   prolog_stack_property(global, min_free(Free)),
+        Free >= 1000000
     ->  true
     ;   set_prolog_stack(global, min_free(1000000))
     ).
