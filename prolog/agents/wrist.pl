@@ -88,37 +88,49 @@ direction(info, Direction) :-
 direction(grasp, Direction) :-
     grasp_direction(Direction).
 
-%   Table 3.
+%   Table 3.  Each finger's curl (A2 + A3) is read once, `none` for a
+%   finger whose contact status is not true, and the rows are tried in
+%   order on those three values.
 
 info_direction(Direction) :-
     param(much_more, Much),
-    (   much_more(3, 1, Much)
-    ;   much_more(3, 2, Much)
-    ),
-    !,
-    Direction = up.
-info_direction(down) :-
-    param(much_more, Much),
-    (   much_more(1, 3, Much)
-    ;   much_more(2, 3, Much)
-    ),
-    !.
-info_direction(right) :-
-    param(much_more, Much),
-    much_more(2, 1, Much),
-    !.
-info_direction(left) :-
-    param(much_more, Much),
-    much_more(1, 2, Much),
-    !.
-info_direction(forward).
+    curl(1, C1),
+    curl(2, C2),
+    curl(3, C3),
+    info_row(C1, C2, C3, Much, Direction).
 
-much_more(M, N, Much) :-
-    finger_contact(M, [true|_]),
-    finger_contact(N, [true|_]),
-    actuation(M, [A2m, A3m]),
-    actuation(N, [A2n, A3n]),
-    (A2m + A3m) - (A2n + A3n) > Much.
+info_row(C1, C2, C3, Much, up) :-
+    (   much_more(C3, C1, Much)
+    ;   much_more(C3, C2, Much)
+    ),
+    !.
+info_row(C1, C2, C3, Much, down) :-
+    (   much_more(C1, C3, Much)
+    ;   much_more(C2, C3, Much)
+    ),
+    !.
+info_row(C1, C2, _, Much, right) :-
+    much_more(C2, C1, Much),
+    !.
+info_row(C1, C2, _, Much, left) :-
+    much_more(C1, C2, Much),
+    !.
+info_row(_, _, _, _, forward).
+
+%   much_more(+CurlM, +CurlN, +Much): finger M is much more actuated than
+%   finger N, both in contact.
+
+much_more(CurlM, CurlN, Much) :-
+    number(CurlM),
+    number(CurlN),
+    CurlM - CurlN > Much.
+
+curl(N, Curl) :-
+    (   finger_contact(N, [true|_]),
+        actuation(N, [A2, A3])
+    ->  Curl is A2 + A3
+    ;   Curl = none
+    ).
 
 %   Table 4.
 
