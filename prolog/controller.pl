@@ -210,7 +210,10 @@ stop_outcome(Outcome) :-
 %!  cycle(+Cycle) is det.
 %
 %   Run cycle number Cycle: the six steps above.  A cycle in which no agent
-%   passes its pre-condition executes `none`.
+%   passes its pre-condition executes `none`.  Which agent executed is the
+%   controller's record (the trace, executed_count/2), not an IB label:
+%   no agent reads it, and the thesis names none (Section 2.3.3 puts
+%   `agents_pre` and `rating` on the IB).
 
 cycle(Cycle) :-
     (   bb_get(stage, Stage)
@@ -227,7 +230,6 @@ cycle(Cycle) :-
     ;   ExecuteAgent = none,
         Changes = 0
     ),
-    bb_put(executed, ExecuteAgent),
     simulate,
     intervene,
     record(Cycle, Stage, ExecuteAgent, Rating, Changes).
@@ -360,7 +362,7 @@ count(Kind, Name) :-
     ;   N = 1,
         assertz(counted(Key))
     ),
-    nb_setval(Key, N).
+    nb_linkval(Key, N).                         % an integer: nothing to copy
 
 :- dynamic known_key/3.
 
