@@ -348,9 +348,12 @@ sequence_items(Owner, Name, Skip, Length, Items) :-
     ).
 
 %   Goal expansion: bb_get/2 and bb_put/2 on a label known when the clause
-%   is compiled, in a module that imports them from here, become
-%   fast_get/3 and fast_put/3 once the label's key is found and its access
-%   allowed (see the module's documentation).
+%   is compiled, in a module that imports them from here, become a direct
+%   lookup of the label's clause (`( ib:value(Owner, Name, V) -> true )`,
+%   one clause per label) and plain_put/3 (fast_put/3 for a versioned
+%   label) once the label's key is found and its access allowed (see the
+%   module's documentation).  Agent:Name with the agent unbound checks the
+%   owner inline and looks up likewise, or takes owner_get/4's checks.
 
 :- multifile system:goal_expansion/2.
 :- dynamic system:goal_expansion/2.
@@ -365,7 +368,14 @@ system:goal_expansion(bb_put(Label, Value), Put) :-
     ).
 system:goal_expansion(bb_version(Label, Version), ib:fast_version(Owner, Name, Version)) :-
     compiled_label(bb_version, access, Label, Owner, Name).
-system:goal_expansion(bb_get(Owner:Name, Value), ib:owner_get(Owner, Name, Value, Module)) :-
+system:goal_expansion(bb_get(Owner:Name, Value),
+                      (   atom(Owner),
+                          \+ ib:actual_label(Owner:Name)
+                      ->  (   ib:value(Owner, Name, Value)
+                          ->  true
+                          )
+                      ;   ib:owner_get(Owner, Name, Value, Module)
+                      )) :-
     compiled_owner_label(bb_get, Owner, Name, Module).
 system:goal_expansion(bb_put(Owner:Name, Value), ib:owner_put(Owner, Name, Value, Module)) :-
     compiled_owner_label(bb_put, Owner, Name, Module).
