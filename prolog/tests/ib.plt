@@ -190,4 +190,30 @@ test(agent_reading_env_version_gets_exception,
     eos:bb_put(env, []),
     controller:bb_version(env, _).
 
+%   A module's memo beside the IB (memo_key/1, sim.pl's last inputs) is
+%   forgotten with the IB, so that a new run computes everything afresh.
+
+test(memo_keys_forgotten_by_reset, Left == []) :-
+    findall(Key, ib:memo_key(Key), Keys),
+    Keys \== [],
+    forall(member(Key, Keys), nb_setval(Key, stale)),
+    ib_reset,
+    include([Key]>>nb_current(Key, _), Keys, Left).
+
+%   A label computed at run time takes the general path and gives what a
+%   label written in the source gives (goal expansion resolves the latter).
+
+test(computed_label_as_compiled, [V, W] == [grasp, grasp]) :-
+    bb_put(stage, grasp),
+    atom_concat(sta, ge, Label),
+    bb_get(Label, V),
+    Owner = wrist,
+    bb_put(Owner:iterations, 7),
+    bb_get(wrist:iterations, 7),
+    bb_get(Label, W).
+
+test(computed_actual_label_refused, [error(permission_error(access, actual_state, env))]) :-
+    atom_concat(en, v, Label),
+    bb_get(Label, _).
+
 :- end_tests(ib).
