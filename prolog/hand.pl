@@ -214,7 +214,12 @@ best_shape(Shape) :-
     best_of(Shapes, Shape).
 
 best_of([Shape|Shapes], Best) :-
-    foldl(better, Shapes, Shape, Best).
+    best_of(Shapes, Shape, Best).
+
+best_of([], Best, Best).
+best_of([Shape|Shapes], Best0, Best) :-         % foldl/4 of better/3, without
+    better(Shape, Best0, Best1),                % its meta-call per shape
+    best_of(Shapes, Best1, Best).
 
 better(Shape, Best0, Best) :-
     Shape = [_, _, C, _],
