@@ -829,6 +829,13 @@ def section_details(ctx: Context) -> list:
     return lines
 
 
+def _phases(timing: dict) -> str:
+    phases = timing.get("phases")
+    if not phases:
+        return ""
+    return " (" + ", ".join(f"{name} {seconds:.1f} s" for name, seconds in phases.items()) + ")"
+
+
 def section_timing(ctx: Context) -> list:
     t = ctx.timing
     if not t:
@@ -838,8 +845,8 @@ def section_timing(ctx: Context) -> list:
     total_s = sum(s for _, s in secs)
     lines = ["## Run time", "",
              f"{t['runs']} distinct episodes ({t['ran']} run now, the rest read from the store) "
-             f"on {t['workers']} in {t['wall_s']:.1f} s wall, figures and report included (the "
-             f"runs' own seconds, as stored, sum to {total_s:.1f} s, mean "
+             f"on {t['workers']} in {t['wall_s']:.1f} s wall{_phases(t)}, before the figures and "
+             f"this report (the runs' own seconds, as stored, sum to {total_s:.1f} s, mean "
              f"{total_s / max(len(secs), 1):.2f} s per run); {len(limited)} runs hit the cycle "
              f"limit of {MAX_CYCLES}, taking {sum(s for _, s in limited):.1f} s of it.", ""]
     by_exp: dict = {}

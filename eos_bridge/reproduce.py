@@ -275,6 +275,7 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
     store_path = Path(store) if store is not None else out / "store.sqlite"
     with Store(store_path) as st:
         summary = run_tasks(all_tasks, st, jobs=jobs, quiet=quiet, desc="reproduce", note=note)
+        phases = {"episodes": time.perf_counter() - start}
         records, seconds = _records(st, main)
         from .quality_report import verify_records
 
@@ -284,6 +285,7 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
             from .closure_report import verify_closure_records
 
             verify_closure_records(records, jobs or os.cpu_count() or 1, cache=store_path)
+        phases["physics"] = time.perf_counter() - start - phases["episodes"]
         trace = None
         if "behaviour" in names:
             first = next(t for t in main[names.index("behaviour")][1] if t["seed"] == 0)
@@ -314,7 +316,8 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
                 entry["versus"] = findings(subset + jaw)
             ab_out.append(entry)
     found = findings(records)
-    timing = {"wall_s": time.perf_counter() - start, "runs": summary["total"],
+    phases["findings"] = time.perf_counter() - start - phases["episodes"] - phases["physics"]
+    timing = {"wall_s": time.perf_counter() - start, "phases": phases, "runs": summary["total"],
               "ran": summary["ran"],
               "workers": (f"{summary['workers']} worker processes" if summary["workers"]
                           else "no worker (everything was in the store)"),
