@@ -9,6 +9,7 @@
             finger_angles/2,            % +N, -[Theta1, Theta2, Theta3]
             tip_status/2,               % +N, -Tip
             contact_points/1,           % -Points
+            contact_point/1,            % -Point
             raise_opportunistic/2,      % +Agent, +Amount
             decay_opportunistic/2,      % +Agent, +Factor
             set_opportunistic/2,        % +Agent, +Value
@@ -172,12 +173,20 @@ finger_contact(N, Contact) :-
 
 contact_points(Points) :-
     findall(Point,
-            ( member(N, [1, 2, 3]),
-              finger_contact(N, [_ | Links]),
-              member(Link, Links),
-              member([_Shape, Point], Link)
-            ),
+            contact_point(Point),
             Points).
+
+%!  contact_point(-Point) is nondet.
+%
+%   Point is a point where a link of a finger touches an object, in the
+%   order of contact_points/1, which holds them all; `\+ \+
+%   contact_point(_)` asks whether there is one without collecting them.
+
+contact_point(Point) :-
+    member(N, [1, 2, 3]),
+    finger_contact(N, [_ | Links]),
+    member(Link, Links),
+    member([_Shape, Point], Link).
 
 %!  raise_opportunistic(+Agent, +Amount) is det.
 %

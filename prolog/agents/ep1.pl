@@ -44,7 +44,7 @@ ep1:pre :-
     ->  bb_get(shape_verify, true),
         bb_get(foreign_pts, Foreign),
         Foreign \== []
-    ;   contact_points([_|_])
+    ;   \+ \+ contact_point(_)                  % contact_points([_|_]), uncollected
     ).
 
 ep1:rating(Rating) :-
