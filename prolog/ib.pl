@@ -38,8 +38,8 @@ A call from the top level (module `user`) is not a simulation module either.
 in the source (`bb_get(stage, S)`, `bb_put(ep1:opportunistic, R)`).  For
 those, goal expansion does the label's parsing and the access check once,
 when the clause is compiled, and the call becomes a direct lookup of the
-label's clause (fast_get/3, fast_put/3): the same IB, the same answers, at a
-fraction of the cost per cycle.  A call whose access the check refuses is
+label's clause (`( value(Owner, Name, V) -> true )` inline, plain_put/3): the
+same IB, the same answers, at a fraction of the cost per cycle.  A call whose access the check refuses is
 left as it is, so that it raises its permission_error when it runs; a label
 computed at run time takes the general path.  (An actual_label/1 or
 actual_reader/1 clause added after a clause was compiled does not change
@@ -405,6 +405,9 @@ compiled_label(Predicate, Action, Label, Owner, Name) :-
 
 %!  fast_get(+Owner, +Name, -Value) is semidet.
 %!  fast_put(+Owner, +Name, +Value) is det.
+%
+%   (fast_get/3 is what a compiled bb_get/2 does inline; it is kept for
+%   callers outside this package compiled against the first expansion.)
 %
 %   bb_get/2 and bb_put/2 of the label with key Owner, Name, its access
 %   checked already (by goal expansion, when the calling clause was
