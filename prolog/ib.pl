@@ -406,8 +406,8 @@ compiled_label(Predicate, Action, Label, Owner, Name) :-
 %!  fast_get(+Owner, +Name, -Value) is semidet.
 %!  fast_put(+Owner, +Name, +Value) is det.
 %
-%   (fast_get/3 is what a compiled bb_get/2 does inline; it is kept for
-%   callers outside this package compiled against the first expansion.)
+%   (fast_get/3 is the lookup that a compiled bb_get/2 now does inline,
+%   as a predicate to call.)
 %
 %   bb_get/2 and bb_put/2 of the label with key Owner, Name, its access
 %   checked already (by goal expansion, when the calling clause was
