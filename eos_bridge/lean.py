@@ -142,10 +142,24 @@ def _unify_contacts(t: int, contacts: list) -> int:
     return _prototype((_I, _I) + _CONTACT_TYPES * len(contacts))(t, *args)
 
 
+_PAIRS_SPECS: dict = {}
+_pair_values = (C.c_double * 16)()
+_pair_atoms = (atom_t * 16)()
+
+
 def _unify_pairs(t: int, pairs: list) -> int:
     """[[Atom, Int], ...] (the wrist's contacts)."""
     if not pairs:
         return _unify_nil(t)
+    n = len(pairs)
+    if _helper is not None and n <= 16:   # one call of eos_unify_spec (eos_terms.c)
+        spec = _PAIRS_SPECS.get(n)
+        if spec is None:
+            spec = _PAIRS_SPECS[n] = b"[" + b"[ai]" * n + b"]"
+        for k, (kind, index) in enumerate(pairs):
+            _pair_atoms[k] = foreign._atom(kind)
+            _pair_values[k] = index
+        return _helper.eos_unify_spec(t, spec, _pair_values, _pair_atoms)
     L, A, N = _PL_LIST, _PL_ATOM, _PL_INTEGER
     args = [L, len(pairs)]
     for kind, index in pairs:
@@ -195,19 +209,18 @@ def _load_helper():
         lib = C.CDLL(str(HELPER_PATH))
     except OSError:
         return None
-    if not all(hasattr(lib, name) for name in ("eos_get_args", "eos_record_key")):
+    if not all(hasattr(lib, name) for name in ("eos_get_args", "eos_record_key",
+                                               "eos_unify_spec")):
         return None                                 # built from an older eos_terms.c
     # no argtypes: every argument is a small int (a term handle, a count, the tip
-    # status) or a ctypes array, which ctypes passes without its slower conversions
-    lib.eos_get_floats.restype = C.c_int
-    lib.eos_unify_finger.restype = C.c_int
-    # the rare calls (eos_bridge/rare.py): declared, since a size_t or long argument
-    # passed as a C int would leave its upper half undefined
-    doubles = C.POINTER(C.c_double)
-    lib.eos_get_float_lists.argtypes = [term_t, C.c_int, C.c_int, doubles]
-    lib.eos_get_float_rows.argtypes = [term_t, C.c_int, C.c_int, doubles]
-    lib.eos_get_args.argtypes = [term_t, C.c_char_p, doubles]
-    lib.eos_record_key.argtypes = [term_t, C.c_char_p, C.c_long]
+    # status, a buffer's size), a bytes spec or a ctypes array, which ctypes passes
+    # without the slower conversions of declared argtypes (a third of a rare call's
+    # cost).  An undeclared int goes as a C int, which libffi sign-extends into the
+    # 64-bit register of a term_t or long parameter: exact for the values passed
+    # here (term handles are small offsets, the buffers' sizes far below 2**31).
+    for name in ("eos_get_floats", "eos_unify_finger", "eos_get_float_lists",
+                 "eos_get_float_rows", "eos_get_args", "eos_unify_spec"):
+        getattr(lib, name).restype = C.c_int
     lib.eos_record_key.restype = C.c_long
     return lib
 
@@ -268,11 +281,21 @@ def _finger_cycle(t0: int) -> int:
 
 
 def _wrist_cycle(t0: int) -> int:
-    wx, wy, wz = _float_at(t0), _float_at(t0 + 1), _float_at(t0 + 2)
-    radius = _float_at(t0 + 3)
+    if _helper is not None:
+        bad = _helper.eos_get_floats(t0, 5, _inputs)
+        if bad:
+            raise TypeError(f"expected a number, got {foreign.read_term(t0 + bad - 1)!r}")
+        wx, wy, wz, radius, ident = _inputs[:5]
+        if ident != int(ident):
+            raise TypeError(f"expected an integer, got {foreign.read_term(t0 + 4)!r}")
+        ident = int(ident)
+    else:
+        wx, wy, wz = _float_at(t0), _float_at(t0 + 1), _float_at(t0 + 2)
+        radius = _float_at(t0 + 3)
+        ident = _int_at(t0 + 4)
     if not radius > 0:
         raise ValueError(f"radius must be > 0, got {radius}")
-    shapes = env_shapes(_int_at(t0 + 4))
+    shapes = env_shapes(ident)
     return _unify_pairs(t0 + 5, sim._wrist_touching(wx, wy, wz, radius, shapes))
 
 

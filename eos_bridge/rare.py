@@ -161,7 +161,7 @@ def _shapes(t: int):
     helper = lean._helper
     if helper is not None:
         n = helper.eos_record_key(t, _key, _KEY_SIZE)
-        key = C.string_at(_key, n) if n >= 0 else None
+        key = _key[:n] if n >= 0 else None          # bytes, by slicing: no foreign call
     if helper is None or key is None:
         record = _record_external(t, _size_ptr)
         if not record:
@@ -180,12 +180,20 @@ def _shapes(t: int):
 
 
 # ----------------------------------------------------------------------------------
-# Writing the results
+# Writing the results: with the C helper, one call of eos_unify_spec (eos_terms.c)
+# with the numbers in _values and the atoms in _atoms; without it, PL_unify_term
+# with a cached prototype (lean._prototype)
 
+_values = (C.c_double * 16)()
+_atoms = (foreign.atom_t * 8)()
 _POINT_TYPES = (_I, _I, _I, _D, _I, _D, _I, _D)
 
 
 def _unify_point(t: int, p) -> int:
+    helper = lean._helper
+    if helper is not None:
+        _values[0:3] = p
+        return helper.eos_unify_spec(t, b"[fff]", _values, _atoms)
     L, F = _PL_LIST, _PL_FLOAT
     return lean._prototype(_POINT_TYPES)(t, L, 3, F, p[0], F, p[1], F, p[2])
 
@@ -194,6 +202,10 @@ _READING_TYPES = (_I, _I, _I, _D, _I, _D) + _POINT_TYPES * 3
 
 
 def _unify_reading(t: int, ku: float, kv: float, n, u, v) -> int:
+    helper = lean._helper
+    if helper is not None:
+        _values[0:11] = (ku, kv, *n, *u, *v)
+        return helper.eos_unify_spec(t, b"[ff[fff][fff][fff]]", _values, _atoms)
     L, F = _PL_LIST, _PL_FLOAT
     return lean._prototype(_READING_TYPES)(
         t, L, 5, F, ku, F, kv,
@@ -207,9 +219,15 @@ _CLOSURE_TYPES = ((_I, C.c_size_t, _I, _D, _I, _D) + _POINT_TYPES
 
 
 def _unify_closure(t: int, result) -> int:
-    L, F, A = _PL_LIST, _PL_FLOAT, _PL_ATOM
     angles = result.angles
     true, false = foreign._atom("true"), foreign._atom("false")
+    helper = lean._helper
+    if helper is not None:
+        _values[0:5] = (result.plane_offset, result.plane_offset_max, *angles)
+        _atoms[0:4] = (foreign._atom("closure"), true if result.angles_ok else false,
+                       true if result.offset_ok else false, true if result.closure else false)
+        return helper.eos_unify_spec(t, b"c(ff[fff]aaa)", _values, _atoms)
+    L, F, A = _PL_LIST, _PL_FLOAT, _PL_ATOM
     return lean._prototype(_CLOSURE_TYPES)(
         t, _PL_FUNCTOR, foreign._functor("closure", 6),
         F, result.plane_offset, F, result.plane_offset_max,

@@ -36,9 +36,9 @@ def test_finger_cycle_is_finger_state(eng, path, finger, wrist, angles, objects,
     assert [joints, [l1, l2, l3], tip] == generic
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(wrist=st.tuples(st.floats(-20, 120), coord, coord), objects=objects_strategy())
-def test_wrist_cycle_is_wrist_touching(eng, wrist, objects):
+def test_wrist_cycle_is_wrist_touching(eng, path, wrist, objects):
     (_, ident) = eng.once("foreign", "env_id", objects, Var())
     lean = eng.once("foreign", "wrist_cycle", *wrist, 40.0, ident, Var())[-1]
     assert lean == eng.once("foreign", "wrist_touching", list(wrist), 40.0, objects, Var())[-1]

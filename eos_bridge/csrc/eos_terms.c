@@ -163,3 +163,91 @@ eos_record_key(term_t t, char *buf, long size)
   }
   return n;
 }
+
+/* Unify the term at t with the term that spec describes, its numbers taken in
+   order from v[] and its atoms from atoms[] (the rare calls' results,
+   eos_bridge/rare.py): 'f' a float, 'i' an integer (a double holding one), 'a'
+   an atom, '[' items ']' a proper list of the items, 'c(' items ')' a compound
+   whose name is the next atom and whose arguments are the items.  Returns
+   TRUE or FALSE as PL_unify does (FALSE also for a malformed spec). */
+static const char *
+skip_item(const char *s)
+{ switch(*s)
+  { case 'f': case 'i': case 'a':
+      return s+1;
+    case '[':
+    case 'c':
+    { char close = (*s == '[') ? ']' : ')';
+      s += (*s == 'c') ? 2 : 1;
+      while ( *s && *s != close )
+      { s = skip_item(s);
+        if ( !s )
+          return NULL;
+      }
+      return *s ? s+1 : NULL;
+    }
+    default:
+      return NULL;
+  }
+}
+
+static int
+unify_item(term_t t, const char **s, const double **v, const atom_t **a)
+{ switch(**s)
+  { case 'f':
+      (*s)++;
+      return PL_unify_float(t, *(*v)++);
+    case 'i':
+      (*s)++;
+      return PL_unify_int64(t, (int64_t)*(*v)++);
+    case 'a':
+      (*s)++;
+      return PL_unify_atom(t, *(*a)++);
+    case '[':
+    { term_t list = PL_copy_term_ref(t);
+      term_t head = PL_new_term_ref();
+      (*s)++;
+      while ( **s != ']' )
+      { if ( !**s || !PL_unify_list(list, head, list) || !unify_item(head, s, v, a) )
+          return FALSE;
+      }
+      (*s)++;
+      return PL_unify_nil(list);
+    }
+    case 'c':
+    { const char *p = *s + 2;
+      size_t arity = 0;
+      if ( (*s)[1] != '(' )
+        return FALSE;
+      while ( *p && *p != ')' )
+      { p = skip_item(p);
+        if ( !p )
+          return FALSE;
+        arity++;
+      }
+      if ( !*p )
+        return FALSE;
+      atom_t name = *(*a)++;
+      term_t arg = PL_new_term_ref();
+      if ( !PL_unify_functor(t, PL_new_functor(name, arity)) )
+        return FALSE;
+      *s += 2;
+      for(size_t i = 1; i <= arity; i++)
+      { if ( !PL_get_arg(i, t, arg) || !unify_item(arg, s, v, a) )
+          return FALSE;
+      }
+      (*s)++;
+      return TRUE;
+    }
+    default:
+      return FALSE;
+  }
+}
+
+int
+eos_unify_spec(term_t t, const char *spec, const double *v, const atom_t *atoms)
+{ const char *s = spec;
+  if ( !unify_item(t, &s, &v, &atoms) )
+    return FALSE;
+  return *s == '\0';
+}
