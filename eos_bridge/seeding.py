@@ -90,13 +90,61 @@ _STATE = {"bit_generator": "PCG64", "state": {"state": 0, "inc": 1},
           "has_uint32": 0, "uinteger": 0}
 
 
+def _set_state_by_dict(state: int, inc: int) -> None:
+    inner = _STATE["state"]
+    inner["state"], inner["inc"] = state, inc
+    _BITS.state = _STATE
+
+
+_M64 = (1 << 64) - 1
+
+
+def _direct_state_setter():
+    """A setter that writes the PCG64 state words in place, or None.
+
+    ``PCG64.state = {...}`` validates a dict on every call (about half of a
+    reading's seeding).  numpy's bit generator exposes the address of its state
+    (``ctypes.state_address``: a ``pcg64_state``, whose first member points at the
+    generator's two 128-bit words, state then increment, least significant half
+    first on this machine, and whose ``has_uint32``/``uinteger`` follow); the
+    setter below writes those words.  That layout is numpy's, not a documented
+    interface, so it is used only if it reproduces ``default_rng`` here for a few
+    seeds, and the dict setter is kept otherwise.
+    """
+    import ctypes as C
+    import sys
+
+    if sys.byteorder != "little":
+        return None
+    try:
+        address = _BITS.ctypes.state_address
+        words = (C.c_uint64 * 4).from_address(C.c_void_p.from_address(address).value)
+        cached = (C.c_uint32 * 2).from_address(address + C.sizeof(C.c_void_p))
+    except (AttributeError, TypeError, ValueError):  # pragma: no cover - another numpy
+        return None
+
+    def setter(state: int, inc: int) -> None:
+        words[0], words[1], words[2], words[3] = (
+            state & _M64, state >> 64, inc & _M64, inc >> 64)
+        cached[0] = cached[1] = 0
+
+    for seed in (0, 1, 63, 2**32 + 7, 2**63 + 5):
+        base = seed - seed % _BLOCK
+        setter(*_pcg_block(base)[seed - base])
+        got = _GENERATOR.standard_normal(4).tolist()
+        if got != np.random.default_rng(seed).standard_normal(4).tolist():  # pragma: no cover
+            return None
+    return setter
+
+
+_set_state = _direct_state_setter() or _set_state_by_dict
+
+
 def seeded_normals(seed: int) -> list:
     """``numpy.random.default_rng(seed).standard_normal(4).tolist()``, for 0 <= seed < 2**64."""
     if not 0 <= seed < 1 << 64:
         return np.random.default_rng(seed).standard_normal(4).tolist()
     base = seed - seed % _BLOCK
     state, inc = _pcg_block_cached(base)[seed - base]
-    inner = _STATE["state"]
-    inner["state"], inner["inc"] = state, inc
-    _BITS.state = _STATE
+    _set_state(state, inc)
     return _GENERATOR.standard_normal(4).tolist()

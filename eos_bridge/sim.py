@@ -876,12 +876,19 @@ def ep1_probe(point, obj, seed, *, rolls=EP1_ROLL_LENGTH, noise=EP1_NOISE,
 
 def _ep1_probe_plain(s, p, seed: int, length: float, sig_s: float, sig_t: float, rf: float,
                      tol: float, noise) -> tuple:
-    gap = _surface_distance_plain(s, p)
+    radial = _radial3(s.axis, (p[0] - s.cx, p[1] - s.cy, p[2] - s.cz))
+    rho = _norm(radial)  # for the gap and the normal (:func:`_surface_normal_plain`)
+    gap = _distance_at(s, rho, p)
     if abs(gap) > tol:
         raise ValueError(f"point {list(p)} is not on the surface of obj "
                          f"(distance {gap:.3g} > tol {tol:g})")
-    u, v = _tangent_frame(_surface_normal_plain(s, p))
-    ku, kv = _normal_curvature(s, u), _normal_curvature(s, v)
+    if rho <= 1e-12 * max(1.0, s.radius):
+        raise ValueError(f"point {list(p)} is at the centre/axis of obj: no normal")
+    if s.axis < 0:  # a sphere's normal curvature is the same in every direction
+        ku = kv = 1.0 / s.radius
+    else:
+        u, v = _tangent_frame(_scale(radial, rho))
+        ku, kv = _normal_curvature(s, u), _normal_curvature(s, v)
     draws = seeded_normals(seed)  # default_rng(seed).standard_normal(4), bit for bit
     s_u, s_v = length + sig_s * draws[0], length + sig_s * draws[2]
     theta_u = length * (ku + 1.0 / rf) + sig_t * draws[1]
@@ -963,18 +970,92 @@ def classify_curvature(ku, kv, *, r_max=R_MAX, ratio=SPHERE_RATIO) -> str:
 
 
 def _triangle_angles(pts) -> list:
-    """Interior angles (degrees) at each vertex of the triangle of three 3-tuples."""
-    norms, dots = [], []
-    for i in range(3):
-        a = _sub(pts[(i + 1) % 3], pts[i])
-        b = _sub(pts[(i + 2) % 3], pts[i])
-        norms.append(_norm_rows(_cross(a, b)))
-        dots.append(_dot_rows(a, b))
-    return [math.degrees(t) for t in np.arctan2(norms, dots).tolist()]
+    """Interior angles (degrees) at each vertex of the triangle of three 3-tuples.
+
+    At vertex i, with a = p[i+1] - p[i] and b = p[i+2] - p[i], the angle is
+    atan2(|a x b|, a . b), the norm and the dot rounded as numpy's row-wise ones
+    (:func:`_norm_rows`, :func:`_dot_rows`), written out on plain floats; the
+    arctangents are numpy's (its SIMD arctan2 rounds differently from
+    ``math.atan2`` in about 2 % of arguments), one call for the three.
+    """
+    (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = pts
+    # vertex 0: a = p1 - p0, b = p2 - p0
+    ax, ay, az = x1 - x0, y1 - y0, z1 - z0
+    bx, by, bz = x2 - x0, y2 - y0, z2 - z0
+    cx, cy, cz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+    n0 = math.sqrt((cx * cx + cy * cy) + cz * cz)
+    d0 = (ax * bx + az * bz) + ay * by
+    # vertex 1: a = p2 - p1, b = p0 - p1
+    ax, ay, az = x2 - x1, y2 - y1, z2 - z1
+    bx, by, bz = x0 - x1, y0 - y1, z0 - z1
+    cx, cy, cz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+    n1 = math.sqrt((cx * cx + cy * cy) + cz * cz)
+    d1 = (ax * bx + az * bz) + ay * by
+    # vertex 2: a = p0 - p2, b = p1 - p2
+    ax, ay, az = x0 - x2, y0 - y2, z0 - z2
+    bx, by, bz = x1 - x2, y1 - y2, z1 - z2
+    cx, cy, cz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+    n2 = math.sqrt((cx * cx + cy * cy) + cz * cz)
+    d2 = (ax * bx + az * bz) + ay * by
+    t0, t1, t2 = _arctan2((n0, n1, n2), (d0, d1, d2)).tolist()
+    return [t0 * _DEGREES, t1 * _DEGREES, t2 * _DEGREES]
+
+
+_arctan2 = np.arctan2
+_DEGREES = 180.0 / math.pi  # math.degrees(x) is x * (180 / pi), one rounding
+
+
+#: below this the plain sums of squares of :func:`_collinearity` neither overflow
+#: nor lose their relative accuracy to the range's ends (an edge is at most twice
+#: it, a doubled area four times its square); beyond it the exact lengths decide
+#: (and overflow where they do)
+_PLAIN_RANGE = 1e60
+#: the relative margin by which a plain length must clear a threshold for the
+#: decision to be that of the exact lengths (they differ by a few 1e-16)
+_DECIDED = 1e-12
 
 
 def _collinearity(pts) -> Optional[str]:
-    """Why three points (3-tuples) make no triangle, or None."""
+    """Why three points (3-tuples) make no triangle, or None.
+
+    Two points coincide when an edge is at most 1e-12 of the points' scale; the
+    points are collinear when twice the triangle's area is at most 1e-9 of the
+    product of two edges.  The lengths are numpy's (:func:`_norm`, fused
+    multiply-adds); only the decisions are returned, so they are made on plain
+    sums of squares wherever those clear the thresholds by far more than the few
+    units in the last place by which the two roundings differ, and on the exact
+    lengths (:func:`_collinearity_exact`) otherwise.
+    """
+    (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = pts
+    scale = max(1.0, abs(x0), abs(y0), abs(z0), abs(x1), abs(y1), abs(z1),
+                abs(x2), abs(y2), abs(z2))
+    if not scale < _PLAIN_RANGE:  # also a NaN
+        return _collinearity_exact(pts)
+    ax, ay, az = x1 - x0, y1 - y0, z1 - z0          # edges[0]
+    bx, by, bz = x2 - x1, y2 - y1, z2 - z1          # edges[1]
+    cx, cy, cz = x0 - x2, y0 - y2, z0 - z2          # edges[2]
+    la = math.sqrt(ax * ax + ay * ay + az * az)
+    lb = math.sqrt(bx * bx + by * by + bz * bz)
+    lc = math.sqrt(cx * cx + cy * cy + cz * cz)
+    tiny = 1e-12 * scale
+    shortest = min(la, lb, lc)
+    if shortest <= tiny * (1.0 - _DECIDED):
+        return "two of the points coincide"
+    if not shortest > tiny * (1.0 + _DECIDED):
+        return _collinearity_exact(pts)
+    ux, uy, uz = -cx, -cy, -cz
+    gx, gy, gz = ay * uz - az * uy, az * ux - ax * uz, ax * uy - ay * ux
+    area2 = math.sqrt(gx * gx + gy * gy + gz * gz)
+    bound = 1e-9 * la * lc
+    if area2 <= bound * (1.0 - _DECIDED):
+        return "the points lie on one straight line"
+    if not area2 > bound * (1.0 + _DECIDED):
+        return _collinearity_exact(pts)
+    return None
+
+
+def _collinearity_exact(pts) -> Optional[str]:
+    """:func:`_collinearity` on numpy's lengths throughout."""
     edges = [_sub(pts[1], pts[0]), _sub(pts[2], pts[1]), _sub(pts[0], pts[2])]
     lengths = [_norm(e) for e in edges]
     scale = max(1.0, max(abs(v) for p in pts for v in p))
@@ -1400,7 +1481,12 @@ def _segment_t_scalar(p1: list, p2: list, s: _Plain) -> Optional[float]:
 
 def _surface_distance_plain(s: _Plain, p) -> float:
     """:func:`surface_distance` on plain floats."""
-    rho = _norm(_radial3(s.axis, (p[0] - s.cx, p[1] - s.cy, p[2] - s.cz)))
+    return _distance_at(s, _norm(_radial3(s.axis, (p[0] - s.cx, p[1] - s.cy, p[2] - s.cz))), p)
+
+
+def _distance_at(s: _Plain, rho: float, p) -> float:
+    """:func:`surface_distance` of ``p`` given ``rho``, its distance from the centre
+    (a sphere) or the axis (a cylinder)."""
     if s.axis < 0:
         return rho - s.radius
     z = p[s.axis]
@@ -1483,11 +1569,17 @@ def ep1_reading(point, objects, seed, *, rolls=EP1_ROLL_LENGTH, noise=EP1_NOISE,
 def _ep1_reading_plain(p, shapes, seed: int, length: float, sig_s: float, sig_t: float,
                        tol: float, noise) -> list:
     """:func:`ep1_reading` on validated plain floats and parsed objects."""
-    _, shape, distance = _touched_shape_plain(p, shapes)
+    if len(shapes) == 1:  # the one object: its distance from the norm of the radial below
+        shape = shapes[0]
+        radial = _radial3(shape.axis, (p[0] - shape.cx, p[1] - shape.cy, p[2] - shape.cz))
+        norm = _norm(radial)
+        distance = abs(_distance_at(shape, norm, p))
+    else:
+        _, shape, distance = _touched_shape_plain(p, shapes)
+        radial = _radial3(shape.axis, (p[0] - shape.cx, p[1] - shape.cy, p[2] - shape.cz))
+        norm = _norm(radial)
     if distance > tol:
         raise ValueError(f"point {list(p)} is {distance:.3g} from the nearest object's surface")
-    radial = _radial3(shape.axis, (p[0] - shape.cx, p[1] - shape.cy, p[2] - shape.cz))
-    norm = _norm(radial)
     normal = _scale(radial, norm)
     on_surface = [shape.cx + normal[0] * shape.radius, shape.cy + normal[1] * shape.radius,
                   shape.cz + normal[2] * shape.radius]
@@ -1522,7 +1614,7 @@ def next_contact(point, objects, direction, step, *, depth=0.05) -> Optional[lis
 
 def _next_contact_plain(p, shapes, d, s_: float, depth: float) -> Optional[list]:
     """:func:`next_contact` on validated plain floats and parsed objects."""
-    _, shape, _ = _touched_shape_plain(p, shapes)
+    shape = shapes[0] if len(shapes) == 1 else _touched_shape_plain(p, shapes)[1]
     target = (p[0] + s_ * d[0], p[1] + s_ * d[1], p[2] + s_ * d[2])
     radial = _radial3(shape.axis, (target[0] - shape.cx, target[1] - shape.cy,
                                    target[2] - shape.cz))

@@ -168,8 +168,12 @@ eos_record_key(term_t t, char *buf, long size)
    order from v[] and its atoms from atoms[] (the rare calls' results,
    eos_bridge/rare.py): 'f' a float, 'i' an integer (a double holding one), 'a'
    an atom, '[' items ']' a proper list of the items, 'c(' items ')' a compound
-   whose name is the next atom and whose arguments are the items.  Returns
-   TRUE or FALSE as PL_unify does (FALSE also for a malformed spec). */
+   whose name is the next atom and whose arguments are the items.  The term is
+   built with PL_put_* and PL_cons_* (cheaper than unifying it piece by piece)
+   and unified once.  Returns TRUE or FALSE as PL_unify does (FALSE also for a
+   malformed spec or a term too deep). */
+#define SPEC_MAX_ITEMS 64
+
 static const char *
 skip_item(const char *s)
 { switch(*s)
@@ -178,6 +182,8 @@ skip_item(const char *s)
     case '[':
     case 'c':
     { char close = (*s == '[') ? ']' : ')';
+      if ( *s == 'c' && s[1] != '(' )
+        return NULL;
       s += (*s == 'c') ? 2 : 1;
       while ( *s && *s != close )
       { s = skip_item(s);
@@ -192,51 +198,49 @@ skip_item(const char *s)
 }
 
 static int
-unify_item(term_t t, const char **s, const double **v, const atom_t **a)
+put_item(term_t t, const char **s, const double **v, const atom_t **a)
 { switch(**s)
   { case 'f':
       (*s)++;
-      return PL_unify_float(t, *(*v)++);
+      return PL_put_float(t, *(*v)++);
     case 'i':
       (*s)++;
-      return PL_unify_int64(t, (int64_t)*(*v)++);
+      return PL_put_int64(t, (int64_t)*(*v)++);
     case 'a':
       (*s)++;
-      return PL_unify_atom(t, *(*a)++);
+      PL_put_atom(t, *(*a)++);
+      return TRUE;
     case '[':
-    { term_t list = PL_copy_term_ref(t);
-      term_t head = PL_new_term_ref();
-      (*s)++;
-      while ( **s != ']' )
-      { if ( !**s || !PL_unify_list(list, head, list) || !unify_item(head, s, v, a) )
-          return FALSE;
-      }
-      (*s)++;
-      return PL_unify_nil(list);
-    }
     case 'c':
-    { const char *p = *s + 2;
-      size_t arity = 0;
-      if ( (*s)[1] != '(' )
+    { int compound = (**s == 'c');
+      char close = compound ? ')' : ']';
+      const char *p = *s + (compound ? 2 : 1);
+      int n = 0;
+      if ( compound && (*s)[1] != '(' )
         return FALSE;
-      while ( *p && *p != ')' )
+      while ( *p && *p != close )
       { p = skip_item(p);
         if ( !p )
           return FALSE;
-        arity++;
+        n++;
       }
-      if ( !*p )
+      if ( !*p || n > SPEC_MAX_ITEMS )
         return FALSE;
-      atom_t name = *(*a)++;
-      term_t arg = PL_new_term_ref();
-      if ( !PL_unify_functor(t, PL_new_functor(name, arity)) )
-        return FALSE;
-      *s += 2;
-      for(size_t i = 1; i <= arity; i++)
-      { if ( !PL_get_arg(i, t, arg) || !unify_item(arg, s, v, a) )
+      atom_t name = compound ? *(*a)++ : 0;
+      term_t items = n ? PL_new_term_refs(n) : 0;
+      *s += compound ? 2 : 1;
+      for(int i = 0; i < n; i++)
+      { if ( !put_item(items+i, s, v, a) )
           return FALSE;
       }
       (*s)++;
+      if ( compound )
+        return PL_cons_functor_v(t, PL_new_functor(name, n), items);
+      PL_put_nil(t);
+      for(int i = n-1; i >= 0; i--)
+      { if ( !PL_cons_list(t, items+i, t) )
+          return FALSE;
+      }
       return TRUE;
     }
     default:
@@ -247,7 +251,8 @@ unify_item(term_t t, const char **s, const double **v, const atom_t **a)
 int
 eos_unify_spec(term_t t, const char *spec, const double *v, const atom_t *atoms)
 { const char *s = spec;
-  if ( !unify_item(t, &s, &v, &atoms) )
+  term_t built = PL_new_term_ref();
+  if ( !put_item(built, &s, &v, &atoms) || *s != '\0' )
     return FALSE;
-  return *s == '\0';
+  return PL_unify(t, built);
 }

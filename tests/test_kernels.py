@@ -1,0 +1,167 @@
+"""The plain-float kernels of the rare calls (eos_bridge/sim.py) give the results of the
+forms they replaced bit for bit: the grasp triangle's angles those of numpy's row-wise
+formula, the collinearity decisions made on plain sums of squares those made on
+numpy's lengths (sim._collinearity_exact), and the one-object shortcuts of EP1 and
+next_contact the answers of the general path over several objects."""
+
+import random
+import struct
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from eos_bridge import seeding, sim
+
+
+def bits(value):
+    """A result's exact form: floats by their bytes, containers element by element."""
+    if isinstance(value, float):
+        return struct.pack("<d", value)
+    if isinstance(value, (list, tuple)):
+        return type(value).__name__, [bits(v) for v in value]
+    return value
+
+
+def numpy_angles(pts):
+    """The grasp triangle's angles as the vectorised numpy code computed them."""
+    p = np.array(pts, dtype=float)
+    a = np.roll(p, -1, axis=0) - p
+    b = np.roll(p, -2, axis=0) - p
+    norms = np.linalg.norm(np.cross(a, b), axis=-1)
+    dots = np.einsum("ij,ij->i", a, b)
+    return np.degrees(np.arctan2(norms, dots)).tolist()
+
+
+def triangles(rng, n):
+    """Random triangles over many scales, a fifth of them nearly degenerate (near
+    both thresholds of the collinearity test), some on integer coordinates."""
+    out = []
+    for _ in range(n):
+        scale = 10.0 ** rng.uniform(-3, 5)
+        p0 = tuple(rng.uniform(-1, 1) * scale for _ in range(3))
+        p1 = tuple(rng.uniform(-1, 1) * scale for _ in range(3))
+        mode = rng.random()
+        if mode < 0.15:    # nearly on the line p0 p1, up to the collinearity threshold
+            t = rng.uniform(-2, 2)
+            eps = 10.0 ** rng.uniform(-18, -6) * scale
+            p2 = tuple(a + t * (b - a) + rng.uniform(-1, 1) * eps for a, b in zip(p0, p1))
+        elif mode < 0.2:   # nearly p0, up to the coincidence threshold
+            eps = 1e-12 * max(1.0, scale) * rng.choice([0.5, 1.0, 1.0 + 1e-13, 2.0])
+            p2 = tuple(a + rng.uniform(-1, 1) * eps for a in p0)
+        else:
+            p2 = tuple(rng.uniform(-1, 1) * scale for _ in range(3))
+        pts = (p0, p1, p2)
+        if rng.random() < 0.1:
+            pts = tuple(tuple(float(round(v)) for v in q) for q in pts)
+        out.append(pts)
+    return out
+
+
+def test_angles_and_collinearity_are_the_reference_forms_bit_for_bit():
+    rng = random.Random(10)
+    decided = {None: 0, "two of the points coincide": 0, "the points lie on one straight line": 0}
+    for pts in triangles(rng, 10000):
+        problem = sim._collinearity(pts)
+        assert problem == sim._collinearity_exact(pts), pts
+        decided[problem] += 1
+        if problem is None:
+            assert bits(sim._triangle_angles(pts)) == bits(numpy_angles(pts)), pts
+    assert min(decided.values()) > 50  # every verdict is exercised
+
+
+def test_a_decision_at_a_threshold_is_the_exact_lengths_one():
+    # an edge of exactly the coincidence threshold, and just either side of it
+    for k in (1.0, 1.0 + 2**-52, 1.0 - 2**-53):
+        pts = ((0.0, 0.0, 0.0), (1e-12 * k, 0.0, 0.0), (0.0, 1.0, 0.0))
+        assert sim._collinearity(pts) == sim._collinearity_exact(pts)
+    assert sim._collinearity(((0.0, 0.0, 0.0), (1e-12, 0.0, 0.0), (0.0, 1.0, 0.0))) \
+        == "two of the points coincide"
+    # beyond the plain range: the exact lengths decide
+    big = ((0.0, 0.0, 0.0), (1e70, 0.0, 0.0), (0.0, 1e70, 0.0))
+    assert sim._collinearity(big) is None
+
+
+coord = st.floats(-200, 200)
+
+
+@settings(max_examples=300, deadline=None)
+@given(pts=st.tuples(*[st.tuples(coord, coord, coord)] * 3))
+def test_collinearity_decisions_agree_on_arbitrary_points(pts):
+    assert sim._collinearity(pts) == sim._collinearity_exact(pts)
+
+
+SPHERE = ["sphere", [150.0, 0.0, -40.0, 30.0]]
+CYLINDERS = [["cyl", [150.0, 40.0, 0.0, 10.0, -20.0, 20.0]],
+             ["cyl", [0.0, 40.0, -30.0, 10.0, 100.0, 200.0]],
+             ["cyl", [140.0, 0.0, -30.0, 12.0, -30.0, 30.0]]]
+FAR = ["sphere", [-5000.0, 0.0, 0.0, 1.0]]   # never the nearest object
+
+
+@pytest.mark.parametrize("obj", [SPHERE] + CYLINDERS)
+def test_one_object_shortcuts_are_the_general_path(obj):
+    """With one object, EP1 and next_contact take its distance from the norm they need
+    anyway; with a second, far object they go the general way: the same answers."""
+    one = sim._plain_env([obj])
+    two = sim._plain_env([obj, FAR])
+    rng = random.Random(hash(str(obj)) % 1000)
+    read = 0
+    for _ in range(1500):
+        s = one[0]
+        direction = [rng.uniform(-1, 1) for _ in range(3)]
+        # points near the object's surface (within 12), so that most readings succeed
+        radial = [rng.uniform(-1, 1) for _ in range(3)]
+        if s.axis >= 0:
+            radial[s.axis] = 0.0
+        norm = float(np.linalg.norm(radial)) or 1.0
+        depth = s.radius + rng.uniform(-12, 12)
+        p = [c + r / norm * depth for c, r in zip((s.cx, s.cy, s.cz), radial)]
+        if s.axis >= 0:
+            p[s.axis] = rng.uniform(s.lo - 5, s.hi + 5)
+        p = tuple(p)
+        seed, noise = rng.randrange(2**40), rng.choice([0.0, 0.001])
+        answers = []
+        for shapes in (one, two):
+            try:
+                answers.append(sim._ep1_reading_plain(p, shapes, seed, 0.5, noise, noise,
+                                                      10.0, noise))
+            except ValueError as error:
+                answers.append(str(error))
+        assert bits(answers[0]) == bits(answers[1]), p
+        read += not isinstance(answers[0], str)
+        slid = [sim._next_contact_plain(p, shapes, direction, 3.0, 0.05) for shapes in (one, two)]
+        assert bits(slid[0]) == bits(slid[1]), p
+    assert read > 500
+
+
+def test_the_probe_is_the_public_functions_on_the_surface():
+    # the probe's own normal and gap come from one norm: same readings as the public
+    # ep1_probe, which checks the surface and takes the normal by the public path
+    for obj in [SPHERE] + CYLINDERS:
+        s = sim._plain_env([obj])[0]
+        for k in range(50):
+            p = sim.next_contact([s.cx - s.radius, s.cy + 0.1, s.cz + 0.1 * k % 3], [obj],
+                                 [0.0, 1.0, 0.0], 0.5 + k, depth=0.0)
+            if p is None:
+                continue
+            got = sim._ep1_probe_plain(s, tuple(p), k, 0.5, 0.001, 0.001, 1.0, 1e-6, 0.001)
+            u, v = sim._tangent_frame(sim._surface_normal_plain(s, p))
+            ku, kv = sim._normal_curvature(s, u), sim._normal_curvature(s, v)
+            draws = np.random.default_rng(k).standard_normal(4)
+            want = ((0.5 * (ku + 1.0) + 0.001 * draws[1]) / (0.5 + 0.001 * draws[0]) - 1.0,
+                    (0.5 * (kv + 1.0) + 0.001 * draws[3]) / (0.5 + 0.001 * draws[2]) - 1.0)
+            assert bits(got) == bits(want)
+
+
+@pytest.mark.parametrize("setter", ["direct", "dict"])
+def test_both_state_setters_give_default_rng(setter, monkeypatch):
+    if setter == "dict":
+        monkeypatch.setattr(seeding, "_set_state", seeding._set_state_by_dict)
+    else:
+        direct = seeding._direct_state_setter()
+        if direct is None:
+            pytest.skip("numpy's PCG64 state is not laid out as the direct setter needs")
+        monkeypatch.setattr(seeding, "_set_state", direct)
+    for seed in [0, 5, 64, 2**32 + 1, 2**64 - 1] + list(range(1000, 1100)):
+        assert seeding.seeded_normals(seed) == np.random.default_rng(seed).standard_normal(4).tolist()
