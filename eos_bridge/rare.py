@@ -93,6 +93,17 @@ def _args_ctypes(t0: int, spec: bytes) -> bool:
                 return False
             _args_out[k:k + 3] = _floats[:3]
             k += 3
+        elif kind == 0x50:                                  # 'P': 3 lists of 3 numbers
+            if _read_rows_ctypes(t0 + a, 3, 3) is None:
+                return False
+            _args_out[k:k + 9] = _floats[:9]
+            k += 9
+        elif kind == 0x61:                                  # 'a': an atom's handle
+            atom = foreign.atom_t()
+            if not foreign._get_atom(t0 + a, C.byref(atom)) or atom.value > 2**53:
+                return False
+            _args_out[k] = float(atom.value)
+            k += 1
         elif kind == 0x66:                                  # 'f': a number
             if not foreign._get_float(t0 + a, _double_ptr):
                 return False
@@ -112,8 +123,9 @@ _SPEC_SIZES = {}
 
 def _args(t0: int, spec: bytes):
     """The arguments at t0, ... as ``spec`` reads them (``eos_get_args`` of
-    eos_terms.c: ``p`` a list of 3 numbers, ``f`` a number, ``i`` an integer, ``-``
-    skipped) as one list of finite floats; None if one is not of its form."""
+    eos_terms.c: ``p`` a list of 3 numbers, ``P`` a list of 3 such lists, ``f`` a
+    number, ``i`` an integer, ``a`` an atom's handle, ``-`` skipped) as one list of
+    finite floats; None if one is not of its form."""
     helper = lean._helper
     if helper is not None:
         if helper.eos_get_args(t0, spec, _args_out):
@@ -122,7 +134,8 @@ def _args(t0: int, spec: bytes):
         return None
     size = _SPEC_SIZES.get(spec)
     if size is None:
-        size = _SPEC_SIZES[spec] = sum({0x70: 3, 0x66: 1, 0x69: 1}.get(c, 0) for c in spec)
+        size = _SPEC_SIZES[spec] = sum({0x70: 3, 0x50: 9, 0x66: 1, 0x69: 1, 0x61: 1}.get(c, 0)
+                                           for c in spec)
     values = _args_out[:size]
     for v in values:
         if v - v != 0.0:  # inf or nan
@@ -130,25 +143,18 @@ def _args(t0: int, spec: bytes):
     return values
 
 
-def _read_rows(t: int, rows: int, n: int = 3):
-    helper = lean._helper
-    if helper is not None:
-        if helper.eos_get_float_rows(t, rows, n, _floats):
+def _read_rows_ctypes(t: int, rows: int, n: int = 3):
+    """The list at t of ``rows`` lists of ``n`` numbers into _floats, by ctypes calls;
+    True, or None if it is not of that form."""
+    head = foreign._new_term_ref()
+    rest = foreign._copy_term_ref(t)
+    for r in range(rows):
+        if not foreign._get_list(rest, head, rest) or not _lists_ctypes(head, 1, n):
             return None
-    else:
-        head = foreign._new_term_ref()
-        rest = foreign._copy_term_ref(t)
-        for r in range(rows):
-            if not foreign._get_list(rest, head, rest) or not _lists_ctypes(head, 1, n):
-                return None
-            _floats[r * n:r * n + n] = _floats[:n]
-        if not _get_nil(rest):
-            return None
-    values = _floats[:rows * n]
-    for v in values:
-        if v - v != 0.0:
-            return None
-    return values
+        _floats[r * n:r * n + n] = _floats[:n]
+    if not _get_nil(rest):
+        return None
+    return True
 
 
 _ENVS: dict = {}
@@ -223,7 +229,8 @@ def _unify_closure(t: int, result) -> int:
     true, false = foreign._atom("true"), foreign._atom("false")
     helper = lean._helper
     if helper is not None:
-        _values[0:5] = (result.plane_offset, result.plane_offset_max, *angles)
+        a0, a1, a2 = angles
+        _values[0:5] = (result.plane_offset, result.plane_offset_max, a0, a1, a2)
         _atoms[0:4] = (foreign._atom("closure"), true if result.angles_ok else false,
                        true if result.offset_ok else false, true if result.closure else false)
         return helper.eos_unify_spec(t, b"c(ff[fff]aaa)", _values, _atoms)
@@ -241,7 +248,6 @@ def _unify_closure(t: int, result) -> int:
 # The callbacks: each returns the answer, or None to hand the call to the generic one
 
 _AXES = {"none": -1, "x": 0, "y": 1, "z": 2}
-_axis_atoms: dict = {}
 
 
 def _grasp_triangle(t0: int):
@@ -276,21 +282,20 @@ def _ep1_reading(t0: int):
     return _unify_reading(t0 + 5, ku, kv, n, u, w)
 
 
+_AXIS_BY_ATOM: dict = {}
+
+
 def _active_closure(t0: int):
-    pts = _read_rows(t0, 3)
-    if pts is None:
+    v = _args(t0, b"Ppffa")
+    if v is None or not v[12] > 0 or v[13] < 0:
         return None
-    pts = (pts[0:3], pts[3:6], pts[6:9])
-    v = _args(t0 + 1, b"pff")
-    if v is None or not v[3] > 0 or v[4] < 0:
-        return None
-    axis_atom = foreign.atom_t()
-    if not foreign._get_atom(t0 + 4, C.byref(axis_atom)):
-        return None
-    axis = _AXES.get(foreign._atom_name(axis_atom.value))
+    if not _AXIS_BY_ATOM:
+        _AXIS_BY_ATOM.update({float(foreign._atom(name)): axis for name, axis in _AXES.items()})
+    axis = _AXIS_BY_ATOM.get(v[14])
     if axis is None:
         return None
-    result = sim._active_closure_plain(pts, tuple(v[0:3]), v[3], v[4], axis)
+    pts = (v[0:3], v[3:6], v[6:9])
+    result = sim._active_closure_plain(pts, v[9:12], v[12], v[13], axis)
     if not result.non_collinear:  # NaN in the result: the generic writer's business
         return None
     return _unify_closure(t0 + 5, result)

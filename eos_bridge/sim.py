@@ -970,35 +970,51 @@ def classify_curvature(ku, kv, *, r_max=R_MAX, ratio=SPHERE_RATIO) -> str:
 
 
 def _triangle_angles(pts) -> list:
-    """Interior angles (degrees) at each vertex of the triangle of three 3-tuples.
+    """Interior angles (degrees) at each vertex of the triangle of three 3-tuples."""
+    return _triangle(pts, check=False)[1]
 
-    At vertex i, with a = p[i+1] - p[i] and b = p[i+2] - p[i], the angle is
-    atan2(|a x b|, a . b), the norm and the dot rounded as numpy's row-wise ones
-    (:func:`_norm_rows`, :func:`_dot_rows`), written out on plain floats; the
-    arctangents are numpy's (its SIMD arctan2 rounds differently from
-    ``math.atan2`` in about 2 % of arguments), one call for the three.
+
+def _triangle(pts, check: bool = True) -> tuple:
+    """``(problem, angles, g)`` of the triangle of three 3-tuples, in one pass.
+
+    ``problem`` is :func:`_collinearity`'s verdict (``check=False``: not made);
+    without one, ``angles`` are the interior angles in degrees and ``g`` is (p1 -
+    p0) x (p2 - p0).  At vertex i, with a = p[i+1] - p[i] and b = p[i+2] - p[i],
+    the angle is atan2(|a x b|, a . b), the norm and the dot rounded as numpy's
+    row-wise ones (:func:`_norm_rows`, :func:`_dot_rows`), written out on plain
+    floats; the arctangents are numpy's (its SIMD arctan2 rounds differently from
+    ``math.atan2`` in about 2 % of arguments), one call for the three.  The
+    doubled area of the collinearity test, |(p1 - p0) x -(p0 - p2)|, is the first
+    of those norms: the two cross products differ at most in the signs of zeros.
     """
     (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = pts
-    # vertex 0: a = p1 - p0, b = p2 - p0
+    # vertex 0: a = p1 - p0 (the edge p0 p1), b = p2 - p0
     ax, ay, az = x1 - x0, y1 - y0, z1 - z0
     bx, by, bz = x2 - x0, y2 - y0, z2 - z0
-    cx, cy, cz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-    n0 = math.sqrt((cx * cx + cy * cy) + cz * cz)
+    gx, gy, gz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+    n0 = math.sqrt((gx * gx + gy * gy) + gz * gz)
     d0 = (ax * bx + az * bz) + ay * by
-    # vertex 1: a = p2 - p1, b = p0 - p1
+    la = math.sqrt(ax * ax + ay * ay + az * az)
+    # vertex 1: a = p2 - p1 (the edge p1 p2), b = p0 - p1
     ax, ay, az = x2 - x1, y2 - y1, z2 - z1
     bx, by, bz = x0 - x1, y0 - y1, z0 - z1
     cx, cy, cz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
     n1 = math.sqrt((cx * cx + cy * cy) + cz * cz)
     d1 = (ax * bx + az * bz) + ay * by
-    # vertex 2: a = p0 - p2, b = p1 - p2
+    lb = math.sqrt(ax * ax + ay * ay + az * az)
+    # vertex 2: a = p0 - p2 (the edge p2 p0), b = p1 - p2
     ax, ay, az = x0 - x2, y0 - y2, z0 - z2
     bx, by, bz = x1 - x2, y1 - y2, z1 - z2
     cx, cy, cz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
     n2 = math.sqrt((cx * cx + cy * cy) + cz * cz)
     d2 = (ax * bx + az * bz) + ay * by
+    if check:
+        lc = math.sqrt(ax * ax + ay * ay + az * az)
+        problem = _decide_collinearity(pts, la, lb, lc, n0)
+        if problem is not None:
+            return problem, None, None
     t0, t1, t2 = _arctan2((n0, n1, n2), (d0, d1, d2)).tolist()
-    return [t0 * _DEGREES, t1 * _DEGREES, t2 * _DEGREES]
+    return None, [t0 * _DEGREES, t1 * _DEGREES, t2 * _DEGREES], (gx, gy, gz)
 
 
 _arctan2 = np.arctan2
@@ -1024,28 +1040,34 @@ def _collinearity(pts) -> Optional[str]:
     multiply-adds); only the decisions are returned, so they are made on plain
     sums of squares wherever those clear the thresholds by far more than the few
     units in the last place by which the two roundings differ, and on the exact
-    lengths (:func:`_collinearity_exact`) otherwise.
+    lengths (:func:`_collinearity_exact`) otherwise (:func:`_decide_collinearity`).
     """
+    (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = pts
+    ax, ay, az = x1 - x0, y1 - y0, z1 - z0          # edges[0]
+    bx, by, bz = x2 - x1, y2 - y1, z2 - z1          # edges[1]
+    cx, cy, cz = x0 - x2, y0 - y2, z0 - z2          # edges[2]
+    ux, uy, uz = -cx, -cy, -cz
+    gx, gy, gz = ay * uz - az * uy, az * ux - ax * uz, ax * uy - ay * ux
+    return _decide_collinearity(pts, math.sqrt(ax * ax + ay * ay + az * az),
+                                math.sqrt(bx * bx + by * by + bz * bz),
+                                math.sqrt(cx * cx + cy * cy + cz * cz),
+                                math.sqrt(gx * gx + gy * gy + gz * gz))
+
+
+def _decide_collinearity(pts, la: float, lb: float, lc: float, area2: float) -> Optional[str]:
+    """:func:`_collinearity`'s verdict from the plain lengths of the edges p0 p1, p1 p2
+    and p2 p0 and the plain doubled area."""
     (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = pts
     scale = max(1.0, abs(x0), abs(y0), abs(z0), abs(x1), abs(y1), abs(z1),
                 abs(x2), abs(y2), abs(z2))
     if not scale < _PLAIN_RANGE:  # also a NaN
         return _collinearity_exact(pts)
-    ax, ay, az = x1 - x0, y1 - y0, z1 - z0          # edges[0]
-    bx, by, bz = x2 - x1, y2 - y1, z2 - z1          # edges[1]
-    cx, cy, cz = x0 - x2, y0 - y2, z0 - z2          # edges[2]
-    la = math.sqrt(ax * ax + ay * ay + az * az)
-    lb = math.sqrt(bx * bx + by * by + bz * bz)
-    lc = math.sqrt(cx * cx + cy * cy + cz * cz)
     tiny = 1e-12 * scale
     shortest = min(la, lb, lc)
     if shortest <= tiny * (1.0 - _DECIDED):
         return "two of the points coincide"
     if not shortest > tiny * (1.0 + _DECIDED):
         return _collinearity_exact(pts)
-    ux, uy, uz = -cx, -cy, -cz
-    gx, gy, gz = ay * uz - az * uy, az * ux - ax * uz, ax * uy - ay * ux
-    area2 = math.sqrt(gx * gx + gy * gy + gz * gz)
     bound = 1e-9 * la * lc
     if area2 <= bound * (1.0 - _DECIDED):
         return "the points lie on one straight line"
@@ -1091,11 +1113,10 @@ def grasp_triangle(p1, p2, p3) -> np.ndarray:
 
 
 def _grasp_triangle_plain(p1, p2, p3) -> list:
-    pts = (p1, p2, p3)
-    problem = _collinearity(pts)
+    problem, angles, _ = _triangle((p1, p2, p3))
     if problem is not None:
         raise ValueError(f"p1, p2, p3 make no grasp triangle: {problem}")
-    return _triangle_angles(pts)
+    return angles
 
 
 class ActiveClosure(NamedTuple):
@@ -1185,14 +1206,15 @@ def active_closure(contacts, center, radius, mu, *, axis=None) -> ActiveClosure:
 def _active_closure_plain(pts, c, r: float, mu: float, axis: int) -> "ActiveClosure":
     """:func:`active_closure` on validated plain floats (``angles`` a list)."""
     limit = r * math.sin(math.atan(mu))
-    if _collinearity(pts) is not None:
+    problem, angles, g = _triangle(pts)
+    if problem is not None:
         return ActiveClosure([math.nan] * 3, False, math.nan, limit, False, False, False)
-    angles = _triangle_angles(pts)
-    angles_ok = all(a <= 90.0 + 1e-9 for a in angles)
-    g = _cross(_sub(pts[1], pts[0]), _sub(pts[2], pts[0]))
+    a0, a1, a2 = angles
+    angles_ok = a0 <= 90.0 + 1e-9 and a1 <= 90.0 + 1e-9 and a2 <= 90.0 + 1e-9
     g = _scale(g, _norm(g))
     if axis < 0:
-        d = abs(_dot(g, _sub(c, pts[0])))
+        p0 = pts[0]
+        d = abs(_fma(g[2], c[2] - p0[2], _fma(g[1], c[1] - p0[1], g[0] * (c[0] - p0[0]))))
     else:
         radial = [_radial3(axis, _sub(p, c)) for p in pts]
         norms = [_norm_rows(v) for v in radial]

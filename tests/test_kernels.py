@@ -65,9 +65,14 @@ def test_angles_and_collinearity_are_the_reference_forms_bit_for_bit():
     for pts in triangles(rng, 10000):
         problem = sim._collinearity(pts)
         assert problem == sim._collinearity_exact(pts), pts
+        fused, angles, g = sim._triangle(pts)       # the one pass of grasp_triangle
+        assert fused == problem, pts
         decided[problem] += 1
         if problem is None:
-            assert bits(sim._triangle_angles(pts)) == bits(numpy_angles(pts)), pts
+            assert bits(angles) == bits(numpy_angles(pts)), pts
+            assert bits(sim._triangle_angles(pts)) == bits(angles)
+            p = np.array(pts)
+            assert bits(list(g)) == bits(np.cross(p[1] - p[0], p[2] - p[0]).tolist()), pts
     assert min(decided.values()) > 50  # every verdict is exercised
 
 

@@ -115,9 +115,11 @@ eos_get_float_rows(term_t t, int rows, int n, double *out)
 }
 
 /* Read the arguments at t0, t0+1, ... as spec says, one character each: 'p' a
-   list of exactly 3 numbers (3 doubles), 'f' a number (1 double), 'i' an integer
-   within +-2^53 (1 double, exact), '-' skipped.  Returns 0, or the 1-based
-   position of the first argument that is not of its form. */
+   list of exactly 3 numbers (3 doubles), 'P' a list of exactly 3 such lists (9
+   doubles), 'f' a number (1 double), 'i' an integer within +-2^53 (1 double,
+   exact), 'a' an atom (its handle, 1 double, exact: handles below 2^53 only), '-'
+   skipped.  Returns 0, or the 1-based position of the first argument that is not
+   of its form. */
 int
 eos_get_args(term_t t0, const char *spec, double *out)
 { int k = 0;
@@ -128,10 +130,22 @@ eos_get_args(term_t t0, const char *spec, double *out)
           return a+1;
         k += 3;
         break;
+      case 'P':
+        if ( eos_get_float_rows(t0+a, 3, 3, &out[k]) )
+          return a+1;
+        k += 9;
+        break;
       case 'f':
         if ( !PL_get_float(t0+a, &out[k++]) )
           return a+1;
         break;
+      case 'a':
+      { atom_t atom;
+        if ( !PL_get_atom(t0+a, &atom) || atom > ((atom_t)1 << 53) )
+          return a+1;
+        out[k++] = (double)atom;
+        break;
+      }
       case 'i':
       { int64_t v;
         if ( !PL_get_int64(t0+a, &v) || v > 9007199254740992LL || v < -9007199254740992LL )
