@@ -308,18 +308,33 @@ def li_angle(contacts, normals, mu) -> dict:
 
 
 def _origin_inside(points: np.ndarray, tol: float = 1e-9) -> bool:
-    """True if the origin lies strictly inside the convex hull of ``points`` (N, d)."""
+    """True if the origin lies strictly inside the convex hull of ``points`` (N, d):
+    the points have full rank (``numpy.linalg.matrix_rank`` with tolerance 1e-9) and
+    the origin is farther than ``tol`` from every facet of their hull.
+
+    The hull is built first and the rank is computed only when it could change the
+    answer: an origin at distance m from every facet means that the points reach at
+    least m along every direction, so that their smallest singular value is at
+    least m; with m above twice the rank's tolerance (hull and singular values
+    are both good to about 1e-15 here) the rank is full (the SVD is a third of a
+    planar test of :func:`li_angle`).
+    """
     from scipy.spatial import ConvexHull
     from scipy.spatial import QhullError
 
     d = points.shape[1]
-    if points.shape[0] <= d or np.linalg.matrix_rank(points, tol=1e-9) < d:
+    if points.shape[0] <= d:
         return False
     try:
         hull = ConvexHull(points)
     except QhullError:
         return False
-    return bool(np.all(hull.equations[:, -1] < -tol))
+    sides = hull.equations[:, -1]
+    if not np.all(sides < -tol):
+        return False
+    if -float(sides.max()) > 2e-9:
+        return True
+    return bool(np.linalg.matrix_rank(points, tol=1e-9) >= d)
 
 
 def thesis_test(contacts, obj, mu) -> dict:

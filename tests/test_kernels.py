@@ -4,6 +4,7 @@ formula, the collinearity decisions made on plain sums of squares those made on
 numpy's lengths (sim._collinearity_exact), and the one-object shortcuts of EP1 and
 next_contact the answers of the general path over several objects."""
 
+import math
 import random
 import struct
 
@@ -170,3 +171,47 @@ def test_both_state_setters_give_default_rng(setter, monkeypatch):
         monkeypatch.setattr(seeding, "_set_state", direct)
     for seed in [0, 5, 64, 2**32 + 1, 2**64 - 1] + list(range(1000, 1100)):
         assert seeding.seeded_normals(seed) == np.random.default_rng(seed).standard_normal(4).tolist()
+
+
+def test_the_link_pretest_drops_no_contact_near_the_surface():
+    """Objects placed against a link, at their radius plus or minus 1e-12 .. 3: the
+    contacts and tip status of finger_state are those of the segment test of every
+    link (no pretest) and of the first object's distance (no filter)."""
+    rng = random.Random(3)
+    touched = 0
+    for _ in range(3000):
+        wrist = (rng.uniform(-20, 120), rng.uniform(-40, 40), rng.uniform(-40, 40))
+        finger = rng.choice([1, 2, 3])
+        angles = (rng.uniform(-90, 90), rng.uniform(0, 360), rng.uniform(0, 360))
+        joints = sim._fk_scalar(finger, *wrist, *angles)
+        j, t = rng.randrange(3), rng.choice([0.0, 1.0, rng.random()])
+        at = [joints[j][q] + t * (joints[j + 1][q] - joints[j][q]) for q in range(3)]
+        r = 10 ** rng.uniform(-2, 1.8)
+        gap = rng.choice([0.0, 1.0, -1.0]) * 10 ** rng.uniform(-12, 0.5)
+        n = [rng.gauss(0, 1) for _ in range(3)]
+        if rng.random() < 0.4:
+            norm = math.sqrt(sum(v * v for v in n))
+            obj = ["sphere", [at[q] + n[q] / norm * (r + gap) for q in range(3)] + [r]]
+        else:
+            axis = rng.randrange(3)
+            n[axis] = 0.0
+            norm = math.sqrt(sum(v * v for v in n)) or 1.0
+            centre = [at[q] + n[q] / norm * (r + gap) for q in range(3)]
+            centre[axis] = 0.0
+            lo = at[axis] - rng.choice([0.0, rng.uniform(0, 50)])
+            obj = ["cyl", centre + [r, lo, lo + rng.uniform(1e-6, 50)], "xyz"[axis]]
+        shapes = sim._plain_env([obj])
+        _, links, tip = sim._finger_state(finger, *wrist, angles, shapes, True, 10.0)
+        want = []
+        for k in range(3):
+            p1, p2 = joints[k], joints[k + 1]
+            u = sim._segment_t_scalar(p1, p2, shapes[0])
+            want.append([] if u is None else [[obj[0], [p1[q] + u * (p2[q] - p1[q])
+                                                        for q in range(3)]]])
+        assert bits(links) == bits(want), (obj, wrist, finger, angles)
+        if links[2]:
+            clear = sim._surface_distance_plain(shapes[0], joints[3]) > sim.PROBE_RADIUS
+            far = math.dist(joints[3], links[2][0][1]) > 10.0
+            assert tip == (0 if clear else 2 if far else 1)
+        touched += any(links)
+    assert touched > 1500

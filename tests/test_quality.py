@@ -171,3 +171,32 @@ def test_episode_carries_the_true_final_objects_and_the_quality(eng):
     assert quality["epsilon"] > 0 and quality["force_closure_lp"]
     assert quality["contact_gap"] < 1e-6
     assert ep.to_json()["final"]["quality"]["torque_scale"] == 30.0
+
+
+def test_origin_inside_skips_the_rank_only_where_it_cannot_matter():
+    """The hull first, the rank only for a margin under twice its tolerance: the verdicts
+    of the rank-first test, on random, flat and nearly flat point sets."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    from eos_bridge.quality import _origin_inside
+
+    def rank_first(points, tol=1e-9):
+        if points.shape[0] <= points.shape[1] or np.linalg.matrix_rank(points, tol=1e-9) < 3:
+            return False
+        try:
+            hull = ConvexHull(points)
+        except QhullError:
+            return False
+        return bool(np.all(hull.equations[:, -1] < -tol))
+
+    rng = np.random.default_rng(5)
+    verdicts = []
+    for k in range(600):
+        p = rng.normal(0, 1, (6, 3))
+        if k % 3 == 1:
+            p[:, 2] *= 10.0 ** rng.uniform(-12, -6)        # nearly flat
+        elif k % 3 == 2:
+            p[:, 2] = p[:, 0] * 1e-9 * rng.uniform(0, 3)   # a plane through the origin
+        verdicts.append(_origin_inside(p))
+        assert verdicts[-1] == rank_first(p)
+    assert any(verdicts) and not all(verdicts)
