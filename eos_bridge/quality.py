@@ -276,7 +276,8 @@ def li_angle(contacts, normals, mu) -> dict:
         return {"alpha_min_deg": None, "sector_deg": sector_deg, "force_closure": False,
                 "reason": "the grasp plane misses a friction cone"}
     rho = float(max(np.linalg.norm(xy - xy.mean(axis=0), axis=1).max(), 1e-12))
-    centred = (xy - xy.mean(axis=0)) / rho
+    centred = ((xy - xy.mean(axis=0)) / rho).tolist()
+    axes = [u.tolist() for u in axes]  # plain floats: the same arithmetic, without numpy scalars
 
     def planar_closure(alpha: float) -> bool:
         """Force closure of the planar grasp with every sector narrowed by alpha."""
@@ -285,12 +286,12 @@ def li_angle(contacts, normals, mu) -> dict:
             psi = phis[i] - alpha
             if psi <= 0:
                 return False
-            u = axes[i]
+            u0, u1 = axes[i]
+            x0, x1 = centred[i]
             for side in (1.0, -1.0):
                 c, s_ = math.cos(side * psi), math.sin(side * psi)
-                b = np.array([c * u[0] - s_ * u[1], s_ * u[0] + c * u[1]])  # an edge of sector i
-                x = centred[i]
-                rows.append([b[0], b[1], x[0] * b[1] - x[1] * b[0]])
+                b0, b1 = c * u0 - s_ * u1, s_ * u0 + c * u1  # an edge of sector i
+                rows.append([b0, b1, x0 * b1 - x1 * b0])
         return _origin_inside(np.array(rows))
 
     lo, hi = 0.0, min(phis)
