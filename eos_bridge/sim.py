@@ -1341,10 +1341,6 @@ def wrist_touching(wrist, radius, objects) -> list:
 _FINGER_REACH = sum(LINK_LENGTHS) * (1.0 + 1e-9) + 1e-6
 
 
-#: half the length of each link, with slack for the joints' rounding
-_HALF_LINKS = tuple(0.5 * length * (1.0 + 1e-9) for length in LINK_LENGTHS)
-
-
 def _finger_state(finger: int, wx: float, wy: float, wz: float, a, shapes, grasp: bool,
                   limit: float) -> list:
     joints = _fk_scalar(finger, wx, wy, wz, *a)
@@ -1353,21 +1349,12 @@ def _finger_state(finger: int, wx: float, wy: float, wz: float, a, shapes, grasp
     for s in shapes:
         # every point of the finger lies within its length (120) of its link-1 origin:
         # an object whose bounding ball is farther cannot touch it (an exact test)
-        cx, cy, cz = s.cx, s.cy, s.cz
-        dx, dy, dz = cx - ox, cy - oy, cz - oz
+        dx, dy, dz = s.cx - ox, s.cy - oy, s.cz - oz
         reach = _FINGER_REACH + s.bound
         if dx * dx + dy * dy + dz * dz > reach * reach:
             continue
         for j in range(3):
             p1, p2 = joints[j], joints[j + 1]
-            # likewise for each link, from its midpoint (:func:`_link_misses`)
-            h = _HALF_LINKS[j]
-            dx = 0.5 * (p1[0] + p2[0]) - cx
-            dy = 0.5 * (p1[1] + p2[1]) - cy
-            dz = 0.5 * (p1[2] + p2[2]) - cz
-            far = h + s.bound
-            if dx * dx + dy * dy + dz * dz > far * far and _link_misses(dx, dy, dz, h, s):
-                continue
             t = _segment_t_scalar(p1, p2, s)
             if t is not None:
                 links[j].append([s.kind, [p1[0] + t * (p2[0] - p1[0]),
@@ -1377,25 +1364,6 @@ def _finger_state(finger: int, wx: float, wy: float, wz: float, a, shapes, grasp
     if grasp and links[2]:
         tip = _tip_status_scalar(joints[3], links[2][0][1], shapes, limit)
     return [joints, links, tip]
-
-
-def _link_misses(dx: float, dy: float, dz: float, h: float, s: "_Plain") -> bool:
-    """Whether a link of half-length ``h`` whose midpoint is (dx, dy, dz) from the
-    object's centre is too far for :func:`_segment_t_scalar` to find a contact.
-
-    A contact it reports lies within h (1 + 2e-12) of the midpoint (its t is at most
-    1e-12 beyond the ends) and, besides the object's bounding ball (radius
-    ``bound``), at most the slack of its tests: the discriminant's 1e-12 relative
-    tolerance admits a near miss whose distance from the centre (the axis) exceeds
-    R by at most 1e-12 (|w|^2 / R + R) with |w| <= D + h the distance from it to
-    the link's start, and the axial ends widen by 1e-12 (1 + |Min| + |Max|).  The
-    margin below covers these and the joints' rounding many times over.
-    """
-    distance = math.sqrt(dx * dx + dy * dy + dz * dz)
-    reach = distance + h
-    margin = (1e-6 + 1e-9 * (h + s.bound) + 1e-11 * (reach * reach / s.radius + s.radius)
-              + 1e-11 * (1.0 + abs(s.lo) + abs(s.hi) if s.axis >= 0 else 0.0))
-    return distance > h + s.bound + margin
 
 
 def _wrist_touching(wx: float, wy: float, wz: float, r: float, shapes) -> list:

@@ -173,10 +173,10 @@ def test_both_state_setters_give_default_rng(setter, monkeypatch):
         assert seeding.seeded_normals(seed) == np.random.default_rng(seed).standard_normal(4).tolist()
 
 
-def test_the_link_pretest_drops_no_contact_near_the_surface():
+def test_finger_state_near_the_surface_is_the_segment_test_and_the_exact_clearance():
     """Objects placed against a link, at their radius plus or minus 1e-12 .. 3: the
     contacts and tip status of finger_state are those of the segment test of every
-    link (no pretest) and of the first object's distance (no filter)."""
+    link and of the object's distance on numpy's rounding (no plain-norm filter)."""
     rng = random.Random(3)
     touched = 0
     for _ in range(3000):
