@@ -276,7 +276,8 @@ def li_angle(contacts, normals, mu) -> dict:
         return {"alpha_min_deg": None, "sector_deg": sector_deg, "force_closure": False,
                 "reason": "the grasp plane misses a friction cone"}
     rho = float(max(np.linalg.norm(xy - xy.mean(axis=0), axis=1).max(), 1e-12))
-    centred = (xy - xy.mean(axis=0)) / rho
+    centred = ((xy - xy.mean(axis=0)) / rho).tolist()
+    axes = [u.tolist() for u in axes]  # plain floats: the same arithmetic, without numpy scalars
 
     def planar_closure(alpha: float) -> bool:
         """Force closure of the planar grasp with every sector narrowed by alpha."""
@@ -285,12 +286,12 @@ def li_angle(contacts, normals, mu) -> dict:
             psi = phis[i] - alpha
             if psi <= 0:
                 return False
-            u = axes[i]
+            u0, u1 = axes[i]
+            x0, x1 = centred[i]
             for side in (1.0, -1.0):
                 c, s_ = math.cos(side * psi), math.sin(side * psi)
-                b = np.array([c * u[0] - s_ * u[1], s_ * u[0] + c * u[1]])  # an edge of sector i
-                x = centred[i]
-                rows.append([b[0], b[1], x[0] * b[1] - x[1] * b[0]])
+                b0, b1 = c * u0 - s_ * u1, s_ * u0 + c * u1  # an edge of sector i
+                rows.append([b0, b1, x0 * b1 - x1 * b0])
         return _origin_inside(np.array(rows))
 
     lo, hi = 0.0, min(phis)
@@ -308,18 +309,33 @@ def li_angle(contacts, normals, mu) -> dict:
 
 
 def _origin_inside(points: np.ndarray, tol: float = 1e-9) -> bool:
-    """True if the origin lies strictly inside the convex hull of ``points`` (N, d)."""
+    """True if the origin lies strictly inside the convex hull of ``points`` (N, d):
+    the points have full rank (``numpy.linalg.matrix_rank`` with tolerance 1e-9) and
+    the origin is farther than ``tol`` from every facet of their hull.
+
+    The hull is built first and the rank is computed only when it could change the
+    answer: an origin at distance m from every facet means that the points reach at
+    least m along every direction, so that their smallest singular value is at
+    least m; with m above twice the rank's tolerance (hull and singular values
+    are both good to about 1e-15 here) the rank is full (the SVD is a third of a
+    planar test of :func:`li_angle`).
+    """
     from scipy.spatial import ConvexHull
     from scipy.spatial import QhullError
 
     d = points.shape[1]
-    if points.shape[0] <= d or np.linalg.matrix_rank(points, tol=1e-9) < d:
+    if points.shape[0] <= d:
         return False
     try:
         hull = ConvexHull(points)
     except QhullError:
         return False
-    return bool(np.all(hull.equations[:, -1] < -tol))
+    sides = hull.equations[:, -1]
+    if not np.all(sides < -tol):
+        return False
+    if -float(sides.max()) > 2e-9:
+        return True
+    return bool(np.linalg.matrix_rank(points, tol=1e-9) >= d)
 
 
 def thesis_test(contacts, obj, mu) -> dict:

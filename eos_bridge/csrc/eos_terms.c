@@ -115,9 +115,11 @@ eos_get_float_rows(term_t t, int rows, int n, double *out)
 }
 
 /* Read the arguments at t0, t0+1, ... as spec says, one character each: 'p' a
-   list of exactly 3 numbers (3 doubles), 'f' a number (1 double), 'i' an integer
-   within +-2^53 (1 double, exact), '-' skipped.  Returns 0, or the 1-based
-   position of the first argument that is not of its form. */
+   list of exactly 3 numbers (3 doubles), 'P' a list of exactly 3 such lists (9
+   doubles), 'f' a number (1 double), 'i' an integer within +-2^53 (1 double,
+   exact), 'a' an atom (its handle, 1 double, exact: handles below 2^53 only), '-'
+   skipped.  Returns 0, or the 1-based position of the first argument that is not
+   of its form. */
 int
 eos_get_args(term_t t0, const char *spec, double *out)
 { int k = 0;
@@ -128,10 +130,22 @@ eos_get_args(term_t t0, const char *spec, double *out)
           return a+1;
         k += 3;
         break;
+      case 'P':
+        if ( eos_get_float_rows(t0+a, 3, 3, &out[k]) )
+          return a+1;
+        k += 9;
+        break;
       case 'f':
         if ( !PL_get_float(t0+a, &out[k++]) )
           return a+1;
         break;
+      case 'a':
+      { atom_t atom;
+        if ( !PL_get_atom(t0+a, &atom) || atom > ((atom_t)1 << 53) )
+          return a+1;
+        out[k++] = (double)atom;
+        break;
+      }
       case 'i':
       { int64_t v;
         if ( !PL_get_int64(t0+a, &v) || v > 9007199254740992LL || v < -9007199254740992LL )
@@ -162,4 +176,97 @@ eos_record_key(term_t t, char *buf, long size)
     PL_erase_external(rec);
   }
   return n;
+}
+
+/* Unify the term at t with the term that spec describes, its numbers taken in
+   order from v[] and its atoms from atoms[] (the rare calls' results,
+   eos_bridge/rare.py): 'f' a float, 'i' an integer (a double holding one), 'a'
+   an atom, '[' items ']' a proper list of the items, 'c(' items ')' a compound
+   whose name is the next atom and whose arguments are the items.  The term is
+   built with PL_put_* and PL_cons_* (cheaper than unifying it piece by piece)
+   and unified once.  Returns TRUE or FALSE as PL_unify does (FALSE also for a
+   malformed spec or a term too deep). */
+#define SPEC_MAX_ITEMS 64
+
+static const char *
+skip_item(const char *s)
+{ switch(*s)
+  { case 'f': case 'i': case 'a':
+      return s+1;
+    case '[':
+    case 'c':
+    { char close = (*s == '[') ? ']' : ')';
+      if ( *s == 'c' && s[1] != '(' )
+        return NULL;
+      s += (*s == 'c') ? 2 : 1;
+      while ( *s && *s != close )
+      { s = skip_item(s);
+        if ( !s )
+          return NULL;
+      }
+      return *s ? s+1 : NULL;
+    }
+    default:
+      return NULL;
+  }
+}
+
+static int
+put_item(term_t t, const char **s, const double **v, const atom_t **a)
+{ switch(**s)
+  { case 'f':
+      (*s)++;
+      return PL_put_float(t, *(*v)++);
+    case 'i':
+      (*s)++;
+      return PL_put_int64(t, (int64_t)*(*v)++);
+    case 'a':
+      (*s)++;
+      PL_put_atom(t, *(*a)++);
+      return TRUE;
+    case '[':
+    case 'c':
+    { int compound = (**s == 'c');
+      char close = compound ? ')' : ']';
+      const char *p = *s + (compound ? 2 : 1);
+      int n = 0;
+      if ( compound && (*s)[1] != '(' )
+        return FALSE;
+      while ( *p && *p != close )
+      { p = skip_item(p);
+        if ( !p )
+          return FALSE;
+        n++;
+      }
+      if ( !*p || n > SPEC_MAX_ITEMS )
+        return FALSE;
+      atom_t name = compound ? *(*a)++ : 0;
+      term_t items = n ? PL_new_term_refs(n) : 0;
+      *s += compound ? 2 : 1;
+      for(int i = 0; i < n; i++)
+      { if ( !put_item(items+i, s, v, a) )
+          return FALSE;
+      }
+      (*s)++;
+      if ( compound )
+        return PL_cons_functor_v(t, PL_new_functor(name, n), items);
+      PL_put_nil(t);
+      for(int i = n-1; i >= 0; i--)
+      { if ( !PL_cons_list(t, items+i, t) )
+          return FALSE;
+      }
+      return TRUE;
+    }
+    default:
+      return FALSE;
+  }
+}
+
+int
+eos_unify_spec(term_t t, const char *spec, const double *v, const atom_t *atoms)
+{ const char *s = spec;
+  term_t built = PL_new_term_ref();
+  if ( !put_item(built, &s, &v, &atoms) || *s != '\0' )
+    return FALSE;
+  return PL_unify(t, built);
 }
