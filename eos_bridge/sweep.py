@@ -438,10 +438,10 @@ class _Worker:
         # the worker is still starting (before it could ignore SIGINT itself)
         self.reader = self.proc.stdout
         self.buffer = b""
-        self.task = None
+        self.tasks: list = []               # in flight, in order: the first is running
 
     def send(self, task: dict) -> None:
-        self.task = task
+        self.tasks.append(task)
         self.proc.stdin.write((json.dumps(task, separators=(",", ":")) + "\n").encode())
         self.proc.stdin.flush()
 
@@ -465,11 +465,19 @@ class _Worker:
                 pass
 
 
+#: Tasks held by each local worker at a time (the one running and the next).
+PREFETCH = 2
+
+
 def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
     """Run ``tasks`` on ``min(jobs, len(tasks))`` worker processes; ``on_reply`` each reply.
 
-    A worker that dies takes only its one task in flight: the task goes back in
-    the queue once, on a new worker; if that one dies too, it is an error reply.
+    Each worker holds :data:`PREFETCH` tasks: it starts the next as soon as it has
+    written a reply, while this process stores that reply (a worker that waited for
+    its next task idled for that turnaround after every run).  A worker that dies
+    takes only the task it was running: that task goes back in the queue once, on a
+    new worker (if that one dies too, it is an error reply); the tasks it held but
+    had not begun go back as they were.
     """
     queue = list(reversed(tasks))
     attempts: dict = {}
@@ -480,9 +488,10 @@ def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
             w = _Worker()
             workers.append(w)
             selector.register(w.reader, selectors.EVENT_READ, w)
-        for w in workers:
-            if queue:
-                w.send(queue.pop())
+        for _ in range(PREFETCH):
+            for w in workers:
+                if queue:
+                    w.send(queue.pop())
         pending = len(tasks)
         while pending:
             for event, _ in selector.select(timeout=5.0):
@@ -492,7 +501,9 @@ def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
                     selector.unregister(w.reader)
                     w.stop()
                     workers.remove(w)
-                    task = w.task
+                    held = w.tasks[1:]               # not begun: back as they were
+                    queue.extend(reversed(held))
+                    task = w.tasks[0] if w.tasks else None
                     if task is not None:
                         attempts[task["key"]] = attempts.get(task["key"], 0) + 1
                         if attempts[task["key"]] >= 2:
@@ -507,11 +518,13 @@ def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
                         nw = _Worker()
                         workers.append(nw)
                         selector.register(nw.reader, selectors.EVENT_READ, nw)
-                        nw.send(queue.pop())
+                        for _ in range(PREFETCH):
+                            if queue:
+                                nw.send(queue.pop())
                     continue
                 for line in lines:
                     reply = json.loads(line)
-                    w.task = None
+                    w.tasks.pop(0)
                     pending -= 1
                     on_reply(reply)
                     if queue:

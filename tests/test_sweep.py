@@ -460,3 +460,47 @@ def test_dask_local_cluster_with_a_worker_killed_mid_sweep(tmp_path):
     with Store(local) as st:
         expected = {r["key"]: r["result"]["cycles"] for r in st.rows()}
     assert {r["key"]: r["result"]["cycles"] for r in done} == expected
+
+
+def _worker_pids() -> list:
+    """This process's local sweep workers (``python -m eos_bridge.worker``)."""
+    pids = []
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            stat = (entry / "stat").read_text()
+            cmdline = (entry / "cmdline").read_bytes()
+        except OSError:
+            continue
+        ppid = int(stat.rsplit(")", 1)[1].split()[1])
+        if ppid == os.getpid() and b"eos_bridge.worker" in cmdline:
+            pids.append(int(entry.name))
+    return pids
+
+
+def test_local_worker_killed_holding_a_prefetched_task(tmp_path):
+    """A local worker holds two tasks (sw.PREFETCH). Both workers SIGKILLed after the
+    first reply (the other one then holds a task it has not begun): the tasks they were
+    running run again on new workers and the held one goes back as it was; every task
+    replies exactly once, all done."""
+    assert sw.PREFETCH == 2
+    spec = sw.load_spec(write_spec(tmp_path / "s.toml", seeds=range(4), radii=(25.0, 30.0),
+                                   max_cycles=120))
+    tasks = sw.spec_tasks(spec, model="m")
+    replies, killed = [], []
+
+    def on_reply(reply):
+        replies.append(reply)
+        if not killed:
+            pids = _worker_pids()
+            assert len(pids) == 2
+            for pid in pids:
+                os.kill(pid, signal.SIGKILL)
+            killed.extend(pids)
+
+    sw._run_local(tasks, 2, on_reply)
+    assert killed
+    assert sorted(r["key"] for r in replies) == sorted(t["key"] for t in tasks)
+    assert all(r["status"] == "done" for r in replies), [r.get("error") for r in replies]
+    assert not _worker_pids()  # none left behind
