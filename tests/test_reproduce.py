@@ -210,13 +210,19 @@ def _alive(pid):
         return False
 
 
+def _sigint_default():
+    """In the child: SIGINT as at a terminal (a shell's background job inherits it
+    ignored, and Python keeps an ignored SIGINT ignored)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _start_reproduce(tmp_path):
     # 18 episodes (three seeds), so that the run is still going when the signal arrives
     proc = subprocess.Popen([sys.executable, "-m", "eos_bridge.cli", "reproduce", "--only",
                              "table9", "--seeds", "3", "--ablations", "none", "--quiet",
                              "--out", str(tmp_path / "out"), "--jobs", "2"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True)
+                            start_new_session=True, preexec_fn=_sigint_default)
     deadline = time.monotonic() + 120
     workers = []
     while len(workers) < 2 and time.monotonic() < deadline and proc.poll() is None:
@@ -288,7 +294,7 @@ def test_sigint_while_the_figures_are_drawn_leaves_none(full, tmp_path):
                              "--ablations", "none", "--quiet", "--out", str(out),
                              "--store", str(full[0] / "store.sqlite")],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True)
+                            start_new_session=True, preexec_fn=_sigint_default)
     deadline = time.monotonic() + 300
     while not list(tmp_path.glob(".out.*.tmp")):  # the staged set is being drawn
         assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()

@@ -39,10 +39,16 @@ def cli(capsys, *args):
     return status, out, err
 
 
+def _sigint_default():
+    """In the child: SIGINT as at a terminal (a shell's background job inherits it
+    ignored, and Python keeps an ignored SIGINT ignored)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def start(*args):
     return subprocess.Popen([sys.executable, "-m", "eos_bridge.cli", *args],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True)
+                            start_new_session=True, preexec_fn=_sigint_default)
 
 
 def write_spec(path: Path, name="small", seeds=range(4), radii=(25.0, 30.0), max_cycles=150,
