@@ -403,20 +403,11 @@ compiled_label(Predicate, Action, Label, Owner, Name) :-
     \+ sequence_label(Label),
     catch(check_access(Action, Label, Module), _, fail).
 
-%!  fast_get(+Owner, +Name, -Value) is semidet.
 %!  fast_put(+Owner, +Name, +Value) is det.
 %
-%   (fast_get/3 is the lookup that a compiled bb_get/2 now does inline,
-%   as a predicate to call.)
-%
-%   bb_get/2 and bb_put/2 of the label with key Owner, Name, its access
+%   bb_put/2 of the versioned label with key Owner, Name, its access
 %   checked already (by goal expansion, when the calling clause was
-%   compiled).
-
-fast_get(Owner, Name, Value) :-
-    value(Owner, Name, Value0),
-    !,
-    Value = Value0.
+%   compiled).  (A compiled bb_get/2 is its clause lookup inline.)
 
 fast_put(Owner, Name, Value) :-
     put(Owner, Name, Value).
