@@ -442,8 +442,11 @@ class _Worker:
 
     def send(self, task: dict) -> None:
         self.tasks.append(task)
-        self.proc.stdin.write((json.dumps(task, separators=(",", ":")) + "\n").encode())
-        self.proc.stdin.flush()
+        try:
+            self.proc.stdin.write((json.dumps(task, separators=(",", ":")) + "\n").encode())
+            self.proc.stdin.flush()
+        except OSError:  # it died since its last reply: its EOF comes next, and then
+            pass         # the tasks it holds, this one too, go back in the queue
 
     def lines(self):
         """The complete lines read so far (reads what is there; None at EOF)."""

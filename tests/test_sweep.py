@@ -485,10 +485,19 @@ def _worker_pids() -> list:
     return pids
 
 
+def _dead(pid: int) -> bool:
+    """The process has exited (a zombie not yet reaped, or gone)."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] == "Z"
+    except OSError:
+        return True
+
+
 def test_local_worker_killed_holding_a_prefetched_task(tmp_path):
     """A local worker holds two tasks (sw.PREFETCH). Both workers SIGKILLed after the
-    first reply (the other one then holds a task it has not begun): the tasks they were
-    running run again on new workers and the held one goes back as it was; every task
+    first reply (the other one then holds a task it has not begun), and dead before the
+    runner sends the replying one its next task (a closed pipe): the tasks they were
+    running run again on new workers and those held go back as they were; every task
     replies exactly once, all done."""
     assert sw.PREFETCH == 2
     spec = sw.load_spec(write_spec(tmp_path / "s.toml", seeds=range(4), radii=(25.0, 30.0),
@@ -504,6 +513,10 @@ def test_local_worker_killed_holding_a_prefetched_task(tmp_path):
             for pid in pids:
                 os.kill(pid, signal.SIGKILL)
             killed.extend(pids)
+            deadline = time.monotonic() + 30
+            while not all(_dead(pid) for pid in pids):  # so that the next send to one of
+                assert time.monotonic() < deadline      # them meets a closed pipe
+                time.sleep(0.01)
 
     sw._run_local(tasks, 2, on_reply)
     assert killed
