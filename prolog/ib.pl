@@ -205,19 +205,19 @@ put_value(Caller, Label, Value) :-
     ).
 
 put(Owner, Name, Value) :-
-    (   ground(Value),
-        value(Owner, Name, Value)
-    ->  true                                    % the one clause holds it already
-    ;   retract(value(Owner, Name, _))
-    ->  assertz(value(Owner, Name, Value)),
-        new_version(Owner, Name),
-        changed
-    ;   assertz(value(Owner, Name, Value)),
-        new_version(Owner, Name),
-        changed
+    (   versioned(Owner, Name)
+    ->  (   ground(Value),
+            value(Owner, Name, Value)
+        ->  true                                % the same value: the same version
+        ;   plain_put(Owner, Name, Value),
+            new_version(Owner, Name)
+        )
+    ;   plain_put(Owner, Name, Value)
     ).
 
-%   put/3 asks first whether the label's one clause holds Value: for a
+%   put/3 of a versioned label (`env`) gives it a new version when its
+%   value changes; every put is plain_put/3 below, which asks first
+%   whether the label's one clause holds Value: for a
 %   ground Value, head unification succeeds exactly when the stored value
 %   is ==, and it compares in place, without copying the old value out (as
 %   clause/3 did).  A non-ground Value is stored as given.  (retract/1
