@@ -469,28 +469,8 @@ def test_dask_local_cluster_with_a_worker_killed_mid_sweep(tmp_path):
 
 
 def _worker_pids() -> list:
-    """This process's local sweep workers (``python -m eos_bridge.worker``)."""
-    pids = []
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit():
-            continue
-        try:
-            stat = (entry / "stat").read_text()
-            cmdline = (entry / "cmdline").read_bytes()
-        except OSError:
-            continue
-        ppid = int(stat.rsplit(")", 1)[1].split()[1])
-        if ppid == os.getpid() and b"eos_bridge.worker" in cmdline:
-            pids.append(int(entry.name))
-    return pids
-
-
-def _dead(pid: int) -> bool:
-    """The process has exited (a zombie not yet reaped, or gone)."""
-    try:
-        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] == "Z"
-    except OSError:
-        return True
+    """This process's live local sweep workers (``python -m eos_bridge.worker``)."""
+    return [pid for pid, cmd in children(os.getpid()) if "eos_bridge.worker" in cmd]
 
 
 def test_local_worker_killed_holding_a_prefetched_task(tmp_path):
@@ -514,7 +494,7 @@ def test_local_worker_killed_holding_a_prefetched_task(tmp_path):
                 os.kill(pid, signal.SIGKILL)
             killed.extend(pids)
             deadline = time.monotonic() + 30
-            while not all(_dead(pid) for pid in pids):  # so that the next send to one of
+            while any(alive(pid) for pid in pids):  # so that the next send to one of
                 assert time.monotonic() < deadline      # them meets a closed pipe
                 time.sleep(0.01)
 
