@@ -911,29 +911,82 @@ def describe(experiment: str, params: dict) -> str:
     return f"{experiment} {' '.join(parts)}".strip()
 
 
-def _behaviour_figures(ctx: Context) -> None:
-    """The behaviour run's figures and trace file, from its stored trace."""
-    if not ctx.trace:
-        return
+def _behaviour_run(ctx: Context) -> Optional[dict]:
+    return next((r for r in ctx.records if r.get("experiment") == "behaviour"
+                 and int(r["params"].get("seed") or 0) == ctx.seeds[0]), None)
+
+
+def _write_trace(trace: list, directory: Path) -> Path:
+    directory.mkdir(parents=True, exist_ok=True)
+    path = directory / "trace.jsonl"
+    with path.open("w", encoding="utf-8") as out:
+        for entry in trace:
+            out.write(json.dumps(entry, separators=(",", ":")) + "\n")
+    return path
+
+
+def draw_behaviour(trace: list, objects: list, directory) -> None:
+    """The behaviour run's figures (Figures 24-29 analogs) into ``directory``: the
+    execution profiles (whole run, each stage, the first 100 cycles) and the snapshots."""
     from types import SimpleNamespace
 
     from .plot import execution_profile, plot_episode
 
-    run = next((r for r in ctx.records if r.get("experiment") == "behaviour"
-                and int(r["params"].get("seed") or 0) == ctx.seeds[0]), None)
-    directory = ctx.out / "behaviour"
-    episode = SimpleNamespace(trace=ctx.trace,
-                              objects=((run or {}).get("result") or {}).get("objects") or [])
-    plot_episode(episode, directory)
-    execution_profile(ctx.trace, directory / "profile_first100.png",
+    directory = Path(directory)
+    plot_episode(SimpleNamespace(trace=trace, objects=objects), directory)
+    execution_profile(trace, directory / "profile_first100.png",
                       title="Agent Execution Profile - first 100 cycles", cycles=(1, 100))
-    with (directory / "trace.jsonl").open("w", encoding="utf-8") as out:
-        for entry in ctx.trace:
-            out.write(json.dumps(entry, separators=(",", ":")) + "\n")
+
+
+def _behaviour_figures(ctx: Context) -> None:
+    """The behaviour run's figures and trace file, from its stored trace."""
+    if not ctx.trace:
+        return
+    directory = ctx.out / "behaviour"
+    _write_trace(ctx.trace, directory)
+    draw_behaviour(ctx.trace, ((_behaviour_run(ctx) or {}).get("result") or {}).get("objects")
+                   or [], directory)
+
+
+class _Background:
+    """The behaviour figures drawn by a child process (``python -m eos_bridge.report``)
+    while this one writes the other sections: they are a third to a half of the
+    report's time.  The child reads the trace file written here; it runs in its own
+    session, so that a Ctrl-C reaches this process alone, which then stops it
+    (:meth:`stop`).  :meth:`wait` raises ``RuntimeError`` with the child's last line
+    of error if it failed."""
+
+    def __init__(self, ctx: Context):
+        import subprocess
+        import sys
+
+        directory = ctx.out / "behaviour"
+        _write_trace(ctx.trace, directory)
+        objects = ((_behaviour_run(ctx) or {}).get("result") or {}).get("objects") or []
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "eos_bridge.report", str(directory),
+             json.dumps(objects)],
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+            start_new_session=True)
+        self.done = False
+
+    def wait(self) -> None:
+        _, err = self.proc.communicate()
+        self.done = True
+        if self.proc.returncode != 0:
+            last = (err.decode(errors="replace").strip().splitlines() or ["no message"])[-1]
+            raise RuntimeError(f"drawing the behaviour figures failed: {last}")
+
+    def stop(self) -> None:
+        """Kill the child if it still runs (a section failed, or a Ctrl-C came)."""
+        if not self.done:
+            self.proc.kill()
+            self.proc.communicate()
+            self.done = True
 
 
 def write_report(out, records: list, found: list, *, seeds=None, ablations=None, timing=None,
-                 trace=None, sections=None) -> Path:
+                 trace=None, sections=None, jobs: int = 1) -> Path:
     """Write ``report.md`` and its figures into ``out``; returns the report's path.
 
     Parameters
@@ -947,6 +1000,10 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
         See :class:`Context`.
     sections : list of callables, optional
         Default :data:`SECTIONS`.
+    jobs : int
+        With 2 or more (``eos reproduce`` passes its worker count), a child process
+        draws the behaviour run's figures while this one writes the other sections;
+        the report and the figures are the same as with 1.
 
     The figures and the report are staged together (:class:`eos_bridge.paths.Outputs`)
     and renamed into ``out`` only when every section is done: a failure or a Ctrl-C
@@ -958,14 +1015,42 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
     if seeds is None:
         seeds = sorted({int((r.get("params") or {}).get("seed") or 0) for r in records
                         if r.get("experiment") != "jaw"}) or [0]
+    chosen = SECTIONS if sections is None else sections
     with Outputs() as staged:
         stage = staged.directory(out)  # the sections draw here, as if it were out
         ctx = Context(out=stage, records=records, cells=collapse(records), found=found,
                       seeds=list(seeds), ablations=list(ablations or []), timing=timing,
                       trace=trace)
-        _behaviour_figures(ctx)
-        lines: list = []
-        for section in (SECTIONS if sections is None else sections):
-            lines += section(ctx)
+        background = _Background(ctx) if ctx.trace and jobs > 1 else None
+        if background is None:
+            _behaviour_figures(ctx)
+        try:
+            # the behaviour section lists the behaviour figures: it comes once they are drawn
+            parts = {i: section(ctx) for i, section in enumerate(chosen)
+                     if background is None or section is not section_behaviour}
+            if background is not None:
+                background.wait()
+                parts.update((i, section(ctx)) for i, section in enumerate(chosen)
+                             if section is section_behaviour)
+        finally:
+            if background is not None:
+                background.stop()
+        lines = [line for i in range(len(chosen)) for line in parts[i]]
         (stage / "report.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
     return out / "report.md"
+
+
+def _main(argv: list) -> int:
+    """``python -m eos_bridge.report DIRECTORY OBJECTS_JSON``: draw the behaviour
+    figures of ``DIRECTORY/trace.jsonl`` there (:class:`_Background`)."""
+    directory, objects = Path(argv[0]), json.loads(argv[1])
+    trace = [json.loads(line) for line in
+             (directory / "trace.jsonl").read_text(encoding="utf-8").splitlines() if line]
+    draw_behaviour(trace, objects, directory)
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover - run by _Background, tested through it
+    import sys
+
+    sys.exit(_main(sys.argv[1:]))

@@ -330,7 +330,7 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
         _write_json(stage / "findings.json", found)
         _write_json(stage / "ablations.json", ab_out)
         write_report(stage, records, found, seeds=seed_list, ablations=ab_out, timing=timing,
-                     trace=trace)
+                     trace=trace, jobs=jobs or os.cpu_count() or 1)
     report_path = out / "report.md"
     return {"records": records, "findings": found, "ablations": ab_out,
             "wall_s": time.perf_counter() - start, "summary": summary,

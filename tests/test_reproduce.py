@@ -286,6 +286,39 @@ def test_a_failed_report_leaves_the_last_whole_set(full, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["rep"]  # no staging left
 
 
+def test_the_behaviour_figures_drawn_beside_are_the_same(full, tmp_path):
+    """jobs=2 draws the behaviour figures in a child process while the sections are
+    written: the same report and the same figures, byte for byte, as jobs=1."""
+    from eos_bridge import report
+
+    records = [r for r in json.loads((full[0] / "results.json").read_text())
+               if r["experiment"] in ("behaviour", "table8")]
+    trace = [json.loads(line) for line in
+             (full[0] / "behaviour" / "trace.jsonl").read_text().splitlines()][:120]
+    found = rp.findings(records)
+    report.write_report(tmp_path / "serial", records, found, trace=trace, jobs=1)
+    report.write_report(tmp_path / "beside", records, found, trace=trace, jobs=2)
+    serial, beside = _files(tmp_path / "serial"), _files(tmp_path / "beside")
+    assert {"behaviour/profile.png", "behaviour/profile_first100.png",
+            "behaviour/trace.jsonl"} <= set(serial)
+    assert any(name.startswith("behaviour/snapshot_cycle") for name in serial)
+    assert beside == serial
+
+
+def test_a_failed_child_is_one_error_and_leaves_nothing(full, tmp_path):
+    """The child that draws the behaviour figures fails (a trace it cannot draw): one
+    RuntimeError naming what failed, and nothing written, as a failed section."""
+    from eos_bridge import report
+
+    records = [r for r in json.loads((full[0] / "results.json").read_text())
+               if r["experiment"] == "behaviour"]
+    failed = r"drawing the behaviour figures failed: ValueError: trace\[0\]"
+    with pytest.raises(RuntimeError, match=failed):
+        report.write_report(tmp_path / "rep", records, rp.findings(records),
+                            trace=[{"cycle": 1}], jobs=2)
+    assert list(tmp_path.iterdir()) == []  # no report, no staging left
+
+
 def test_sigint_while_the_figures_are_drawn_leaves_none(full, tmp_path):
     """Ctrl-C during the figures (every run already in the store): exit 130, no partial set."""
     out = tmp_path / "out"
