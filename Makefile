@@ -24,14 +24,18 @@ valgrind:
 	    $(SUDO) apt-get update -qq && \
 	    DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq valgrind; }
 
-# the optional C helper of eos_bridge/lean.py (term conversion only); without a C
-# compiler the pure-ctypes path is used
+# the optional C helper of eos_bridge/lean.py and rare.py (term conversion only), a
+# CPython extension module; without a C compiler or Python's headers the pure-ctypes
+# path is used.  Its PL_* symbols resolve at import against the libswipl that pyswip
+# loaded (RTLD_GLOBAL).
 HELPER := eos_bridge/_eos_terms.so
 helper: $(HELPER)
-$(HELPER): eos_bridge/csrc/eos_terms.c
+$(HELPER): eos_bridge/csrc/eos_terms.c $(STAMP)
 	@if command -v cc >/dev/null 2>&1; then \
 	    cc -O2 -shared -fPIC -I"$$(swipl --dump-runtime-variables | sed -n 's/^PLBASE="\(.*\)";/\1/p')/include" \
-	        -o $@ $< || echo "the C helper did not build: the pure-ctypes path is used"; \
+	        -I"$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')" \
+	        -o $@.tmp $< && mv $@.tmp $@ || { rm -f $@.tmp $@; \
+	        echo "the C helper did not build: the pure-ctypes path is used"; }; \
 	else echo "no C compiler: the lean bridge uses its pure-ctypes path"; fi
 
 $(STAMP): pyproject.toml

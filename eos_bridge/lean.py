@@ -19,10 +19,12 @@ with the design kept (the geometry stays in :mod:`eos_bridge.sim`, in Python):
   are cached too), or by ``PL_unify_nil``/``PL_unify_int64`` for the common trivial
   outputs.
 
-With the optional C helper (``eos_bridge/csrc/eos_terms.c``, built by ``make setup``
-when a C compiler is present) ``finger_cycle/15`` reads its ten scalars in one C call and
-unifies its five outputs in another; without it, the ctypes calls above do the same
-(:func:`use_helper` chooses; the tests run both).
+With the optional C helper (``eos_bridge/csrc/eos_terms.c``, a CPython extension module
+built by ``make setup`` when a C compiler and Python's headers are present) the callbacks
+read their scalars with one call (``get_floats``, a tuple of floats) and unify
+``finger_cycle/15``'s five outputs with another (``unify_finger``, walking the Python
+lists with the C API), with no ctypes marshalling; without it, the ctypes calls above
+do the same (:func:`use_helper` chooses; the tests run both).
 
 Only term conversion happens here; the numbers come from the same kernels as
 :func:`eos_bridge.sim.finger_state` and :func:`eos_bridge.sim.wrist_touching`
@@ -43,6 +45,8 @@ The Prolog modes (module ``foreign``):
 from __future__ import annotations
 
 import ctypes as C
+import importlib.machinery
+import importlib.util
 from pathlib import Path
 from typing import Callable
 
@@ -143,8 +147,6 @@ def _unify_contacts(t: int, contacts: list) -> int:
 
 
 _PAIRS_SPECS: dict = {}
-_pair_values = (C.c_double * 16)()
-_pair_atoms = (atom_t * 16)()
 
 
 def _unify_pairs(t: int, pairs: list) -> int:
@@ -152,14 +154,11 @@ def _unify_pairs(t: int, pairs: list) -> int:
     if not pairs:
         return _unify_nil(t)
     n = len(pairs)
-    if _helper is not None and n <= 16:   # one call of eos_unify_spec (eos_terms.c)
+    if _helper is not None and n <= 64:   # one call of the helper's unify_spec
         spec = _PAIRS_SPECS.get(n)
         if spec is None:
             spec = _PAIRS_SPECS[n] = b"[" + b"[ai]" * n + b"]"
-        for k, (kind, index) in enumerate(pairs):
-            _pair_atoms[k] = foreign._atom(kind)
-            _pair_values[k] = index
-        return _helper.eos_unify_spec(t, spec, _pair_values, _pair_atoms)
+        return _helper.unify_spec(t, spec, *[x for pair in pairs for x in pair])
     L, A, N = _PL_LIST, _PL_ATOM, _PL_INTEGER
     args = [L, len(pairs)]
     for kind, index in pairs:
@@ -189,44 +188,48 @@ def _int_at(t: int) -> int:
 
 
 # ----------------------------------------------------------------------------------
-# The optional C helper (eos_bridge/csrc/eos_terms.c, built by `make setup`): the same
-# conversions in one C call each way.  Without it, the ctypes path above is used.
+# The optional C helper (eos_bridge/csrc/eos_terms.c, built by `make setup` into the
+# CPython extension module eos_bridge/_eos_terms.so): the same conversions, called
+# directly from the callbacks (no ctypes marshalling).  Without it, the ctypes path
+# above is used.
 
 HELPER_PATH = Path(__file__).with_name("_eos_terms.so")
+#: the eos_terms.c this module is written for (its EOS_TERMS_VERSION)
+HELPER_VERSION = 2
+HELPER_FUNCTIONS = ("init", "get_floats", "get_float_lists", "get_args", "record_key",
+                    "unify_finger", "unify_spec")
 _helper = None
-_inputs = (C.c_double * 10)()
-_joints = (C.c_double * 12)()
-_counts = (C.c_int * 3)()
-_KINDS_MAX = 64
-_kinds = (atom_t * _KINDS_MAX)()
-_xyz = (C.c_double * (3 * _KINDS_MAX))()
+_LOADED: dict = {}
 
 
 def _load_helper():
-    if not HELPER_PATH.is_file():
-        return None
-    try:
-        lib = C.CDLL(str(HELPER_PATH))
-    except OSError:
-        return None
-    if not all(hasattr(lib, name) for name in ("eos_get_args", "eos_record_key",
-                                               "eos_unify_spec")):
-        return None                                 # built from an older eos_terms.c
-    # no argtypes: every argument is a small int (a term handle, a count, the tip
-    # status, a buffer's size), a bytes spec or a ctypes array, which ctypes passes
-    # without the slower conversions of declared argtypes (a third of a rare call's
-    # cost).  An undeclared int goes as a C int, which libffi sign-extends into the
-    # 64-bit register of a term_t or long parameter: exact for the values passed
-    # here (term handles are small offsets, the buffers' sizes far below 2**31).
-    for name in ("eos_get_floats", "eos_unify_finger", "eos_get_float_lists",
-                 "eos_get_float_rows", "eos_get_args", "eos_unify_spec"):
-        getattr(lib, name).restype = C.c_int
-    lib.eos_record_key.restype = C.c_long
-    return lib
+    """The helper module, or None if it is not built, does not load, or is an older
+    or partial build (its VERSION or one of :data:`HELPER_FUNCTIONS` missing)."""
+    path = HELPER_PATH
+    if path in _LOADED:
+        return _LOADED[path]
+    module = None
+    if path.is_file():
+        name = "eos_bridge._eos_terms"
+        try:
+            loader = importlib.machinery.ExtensionFileLoader(name, str(path))
+            spec = importlib.util.spec_from_file_location(name, path, loader=loader)
+            module = importlib.util.module_from_spec(spec)
+            loader.exec_module(module)
+        except (ImportError, OSError):   # not an extension module (a ctypes-era build)
+            module = None
+        if module is not None and (getattr(module, "VERSION", None) != HELPER_VERSION
+                                   or not all(hasattr(module, f) for f in HELPER_FUNCTIONS)):
+            module = None
+        if module is not None:
+            module.init(foreign._atom_cache, foreign._atom)   # the same atom handles
+    _LOADED[path] = module
+    return module
 
 
 def use_helper(flag: bool = True) -> bool:
-    """Use the C helper for finger_cycle/15 if ``flag`` and it is built; returns whether it is.
+    """Use the C helper for the lean and rare calls if ``flag`` and it is built;
+    returns whether it is.
 
     ``use_helper(False)`` selects the pure-ctypes path (the tested fallback).
     """
@@ -236,10 +239,11 @@ def use_helper(flag: bool = True) -> bool:
 
 
 def _finger_cycle_helper(t0: int) -> int:
-    bad = _helper.eos_get_floats(t0, 10, _inputs)
-    if bad:
-        raise TypeError(f"expected a number, got {foreign.read_term(t0 + bad - 1)!r}")
-    n, wx, wy, wz, a1, a2, a3, ident, grasp, limit = _inputs[:]
+    helper = _helper
+    v = helper.get_floats(t0, 10)
+    if v.__class__ is int:
+        raise TypeError(f"expected a number, got {foreign.read_term(t0 + v - 1)!r}")
+    n, wx, wy, wz, a1, a2, a3, ident, grasp, limit = v
     if n not in (1.0, 2.0, 3.0):
         raise ValueError(f"finger must be 1, 2 or 3, got {foreign.read_term(t0)!r}")
     if ident != int(ident):
@@ -247,18 +251,7 @@ def _finger_cycle_helper(t0: int) -> int:
     shapes = env_shapes(int(ident))
     joints, links, tip = sim._finger_state(int(n), wx, wy, wz, (a1, a2, a3), shapes,
                                            grasp == 1.0, limit)
-    (a, b, c), (d, e, f), (g, h, i), (j, k, m) = joints
-    _joints[:] = (a, b, c, d, e, f, g, h, i, j, k, m)
-    total = 0
-    for index, link in enumerate(links):
-        _counts[index] = len(link)
-        for kind, (x, y, z) in link:
-            if total == _KINDS_MAX:
-                raise ValueError("more contacts than the C helper's buffer holds")
-            _kinds[total] = foreign._atom(kind)
-            _xyz[3 * total:3 * total + 3] = (x, y, z)
-            total += 1
-    return _helper.eos_unify_finger(t0 + 10, _joints, _counts, _kinds, _xyz, int(tip))
+    return helper.unify_finger(t0 + 10, joints, links, tip)
 
 
 def _finger_cycle(t0: int) -> int:
@@ -282,10 +275,10 @@ def _finger_cycle(t0: int) -> int:
 
 def _wrist_cycle(t0: int) -> int:
     if _helper is not None:
-        bad = _helper.eos_get_floats(t0, 5, _inputs)
-        if bad:
-            raise TypeError(f"expected a number, got {foreign.read_term(t0 + bad - 1)!r}")
-        wx, wy, wz, radius, ident = _inputs[:5]
+        v = _helper.get_floats(t0, 5)
+        if v.__class__ is int:
+            raise TypeError(f"expected a number, got {foreign.read_term(t0 + v - 1)!r}")
+        wx, wy, wz, radius, ident = v
         if ident != int(ident):
             raise TypeError(f"expected an integer, got {foreign.read_term(t0 + 4)!r}")
         ident = int(ident)

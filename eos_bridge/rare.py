@@ -7,13 +7,15 @@ term, the objects parsed again, the result written as text and parsed by Prolog)
 for ``ep1_reading``, numpy's seeding.  Here each is registered ``PL_FA_VARARGS`` under
 its own name and arity, so no Prolog caller changes:
 
-* points and angles (lists of exactly three numbers) are read into a C array by
-  one call of the C helper (``eos_get_float_lists``, ``eos_terms.c``) or, without
-  it, by ctypes calls (the tested fallback, :func:`eos_bridge.lean.use_helper`);
+* points and angles (lists of exactly three numbers) are read by one call of the C
+  helper (``get_args``/``get_float_lists`` of the extension module built from
+  ``eos_terms.c``: a tuple of floats) or, without it, into a C array by ctypes
+  calls (the tested fallback, :func:`eos_bridge.lean.use_helper`);
 * the objects are recognised by their serialised form (``PL_record_external``, one
   C call): the same term gives the same bytes, so each environment is parsed once
   (:func:`eos_bridge.lean.env_id`'s table);
-* the result is unified by one ``PL_unify_term`` call with a cached prototype;
+* the result is unified by one call of the helper's ``unify_spec`` or, without it,
+  by one ``PL_unify_term`` call with a cached prototype;
 * anything that is not of that plain form (a list of another length, a pair for
   the noise, a non-finite number, an output NaN) goes to the generic callback of
   the same predicate, so the answers and the error terms are the generic bridge's.
@@ -74,9 +76,8 @@ def _read_lists(t0: int, nargs: int, n: int = 3):
     tuple of floats; None if they are not of that form."""
     helper = lean._helper
     if helper is not None:
-        if helper.eos_get_float_lists(t0, nargs, n, _floats):
-            return None
-    elif not _lists_ctypes(t0, nargs, n):
+        return helper.get_float_lists(t0, nargs, n)
+    if not _lists_ctypes(t0, nargs, n):
         return None
     values = _floats[:nargs * n]
     for v in values:
@@ -122,15 +123,14 @@ _SPEC_SIZES = {}
 
 
 def _args(t0: int, spec: bytes):
-    """The arguments at t0, ... as ``spec`` reads them (``eos_get_args`` of
+    """The arguments at t0, ... as ``spec`` reads them (the helper's ``get_args``,
     eos_terms.c: ``p`` a list of 3 numbers, ``P`` a list of 3 such lists, ``f`` a
     number, ``i`` an integer, ``a`` an atom's handle, ``-`` skipped) as one list of
     finite floats; None if one is not of its form."""
     helper = lean._helper
     if helper is not None:
-        if helper.eos_get_args(t0, spec, _args_out):
-            return None
-    elif not _args_ctypes(t0, spec):
+        return helper.get_args(t0, spec)
+    if not _args_ctypes(t0, spec):
         return None
     size = _SPEC_SIZES.get(spec)
     if size is None:
@@ -158,17 +158,13 @@ def _read_rows_ctypes(t: int, rows: int, n: int = 3):
 
 
 _ENVS: dict = {}
-_KEY_SIZE = 1 << 16                  # a larger term's key: by PL_record_external
-_key = C.create_string_buffer(_KEY_SIZE)
 
 
 def _shapes(t: int):
     """The parsed objects of the term at ``t``, recognised by its serialised form."""
     helper = lean._helper
-    if helper is not None:
-        n = helper.eos_record_key(t, _key, _KEY_SIZE)
-        key = _key[:n] if n >= 0 else None          # bytes, by slicing: no foreign call
-    if helper is None or key is None:
+    key = helper.record_key(t) if helper is not None else None
+    if key is None:
         record = _record_external(t, _size_ptr)
         if not record:
             return None
@@ -186,20 +182,17 @@ def _shapes(t: int):
 
 
 # ----------------------------------------------------------------------------------
-# Writing the results: with the C helper, one call of eos_unify_spec (eos_terms.c)
-# with the numbers in _values and the atoms in _atoms; without it, PL_unify_term
+# Writing the results: with the C helper, one call of its unify_spec (eos_terms.c)
+# with the numbers and atoms as arguments; without it, PL_unify_term
 # with a cached prototype (lean._prototype)
 
-_values = (C.c_double * 16)()
-_atoms = (foreign.atom_t * 8)()
 _POINT_TYPES = (_I, _I, _I, _D, _I, _D, _I, _D)
 
 
 def _unify_point(t: int, p) -> int:
     helper = lean._helper
     if helper is not None:
-        _values[0:3] = p
-        return helper.eos_unify_spec(t, b"[fff]", _values, _atoms)
+        return helper.unify_spec(t, b"[fff]", *p)
     L, F = _PL_LIST, _PL_FLOAT
     return lean._prototype(_POINT_TYPES)(t, L, 3, F, p[0], F, p[1], F, p[2])
 
@@ -210,8 +203,7 @@ _READING_TYPES = (_I, _I, _I, _D, _I, _D) + _POINT_TYPES * 3
 def _unify_reading(t: int, ku: float, kv: float, n, u, v) -> int:
     helper = lean._helper
     if helper is not None:
-        _values[0:11] = (ku, kv, *n, *u, *v)
-        return helper.eos_unify_spec(t, b"[ff[fff][fff][fff]]", _values, _atoms)
+        return helper.unify_spec(t, b"[ff[fff][fff][fff]]", ku, kv, *n, *u, *v)
     L, F = _PL_LIST, _PL_FLOAT
     return lean._prototype(_READING_TYPES)(
         t, L, 5, F, ku, F, kv,
@@ -226,14 +218,14 @@ _CLOSURE_TYPES = ((_I, C.c_size_t, _I, _D, _I, _D) + _POINT_TYPES
 
 def _unify_closure(t: int, result) -> int:
     angles = result.angles
-    true, false = foreign._atom("true"), foreign._atom("false")
     helper = lean._helper
     if helper is not None:
-        a0, a1, a2 = angles
-        _values[0:5] = (result.plane_offset, result.plane_offset_max, a0, a1, a2)
-        _atoms[0:4] = (foreign._atom("closure"), true if result.angles_ok else false,
-                       true if result.offset_ok else false, true if result.closure else false)
-        return helper.eos_unify_spec(t, b"c(ff[fff]aaa)", _values, _atoms)
+        return helper.unify_spec(t, b"c(ff[fff]aaa)", "closure", result.plane_offset,
+                                 result.plane_offset_max, *angles,
+                                 "true" if result.angles_ok else "false",
+                                 "true" if result.offset_ok else "false",
+                                 "true" if result.closure else "false")
+    true, false = foreign._atom("true"), foreign._atom("false")
     L, F, A = _PL_LIST, _PL_FLOAT, _PL_ATOM
     return lean._prototype(_CLOSURE_TYPES)(
         t, _PL_FUNCTOR, foreign._functor("closure", 6),

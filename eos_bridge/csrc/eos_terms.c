@@ -1,155 +1,275 @@
-/*  eos_terms.c: term conversion for the lean per-cycle bridge (eos_bridge/lean.py).
+/*  eos_terms.c: term conversion for the lean bridge (eos_bridge/lean.py and
+    eos_bridge/rare.py), as a CPython extension module (eos_bridge._eos_terms).
 
-    It converts terms and nothing else: scalar arguments into a C array, and
-    arrays of numbers into the result terms of foreign:finger_cycle/15.  No
-    geometry and no control live here; the numbers come from eos_bridge/sim.py.
-    `make setup` builds it when a C compiler is present; without it, lean.py
-    does the same conversions through ctypes alone (tests/test_lean.py runs
-    both paths).
+    It converts terms and nothing else: Prolog arguments into Python floats, and
+    Python numbers, strings and lists into the result terms.  No geometry and no
+    control live here; the numbers come from eos_bridge/sim.py, and every test of
+    a value (a finger number, a radius, ...) stays in Python.  The callbacks of
+    lean.py and rare.py call these functions directly (no ctypes marshalling).
+
+    The PL_* symbols are resolved when the module is imported, against the
+    libswipl that pyswip loaded with RTLD_GLOBAL (lean.py imports it only after
+    eos_bridge.foreign); the functions are called from inside foreign predicates
+    (the GIL is held, the term handles are the predicate's).
+
+    `make setup` builds it when a C compiler and Python's headers are present;
+    without it, lean.py and rare.py do the same conversions through ctypes alone
+    (tests/test_lean.py and tests/test_rare.py run both paths).
 */
 
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
 #include <SWI-Prolog.h>
+#include <math.h>
 #include <stdint.h>
 #include <string.h>
 
-/* Read the n arguments at t0, t0+1, ... as doubles (integers converted).
-   Returns 0, or the 1-based position of the first argument that is not a number. */
-int
-eos_get_floats(term_t t0, int n, double *out)
-{ for(int i = 0; i < n; i++)
-  { if ( !PL_get_float(t0+i, &out[i]) )
-      return i+1;
-  }
-  return 0;
-}
+/* bump when a function changes: lean.py checks it, so that an old build is not used */
+#define EOS_TERMS_VERSION 2
+
+/* The atom of a Python str: lean.py passes foreign._atom_cache (str -> handle) and
+   foreign._atom (which registers a new one and fills the cache), so that both paths
+   share the handles.  An int is taken as a handle. */
+static PyObject *atom_cache = NULL;
+static PyObject *atom_function = NULL;
 
 static int
-put_point(term_t point, term_t x, const double *v)
-{ PL_put_nil(point);
-  for(int k = 2; k >= 0; k--)
-  { if ( !PL_put_float(x, v[k]) || !PL_cons_list(point, x, point) )
-      return FALSE;
-  }
-  return TRUE;
-}
-
-/* [[Kind, [X, Y, Z]], ...] for n contacts: kinds[i] and xyz[3i..3i+2] */
-static int
-put_contacts(term_t list, const atom_t *kinds, const double *xyz, int n,
-             term_t pair, term_t point, term_t x)
-{ PL_put_nil(list);
-  for(int i = n-1; i >= 0; i--)
-  { if ( !put_point(point, x, &xyz[3*i]) )
-      return FALSE;
-    PL_put_nil(pair);
-    if ( !PL_cons_list(pair, point, pair) ||
-         !PL_put_atom(x, kinds[i]) ||
-         !PL_cons_list(pair, x, pair) ||
-         !PL_cons_list(list, pair, list) )
-      return FALSE;
-  }
-  return TRUE;
-}
-
-/* Unify the five outputs of finger_cycle/15 at t (Joints, Link1, Link2,
-   Link3, Tip): joints[12] the four joints; counts[3] the contacts of each
-   link, whose kinds and points follow one another in kinds[] and xyz[]. */
-int
-eos_unify_finger(term_t t, const double *joints, const int *counts,
-                 const atom_t *kinds, const double *xyz, int tip)
-{ term_t list = PL_new_term_ref();
-  term_t point = PL_new_term_ref();
-  term_t pair = PL_new_term_ref();
-  term_t x = PL_new_term_ref();
-
-  PL_put_nil(list);
-  for(int j = 3; j >= 0; j--)
-  { if ( !put_point(point, x, &joints[3*j]) || !PL_cons_list(list, point, list) )
-      return FALSE;
-  }
-  if ( !PL_unify(t, list) )
-    return FALSE;
-  int done = 0;
-  for(int l = 0; l < 3; l++)
-  { if ( !put_contacts(list, &kinds[done], &xyz[3*done], counts[l], pair, point, x) ||
-         !PL_unify(t+1+l, list) )
-      return FALSE;
-    done += counts[l];
-  }
-  return PL_unify_int64(t+4, tip);
-}
-
-/* The rare calls (eos_bridge/rare.py).  Read the nargs arguments at t0, t0+1, ...,
-   each a proper list of exactly n numbers, into out[nargs*n].  Returns 0, or the
-   1-based position of the first argument that is not such a list. */
-int
-eos_get_float_lists(term_t t0, int nargs, int n, double *out)
-{ term_t head = PL_new_term_ref();
-  term_t tail = PL_new_term_ref();
-
-  for(int a = 0; a < nargs; a++)
-  { if ( !PL_put_term(tail, t0+a) )
-      return a+1;
-    for(int k = 0; k < n; k++)
-    { if ( !PL_get_list(tail, head, tail) || !PL_get_float(head, &out[a*n+k]) )
-        return a+1;
+atom_of(PyObject *o, atom_t *out)
+{ if ( PyUnicode_Check(o) )
+  { PyObject *h = atom_cache ? PyDict_GetItemWithError(atom_cache, o) : NULL;
+    if ( !h )
+    { if ( PyErr_Occurred() )
+        return 0;
+      if ( !atom_function )
+      { PyErr_SetString(PyExc_RuntimeError, "eos_terms: init() was not called");
+        return 0;
+      }
+      PyObject *r = PyObject_CallOneArg(atom_function, o);
+      if ( !r )
+        return 0;
+      size_t v = PyLong_AsSize_t(r);
+      Py_DECREF(r);
+      if ( v == (size_t)-1 && PyErr_Occurred() )
+        return 0;
+      *out = (atom_t)v;
+      return 1;
     }
-    if ( !PL_get_nil(tail) )
-      return a+1;
+    size_t v = PyLong_AsSize_t(h);
+    if ( v == (size_t)-1 && PyErr_Occurred() )
+      return 0;
+    *out = (atom_t)v;
+    return 1;
   }
-  return 0;
+  size_t v = PyLong_AsSize_t(o);
+  if ( v == (size_t)-1 && PyErr_Occurred() )
+    return 0;
+  *out = (atom_t)v;
+  return 1;
 }
 
-/* The list at t of exactly rows lists of exactly n numbers into out[rows*n].
-   Returns 0, or -1 if it is not such a list. */
-int
-eos_get_float_rows(term_t t, int rows, int n, double *out)
+static int
+term_arg(PyObject *o, term_t *out)
+{ long long v = PyLong_AsLongLong(o);
+  if ( v == -1 && PyErr_Occurred() )
+    return 0;
+  *out = (term_t)v;
+  return 1;
+}
+
+static int
+double_of(PyObject *o, double *out)
+{ double v = PyFloat_AsDouble(o);
+  if ( v == -1.0 && PyErr_Occurred() )
+    return 0;
+  *out = v;
+  return 1;
+}
+
+static int
+check_nargs(Py_ssize_t nargs, Py_ssize_t want, const char *name)
+{ if ( nargs != want )
+  { PyErr_Format(PyExc_TypeError, "%s() takes %zd arguments (%zd given)", name, want, nargs);
+    return 0;
+  }
+  return 1;
+}
+
+/* init(atom_cache, atom_function) */
+static PyObject *
+eos_init(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{ if ( !check_nargs(nargs, 2, "init") )
+    return NULL;
+  if ( !PyDict_Check(args[0]) || !PyCallable_Check(args[1]) )
+  { PyErr_SetString(PyExc_TypeError, "init(dict, callable)");
+    return NULL;
+  }
+  Py_XSETREF(atom_cache, Py_NewRef(args[0]));
+  Py_XSETREF(atom_function, Py_NewRef(args[1]));
+  Py_RETURN_NONE;
+}
+
+/* ------------------------------------------------------------------------------ */
+/* Reading */
+
+/* get_floats(t0, n): the n arguments at t0, t0+1, ... as a tuple of floats
+   (integers converted), or the 1-based position (an int) of the first argument
+   that is not a number. */
+static PyObject *
+eos_get_floats(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{ term_t t0;
+  if ( !check_nargs(nargs, 2, "get_floats") || !term_arg(args[0], &t0) )
+    return NULL;
+  Py_ssize_t n = PyLong_AsSsize_t(args[1]);
+  if ( n < 0 )
+  { if ( !PyErr_Occurred() )
+      PyErr_SetString(PyExc_ValueError, "get_floats: n < 0");
+    return NULL;
+  }
+  PyObject *out = PyTuple_New(n);
+  if ( !out )
+    return NULL;
+  for(Py_ssize_t i = 0; i < n; i++)
+  { double v;
+    if ( !PL_get_float(t0+i, &v) )
+    { Py_DECREF(out);
+      return PyLong_FromSsize_t(i+1);
+    }
+    PyObject *f = PyFloat_FromDouble(v);
+    if ( !f )
+    { Py_DECREF(out);
+      return NULL;
+    }
+    PyTuple_SET_ITEM(out, i, f);
+  }
+  return out;
+}
+
+/* the proper list at t of exactly n numbers into out[n]; FALSE if it is not one */
+static int
+get_float_list(term_t t, int n, double *out, term_t head, term_t tail)
+{ if ( !PL_put_term(tail, t) )
+    return FALSE;
+  for(int k = 0; k < n; k++)
+  { if ( !PL_get_list(tail, head, tail) || !PL_get_float(head, &out[k]) )
+      return FALSE;
+  }
+  return PL_get_nil(tail);
+}
+
+/* the list at t of exactly rows lists of exactly n numbers into out[rows*n] */
+static int
+get_float_rows(term_t t, int rows, int n, double *out)
 { term_t row = PL_new_term_ref();
   term_t rest = PL_copy_term_ref(t);
+  term_t head = PL_new_term_ref();
+  term_t tail = PL_new_term_ref();
 
   for(int r = 0; r < rows; r++)
-  { if ( !PL_get_list(rest, row, rest) || eos_get_float_lists(row, 1, n, &out[r*n]) )
-      return -1;
+  { if ( !PL_get_list(rest, row, rest) || !get_float_list(row, n, &out[r*n], head, tail) )
+      return FALSE;
   }
-  return PL_get_nil(rest) ? 0 : -1;
+  return PL_get_nil(rest);
 }
 
-/* Read the arguments at t0, t0+1, ... as spec says, one character each: 'p' a
-   list of exactly 3 numbers (3 doubles), 'P' a list of exactly 3 such lists (9
-   doubles), 'f' a number (1 double), 'i' an integer within +-2^53 (1 double,
-   exact), 'a' an atom (its handle, 1 double, exact: handles below 2^53 only), '-'
-   skipped.  Returns 0, or the 1-based position of the first argument that is not
-   of its form. */
-int
-eos_get_args(term_t t0, const char *spec, double *out)
-{ int k = 0;
+#define ARGS_MAX 64
+
+static PyObject *
+finite_tuple(const double *v, int k)
+{ for(int i = 0; i < k; i++)
+  { if ( !isfinite(v[i]) )
+      Py_RETURN_NONE;
+  }
+  PyObject *out = PyTuple_New(k);
+  if ( !out )
+    return NULL;
+  for(int i = 0; i < k; i++)
+  { PyObject *f = PyFloat_FromDouble(v[i]);
+    if ( !f )
+    { Py_DECREF(out);
+      return NULL;
+    }
+    PyTuple_SET_ITEM(out, i, f);
+  }
+  return out;
+}
+
+/* get_float_lists(t0, nargs, n): the nargs arguments at t0, ..., each a proper list
+   of exactly n finite numbers, as one tuple of nargs*n floats; None if one is not. */
+static PyObject *
+eos_get_float_lists(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{ term_t t0;
+  double v[ARGS_MAX];
+  if ( !check_nargs(nargs, 3, "get_float_lists") || !term_arg(args[0], &t0) )
+    return NULL;
+  long na = PyLong_AsLong(args[1]);
+  long n = PyLong_AsLong(args[2]);
+  if ( PyErr_Occurred() )
+    return NULL;
+  if ( na < 0 || n < 0 || na*n > ARGS_MAX )
+  { PyErr_SetString(PyExc_ValueError, "get_float_lists: too many numbers");
+    return NULL;
+  }
+  term_t head = PL_new_term_ref();
+  term_t tail = PL_new_term_ref();
+  for(int a = 0; a < na; a++)
+  { if ( !get_float_list(t0+a, (int)n, &v[a*n], head, tail) )
+      Py_RETURN_NONE;
+  }
+  return finite_tuple(v, (int)(na*n));
+}
+
+/* get_args(t0, spec): the arguments at t0, t0+1, ... as spec (bytes) says, one
+   character each: 'p' a list of exactly 3 numbers (3 floats), 'P' a list of
+   exactly 3 such lists (9 floats), 'f' a number (1 float), 'i' an integer within
+   +-2^53 (1 float, exact), 'a' an atom (its handle as 1 float, exact: handles
+   below 2^53 only), '-' skipped; as one tuple of finite floats, or None if one
+   argument is not of its form or a number is not finite. */
+static PyObject *
+eos_get_args(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{ term_t t0;
+  double out[ARGS_MAX];
+  int k = 0;
+  if ( !check_nargs(nargs, 2, "get_args") || !term_arg(args[0], &t0) )
+    return NULL;
+  if ( !PyBytes_Check(args[1]) )
+  { PyErr_SetString(PyExc_TypeError, "get_args: spec must be bytes");
+    return NULL;
+  }
+  const char *spec = PyBytes_AS_STRING(args[1]);
+  term_t head = PL_new_term_ref();
+  term_t tail = PL_new_term_ref();
+
   for(int a = 0; spec[a]; a++)
-  { switch(spec[a])
+  { if ( k + 9 > ARGS_MAX )
+    { PyErr_SetString(PyExc_ValueError, "get_args: spec too long");
+      return NULL;
+    }
+    switch(spec[a])
     { case 'p':
-        if ( eos_get_float_lists(t0+a, 1, 3, &out[k]) )
-          return a+1;
+        if ( !get_float_list(t0+a, 3, &out[k], head, tail) )
+          Py_RETURN_NONE;
         k += 3;
         break;
       case 'P':
-        if ( eos_get_float_rows(t0+a, 3, 3, &out[k]) )
-          return a+1;
+        if ( !get_float_rows(t0+a, 3, 3, &out[k]) )
+          Py_RETURN_NONE;
         k += 9;
         break;
       case 'f':
         if ( !PL_get_float(t0+a, &out[k++]) )
-          return a+1;
+          Py_RETURN_NONE;
         break;
       case 'a':
       { atom_t atom;
         if ( !PL_get_atom(t0+a, &atom) || atom > ((atom_t)1 << 53) )
-          return a+1;
+          Py_RETURN_NONE;
         out[k++] = (double)atom;
         break;
       }
       case 'i':
       { int64_t v;
         if ( !PL_get_int64(t0+a, &v) || v > 9007199254740992LL || v < -9007199254740992LL )
-          return a+1;
+          Py_RETURN_NONE;
         out[k++] = (double)v;
         break;
       }
@@ -157,35 +277,164 @@ eos_get_args(term_t t0, const char *spec, double *out)
         break;
     }
   }
-  return 0;
+  return finite_tuple(out, k);
 }
 
-/* The serialised form of the term at t (PL_record_external) copied into buf of
-   size bytes.  Returns its length, or -1 if it does not fit or cannot be made. */
-long
-eos_record_key(term_t t, char *buf, long size)
-{ size_t len;
+/* record_key(t): the serialised form of the term at t (PL_record_external) as
+   bytes, or None if it cannot be made. */
+static PyObject *
+eos_record_key(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{ term_t t;
+  size_t len;
+  if ( !check_nargs(nargs, 1, "record_key") || !term_arg(args[0], &t) )
+    return NULL;
   char *rec = PL_record_external(t, &len);
-  long n = -1;
-
-  if ( rec )
-  { if ( (long)len <= size )
-    { memcpy(buf, rec, len);
-      n = (long)len;
-    }
-    PL_erase_external(rec);
-  }
-  return n;
+  if ( !rec )
+    Py_RETURN_NONE;
+  PyObject *out = PyBytes_FromStringAndSize(rec, (Py_ssize_t)len);
+  PL_erase_external(rec);
+  return out;
 }
 
-/* Unify the term at t with the term that spec describes, its numbers taken in
-   order from v[] and its atoms from atoms[] (the rare calls' results,
-   eos_bridge/rare.py): 'f' a float, 'i' an integer (a double holding one), 'a'
-   an atom, '[' items ']' a proper list of the items, 'c(' items ')' a compound
-   whose name is the next atom and whose arguments are the items.  The term is
-   built with PL_put_* and PL_cons_* (cheaper than unifying it piece by piece)
-   and unified once.  Returns TRUE or FALSE as PL_unify does (FALSE also for a
-   malformed spec or a term too deep). */
+/* ------------------------------------------------------------------------------ */
+/* Writing */
+
+/* [X, Y, Z] at point from a Python sequence of 3 numbers */
+static int
+put_point(term_t point, term_t x, PyObject *seq)
+{ PyObject *fast = PySequence_Fast(seq, "a point must be a sequence");
+  if ( !fast )
+    return -1;
+  if ( PySequence_Fast_GET_SIZE(fast) != 3 )
+  { Py_DECREF(fast);
+    PyErr_SetString(PyExc_ValueError, "a point must have 3 coordinates");
+    return -1;
+  }
+  PyObject **items = PySequence_Fast_ITEMS(fast);
+  double v[3];
+  for(int k = 0; k < 3; k++)
+  { if ( !double_of(items[k], &v[k]) )
+    { Py_DECREF(fast);
+      return -1;
+    }
+  }
+  Py_DECREF(fast);
+  PL_put_nil(point);
+  for(int k = 2; k >= 0; k--)
+  { if ( !PL_put_float(x, v[k]) || !PL_cons_list(point, x, point) )
+      return FALSE;
+  }
+  return TRUE;
+}
+
+/* [[Kind, [X, Y, Z]], ...] at list from a Python sequence of (kind, point) */
+static int
+put_contacts(term_t list, PyObject *contacts, term_t pair, term_t point, term_t x)
+{ PyObject *fast = PySequence_Fast(contacts, "contacts must be a sequence");
+  if ( !fast )
+    return -1;
+  Py_ssize_t n = PySequence_Fast_GET_SIZE(fast);
+  PyObject **items = PySequence_Fast_ITEMS(fast);
+  int rc = TRUE;
+  PL_put_nil(list);
+  for(Py_ssize_t i = n-1; i >= 0 && rc == TRUE; i--)
+  { PyObject *c = items[i];
+    atom_t kind;
+    if ( !PyTuple_Check(c) && !PyList_Check(c) )
+    { PyErr_SetString(PyExc_TypeError, "a contact must be a (kind, point) pair");
+      rc = -1;
+      break;
+    }
+    if ( PySequence_Fast_GET_SIZE(c) != 2 )
+    { PyErr_SetString(PyExc_ValueError, "a contact must be a (kind, point) pair");
+      rc = -1;
+      break;
+    }
+    PyObject **kp = PySequence_Fast_ITEMS(c);
+    if ( !atom_of(kp[0], &kind) )
+    { rc = -1;
+      break;
+    }
+    rc = put_point(point, x, kp[1]);
+    if ( rc != TRUE )
+      break;
+    PL_put_nil(pair);
+    if ( !PL_cons_list(pair, point, pair) ||
+         !PL_put_atom(x, kind) ||
+         !PL_cons_list(pair, x, pair) ||
+         !PL_cons_list(list, pair, list) )
+      rc = FALSE;
+  }
+  Py_DECREF(fast);
+  return rc;
+}
+
+/* unify_finger(t, joints, links, tip): unify the five outputs of finger_cycle/15
+   at t (Joints, Link1, Link2, Link3, Tip) with joints (4 points), links (3
+   sequences of (kind, point)) and tip (an int).  Returns 1 or 0 as PL_unify. */
+static PyObject *
+eos_unify_finger(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{ term_t t;
+  if ( !check_nargs(nargs, 4, "unify_finger") || !term_arg(args[0], &t) )
+    return NULL;
+  long long tip = PyLong_AsLongLong(args[3]);
+  if ( tip == -1 && PyErr_Occurred() )
+    return NULL;
+  term_t list = PL_new_term_ref();
+  term_t point = PL_new_term_ref();
+  term_t pair = PL_new_term_ref();
+  term_t x = PL_new_term_ref();
+  int rc;
+
+  PyObject *joints = PySequence_Fast(args[1], "joints must be a sequence");
+  if ( !joints )
+    return NULL;
+  if ( PySequence_Fast_GET_SIZE(joints) != 4 )
+  { Py_DECREF(joints);
+    PyErr_SetString(PyExc_ValueError, "joints must be 4 points");
+    return NULL;
+  }
+  PyObject **j = PySequence_Fast_ITEMS(joints);
+  PL_put_nil(list);
+  rc = TRUE;
+  for(int i = 3; i >= 0 && rc == TRUE; i--)
+  { rc = put_point(point, x, j[i]);
+    if ( rc == TRUE && !PL_cons_list(list, point, list) )
+      rc = FALSE;
+  }
+  Py_DECREF(joints);
+  if ( rc < 0 )
+    return NULL;
+  if ( !rc || !PL_unify(t, list) )
+    return PyLong_FromLong(0);
+
+  PyObject *links = PySequence_Fast(args[2], "links must be a sequence");
+  if ( !links )
+    return NULL;
+  if ( PySequence_Fast_GET_SIZE(links) != 3 )
+  { Py_DECREF(links);
+    PyErr_SetString(PyExc_ValueError, "links must be 3 lists of contacts");
+    return NULL;
+  }
+  PyObject **l = PySequence_Fast_ITEMS(links);
+  for(int i = 0; i < 3 && rc == TRUE; i++)
+  { rc = put_contacts(list, l[i], pair, point, x);
+    if ( rc == TRUE && !PL_unify(t+1+i, list) )
+      rc = FALSE;
+  }
+  Py_DECREF(links);
+  if ( rc < 0 )
+    return NULL;
+  return PyLong_FromLong(rc && PL_unify_int64(t+4, (int64_t)tip));
+}
+
+/* unify_spec(t, spec, *items): unify the term at t with the term that spec (bytes)
+   describes, its leaves taken in order from items: 'f' a float (a number), 'i' an
+   integer (an int), 'a' an atom (a str, or an atom handle), '[' items ']' a proper
+   list of the items, 'c(' items ')' a compound whose name is the next item (an
+   atom, before its arguments) and whose arguments are the items.  The term is
+   built with PL_put_* and PL_cons_* and unified once.  Returns 1 or 0 as PL_unify
+   (0 also for a term too deep); raises for a malformed spec or wrong items. */
 #define SPEC_MAX_ITEMS 64
 
 static const char *
@@ -211,41 +460,92 @@ skip_item(const char *s)
   }
 }
 
+typedef struct
+{ PyObject *const *items;
+  Py_ssize_t n;
+  Py_ssize_t next;
+} leaves;
+
+static PyObject *
+next_leaf(leaves *lv)
+{ if ( lv->next >= lv->n )
+  { PyErr_SetString(PyExc_ValueError, "unify_spec: too few items for the spec");
+    return NULL;
+  }
+  return lv->items[lv->next++];
+}
+
+static void
+bad_spec(void)
+{ if ( !PyErr_Occurred() )
+    PyErr_SetString(PyExc_ValueError, "unify_spec: malformed spec");
+}
+
+/* TRUE, FALSE (Prolog refused), or -1 (a Python exception is set) */
 static int
-put_item(term_t t, const char **s, const double **v, const atom_t **a)
+put_item(term_t t, const char **s, leaves *lv)
 { switch(**s)
   { case 'f':
+    { double v;
+      PyObject *o = next_leaf(lv);
       (*s)++;
-      return PL_put_float(t, *(*v)++);
+      if ( !o || !double_of(o, &v) )
+        return -1;
+      return PL_put_float(t, v);
+    }
     case 'i':
+    { PyObject *o = next_leaf(lv);
       (*s)++;
-      return PL_put_int64(t, (int64_t)*(*v)++);
+      if ( !o )
+        return -1;
+      long long v = PyLong_AsLongLong(o);
+      if ( v == -1 && PyErr_Occurred() )
+        return -1;
+      return PL_put_int64(t, (int64_t)v);
+    }
     case 'a':
+    { atom_t a;
+      PyObject *o = next_leaf(lv);
       (*s)++;
-      PL_put_atom(t, *(*a)++);
+      if ( !o || !atom_of(o, &a) )
+        return -1;
+      PL_put_atom(t, a);
       return TRUE;
+    }
     case '[':
     case 'c':
     { int compound = (**s == 'c');
       char close = compound ? ')' : ']';
       const char *p = *s + (compound ? 2 : 1);
       int n = 0;
+      atom_t name = 0;
       if ( compound && (*s)[1] != '(' )
-        return FALSE;
+      { bad_spec();
+        return -1;
+      }
       while ( *p && *p != close )
       { p = skip_item(p);
         if ( !p )
-          return FALSE;
+        { bad_spec();
+          return -1;
+        }
         n++;
       }
       if ( !*p || n > SPEC_MAX_ITEMS )
-        return FALSE;
-      atom_t name = compound ? *(*a)++ : 0;
+      { bad_spec();
+        return -1;
+      }
+      if ( compound )
+      { PyObject *o = next_leaf(lv);
+        if ( !o || !atom_of(o, &name) )
+          return -1;
+      }
       term_t items = n ? PL_new_term_refs(n) : 0;
       *s += compound ? 2 : 1;
       for(int i = 0; i < n; i++)
-      { if ( !put_item(items+i, s, v, a) )
-          return FALSE;
+      { int rc = put_item(items+i, s, lv);
+        if ( rc != TRUE )
+          return rc;
       }
       (*s)++;
       if ( compound )
@@ -258,15 +558,69 @@ put_item(term_t t, const char **s, const double **v, const atom_t **a)
       return TRUE;
     }
     default:
-      return FALSE;
+      bad_spec();
+      return -1;
   }
 }
 
-int
-eos_unify_spec(term_t t, const char *spec, const double *v, const atom_t *atoms)
-{ const char *s = spec;
+static PyObject *
+eos_unify_spec(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{ term_t t;
+  if ( nargs < 2 )
+  { PyErr_SetString(PyExc_TypeError, "unify_spec(t, spec, *items)");
+    return NULL;
+  }
+  if ( !term_arg(args[0], &t) )
+    return NULL;
+  if ( !PyBytes_Check(args[1]) )
+  { PyErr_SetString(PyExc_TypeError, "unify_spec: spec must be bytes");
+    return NULL;
+  }
+  const char *s = PyBytes_AS_STRING(args[1]);
+  leaves lv = { args+2, nargs-2, 0 };
   term_t built = PL_new_term_ref();
-  if ( !put_item(built, &s, &v, &atoms) || *s != '\0' )
-    return FALSE;
-  return PL_unify(t, built);
+  int rc = put_item(built, &s, &lv);
+  if ( rc < 0 )
+    return NULL;
+  if ( rc == TRUE && (*s != '\0' || lv.next != lv.n) )
+  { PyErr_SetString(PyExc_ValueError, "unify_spec: the items do not match the spec");
+    return NULL;
+  }
+  return PyLong_FromLong(rc && PL_unify(t, built));
+}
+
+/* ------------------------------------------------------------------------------ */
+
+static PyMethodDef methods[] =
+{ {"init", (PyCFunction)(void(*)(void))eos_init, METH_FASTCALL,
+   "init(atom_cache, atom_function): how a str becomes an atom handle"},
+  {"get_floats", (PyCFunction)(void(*)(void))eos_get_floats, METH_FASTCALL,
+   "get_floats(t0, n) -> tuple of n floats, or the 1-based position of a non-number"},
+  {"get_float_lists", (PyCFunction)(void(*)(void))eos_get_float_lists, METH_FASTCALL,
+   "get_float_lists(t0, nargs, n) -> tuple of nargs*n finite floats, or None"},
+  {"get_args", (PyCFunction)(void(*)(void))eos_get_args, METH_FASTCALL,
+   "get_args(t0, spec) -> tuple of finite floats, or None"},
+  {"record_key", (PyCFunction)(void(*)(void))eos_record_key, METH_FASTCALL,
+   "record_key(t) -> bytes (PL_record_external), or None"},
+  {"unify_finger", (PyCFunction)(void(*)(void))eos_unify_finger, METH_FASTCALL,
+   "unify_finger(t, joints, links, tip) -> 1 or 0"},
+  {"unify_spec", (PyCFunction)(void(*)(void))eos_unify_spec, METH_FASTCALL,
+   "unify_spec(t, spec, *items) -> 1 or 0"},
+  {NULL, NULL, 0, NULL}
+};
+
+static struct PyModuleDef module =
+{ PyModuleDef_HEAD_INIT, "_eos_terms",
+  "Term conversion for eos_bridge.lean and eos_bridge.rare (term conversion only).",
+  -1, methods
+};
+
+PyMODINIT_FUNC
+PyInit__eos_terms(void)
+{ PyObject *m = PyModule_Create(&module);
+  if ( m && PyModule_AddIntConstant(m, "VERSION", EOS_TERMS_VERSION) < 0 )
+  { Py_DECREF(m);
+    return NULL;
+  }
+  return m;
 }
