@@ -125,3 +125,75 @@ def test_both_paths_give_the_same_episode(path):
     from test_trace_hash import PINNED, episode_hash
 
     assert episode_hash(run_episode(trace=True)) == PINNED["baseline"][1]
+
+
+# The C helper (eos_bridge/_eos_terms.so, a CPython extension module built from
+# eos_bridge/csrc/eos_terms.c): an old or partial build is never used, and its
+# conversions refuse what is not of their form.
+
+def _helper_or_skip():
+    from eos_bridge import lean
+
+    helper = lean._load_helper()
+    if helper is None:
+        pytest.skip("the C helper is not built (make setup builds it when cc is present)")
+    return helper
+
+
+def test_an_old_or_partial_helper_build_is_not_used(eng, tmp_path, monkeypatch):
+    from eos_bridge import lean
+
+    real = _helper_or_skip()
+    swipl = __import__("eos_bridge.foreign", fromlist=["_core"])._core._path
+    garbage = tmp_path / "_eos_terms.so"
+    garbage.write_bytes(b"\x7fELF not a library")
+    try:
+        for stand_in in (tmp_path / "missing.so", garbage, swipl):   # swipl: no PyInit (ctypes-era)
+            monkeypatch.setattr(lean, "HELPER_PATH", type(garbage)(stand_in))
+            monkeypatch.setattr(lean, "_LOADED", {})
+            assert lean._load_helper() is None
+            assert lean.use_helper(True) is False and lean._helper is None
+        monkeypatch.setattr(lean, "HELPER_PATH", type(garbage)(real.__file__))
+        monkeypatch.setattr(lean, "_LOADED", {})
+        monkeypatch.setattr(lean, "HELPER_VERSION", real.VERSION + 1)       # an older build
+        assert lean._load_helper() is None
+        monkeypatch.setattr(lean, "_LOADED", {})
+        monkeypatch.setattr(lean, "HELPER_VERSION", real.VERSION)
+        monkeypatch.setattr(lean, "HELPER_FUNCTIONS", lean.HELPER_FUNCTIONS + ("get_more",))
+        assert lean._load_helper() is None                                  # a partial build
+    finally:
+        monkeypatch.undo()
+        lean.use_helper(True)
+    assert lean._helper is real
+
+
+def test_the_helper_converts_and_refuses(eng):
+    from eos_bridge import foreign
+
+    helper = _helper_or_skip()
+    t0 = foreign._new_term_refs(4)
+    for i, value in enumerate((1, 2.5, "x", [1, 2, 3])):
+        foreign.put_term(t0 + i, value)
+    assert helper.get_floats(t0, 2) == (1.0, 2.5)
+    assert helper.get_floats(t0, 3) == 3                      # the 1-based position of 'x'
+    assert helper.get_args(t0, b"if-p") == (1.0, 2.5, 1.0, 2.0, 3.0)
+    assert helper.get_args(t0, b"ii") is None                 # 2.5 is no integer
+    assert helper.get_float_lists(t0 + 3, 1, 3) == (1.0, 2.0, 3.0)
+    assert helper.get_float_lists(t0 + 3, 1, 2) is None       # not exactly 2 numbers
+    key = helper.record_key(t0 + 3)
+    foreign.put_term(t0 + 2, [1, 2, 3])
+    assert helper.record_key(t0 + 2) == key and isinstance(key, bytes)
+    foreign.put_term(t0 + 2, foreign.Var())
+    assert helper.unify_spec(t0 + 2, b"c([fi]a)", "p", 0.5, 7, "q") == 1
+    assert foreign.read_term(t0 + 2) == foreign.Compound("p", ([0.5, 7], "q"))
+    assert helper.unify_spec(t0 + 2, b"c([fi]a)", "p", 0.5, 8, "q") == 0   # bound: unified
+    with pytest.raises(ValueError, match="too few items"):
+        helper.unify_spec(t0 + 2, b"[ff]", 1.0)
+    with pytest.raises(ValueError, match="do not match"):
+        helper.unify_spec(t0 + 2, b"[f]", 1.0, 2.0)
+    with pytest.raises(ValueError, match="malformed"):
+        helper.unify_spec(t0 + 2, b"[f", 1.0)
+    with pytest.raises(TypeError):
+        helper.unify_spec(t0 + 2, b"[f]", "one")
+    with pytest.raises(ValueError, match="4 points"):
+        helper.unify_finger(t0 + 2, [[0.0, 0.0, 0.0]] * 3, [[], [], []], 0)
