@@ -238,25 +238,22 @@ def use_helper(flag: bool = True) -> bool:
     return _helper is not None
 
 
-def _finger_cycle_helper(t0: int) -> int:
-    helper = _helper
-    v = helper.get_floats(t0, 10)
-    if v.__class__ is int:
-        raise TypeError(f"expected a number, got {foreign.read_term(t0 + v - 1)!r}")
-    n, wx, wy, wz, a1, a2, a3, ident, grasp, limit = v
-    if n not in (1.0, 2.0, 3.0):
-        raise ValueError(f"finger must be 1, 2 or 3, got {foreign.read_term(t0)!r}")
-    if ident != int(ident):
-        raise TypeError(f"expected an integer, got {foreign.read_term(t0 + 7)!r}")
-    shapes = env_shapes(int(ident))
-    joints, links, tip = sim._finger_state(int(n), wx, wy, wz, (a1, a2, a3), shapes,
-                                           grasp == 1.0, limit)
-    return helper.unify_finger(t0 + 10, joints, links, tip)
-
-
 def _finger_cycle(t0: int) -> int:
-    if _helper is not None:
-        return _finger_cycle_helper(t0)
+    helper = _helper
+    if helper is not None:   # the C helper: one call to read, one to unify
+        v = helper.get_floats(t0, 10)
+        if v.__class__ is int:
+            raise TypeError(f"expected a number, got {foreign.read_term(t0 + v - 1)!r}")
+        n, wx, wy, wz, a1, a2, a3, ident, grasp, limit = v
+        if n not in (1.0, 2.0, 3.0):
+            raise ValueError(f"finger must be 1, 2 or 3, got {foreign.read_term(t0)!r}")
+        i = int(ident)
+        if ident != i:
+            raise TypeError(f"expected an integer, got {foreign.read_term(t0 + 7)!r}")
+        shapes = _ENV_SHAPES[i] if 0 <= i < len(_ENV_SHAPES) else env_shapes(i)
+        joints, links, tip = sim._finger_state(int(n), wx, wy, wz, (a1, a2, a3), shapes,
+                                               grasp == 1.0, limit)
+        return helper.unify_finger(t0 + 10, joints, links, tip)
     n = _int_at(t0)
     if n not in (1, 2, 3):
         raise ValueError(f"finger must be 1, 2 or 3, got {n}")
