@@ -31,6 +31,11 @@ valgrind:
 HELPER := eos_bridge/_eos_terms.so
 helper: $(HELPER)
 $(HELPER): eos_bridge/csrc/eos_terms.c $(STAMP)
+	@inc="$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')"; \
+	[ -f "$$inc/Python.h" ] || ! command -v apt-get >/dev/null 2>&1 || { \
+	    echo "Python's headers not found: installing Debian's python3-dev"; \
+	    $(SUDO) apt-get update -qq && \
+	    DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-dev || true; }
 	@if command -v cc >/dev/null 2>&1; then \
 	    cc -O2 -shared -fPIC -I"$$(swipl --dump-runtime-variables | sed -n 's/^PLBASE="\(.*\)";/\1/p')/include" \
 	        -I"$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')" \
