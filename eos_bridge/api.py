@@ -510,15 +510,29 @@ def run_scene(scene: Scene, run_params: dict, *, trace=False, trace_file=None) -
                             trace="memory" if trace else "none", progress=progress)
         outcome, wall_s = _run(eng, setup)
         entries = None
-    (result_text,) = eng.once("eos", "result_json", Var())
+    result_text, constants_text = eng.once("eos", "result_json", Var(), Var())
     if entries is None:
         if trace:
             (trace_text,) = eng.once("eos", "trace_json", Var())
             entries = _loads(trace_text, "trace_json")
         else:
             entries = []
-    return episode_from_json(_loads(result_text, "result_json"), entries,
-                             scene, run_params, wall_s, outcome)
+    return episode_from_json(_with_constants(_loads(result_text, "result_json"), constants_text),
+                             entries, scene, run_params, wall_s, outcome)
+
+
+def _with_constants(result: Any, constants_text: Any) -> Any:
+    """``result`` of ``eos:result_json/2`` with its ``config`` completed by the
+    constants: the keys in standard order, as json_write_dict/3 writes a dict's,
+    so that it is ``eos:result_json/1``'s object, key order included (tested)."""
+    if not isinstance(result, dict) or not isinstance(result.get("config"), dict):
+        return result  # episode_from_json names what is wrong
+    merged = _loads(constants_text, "result_json")  # parsed anew: a result owns its values
+    if not isinstance(merged, dict):
+        raise RuntimeError("eos:result_json/2's constants are not a JSON object")
+    merged.update(result["config"])
+    result["config"] = {key: merged[key] for key in sorted(merged)}
+    return result
 
 
 def _on_terminal() -> bool:

@@ -104,7 +104,7 @@ def _child(cycles: int) -> None:
         out.append({"case": name, "path": path, "cycles": n})
     # where run_episode's baseline goes: the episode, the result read back, its assembly
     # (episode_from_json, which measures the final grasp's quality on the true object)
-    from .api import _loads, _run, episode_from_json
+    from .api import _loads, _run, _with_constants, episode_from_json
 
     scene, params, max_cycles = prepare((0.30, 0.70), None, 0)
     setup = setup_terms(scene, params["weights"], params["seed"], max_cycles, trace="none")
@@ -114,11 +114,12 @@ def _child(cycles: int) -> None:
     _control("-i", "off")
     _control("-d", "parts:episode")
     _control("-i", "on")
-    (text,) = eng.once("eos", "result_json", Var())
+    text, constants = eng.once("eos", "result_json", Var(), Var())
+    result = _with_constants(_loads(text, "result_json"), constants)
     _control("-i", "off")
     _control("-d", "parts:result_json")
     _control("-i", "on")
-    episode = episode_from_json(_loads(text, "result_json"), [], scene, params, wall_s, outcome)
+    episode = episode_from_json(result, [], scene, params, wall_s, outcome)
     _control("-i", "off")
     _control("-d", "parts:assembly")
     for part in ("episode", "result_json", "assembly"):

@@ -3,6 +3,7 @@
             eos_reset/0,
             episode/2,                  % +Setup, -Outcome
             result_json/1,              % -Json
+            result_json/2,              % -Json, -ConstantsJson
             trace_json/1                % -Json
           ]).
 
@@ -237,6 +238,29 @@ setup_value(Key, Setup, Value) :-
 %   a named setting only when it departs from its default, params:in_config/1).
 
 result_json(Json) :-
+    config(Config),
+    result_dict(Config, Dict),
+    with_output_to(string(Json), json_write_dict(current_output, Dict, [width(0)])).
+
+%!  result_json(-Json, -ConstantsJson) is det.
+%
+%   As result_json/1, but the result's `config` holds only `weights` and
+%   `seed`, and ConstantsJson, a JSON object, the rest of it: the constants,
+%   which are the same for every run under the same overrides.  Their text
+%   is written once per overrides (and version of params:constant/3) and
+%   kept, for writing it is most of result_json/1's cost.  Python merges the two
+%   (eos_bridge.api: the keys in standard order, as json_write_dict/3 writes
+%   a dict's); a test checks that this gives result_json/1's object, its key
+%   order included.
+
+result_json(Json, ConstantsJson) :-
+    bb_get(weight, Weights),
+    bb_get(seed, Seed),
+    result_dict(_{weights: Weights, seed: Seed}, Dict),
+    with_output_to(string(Json), json_write_dict(current_output, Dict, [width(0)])),
+    constants_json(ConstantsJson).
+
+result_dict(Config, Dict) :-
     bb_get(outcome, Outcome),
     stage_count(info, Info),
     stage_count(grasp, Grasp),
@@ -245,14 +269,26 @@ result_json(Json) :-
     final_state(Final),
     bb_get(est_shape, Shapes),
     maplist(shape_json, Shapes, ShapesJson),
-    config(Config),
     Dict = _{ outcome: Outcome,
               cycles: _{info: Info, grasp: Grasp, total: Total},
               executions: Executions,
               final: Final,
               estimated_shapes: ShapesJson,
-              config: Config },
-    with_output_to(string(Json), json_write_dict(current_output, Dict, [width(0)])).
+              config: Config }.
+
+constants_json(Text) :-
+    predicate_property(params:constant(_, _, _), last_modified_generation(Generation)),
+    overrides(Overrides),
+    Key = Generation-Overrides,
+    (   nb_current('$eos_constants_json', Key0-Text0),
+        Key0 == Key
+    ->  Text = Text0
+    ;   constants(Pairs),
+        dict_pairs(Constants, _, Pairs),
+        with_output_to(string(Text),
+                       json_write_dict(current_output, Constants, [width(0)])),
+        nb_setval('$eos_constants_json', Key-Text)
+    ).
 
 executions(Dict) :-
     bb_get(agents, Agents),
@@ -297,17 +333,20 @@ final_state(_{ contacts: Contacts,
 shape_json([Class, Params, Confidence, _], _{shape: Class, params: Params, confidence: Confidence}).
 
 config(Config) :-
+    constants(Pairs0),
+    bb_get(weight, Weights),
+    bb_get(seed, Seed),
+    Pairs = [weights-Weights, seed-Seed | Pairs0],
+    dict_pairs(Config, _, Pairs).
+
+constants(Pairs) :-
     findall(Name-Json,
             ( param(Name, Value),
               \+ params:quiet_default(Name, Value),
               in_config(Name),                  % a named setting at its default is not listed
               json_value(Value, Json)
             ),
-            Pairs0),
-    bb_get(weight, Weights),
-    bb_get(seed, Seed),
-    Pairs = [weights-Weights, seed-Seed | Pairs0],
-    dict_pairs(Config, _, Pairs).
+            Pairs).
 
 %   Constants as JSON: a list of Key-Value pairs becomes an object.
 

@@ -62,8 +62,11 @@ class FakeEngine:
             setup, out = args
             assert isinstance(out, Var)
             return (setup, self.outcome)
-        if name == "result_json":
-            return (PlString(json.dumps(self.result)),)
+        if name == "result_json":  # result_json/2: the config's constants apart
+            config = dict(self.result.get("config") or {})
+            varying = {k: config.pop(k) for k in ("weights", "seed") if k in config}
+            return (PlString(json.dumps(dict(self.result, config=varying))),
+                    PlString(json.dumps(config)))
         if name == "trace_json":
             return (PlString(json.dumps(self.trace)),)
         raise AssertionError(f"unexpected call eos:{name}")
@@ -227,8 +230,12 @@ def test_a_broken_contract_is_an_error(monkeypatch, result, outcome, message):
 def test_a_result_that_is_not_json_is_an_error(monkeypatch):
     engine = FakeEngine()
     engine.once = lambda module, name, *args: (args[0], "tip_grasp") if name == "episode" \
-        else (PlString("not json"),)
+        else (PlString("not json"), PlString("{}"))
     monkeypatch.setattr(api, "_engine", lambda: engine)
+    with pytest.raises(RuntimeError, match="not JSON"):
+        run_episode()
+    engine.once = lambda module, name, *args: (args[0], "tip_grasp") if name == "episode" \
+        else (PlString(json.dumps(canned_result())), PlString("not json"))
     with pytest.raises(RuntimeError, match="not JSON"):
         run_episode()
 

@@ -130,3 +130,28 @@ def test_memoised_simulation_matches_a_fresh_one(baseline):
         assert eng.bb_get(f"f{n}_contact")[1:] == links
         assert eng.bb_get(f"tip{n}") == tip
     assert eng.bb_get("wrist_contact") == (["true", fresh[3]] if fresh[3] else ["fail", []])
+
+
+@pytest.mark.parametrize("kwargs", [
+    {},
+    {"params": {"ep1_noise": 0}},
+    {"params": {"orientation_centre": "estimate", "table4_behind": "printed"}},
+    {"closure": "epsilon:0.07"},
+    {"weights": (1.0, 0.0), "seed": 3},
+])
+def test_result_with_its_constants_apart_is_the_whole_result(kwargs):
+    """run_episode reads eos:result_json/2 (the constants written once per overrides)
+    and merges them back: the same object as eos:result_json/1, key order included,
+    and the second run under the same overrides reads the kept text."""
+    from eos_bridge.api import _loads, _with_constants
+    from eos_bridge.engine import engine
+    from eos_bridge.foreign import Var
+
+    eng = engine()
+    for _ in range(2):
+        run_episode(max_cycles=20, **kwargs)
+        (whole,) = eng.once("eos", "result_json", Var())
+        text, constants = eng.once("eos", "result_json", Var(), Var())
+        assert json.loads(text)["config"].keys() == {"weights", "seed"}
+        merged = _with_constants(_loads(text, "result_json"), constants)
+        assert json.dumps(merged) == json.dumps(json.loads(whole))
