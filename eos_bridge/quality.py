@@ -291,8 +291,8 @@ def li_angle(contacts, normals, mu) -> dict:
             for side in (1.0, -1.0):
                 c, s_ = math.cos(side * psi), math.sin(side * psi)
                 b0, b1 = c * u0 - s_ * u1, s_ * u0 + c * u1  # an edge of sector i
-                rows.append([b0, b1, x0 * b1 - x1 * b0])
-        return _origin_inside(np.array(rows))
+                rows.append((b0, b1, x0 * b1 - x1 * b0))
+        return _origin_inside(rows)
 
     lo, hi = 0.0, min(phis)
     if not planar_closure(lo):
@@ -308,10 +308,116 @@ def li_angle(contacts, normals, mu) -> dict:
     return {"alpha_min_deg": alpha, "sector_deg": sector_deg, "force_closure": alpha > 1e-6}
 
 
-def _origin_inside(points: np.ndarray, tol: float = 1e-9) -> bool:
+def _origin_inside(points, tol: float = 1e-9) -> bool:
     """True if the origin lies strictly inside the convex hull of ``points`` (N, d):
     the points have full rank (``numpy.linalg.matrix_rank`` with tolerance 1e-9) and
     the origin is farther than ``tol`` from every facet of their hull.
+
+    Six points in 3-D (the planar test of :func:`li_angle`) are decided on plain
+    floats by :func:`_origin_inside_plain`, which enumerates the hull's facets; only
+    where that leaves the answer open (near-degenerate points, or the origin's
+    distance from a facet near a threshold) does qhull decide
+    (:func:`_origin_inside_qhull`), so that the decisions are qhull's.
+    """
+    if len(points) == 6 and len(points[0]) == 3:
+        decided = _origin_inside_plain(points, tol)
+        if decided is not None:
+            return decided
+    return _origin_inside_qhull(np.asarray(points, dtype=float), tol)
+
+
+#: relative distance of a point from a candidate facet's plane below which
+#: :func:`_origin_inside_plain` leaves the facet structure to qhull (qhull merges
+#: facets only within about 1e-13 of its points' scale)
+_FACET_MARGIN = 1e-9
+#: relative margin by which a facet's distance from the origin must clear a
+#: threshold of :func:`_origin_inside_qhull` for the plain decision to be its own
+#: (plain and qhull hyperplanes agree to a few 1e-16 of the scale here)
+_DISTANCE_MARGIN = 1e-12
+#: the tolerance of :func:`_origin_inside_qhull`'s rank
+_RANK_TOL = 1e-9
+
+
+def _origin_inside_plain(points, tol: float = 1e-9) -> Optional[bool]:
+    """:func:`_origin_inside_qhull`'s answer for six points in 3-D, or None when open.
+
+    A hull facet of points in general position is a triple whose plane has every
+    other point strictly on one side; its distance from the origin (positive
+    inside) is that of the plane with its unit normal pointing away from the other
+    points, the form of qhull's ``equations``.  The answer is given only when it
+    cannot depend on roundings: no triple nearly collinear (relative sine 1e-9),
+    no point within 1e-9 of the scale of a triple's plane (so the hull is
+    simplicial and its facets are exactly these triples, as qhull finds them), and
+    every distance at least 1e-12 of the scale away from ``tol`` and from the
+    rank's tolerance 1e-9.
+    """
+    scale = 1.0
+    for p in points:
+        for v in p:
+            if v > scale:
+                scale = v
+            elif -v > scale:
+                scale = -v
+    margin = _FACET_MARGIN * scale
+    near = _DISTANCE_MARGIN * scale
+    low = tol - near
+    nearest = math.inf
+    p0, p1, p2, p3, p4, p5 = points
+    pts = (p0, p1, p2, p3, p4, p5)
+    sqrt = math.sqrt
+    for i, j, k, a, b, c in _TRIPLES:
+        xi, yi, zi = pts[i]
+        xj, yj, zj = pts[j]
+        xk, yk, zk = pts[k]
+        ax, ay, az = xj - xi, yj - yi, zj - zi
+        bx, by, bz = xk - xi, yk - yi, zk - zi
+        nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+        nn = sqrt(nx * nx + ny * ny + nz * nz)
+        if not nn > 1e-9 * sqrt((ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz)):
+            return None  # a nearly collinear triple: its plane is ill-defined
+        nx, ny, nz = nx / nn, ny / nn, nz / nn
+        s = nx * xi + ny * yi + nz * zi
+        x, y, z = pts[a]
+        d = nx * x + ny * y + nz * z - s
+        if d > margin:
+            side = 1.0
+        elif d < -margin:
+            side = -1.0
+        else:
+            return None
+        x, y, z = pts[b]
+        d = (nx * x + ny * y + nz * z - s) * side
+        if not d > margin:
+            if d < -margin:
+                continue  # points on both sides: not a facet
+            return None
+        x, y, z = pts[c]
+        d = (nx * x + ny * y + nz * z - s) * side
+        if not d > margin:
+            if d < -margin:
+                continue
+            return None
+        distance = -side * s  # the outward normal is -side * n
+        if distance < low:
+            return False  # a facet at most tol from the origin (or facing it)
+        if distance < nearest:
+            nearest = distance
+    if math.inf > nearest > max(tol, _RANK_TOL) + near:
+        # every facet clears tol; and the points' smallest singular value is at
+        # least the origin's distance from the hull's boundary (a ball of that
+        # radius lies inside it), so above the rank's tolerance by 1e-12 of the
+        # scale, far more than the SVD's error: numpy's rank is full
+        return True
+    return None
+
+
+#: every triple (i, j, k) of six points with the other three (a, b, c)
+_TRIPLES = tuple((i, j, k) + tuple(m for m in range(6) if m not in (i, j, k))
+                 for i in range(6) for j in range(i + 1, 6) for k in range(j + 1, 6))
+
+
+def _origin_inside_qhull(points: np.ndarray, tol: float = 1e-9) -> bool:
+    """:func:`_origin_inside` by qhull (``scipy.spatial.ConvexHull``), any N and d.
 
     The hull is built first and the rank is computed only when it could change the
     answer: an origin at distance m from every facet means that the points reach at
@@ -335,7 +441,7 @@ def _origin_inside(points: np.ndarray, tol: float = 1e-9) -> bool:
         return False
     if -float(sides.max()) > 2e-9:
         return True
-    return bool(np.linalg.matrix_rank(points, tol=1e-9) >= d)
+    return bool(np.linalg.matrix_rank(points, tol=_RANK_TOL) >= d)
 
 
 def thesis_test(contacts, obj, mu) -> dict:
