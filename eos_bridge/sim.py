@@ -1339,31 +1339,43 @@ def wrist_touching(wrist, radius, objects) -> list:
 
 
 _FINGER_REACH = sum(LINK_LENGTHS) * (1.0 + 1e-9) + 1e-6
+_LINK_REACH = tuple(length * (1.0 + 1e-9) + 1e-6 for length in LINK_LENGTHS)
 
 
 def _finger_state(finger: int, wx: float, wy: float, wz: float, a, shapes, grasp: bool,
                   limit: float) -> list:
-    joints = _fk_scalar(finger, wx, wy, wz, *a)
+    t1, t2, t3 = a
+    joints = _fk_scalar(finger, wx, wy, wz, t1, t2, t3)
     links = [[], [], []]
     ox, oy, oz = joints[0]
     for s in shapes:
         # every point of the finger lies within its length (120) of its link-1 origin:
-        # an object whose bounding ball is farther cannot touch it (an exact test)
-        dx, dy, dz = s.cx - ox, s.cy - oy, s.cz - oz
-        reach = _FINGER_REACH + s.bound
+        # an object whose bounding ball is farther cannot touch it (an exact test);
+        # so for each link, within the link's length of its start
+        cx, cy, cz, bound = s[1], s[2], s[3], s[9]  # s.cx, s.cy, s.cz, s.bound
+        dx, dy, dz = cx - ox, cy - oy, cz - oz
+        reach = _FINGER_REACH + bound
         if dx * dx + dy * dy + dz * dz > reach * reach:
             continue
-        for j in range(3):
-            p1, p2 = joints[j], joints[j + 1]
+        for j in _LINKS:
+            p1 = joints[j]
+            dx, dy, dz = cx - p1[0], cy - p1[1], cz - p1[2]
+            reach = _LINK_REACH[j] + bound
+            if dx * dx + dy * dy + dz * dz > reach * reach:
+                continue
+            p2 = joints[j + 1]
             t = _segment_t_scalar(p1, p2, s)
             if t is not None:
-                links[j].append([s.kind, [p1[0] + t * (p2[0] - p1[0]),
-                                          p1[1] + t * (p2[1] - p1[1]),
-                                          p1[2] + t * (p2[2] - p1[2])]])
-    tip = 0
+                x1, y1, z1 = p1
+                x2, y2, z2 = p2
+                links[j].append([s[0], [x1 + t * (x2 - x1), y1 + t * (y2 - y1),
+                                        z1 + t * (z2 - z1)]])
     if grasp and links[2]:
-        tip = _tip_status_scalar(joints[3], links[2][0][1], shapes, limit)
-    return [joints, links, tip]
+        return [joints, links, _tip_status_scalar(joints[3], links[2][0][1], shapes, limit)]
+    return [joints, links, 0]
+
+
+_LINKS = (0, 1, 2)
 
 
 def _wrist_touching(wx: float, wy: float, wz: float, r: float, shapes) -> list:
@@ -1372,15 +1384,20 @@ def _wrist_touching(wx: float, wy: float, wz: float, r: float, shapes) -> list:
 
 def _fk_scalar(finger: int, wx: float, wy: float, wz: float,
                t1: float, t2: float, t3: float) -> list:
-    """:func:`fingertip` on plain floats: the four joints as ``[[x, y, z], ...]``."""
+    """:func:`fingertip` on plain floats: the four joints as ``[[x, y, z], ...]``.
+
+    ``math.radians(t)`` is ``t * (pi / 180)``, one rounding: written so here.
+    """
     l1, l2, l3 = LINK_LENGTHS
-    ox, oy, oz = FINGER_ORIGINS[finger]
-    t1, t2, t3 = math.radians(t1), math.radians(t2), math.radians(t3)
-    c1, s1 = math.cos(t1), math.sin(t1)
-    rho2 = l1 + l2 * math.cos(t2)
-    rho3 = rho2 + l3 * math.cos(t2 + t3)
-    z2 = l2 * math.sin(t2)
-    z3 = z2 + l3 * math.sin(t2 + t3)
+    ox, oy, oz = _ORIGINS[finger]
+    t1 *= _RADIANS
+    t2 *= _RADIANS
+    t23 = t2 + t3 * _RADIANS
+    c1, s1 = _cos(t1), _sin(t1)
+    rho2 = l1 + l2 * _cos(t2)
+    rho3 = rho2 + l3 * _cos(t23)
+    z2 = l2 * _sin(t2)
+    z3 = z2 + l3 * _sin(t23)
     x0, y0, z0 = wx + ox, wy + oy, wz + oz
     return [[x0, y0, z0],
             [x0 + l1 * c1, y0 + l1 * s1, z0],
@@ -1388,8 +1405,14 @@ def _fk_scalar(finger: int, wx: float, wy: float, wz: float,
             [x0 + rho3 * c1, y0 + rho3 * s1, z0 + z3]]
 
 
+_RADIANS = math.pi / 180.0  # math.radians's factor (CPython's degToRad)
+_cos, _sin = math.cos, math.sin
+_ORIGINS = {f: tuple(o) for f, o in FINGER_ORIGINS.items()}
+
+
 class _Plain(NamedTuple):
-    """A parsed object on plain floats, for the per-cycle path."""
+    """A parsed object on plain floats, for the per-cycle path (the kernels read its
+    fields by unpacking or by index: a NamedTuple's attribute is a descriptor call)."""
 
     kind: str
     cx: float
@@ -1456,28 +1479,31 @@ def _segment_t_scalar(p1: list, p2: list, s: _Plain) -> Optional[float]:
     :func:`segment_contact`, :func:`finger_contacts` and the per-cycle
     :func:`finger_state`.
     """
-    dx, dy, dz = p2[0] - p1[0], p2[1] - p1[1], p2[2] - p1[2]
-    wx, wy, wz = p1[0] - s.cx, p1[1] - s.cy, p1[2] - s.cz
-    ax = s.axis
-    if ax == 0:
-        dx = wx = 0.0
-    elif ax == 1:
-        dy = wy = 0.0
-    elif ax == 2:
-        dz = wz = 0.0
+    x1, y1, z1 = p1
+    x2, y2, z2 = p2
+    _, cx, cy, cz, radius, ax, s_lo, s_hi, _, _ = s
+    dx, dy, dz = x2 - x1, y2 - y1, z2 - z1
+    wx, wy, wz = x1 - cx, y1 - cy, z1 - cz
+    if ax >= 0:
+        if ax == 0:
+            dx = wx = 0.0
+        elif ax == 1:
+            dy = wy = 0.0
+        else:
+            dz = wz = 0.0
     a = dx * dx + dy * dy + dz * dz
     b = dx * wx + dy * wy + dz * wz
-    c = wx * wx + wy * wy + wz * wz - s.radius * s.radius
+    c = wx * wx + wy * wy + wz * wz - radius * radius
     if ax >= 0:
-        eps = 1e-12 * (1.0 + abs(s.lo) + abs(s.hi))
+        eps = 1e-12 * (1.0 + abs(s_lo) + abs(s_hi))
         z1 = p1[ax]
         dz_ax = p2[ax] - z1
-        lo, hi = s.lo - eps, s.hi + eps
+        lo, hi = s_lo - eps, s_hi + eps
         if c <= 0.0 and lo <= z1 <= hi:
             return 0.0
         if a == 0.0:  # parallel to the axis: it touches only lying in the lateral surface
-            if abs(c) <= 1e-12 * s.radius ** 2 and dz_ax != 0.0:
-                t_in = ((s.lo - z1) if dz_ax > 0.0 else (s.hi - z1)) / dz_ax
+            if abs(c) <= 1e-12 * radius ** 2 and dz_ax != 0.0:
+                t_in = ((s_lo - z1) if dz_ax > 0.0 else (s_hi - z1)) / dz_ax
                 if 0.0 <= t_in <= 1.0:
                     return t_in
             return None
@@ -1489,16 +1515,22 @@ def _segment_t_scalar(p1: list, p2: list, s: _Plain) -> Optional[float]:
     disc = b * b - a * c
     if disc < -1e-12 * (b * b + abs(a * c)):
         return None
-    sq = math.sqrt(disc) if disc > 0.0 else 0.0
-    q = -(b + math.copysign(sq, b))
+    sq = _sqrt(disc) if disc > 0.0 else 0.0
+    q = -(b + _copysign(sq, b))
     r1 = q / a
     r2 = c / q if q != 0.0 else r1
     if r2 < r1:
         r1, r2 = r2, r1
-    for t in (r1, r2):  # the smaller qualifying root wins
-        if -1e-12 <= t <= 1.0 + 1e-12 and (ax < 0 or lo <= z1 + t * dz_ax <= hi):
-            return min(max(t, 0.0), 1.0)
+    # the smaller qualifying root wins, clamped to [0, 1] as min(max(t, 0.0), 1.0)
+    # does it (a -0.0 stays -0.0)
+    if -1e-12 <= r1 <= 1.0 + 1e-12 and (ax < 0 or lo <= z1 + r1 * dz_ax <= hi):
+        return 0.0 if r1 < 0.0 else (1.0 if r1 > 1.0 else r1)
+    if -1e-12 <= r2 <= 1.0 + 1e-12 and (ax < 0 or lo <= z1 + r2 * dz_ax <= hi):
+        return 0.0 if r2 < 0.0 else (1.0 if r2 > 1.0 else r2)
     return None
+
+
+_sqrt, _copysign = math.sqrt, math.copysign
 
 
 def _surface_distance_plain(s: _Plain, p) -> float:
