@@ -50,6 +50,7 @@ Conventions
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 from typing import Optional, Sequence
 
 import numpy as np
@@ -116,12 +117,29 @@ def contact_normals(contacts, obj) -> np.ndarray:
     return np.stack([-sim.surface_normal(p, obj) for p in pts])
 
 
-def _tangents(n: np.ndarray) -> tuple:
-    """Two unit tangents orthogonal to the unit normal ``n`` and to each other."""
-    helper = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    t1 = np.cross(n, helper)
-    t1 /= np.linalg.norm(t1)
-    return t1, np.cross(n, t1)
+def _tangents(n) -> tuple:
+    """Two unit tangents orthogonal to the unit normal ``n`` and to each other.
+
+    On plain floats (3-tuples), with numpy's roundings (:func:`eos_bridge.sim._norm`;
+    a cross product is the same products and differences in numpy).
+    """
+    helper = (1.0, 0.0, 0.0) if abs(n[0]) < 0.9 else (0.0, 1.0, 0.0)
+    t1 = sim._cross(n, helper)
+    t1 = sim._scale(t1, sim._norm(t1))
+    return t1, sim._cross(n, t1)
+
+
+def _unit_rows(normals) -> list:
+    """The three normals as unit 3-tuples, each divided by its numpy norm."""
+    rows = np.asarray(normals, dtype=float).reshape(3, 3).tolist()
+    return [sim._scale(v, sim._norm(v)) for v in rows]
+
+
+@lru_cache(maxsize=16)
+def _cone_directions(m: int) -> tuple:
+    """``(cos a_k, sin a_k)`` of the pyramid's edges ``a_k = 2 pi k / m``, numpy's values."""
+    angles = 2.0 * math.pi * np.arange(m) / m
+    return tuple(zip(np.cos(angles).tolist(), np.sin(angles).tolist()))
 
 
 def grasp_matrix(contacts, normals, centre, rho) -> np.ndarray:
@@ -131,18 +149,15 @@ def grasp_matrix(contacts, normals, centre, rho) -> np.ndarray:
     the object wrench ``[f, (p_i - c) x f / rho]``.  ``G G^T`` (and so the
     singular values and ``det(G G^T)``) does not depend on the tangents chosen.
     """
-    pts = _points(contacts)
-    nrm = np.asarray(normals, dtype=float).reshape(3, 3)
-    c = np.asarray(centre, dtype=float).reshape(3)
-    g = np.zeros((6, 9))
-    for i in range(3):
-        n = nrm[i] / np.linalg.norm(nrm[i])
+    pts = _points(contacts).tolist()
+    c0, c1, c2 = np.asarray(centre, dtype=float).reshape(3).tolist()
+    columns = []
+    for p, n in zip(pts, _unit_rows(normals)):
         t1, t2 = _tangents(n)
-        frame = np.column_stack([n, t1, t2])
-        r = (pts[i] - c) / rho
-        g[:3, 3 * i:3 * i + 3] = frame
-        g[3:, 3 * i:3 * i + 3] = np.cross(r[None, :], frame.T).T
-    return g
+        r = ((p[0] - c0) / rho, (p[1] - c1) / rho, (p[2] - c2) / rho)
+        for e in (n, t1, t2):
+            columns.append(e + sim._cross(r, e))
+    return np.array(columns).T
 
 
 def edge_wrenches(contacts, normals, centre, rho, mu, edges=DEFAULT_EDGES) -> np.ndarray:
@@ -155,17 +170,18 @@ def edge_wrenches(contacts, normals, centre, rho, mu, edges=DEFAULT_EDGES) -> np
     pts = _points(contacts)
     mu = _mu(mu)
     m = _edges(edges)
-    nrm = np.asarray(normals, dtype=float).reshape(3, 3)
-    c = np.asarray(centre, dtype=float).reshape(3)
-    angles = 2.0 * math.pi * np.arange(m) / m
+    c0, c1, c2 = np.asarray(centre, dtype=float).reshape(3).tolist()
+    directions = _cone_directions(m)
     rows = []
-    for i in range(3):
-        n = nrm[i] / np.linalg.norm(nrm[i])
-        t1, t2 = _tangents(n)
-        f = n[None, :] + mu * (np.cos(angles)[:, None] * t1 + np.sin(angles)[:, None] * t2)
-        tau = np.cross((pts[i] - c)[None, :] / rho, f)
-        rows.append(np.hstack([f, tau]))
-    return np.vstack(rows)
+    for p, n in zip(pts.tolist(), _unit_rows(normals)):
+        n0, n1, n2 = n
+        (u0, u1, u2), (v0, v1, v2) = _tangents(n)
+        r = ((p[0] - c0) / rho, (p[1] - c1) / rho, (p[2] - c2) / rho)
+        for ck, sk in directions:
+            f = (n0 + mu * (ck * u0 + sk * v0), n1 + mu * (ck * u1 + sk * v1),
+                 n2 + mu * (ck * u2 + sk * v2))
+            rows.append(f + sim._cross(r, f))
+    return np.array(rows)
 
 
 def ferrari_canny(wrenches) -> float:
