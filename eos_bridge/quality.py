@@ -342,14 +342,18 @@ def _origin_inside(points, tol: float = 1e-9) -> bool:
     return _origin_inside_qhull(np.asarray(points, dtype=float), tol)
 
 
-#: relative distance of a point from a candidate facet's plane below which
-#: :func:`_origin_inside_plain` leaves the facet structure to qhull (qhull merges
-#: facets only within about 1e-13 of its points' scale)
-_FACET_MARGIN = 1e-9
-#: relative margin by which a facet's distance from the origin must clear a
-#: threshold of :func:`_origin_inside_qhull` for the plain decision to be its own
-#: (plain and qhull hyperplanes agree to a few 1e-16 of the scale here)
-_DISTANCE_MARGIN = 1e-12
+#: relative distance of a point from a candidate facet's plane, over the facet's
+#: sine, below which :func:`_origin_inside_plain` leaves the facet structure to
+#: qhull (qhull merges facets only within about 1e-15 of its points' scale)
+_FACET_MARGIN = 1e-12
+#: relative margin, divided by the facet's sine, by which a facet's distance from
+#: the origin must clear a threshold of :func:`_origin_inside_qhull` for the plain
+#: decision to be its own (both hyperplanes are good to a few 1e-15 of the scale
+#: over the sine)
+_DISTANCE_MARGIN = 1e-13
+#: squared sine of a triple's angle at its first point below which its plane is
+#: left to qhull (sine 1e-3: the plane's unit normal is then good to 1e-12)
+_FLAT_SIN2 = 1e-6
 #: the tolerance of :func:`_origin_inside_qhull`'s rank
 _RANK_TOL = 1e-9
 
@@ -361,11 +365,17 @@ def _origin_inside_plain(points, tol: float = 1e-9) -> Optional[bool]:
     other point strictly on one side; its distance from the origin (positive
     inside) is that of the plane with its unit normal pointing away from the other
     points, the form of qhull's ``equations``.  The answer is given only when it
-    cannot depend on roundings: no triple nearly collinear (relative sine 1e-9),
-    no point within 1e-9 of the scale of a triple's plane (so the hull is
-    simplicial and its facets are exactly these triples, as qhull finds them), and
-    every distance at least 1e-12 of the scale away from ``tol`` and from the
-    rank's tolerance 1e-9.
+    cannot depend on roundings.  The points are exact doubles, so an edge ``a =
+    p_j - p_i`` is good to one rounding, ``a x b`` (at the triangle's largest angle)
+    to about 6 of its length's roundings, so the plane's unit normal is good to about 1.4e-15 over the
+    triple's sine (above 1e-3, else open) and every distance from it (points
+    within 2 sqrt(3) of the scale of one another) to about 5e-15 of the scale over
+    the sine.  Open also when a point lies within 1e-12 of the scale over the
+    sine of a triple's plane (so that the hull is simplicial and its facets are
+    exactly these triples, as qhull finds them), or when a facet's distance from the origin is
+    within 1e-13 of the scale over its sine of ``tol`` or, for the nearest facet,
+    of the rank's tolerance 1e-9; a facet clearly nearer than ``tol`` decides
+    False at once (qhull's hull has it too).
     """
     scale = 1.0
     for p in points:
@@ -376,53 +386,75 @@ def _origin_inside_plain(points, tol: float = 1e-9) -> Optional[bool]:
                 scale = -v
     margin = _FACET_MARGIN * scale
     near = _DISTANCE_MARGIN * scale
-    low = tol - near
-    nearest = math.inf
-    p0, p1, p2, p3, p4, p5 = points
-    pts = (p0, p1, p2, p3, p4, p5)
+    high = max(tol, _RANK_TOL)
+    nearest = math.inf  # the facets' smallest distance, less its margin
+    pts = tuple(points)
     sqrt = math.sqrt
     for i, j, k, a, b, c in _TRIPLES:
         xi, yi, zi = pts[i]
         xj, yj, zj = pts[j]
         xk, yk, zk = pts[k]
-        ax, ay, az = xj - xi, yj - yi, zj - zi
-        bx, by, bz = xk - xi, yk - yi, zk - zi
-        nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-        nn = sqrt(nx * nx + ny * ny + nz * nz)
-        if not nn > 1e-9 * sqrt((ax * ax + ay * ay + az * az) * (bx * bx + by * by + bz * bz)):
-            return None  # a nearly collinear triple: its plane is ill-defined
-        nx, ny, nz = nx / nn, ny / nn, nz / nn
-        s = nx * xi + ny * yi + nz * zi
+        # the normal from the two edges at the triangle's largest angle (opposite
+        # its longest edge): a triangle with two nearly equal points is then as
+        # well conditioned as its shape allows
+        ux, uy, uz = xj - xi, yj - yi, zj - zi
+        vx, vy, vz = xk - xi, yk - yi, zk - zi
+        wx, wy, wz = xk - xj, yk - yj, zk - zj
+        lu = ux * ux + uy * uy + uz * uz
+        lv = vx * vx + vy * vy + vz * vz
+        lw = wx * wx + wy * wy + wz * wz
+        if lw >= lu and lw >= lv:      # at p_i: u x v
+            ab2 = lu * lv
+            bx, by, bz = xi, yi, zi
+        elif lv >= lu:                 # at p_j: (p_i - p_j) x (p_k - p_j) = -u x w
+            ux, uy, uz = -ux, -uy, -uz
+            vx, vy, vz = wx, wy, wz
+            ab2 = lu * lw
+            bx, by, bz = xj, yj, zj
+        else:                          # at p_k: (p_i - p_k) x (p_j - p_k) = -v x -w
+            ux, uy, uz = -vx, -vy, -vz
+            vx, vy, vz = -wx, -wy, -wz
+            ab2 = lv * lw
+            bx, by, bz = xk, yk, zk
+        nx, ny, nz = uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx
+        nn2 = nx * nx + ny * ny + nz * nz
+        if not nn2 > _FLAT_SIN2 * ab2:
+            return None  # a nearly collinear triple: its plane is ill-conditioned
+        nn = sqrt(nn2)
+        over_sin = sqrt(ab2) / nn
+        s = nx * bx + ny * by + nz * bz
+        lim = margin * over_sin * nn  # the margin on the unnormalised n . p - s
         x, y, z = pts[a]
         d = nx * x + ny * y + nz * z - s
-        if d > margin:
+        if d > lim:
             side = 1.0
-        elif d < -margin:
+        elif d < -lim:
             side = -1.0
         else:
             return None
         x, y, z = pts[b]
         d = (nx * x + ny * y + nz * z - s) * side
-        if not d > margin:
-            if d < -margin:
+        if not d > lim:
+            if d < -lim:
                 continue  # points on both sides: not a facet
             return None
         x, y, z = pts[c]
         d = (nx * x + ny * y + nz * z - s) * side
-        if not d > margin:
-            if d < -margin:
+        if not d > lim:
+            if d < -lim:
                 continue
             return None
-        distance = -side * s  # the outward normal is -side * n
-        if distance < low:
+        distance = -side * s / nn  # the outward normal is -side * n / |n|
+        slack = near * over_sin
+        if distance < tol - slack:
             return False  # a facet at most tol from the origin (or facing it)
-        if distance < nearest:
-            nearest = distance
-    if math.inf > nearest > max(tol, _RANK_TOL) + near:
+        if distance - slack < nearest:
+            nearest = distance - slack
+    if math.inf > nearest > high:
         # every facet clears tol; and the points' smallest singular value is at
         # least the origin's distance from the hull's boundary (a ball of that
-        # radius lies inside it), so above the rank's tolerance by 1e-12 of the
-        # scale, far more than the SVD's error: numpy's rank is full
+        # radius lies inside it), so above the rank's tolerance by far more than
+        # the SVD's error: numpy's rank is full
         return True
     return None
 
