@@ -1379,7 +1379,11 @@ _LINKS = (0, 1, 2)
 
 
 def _wrist_touching(wx: float, wy: float, wz: float, r: float, shapes) -> list:
-    return [[s.kind, i] for i, s in enumerate(shapes) if _wrist_touches(wx, wy, wz, r, s)]
+    touched = []
+    for i, s in enumerate(shapes):
+        if _wrist_touches(wx, wy, wz, r, s):
+            touched.append([s[0], i])  # s.kind
+    return touched
 
 
 def _fk_scalar(finger: int, wx: float, wy: float, wz: float,
@@ -1591,13 +1595,20 @@ def _tip_status_scalar(tip: list, contact: list, shapes: list, limit: float,
 
 def _wrist_touches(wx: float, wy: float, wz: float, r: float, s: _Plain) -> bool:
     """:func:`wrist_contact` (interval overlap reading) on a plain shape."""
-    lo = [s.cx - s.radius, s.cy - s.radius, s.cz - s.radius]
-    hi = [s.cx + s.radius, s.cy + s.radius, s.cz + s.radius]
-    if s.axis >= 0:
-        lo[s.axis], hi[s.axis] = s.lo, s.hi
-    return (lo[0] <= wx <= hi[0]
-            and lo[1] <= wy + r and hi[1] >= wy - r
-            and lo[2] <= wz + r and hi[2] >= wz - r)
+    _, cx, cy, cz, radius, axis, s_lo, s_hi, _, _ = s
+    if axis == 0:
+        if not s_lo <= wx <= s_hi:
+            return False
+    elif not cx - radius <= wx <= cx + radius:
+        return False
+    if axis == 1:
+        if not (s_lo <= wy + r and s_hi >= wy - r):
+            return False
+    elif not (cy - radius <= wy + r and cy + radius >= wy - r):
+        return False
+    if axis == 2:
+        return s_lo <= wz + r and s_hi >= wz - r
+    return cz - radius <= wz + r and cz + radius >= wz - r
 
 
 def _touched_shape(point, objects) -> tuple:

@@ -215,3 +215,42 @@ def test_finger_state_near_the_surface_is_the_segment_test_and_the_exact_clearan
             assert tip == (0 if clear else 2 if far else 1)
         touched += any(links)
     assert touched > 1500
+
+
+def test_finger_state_skips_only_links_that_touch_nothing():
+    """The per-cycle finger_state skips an object beyond a finger's (or a link's) reach
+    of its bounding ball; finger_contacts tests every link against every object: the
+    joints and contact points are the same bit for bit, and the wrist's overlap test
+    on plain fields is the interval overlap of the objects' bounding boxes."""
+    rng = random.Random(5)
+    touching = 0
+    for _ in range(3000):
+        objects = []
+        for _ in range(rng.randint(1, 3)):
+            if rng.random() < 0.5:
+                objects.append(["sphere", [rng.uniform(0, 200), rng.uniform(-80, 80),
+                                           rng.uniform(-80, 80), rng.uniform(5, 60)]])
+            else:
+                axis = rng.choice("xyz")
+                c = [rng.uniform(0, 200), rng.uniform(-80, 80), rng.uniform(-80, 80)]
+                c["xyz".index(axis)] = 0.0
+                lo = rng.uniform(-100, 0)
+                objects.append(["cyl", c + [rng.uniform(5, 60), lo, lo + rng.uniform(0, 150)], axis])
+        finger = rng.randint(1, 3)
+        wrist = (rng.uniform(-50, 150), rng.uniform(-80, 80), rng.uniform(-80, 80))
+        angles = (rng.uniform(-90, 90), rng.uniform(-10, 90), rng.uniform(-10, 360))
+        joints, links, _ = sim.finger_state(finger, wrist, angles, objects)
+        want = sim.finger_contacts(finger, wrist, angles, objects)
+        assert bits(joints) == bits(want.joints.tolist())
+        for j in range(3):
+            assert bits(links[j]) == bits([[objects[i][0], p.tolist()] for i, p in want.links[j]])
+            touching += bool(links[j])
+        r = rng.uniform(1, 60)
+        expected = []
+        for i, o in enumerate(objects):
+            (x0, y0, z0), (x1, y1, z1) = sim.object_bounds(o)
+            if (x0 <= wrist[0] <= x1 and y0 <= wrist[1] + r and y1 >= wrist[1] - r
+                    and z0 <= wrist[2] + r and z1 >= wrist[2] - r):
+                expected.append([o[0], i])
+        assert sim.wrist_touching(wrist, r, objects) == expected
+    assert touching > 500  # the contacts are exercised, not only the skips
