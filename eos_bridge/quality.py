@@ -386,11 +386,48 @@ def _origin_inside_plain(points, tol: float = 1e-9) -> Optional[bool]:
                 scale = -v
     margin = _FACET_MARGIN * scale
     near = _DISTANCE_MARGIN * scale
-    high = max(tol, _RANK_TOL)
-    nearest = math.inf  # the facets' smallest distance, less its margin
     pts = tuple(points)
+    hint = _FACET_HINT[0]
+    nearest = _STALE
+    if hint is not None:  # last call's facets: still the hull's, if each is still a facet
+        nearest = _scan(pts, hint, margin, near, tol, None)
+    if nearest is _STALE:
+        found = []
+        nearest = _scan(pts, _TRIPLES, margin, near, tol, found)
+        if nearest is not None and nearest is not False:
+            _FACET_HINT[0] = tuple(found)
+    if nearest is None or nearest is False:
+        return nearest
+    if math.inf > nearest > max(tol, _RANK_TOL):
+        # every facet clears tol; and the points' smallest singular value is at
+        # least the origin's distance from the hull's boundary (a ball of that
+        # radius lies inside it), so above the rank's tolerance by far more than
+        # the SVD's error: numpy's rank is full
+        return True
+    return None
+
+
+#: the facets found by the last complete scan of :func:`_origin_inside_plain` (a
+#: hint: a bisection's hulls mostly share their facets)
+_FACET_HINT = [None]
+_STALE = object()
+
+
+def _scan(pts, triples, margin: float, near: float, tol: float, found):
+    """The facets among ``triples`` of the six points ``pts`` (see
+    :func:`_origin_inside_plain`): their smallest distance from the origin less its
+    margin, False if one is clearly nearer than ``tol``, None if open.  With
+    ``found`` a list, every triple is tried and the facets are appended to it;
+    with None, ``triples`` are a complete facet set of earlier points (a closed
+    surface) and a triple that is no longer a facet gives ``_STALE``.  If each of
+    them is still a facet, they are still all the hull's facets: a closed surface
+    of hull facets, each edge in two of them, is the whole boundary (two facets
+    of a simplicial hull meet at each edge, and its facets are connected).
+    """
+    nearest = math.inf  # the facets' smallest distance, less its margin
     sqrt = math.sqrt
-    for i, j, k, a, b, c in _TRIPLES:
+    for triple in triples:
+        i, j, k, a, b, c = triple
         xi, yi, zi = pts[i]
         xj, yj, zj = pts[j]
         xk, yk, zk = pts[k]
@@ -436,12 +473,16 @@ def _origin_inside_plain(points, tol: float = 1e-9) -> Optional[bool]:
         d = (nx * x + ny * y + nz * z - s) * side
         if not d > lim:
             if d < -lim:
+                if found is None:
+                    return _STALE  # a facet of the hint is no longer one
                 continue  # points on both sides: not a facet
             return None
         x, y, z = pts[c]
         d = (nx * x + ny * y + nz * z - s) * side
         if not d > lim:
             if d < -lim:
+                if found is None:
+                    return _STALE
                 continue
             return None
         distance = -side * s / nn  # the outward normal is -side * n / |n|
@@ -450,13 +491,9 @@ def _origin_inside_plain(points, tol: float = 1e-9) -> Optional[bool]:
             return False  # a facet at most tol from the origin (or facing it)
         if distance - slack < nearest:
             nearest = distance - slack
-    if math.inf > nearest > high:
-        # every facet clears tol; and the points' smallest singular value is at
-        # least the origin's distance from the hull's boundary (a ball of that
-        # radius lies inside it), so above the rank's tolerance by far more than
-        # the SVD's error: numpy's rank is full
-        return True
-    return None
+        if found is not None:
+            found.append(triple)
+    return nearest
 
 
 #: every triple (i, j, k) of six points with the other three (a, b, c)
