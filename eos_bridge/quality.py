@@ -351,8 +351,8 @@ _FACET_MARGIN = 1e-12
 #: decision to be its own (both hyperplanes are good to a few 1e-15 of the scale
 #: over the sine)
 _DISTANCE_MARGIN = 1e-13
-#: squared sine of a triple's angle at its first point below which its plane is
-#: left to qhull (sine 1e-3: the plane's unit normal is then good to 1e-12)
+#: squared sine of a triple's largest angle below which its plane is left to
+#: qhull (sine 1e-3: the plane's unit normal is then good to about 1.4e-12)
 _FLAT_SIN2 = 1e-6
 #: the tolerance of :func:`_origin_inside_qhull`'s rank
 _RANK_TOL = 1e-9
@@ -366,16 +366,17 @@ def _origin_inside_plain(points, tol: float = 1e-9) -> Optional[bool]:
     inside) is that of the plane with its unit normal pointing away from the other
     points, the form of qhull's ``equations``.  The answer is given only when it
     cannot depend on roundings.  The points are exact doubles, so an edge ``a =
-    p_j - p_i`` is good to one rounding, ``a x b`` (at the triangle's largest angle)
-    to about 6 of its length's roundings, so the plane's unit normal is good to about 1.4e-15 over the
-    triple's sine (above 1e-3, else open) and every distance from it (points
-    within 2 sqrt(3) of the scale of one another) to about 5e-15 of the scale over
-    the sine.  Open also when a point lies within 1e-12 of the scale over the
-    sine of a triple's plane (so that the hull is simplicial and its facets are
-    exactly these triples, as qhull finds them), or when a facet's distance from the origin is
-    within 1e-13 of the scale over its sine of ``tol`` or, for the nearest facet,
-    of the rank's tolerance 1e-9; a facet clearly nearer than ``tol`` decides
-    False at once (qhull's hull has it too).
+    p_j - p_i`` is good to one rounding and ``a x b`` (at the triangle's largest
+    angle) to about 6 of its length's roundings: the plane's unit normal is good
+    to about 1.4e-15 over the triple's sine (above 1e-3, else open) and every
+    distance from it (points within 2 sqrt(3) of the scale of one another) to
+    about 5e-15 of the scale over the sine.  Open also when a point lies within
+    1e-12 of the scale over the sine of a triple's plane (so that the hull is
+    simplicial and its facets are exactly these triples, as qhull finds them),
+    or when a facet's distance from the origin is within 1e-13 of the scale over
+    its sine of ``tol`` or, for the nearest facet, of the rank's tolerance 1e-9; a
+    facet clearly nearer than ``tol`` decides False at once (qhull's hull has it
+    too).  The facets of the last complete scan are tried first (:func:`_scan`).
     """
     scale = 1.0
     for p in points:
@@ -394,7 +395,7 @@ def _origin_inside_plain(points, tol: float = 1e-9) -> Optional[bool]:
     if nearest is _STALE:
         found = []
         nearest = _scan(pts, _TRIPLES, margin, near, tol, found)
-        if nearest is not None and nearest is not False:
+        if found and nearest is not None and nearest is not False:
             _FACET_HINT[0] = tuple(found)
     if nearest is None or nearest is False:
         return nearest

@@ -187,4 +187,5 @@ def test_li_angle_is_the_reference_on_the_bisections_own_points(monkeypatch):
             normals = q.contact_normals(pts, obj)
         except ValueError:
             continue
-        assert bits(q.li_angle(pts, normals, mu)) == bits(reference_li_angle(monkeypatch, pts, normals, mu))
+        expected = reference_li_angle(monkeypatch, pts, normals, mu)
+        assert bits(q.li_angle(pts, normals, mu)) == bits(expected)
