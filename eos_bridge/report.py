@@ -911,18 +911,18 @@ def describe(experiment: str, params: dict) -> str:
     return f"{experiment} {' '.join(parts)}".strip()
 
 
-def _behaviour_run(ctx: Context) -> Optional[dict]:
-    return next((r for r in ctx.records if r.get("experiment") == "behaviour"
-                 and int(r["params"].get("seed") or 0) == ctx.seeds[0]), None)
+def _behaviour_objects(ctx: Context) -> list:
+    """The true objects at the end of the behaviour run (its first seed), or []."""
+    run = next((r for r in ctx.records if r.get("experiment") == "behaviour"
+                and int(r["params"].get("seed") or 0) == ctx.seeds[0]), None)
+    return ((run or {}).get("result") or {}).get("objects") or []
 
 
-def _write_trace(trace: list, directory: Path) -> Path:
+def _write_trace(trace: list, directory: Path) -> None:
     directory.mkdir(parents=True, exist_ok=True)
-    path = directory / "trace.jsonl"
-    with path.open("w", encoding="utf-8") as out:
+    with (directory / "trace.jsonl").open("w", encoding="utf-8") as out:
         for entry in trace:
             out.write(json.dumps(entry, separators=(",", ":")) + "\n")
-    return path
 
 
 def draw_behaviour(trace: list, objects: list, directory) -> None:
@@ -938,34 +938,33 @@ def draw_behaviour(trace: list, objects: list, directory) -> None:
                       title="Agent Execution Profile - first 100 cycles", cycles=(1, 100))
 
 
-def _behaviour_figures(ctx: Context) -> None:
-    """The behaviour run's figures and trace file, from its stored trace."""
+def _behaviour_figures(ctx: Context, jobs: int = 1) -> Optional["_Background"]:
+    """The behaviour run's trace file and figures, from its stored trace: drawn here,
+    or with ``jobs`` > 1 by a child process, which is returned (None otherwise)."""
     if not ctx.trace:
-        return
+        return None
     directory = ctx.out / "behaviour"
     _write_trace(ctx.trace, directory)
-    draw_behaviour(ctx.trace, ((_behaviour_run(ctx) or {}).get("result") or {}).get("objects")
-                   or [], directory)
+    if jobs > 1:
+        return _Background(directory, _behaviour_objects(ctx))
+    draw_behaviour(ctx.trace, _behaviour_objects(ctx), directory)
+    return None
 
 
 class _Background:
     """The behaviour figures drawn by a child process (``python -m eos_bridge.report``)
     while this one writes the other sections: they are a third to a half of the
-    report's time.  The child reads the trace file written here; it runs in its own
-    session, so that a Ctrl-C reaches this process alone, which then stops it
-    (:meth:`stop`).  :meth:`wait` raises ``RuntimeError`` with the child's last line
-    of error if it failed."""
+    report's time.  The child reads the trace file written in ``directory``; it runs
+    in its own session, so that a Ctrl-C reaches this process alone, which then stops
+    it (:meth:`stop`).  :meth:`wait` raises ``RuntimeError`` with the child's last
+    line of error if it failed."""
 
-    def __init__(self, ctx: Context):
+    def __init__(self, directory: Path, objects: list):
         import subprocess
         import sys
 
-        directory = ctx.out / "behaviour"
-        _write_trace(ctx.trace, directory)
-        objects = ((_behaviour_run(ctx) or {}).get("result") or {}).get("objects") or []
         self.proc = subprocess.Popen(
-            [sys.executable, "-m", "eos_bridge.report", str(directory),
-             json.dumps(objects)],
+            [sys.executable, "-m", "eos_bridge.report", str(directory), json.dumps(objects)],
             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
             start_new_session=True)
         self.done = False
@@ -1021,9 +1020,7 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
         ctx = Context(out=stage, records=records, cells=collapse(records), found=found,
                       seeds=list(seeds), ablations=list(ablations or []), timing=timing,
                       trace=trace)
-        background = _Background(ctx) if ctx.trace and jobs > 1 else None
-        if background is None:
-            _behaviour_figures(ctx)
+        background = _behaviour_figures(ctx, jobs)
         try:
             # the behaviour section lists the behaviour figures: it comes once they are drawn
             parts = {i: section(ctx) for i, section in enumerate(chosen)

@@ -254,9 +254,9 @@ result_json(Json) :-
 %   order included.
 
 result_json(Json, ConstantsJson) :-
-    bb_get(weight, Weights),
-    bb_get(seed, Seed),
-    result_dict(_{weights: Weights, seed: Seed}, Dict),
+    run_config(Pairs),
+    dict_pairs(Config, _, Pairs),
+    result_dict(Config, Dict),
     with_output_to(string(Json), json_write_dict(current_output, Dict, [width(0)])),
     constants_json(ConstantsJson).
 
@@ -333,11 +333,16 @@ final_state(_{ contacts: Contacts,
 shape_json([Class, Params, Confidence, _], _{shape: Class, params: Params, confidence: Confidence}).
 
 config(Config) :-
-    constants(Pairs0),
-    bb_get(weight, Weights),
-    bb_get(seed, Seed),
-    Pairs = [weights-Weights, seed-Seed | Pairs0],
+    run_config(Pairs0),
+    constants(Constants),
+    append(Pairs0, Constants, Pairs),
     dict_pairs(Config, _, Pairs).
+
+%   run_config(-Pairs): what a run's config holds besides the constants.
+
+run_config([weights-Weights, seed-Seed]) :-
+    bb_get(weight, Weights),
+    bb_get(seed, Seed).
 
 constants(Pairs) :-
     findall(Name-Json,
