@@ -34,20 +34,78 @@ are module-transparent shells, so a call from a clause of module `finger1` is
 checked as `finger1`; their bodies are ordinary predicates of this module.
 A call from the top level (module `user`) is not a simulation module either.
 
+**One predicate per label name.**  The clause of a label is
+`'ib Name'(Owner, Value)` in this module: the one clause of `stage` is
+`ib:'ib stage'([], info)`, that of `finger1:opportunistic` is
+`ib:'ib opportunistic'(finger1, 0.4)` (global labels have the owner `[]`,
+which no agent is named; the prefix keeps a label's name from meeting a
+built-in's).  A predicate of one clause, or one clause per agent indexed
+on its first argument, costs about half of what one predicate of all the
+IB's clauses cost to look up and to replace (SWI-Prolog 9.0.4, counted in
+instructions).  label_functor/2 lists the names that have a predicate.
+
 **Labels resolved when a clause is compiled.**  Most calls name their label
 in the source (`bb_get(stage, S)`, `bb_put(ep1:opportunistic, R)`).  For
 those, goal expansion does the label's parsing and the access check once,
 when the clause is compiled, and the call becomes a direct lookup of the
-label's clause (`( value(Owner, Name, V) -> true )` inline, plain_put/3): the
-same IB, the same answers, at a fraction of the cost per cycle.  A call whose access the check refuses is
+label's clause (`( 'ib stage'([], V) -> true )` inline, and its replacement
+inline likewise): the same IB, the same answers, at a fraction of the
+cost per cycle.  A call whose access the check refuses is
 left as it is, so that it raises its permission_error when it runs; a label
 computed at run time takes the general path.  (An actual_label/1 or
 actual_reader/1 clause added after a clause was compiled does not change
 that clause.)
 */
 
-:- dynamic value/3.                     % value(Owner, Name, Value)
+:- dynamic label_functor/2.             % label_functor(Name, Functor)
 :- dynamic item/4.                      % item(Index, Name, Owner, Item)
+
+%!  label_functor(?Name, ?Functor) is nondet.
+%
+%   The clauses of the labels named Name are Functor(Owner, Value), a
+%   dynamic predicate of this module (`'ib stage'/2` for `stage`).  A
+%   name gets its predicate when a clause that names it is compiled or
+%   when it is first put (name_functor/2); the predicate stays, empty,
+%   after ib_reset/0.
+
+%   name_functor(+Name, -Functor): Name's predicate, declared if new.
+
+name_functor(Name, Functor) :-
+    (   label_functor(Name, Functor0)
+    ->  Functor = Functor0
+    ;   atom_concat('ib ', Name, Functor),
+        dynamic(Functor/2),
+        assertz(label_functor(Name, Functor))
+    ).
+
+%   value(?Owner, ?Name, ?Value): Value is the value stored for the label
+%   with key Owner, Name (a '$sequence'(Length) for a sequence label).
+%   The general path's lookup; a compiled lookup calls the label's
+%   predicate directly.
+
+value(Owner, Name, Value) :-
+    label_functor(Name, Functor),
+    label_clause(Functor, Owner, Value, Clause),
+    Clause.
+
+label_clause(Functor, Owner, Value, Clause) :-
+    functor(Clause, Functor, 2),
+    arg(1, Clause, Owner),
+    arg(2, Clause, Value).
+
+%   retract_value(+Owner, +Name, ?Value): retract/1 of the label's clause.
+
+retract_value(Owner, Name, Value) :-
+    label_functor(Name, Functor),
+    label_clause(Functor, Owner, Value, Clause),
+    retract(Clause).
+
+%   assert_value(+Owner, +Name, +Value): assertz/1 of the label's clause.
+
+assert_value(Owner, Name, Value) :-
+    name_functor(Name, Functor),
+    label_clause(Functor, Owner, Value, Clause),
+    assertz(Clause).
 
 :- multifile
     actual_label/1,
@@ -190,16 +248,19 @@ bb_items(Label, Skip, Items) :-
     items_value(Caller, Label, Skip, Items).
 
 %   The bodies of bb_put/2, bb_get/2 and bb_del/1.  These are not
-%   module-transparent, so that value/3 is always this module's.
+%   module-transparent, so that the IB's clauses are always this module's.
 
 put_value(Caller, Label, Value) :-
     label_key(Label, Owner, Name),
     check_access(modify, Label, Caller),
     (   sequence_label(Label)
     ->  must_be(list, Value),
-        retractall(value(Owner, Name, _)),
+        (   retract_value(Owner, Name, _)
+        ->  true
+        ;   true
+        ),
         retractall(item(_, Name, Owner, _)),
-        assertz(value(Owner, Name, '$sequence'(0))),
+        assert_value(Owner, Name, '$sequence'(0)),
         add_items(Value, Owner, Name)
     ;   put(Owner, Name, Value)
     ).
@@ -216,12 +277,11 @@ put(Owner, Name, Value) :-
     ).
 
 %   put/3 of a versioned label (`env`) gives it a new version when its
-%   value changes; every put is plain_put/3 below, which asks first
-%   whether the label's one clause holds Value: for a
-%   ground Value, head unification succeeds exactly when the stored value
-%   is ==, and it compares in place, without copying the old value out (as
-%   clause/3 did).  A non-ground Value is stored as given.  (retract/1
-%   counts fewer instructions here than clause/3 and erase/1.)
+%   value changes; every put is plain_put/3 below (or its inline copy,
+%   lookup_put/4), which asks first whether the label's one clause holds
+%   Value: for a ground Value, head unification succeeds exactly when the
+%   stored value is ==, and it compares in place, without copying the old
+%   value out (as clause/3 did).  A non-ground Value is stored as given.
 
 %   changed: one more IB change (ib_changes/1).  A global variable, not
 %   flag/3, which takes a mutex at every call; the count is only ever
@@ -276,7 +336,7 @@ del_value(Caller, Label) :-
     check_access(modify, Label, Caller),
     retractall(version(Owner, Name, _)),
     retractall(item(_, Name, Owner, _)),
-    (   retract(value(Owner, Name, _))
+    (   retract_value(Owner, Name, _)
     ->  changed
     ;   true
     ).
@@ -323,9 +383,9 @@ items_value(Caller, Label, Skip, Items) :-
 %   add_items(+Items, +Owner, +Name): item/4 clauses after the last.
 
 add_items(Items, Owner, Name) :-
-    retract(value(Owner, Name, '$sequence'(Length0))),
+    retract_value(Owner, Name, '$sequence'(Length0)),
     foldl(add_item(Owner, Name), Items, Length0, Length),
-    assertz(value(Owner, Name, '$sequence'(Length))),
+    assert_value(Owner, Name, '$sequence'(Length)),
     (   Items == []
     ->  true
     ;   changed                                 % one change, as one bb_put/2 of the list
@@ -349,8 +409,8 @@ sequence_items(Owner, Name, Skip, Length, Items) :-
 
 %   Goal expansion: bb_get/2 and bb_put/2 on a label known when the clause
 %   is compiled, in a module that imports them from here, become a direct
-%   lookup of the label's clause (`( ib:value(Owner, Name, V) -> true )`,
-%   one clause per label) and plain_put/3 (fast_put/3 for a versioned
+%   lookup of the label's clause (`( ib:'ib stage'([], V) -> true )`) and
+%   its replacement inline (lookup_put/4; fast_put/3 for a versioned
 %   label) once the label's key is found and its access allowed (see the
 %   module's documentation).  Agent:Name with the agent unbound checks the
 %   owner inline and looks up likewise, or takes owner_get/4's checks.
@@ -358,27 +418,82 @@ sequence_items(Owner, Name, Skip, Length, Items) :-
 :- multifile system:goal_expansion/2.
 :- dynamic system:goal_expansion/2.
 
-system:goal_expansion(bb_get(Label, Value), ( ib:value(Owner, Name, Value) -> true )) :-
-    compiled_label(bb_get, access, Label, Owner, Name).
+system:goal_expansion(bb_get(Label, Value), ( ib:Clause -> true )) :-
+    compiled_label(bb_get, access, Label, Owner, Name),
+    compiled_clause(Name, Owner, Value, Clause).
 system:goal_expansion(bb_put(Label, Value), Put) :-
     compiled_label(bb_put, modify, Label, Owner, Name),
     (   versioned(Owner, Name)
     ->  Put = ib:fast_put(Owner, Name, Value)
-    ;   Put = ib:plain_put(Owner, Name, Value)
+    ;   lookup_put(Name, Owner, Value, Put)
     ).
 system:goal_expansion(bb_version(Label, Version), ib:fast_version(Owner, Name, Version)) :-
     compiled_label(bb_version, access, Label, Owner, Name).
 system:goal_expansion(bb_get(Owner:Name, Value),
                       (   atom(Owner),
-                          \+ ib:actual_label(Owner:Name)
-                      ->  (   ib:value(Owner, Name, Value)
+                          NotActual
+                      ->  (   ib:Clause
                           ->  true
                           )
                       ;   ib:owner_get(Owner, Name, Value, Module)
                       )) :-
-    compiled_owner_label(bb_get, Owner, Name, Module).
-system:goal_expansion(bb_put(Owner:Name, Value), ib:owner_put(Owner, Name, Value, Module)) :-
-    compiled_owner_label(bb_put, Owner, Name, Module).
+    compiled_owner_label(bb_get, Owner, Name, Module),
+    not_actual(Owner, Name, NotActual),
+    compiled_clause(Name, Owner, Value, Clause).
+system:goal_expansion(bb_put(Owner:Name, Value),
+                      (   atom(Owner),
+                          NotActual
+                      ->  Put
+                      ;   ib:owner_put(Owner, Name, Value, Module)
+                      )) :-
+    compiled_owner_label(bb_put, Owner, Name, Module),
+    not_actual(Owner, Name, NotActual),
+    lookup_put(Name, Owner, Value, Put).    % only a global label is versioned
+
+%   compiled_clause(+Name, ?Owner, ?Value, -Clause): the label's clause,
+%   its predicate declared now, so that the compiled call finds it.
+
+compiled_clause(Name, Owner, Value, Clause) :-
+    name_functor(Name, Functor),
+    label_clause(Functor, Owner, Value, Clause).
+
+%   lookup_put(+Name, ?Owner, ?Value, -Put): the inline put of a label
+%   that is not versioned: nothing when its one clause holds Value
+%   already (for a ground Value, head unification succeeds exactly when
+%   the stored value is ==, and it compares in place, without copying
+%   the old value out), else replace/2.
+
+lookup_put(Name, Owner, Value,
+           (   ground(Value),
+               ib:Clause
+           ->  true
+           ;   ib:replace(Pattern, Clause)
+           )) :-
+    compiled_clause(Name, Owner, Value, Clause),
+    compiled_clause(Name, Owner, _, Pattern).
+
+%   not_actual(+Owner, +Name, -Test): Test, run with Owner an atom,
+%   succeeds if Owner:Name is not actual state.  Where every clause of
+%   actual_label/1 that names an agent label Name is a fact with an atom
+%   for the agent (`sim:_`), the test compares Owner with those atoms;
+%   otherwise it asks actual_label/1 when it runs.
+
+not_actual(Owner, Name, Test) :-
+    findall(Agent-Body, clause(actual_label(Agent:Name), Body), Clauses),
+    (   forall(member(Agent-Body, Clauses),
+               ( atom(Agent),
+                 Body == true
+               ))
+    ->  pairs_keys(Clauses, Agents0),
+        sort(Agents0, Agents),
+        (   Agents == []
+        ->  Test = true
+        ;   Agents = [OnlyAgent]
+        ->  Test = (Owner \== OnlyAgent)
+        ;   Test = (\+ memberchk(Owner, Agents))
+        )
+    ;   Test = (\+ ib:actual_label(Owner:Name))
+    ).
 
 %   Agent:Name with the agent known only at run time (agents.pl's shared
 %   rating): the label's name is checked when the clause is compiled, the
@@ -414,20 +529,34 @@ fast_put(Owner, Name, Value) :-
 
 %!  plain_put(+Owner, +Name, +Value) is det.
 %
-%   put/3 of a label that is not versioned (versioned_label/1), as goal
-%   expansion knows when the calling clause is compiled: the same change,
-%   without the version's bookkeeping.
+%   put/3 of a label that is not versioned (versioned_label/1): the same
+%   change, without the version's bookkeeping.  A compiled bb_put/2 is
+%   its inline copy (lookup_put/4).
 
 plain_put(Owner, Name, Value) :-
+    name_functor(Name, Functor),
+    label_clause(Functor, Owner, Value, Clause),
     (   ground(Value),
-        value(Owner, Name, Value)
+        Clause
     ->  true                                    % the one clause holds it already
-    ;   retract(value(Owner, Name, _))
-    ->  assertz(value(Owner, Name, Value)),
-        changed
-    ;   assertz(value(Owner, Name, Value)),
-        changed
+    ;   label_clause(Functor, Owner, _, Pattern),
+        replace(Pattern, Clause)
     ).
+
+%!  replace(+Pattern, +Clause) is det.
+%
+%   Clause replaces the label's clause that matches Pattern, if any (a
+%   change of the IB): the body of bb_put/2 once it is known that the
+%   value changes.  (retract/1 counts fewer instructions here than
+%   retractall/1, or clause/3 and erase/1.)
+
+replace(Pattern, Clause) :-
+    (   retract(Pattern)
+    ->  true
+    ;   true
+    ),
+    assertz(Clause),
+    changed.
 
 fast_version(Owner, Name, Version) :-
     version(Owner, Name, Version0),
@@ -492,7 +621,10 @@ ib_changes(Count) :-
 %   Empty the IB: the start of a new run.
 
 ib_reset :-
-    retractall(value(_, _, _)),
+    forall(label_functor(_, Functor),
+           (   functor(Clause, Functor, 2),
+               retractall(Clause)
+           )),
     retractall(version(_, _, _)),
     retractall(item(_, _, _, _)),
     forall(memo_key(Key),
