@@ -12,8 +12,6 @@ result against ``default_rng`` bit for bit.
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 import numpy as np
 
 __all__ = ["seeded_normals"]
@@ -83,9 +81,9 @@ def _pcg_block(base: int) -> list:
     return out
 
 
-_pcg_block_cached = lru_cache(maxsize=8)(_pcg_block)
 _BITS = np.random.PCG64(0)
 _GENERATOR = np.random.Generator(_BITS)
+_normal = _GENERATOR.standard_normal
 _STATE = {"bit_generator": "PCG64", "state": {"state": 0, "inc": 1},
           "has_uint32": 0, "uinteger": 0}
 
@@ -97,6 +95,7 @@ def _set_state_by_dict(state: int, inc: int) -> None:
 
 
 _M64 = (1 << 64) - 1
+_ZEROS = bytes(8)
 
 
 def _direct_state_setter():
@@ -107,9 +106,10 @@ def _direct_state_setter():
     (``ctypes.state_address``: a ``pcg64_state``, whose first member points at the
     generator's two 128-bit words, state then increment, least significant half
     first on this machine, and whose ``has_uint32``/``uinteger`` follow); the
-    setter below writes those words.  That layout is numpy's, not a documented
-    interface, so it is used only if it reproduces ``default_rng`` here for a few
-    seeds, and the dict setter is kept otherwise.
+    setter below writes those words, as 32 bytes into a memoryview of them (one
+    copy), and clears the two cached fields.  That layout is numpy's, not a
+    documented interface, so it is used only if it reproduces ``default_rng``
+    here for a few seeds, and the dict setter is kept otherwise.
     """
     import ctypes as C
     import sys
@@ -118,15 +118,21 @@ def _direct_state_setter():
         return None
     try:
         address = _BITS.ctypes.state_address
-        words = (C.c_uint64 * 4).from_address(C.c_void_p.from_address(address).value)
-        cached = (C.c_uint32 * 2).from_address(address + C.sizeof(C.c_void_p))
+        words = (C.c_uint8 * 32).from_address(C.c_void_p.from_address(address).value)
+        cached = (C.c_uint8 * 8).from_address(address + C.sizeof(C.c_void_p))
+        words_view, cached_view = memoryview(words).cast("B"), memoryview(cached).cast("B")
     except (AttributeError, TypeError, ValueError):  # pragma: no cover - another numpy
         return None
 
     def setter(state: int, inc: int) -> None:
-        words[0], words[1], words[2], words[3] = (
-            state & _M64, state >> 64, inc & _M64, inc >> 64)
-        cached[0] = cached[1] = 0
+        words_view[:] = _packed(state, inc)
+        cached_view[:] = _ZEROS
+
+    def packed_setter(packed: bytes) -> None:
+        # the cached fields need no clearing here: only next_uint32 sets them, and
+        # this module's generator draws standard normals only (next_uint64 and
+        # next_double), so they stay as the setter above left them
+        words_view[:] = packed
 
     for seed in (0, 1, 63, 2**32 + 7, 2**63 + 5):
         base = seed - seed % _BLOCK
@@ -134,10 +140,31 @@ def _direct_state_setter():
         got = _GENERATOR.standard_normal(4).tolist()
         if got != np.random.default_rng(seed).standard_normal(4).tolist():  # pragma: no cover
             return None
+    setter(0, 1)   # the cached fields cleared once, for packed_setter
+    setter.packed = packed_setter
     return setter
 
 
+def _packed(state: int, inc: int) -> bytes:
+    """The 32 bytes of the PCG64 words (state, then increment; little-endian halves)."""
+    return (state & _M64).to_bytes(8, "little") + (state >> 64).to_bytes(8, "little") \
+        + (inc & _M64).to_bytes(8, "little") + (inc >> 64).to_bytes(8, "little")
+
+
 _set_state = _direct_state_setter() or _set_state_by_dict
+#: the blocks of :func:`_pcg_block` last used, by their first seed (at most 8 kept)
+_BLOCKS: dict = {}
+
+
+def _block(base: int) -> list:
+    """:func:`_pcg_block` of ``base`` with each seed's words packed, kept."""
+    block = _BLOCKS.get(base)
+    if block is None:
+        if len(_BLOCKS) >= 8:
+            _BLOCKS.clear()
+        block = _BLOCKS[base] = [(state, inc, _packed(state, inc))
+                                 for state, inc in _pcg_block(base)]
+    return block
 
 
 def seeded_normals(seed: int) -> list:
@@ -145,6 +172,12 @@ def seeded_normals(seed: int) -> list:
     if not 0 <= seed < 1 << 64:
         return np.random.default_rng(seed).standard_normal(4).tolist()
     base = seed - seed % _BLOCK
-    state, inc = _pcg_block_cached(base)[seed - base]
-    _set_state(state, inc)
-    return _GENERATOR.standard_normal(4).tolist()
+    block = _BLOCKS.get(base) or _block(base)
+    state, inc, packed = block[seed - base]
+    setter = _set_state
+    packed_setter = getattr(setter, "packed", None)
+    if packed_setter is not None:
+        packed_setter(packed)
+    else:
+        setter(state, inc)
+    return _normal(4).tolist()

@@ -42,6 +42,8 @@ Conventions
 from __future__ import annotations
 
 import math
+import struct
+import threading
 from functools import lru_cache
 from types import MappingProxyType
 from typing import NamedTuple, Optional, Sequence
@@ -314,7 +316,13 @@ def _norm_exact(v) -> float:
 
 def _norm(v) -> float:
     """:func:`_norm_exact`, the same double: its two fused multiply-adds as :func:`_fma`
-    does them, a square's split needing one half only."""
+    does them, a square's split needing one half only.
+
+    A square whose low half is zero (the number has at most 26 significant bits, as
+    small integers and halves do) is exact as a plain product, and so is the plain
+    sum onto a zero: either way ``s + b * b`` is rounded once, as the fused
+    multiply-add rounds it, and ``math.fsum`` is not needed.
+    """
     a, b, c = v
     s = a * a
     if s - s != 0.0:  # |a| beyond the doubles' squares: the exact path says so
@@ -324,7 +332,7 @@ def _norm(v) -> float:
             t = _SPLIT * b
             h = t - (t - b)
             lo = b - h
-            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo))
+            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo)) if lo and s else s + b * b
         else:
             s = _fma(b, b, s)
     if c:
@@ -332,10 +340,10 @@ def _norm(v) -> float:
             t = _SPLIT * c
             h = t - (t - c)
             lo = c - h
-            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo))
+            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo)) if lo and s else s + c * c
         else:
             s = _fma(c, c, s)
-    return math.sqrt(s) if s else 0.0
+    return _sqrt(s) if s else 0.0
 
 
 def _norm_rows(v) -> float:
@@ -781,11 +789,18 @@ def _normal_curvature(s, direction) -> float:
 
 
 def _tangent_frame(normal) -> tuple:
-    """EP1 roll directions: u = z x n (horizontal), or y if n is vertical; v = n x u."""
-    u = _cross((0.0, 0.0, 1.0), normal)
-    norm = _norm(u)
-    u = _scale(u, norm) if norm > 1e-9 else (0.0, 1.0, 0.0)
-    return u, _cross(normal, u)
+    """EP1 roll directions: u = z x n (horizontal), or y if n is vertical; v = n x u.
+
+    The cross products are :func:`_cross`'s, written out (``1.0 * x`` is ``x``).
+    """
+    n0, n1, n2 = normal
+    u0, u1, u2 = 0.0 * n2 - n1, n0 - 0.0 * n2, 0.0 * n1 - 0.0 * n0
+    norm = _norm((u0, u1, u2))
+    if norm > 1e-9:
+        u0, u1, u2 = u0 / norm, u1 / norm, u2 / norm
+    else:
+        u0, u1, u2 = 0.0, 1.0, 0.0
+    return (u0, u1, u2), (n1 * u2 - n2 * u1, n2 * u0 - n0 * u2, n0 * u1 - n1 * u0)
 
 
 def _noise_pair(noise) -> tuple:
@@ -876,17 +891,26 @@ def ep1_probe(point, obj, seed, *, rolls=EP1_ROLL_LENGTH, noise=EP1_NOISE,
 
 def _ep1_probe_plain(s, p, seed: int, length: float, sig_s: float, sig_t: float, rf: float,
                      tol: float, noise) -> tuple:
-    radial = _radial3(s.axis, (p[0] - s.cx, p[1] - s.cy, p[2] - s.cz))
-    rho = _norm(radial)  # for the gap and the normal (:func:`_surface_normal_plain`)
-    gap = _distance_at(s, rho, p)
-    if abs(gap) > tol:
-        raise ValueError(f"point {list(p)} is not on the surface of obj "
-                         f"(distance {gap:.3g} > tol {tol:g})")
-    if rho <= 1e-12 * max(1.0, s.radius):
-        raise ValueError(f"point {list(p)} is at the centre/axis of obj: no normal")
-    if s.axis < 0:  # a sphere's normal curvature is the same in every direction
-        ku = kv = 1.0 / s.radius
+    """:func:`ep1_probe` on validated plain floats and a parsed object.
+
+    On a sphere the norm of the radial only decides the two checks (on the surface,
+    off the centre): a plain norm decides them where it clears both thresholds by
+    far more than the few units in the last place by which it can differ from
+    numpy's (:func:`_norm`), which decides them otherwise.
+    """
+    _, cx, cy, cz, radius, axis, _, _, _, _ = s
+    rx, ry, rz = p[0] - cx, p[1] - cy, p[2] - cz
+    if axis < 0:
+        rho = _sqrt(rx * rx + ry * ry + rz * rz)
+        slack = 1e-12 * (rho + radius)
+        if not (1e-140 < rho < 1e140 and abs(rho - radius) + slack <= tol
+                and rho - slack > 1e-12 * max(1.0, radius)):
+            _probe_checks(s, p, (rx, ry, rz), tol)  # raises where numpy's norm fails them
+        # a sphere's normal curvature is the same in every direction
+        ku = kv = 1.0 / radius
     else:
+        radial = _radial3(axis, (rx, ry, rz))
+        rho = _probe_checks(s, p, radial, tol)
         u, v = _tangent_frame(_scale(radial, rho))
         ku, kv = _normal_curvature(s, u), _normal_curvature(s, v)
     draws = seeded_normals(seed)  # default_rng(seed).standard_normal(4), bit for bit
@@ -897,6 +921,19 @@ def _ep1_probe_plain(s, p, seed: int, length: float, sig_s: float, sig_t: float,
         raise ValueError(f"noise {noise!r} is too large for rolls {length:g}: "
                          f"a measured arc length came out <= 0")
     return theta_u / s_u - 1.0 / rf, theta_v / s_v - 1.0 / rf
+
+
+def _probe_checks(s, p, radial, tol: float) -> float:
+    """The probe's checks on numpy's norm of ``radial`` (returned): ``p`` on the
+    surface within ``tol``, and off the centre/axis."""
+    rho = _norm(radial)  # for the gap and the normal (:func:`_surface_normal_plain`)
+    gap = _distance_at(s, rho, p)
+    if abs(gap) > tol:
+        raise ValueError(f"point {list(p)} is not on the surface of obj "
+                         f"(distance {gap:.3g} > tol {tol:g})")
+    if rho <= 1e-12 * max(1.0, s.radius):
+        raise ValueError(f"point {list(p)} is at the centre/axis of obj: no normal")
+    return rho
 
 
 def classify_curvature(ku, kv, *, r_max=R_MAX, ratio=SPHERE_RATIO) -> str:
@@ -992,32 +1029,41 @@ def _triangle(pts, check: bool = True) -> tuple:
     ax, ay, az = x1 - x0, y1 - y0, z1 - z0
     bx, by, bz = x2 - x0, y2 - y0, z2 - z0
     gx, gy, gz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-    n0 = math.sqrt((gx * gx + gy * gy) + gz * gz)
+    n0 = _sqrt((gx * gx + gy * gy) + gz * gz)
     d0 = (ax * bx + az * bz) + ay * by
-    la = math.sqrt(ax * ax + ay * ay + az * az)
+    la = _sqrt(ax * ax + ay * ay + az * az)
     # vertex 1: a = p2 - p1 (the edge p1 p2), b = p0 - p1
     ax, ay, az = x2 - x1, y2 - y1, z2 - z1
     bx, by, bz = x0 - x1, y0 - y1, z0 - z1
     cx, cy, cz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-    n1 = math.sqrt((cx * cx + cy * cy) + cz * cz)
+    n1 = _sqrt((cx * cx + cy * cy) + cz * cz)
     d1 = (ax * bx + az * bz) + ay * by
-    lb = math.sqrt(ax * ax + ay * ay + az * az)
+    lb = _sqrt(ax * ax + ay * ay + az * az)
     # vertex 2: a = p0 - p2 (the edge p2 p0), b = p1 - p2
     ax, ay, az = x0 - x2, y0 - y2, z0 - z2
     bx, by, bz = x1 - x2, y1 - y2, z1 - z2
     cx, cy, cz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-    n2 = math.sqrt((cx * cx + cy * cy) + cz * cz)
+    n2 = _sqrt((cx * cx + cy * cy) + cz * cz)
     d2 = (ax * bx + az * bz) + ay * by
     if check:
-        lc = math.sqrt(ax * ax + ay * ay + az * az)
+        lc = _sqrt(ax * ax + ay * ay + az * az)
         problem = _decide_collinearity(pts, la, lb, lc, n0)
         if problem is not None:
             return problem, None, None
-    t0, t1, t2 = _arctan2((n0, n1, n2), (d0, d1, d2)).tolist()
+    with _ATAN_LOCK:   # one buffer for the six arguments; numpy's arctan2 of its halves
+        _pack_into("6d", _ATAN_ARGS, 0, n0, n1, n2, d0, d1, d2)
+        t0, t1, t2 = _arctan2(_ATAN_Y, _ATAN_X).tolist()
     return None, [t0 * _DEGREES, t1 * _DEGREES, t2 * _DEGREES], (gx, gy, gz)
 
 
 _arctan2 = np.arctan2
+_pack_into = struct.pack_into
+#: the arguments of :func:`_triangle`'s arctangents, written in place (a tuple is
+#: converted to a new array on every call); the lock keeps a thread from writing
+#: them while another reads them
+_ATAN_ARGS = np.empty(6)
+_ATAN_Y, _ATAN_X = _ATAN_ARGS[:3], _ATAN_ARGS[3:]
+_ATAN_LOCK = threading.Lock()
 _DEGREES = 180.0 / math.pi  # math.degrees(x) is x * (180 / pi), one rounding
 
 
@@ -1058,8 +1104,14 @@ def _decide_collinearity(pts, la: float, lb: float, lc: float, area2: float) -> 
     """:func:`_collinearity`'s verdict from the plain lengths of the edges p0 p1, p1 p2
     and p2 p0 and the plain doubled area."""
     (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = pts
-    scale = max(1.0, abs(x0), abs(y0), abs(z0), abs(x1), abs(y1), abs(z1),
-                abs(x2), abs(y2), abs(z2))
+    # max(1.0, abs(x0), ..., abs(z2)) by comparisons (a builtin call per value costs
+    # more): the same double, as max keeps the first of equals and a NaN never wins
+    scale = 1.0
+    for v in (x0, y0, z0, x1, y1, z1, x2, y2, z2):
+        if v > scale:
+            scale = v
+        elif -v > scale:
+            scale = -v
     if not scale < _PLAIN_RANGE:  # also a NaN
         return _collinearity_exact(pts)
     tiny = 1e-12 * scale
@@ -1211,10 +1263,11 @@ def _active_closure_plain(pts, c, r: float, mu: float, axis: int) -> "ActiveClos
         return ActiveClosure([math.nan] * 3, False, math.nan, limit, False, False, False)
     a0, a1, a2 = angles
     angles_ok = a0 <= 90.0 + 1e-9 and a1 <= 90.0 + 1e-9 and a2 <= 90.0 + 1e-9
-    g = _scale(g, _norm(g))
+    norm = _norm(g)
+    g0, g1, g2 = g = (g[0] / norm, g[1] / norm, g[2] / norm)    # _scale(g, norm)
     if axis < 0:
-        p0 = pts[0]
-        d = abs(_fma(g[2], c[2] - p0[2], _fma(g[1], c[1] - p0[1], g[0] * (c[0] - p0[0]))))
+        x0, y0, z0 = pts[0]
+        d = abs(_fma(g2, c[2] - z0, _fma(g1, c[1] - y0, g0 * (c[0] - x0))))
     else:
         radial = [_radial3(axis, _sub(p, c)) for p in pts]
         norms = [_norm_rows(v) for v in radial]
@@ -1656,24 +1709,30 @@ def _ep1_reading_plain(p, shapes, seed: int, length: float, sig_s: float, sig_t:
     """:func:`ep1_reading` on validated plain floats and parsed objects."""
     if len(shapes) == 1:  # the one object: its distance from the norm of the radial below
         shape = shapes[0]
-        radial = _radial3(shape.axis, (p[0] - shape.cx, p[1] - shape.cy, p[2] - shape.cz))
-        norm = _norm(radial)
-        distance = abs(_distance_at(shape, norm, p))
     else:
         _, shape, distance = _touched_shape_plain(p, shapes)
-        radial = _radial3(shape.axis, (p[0] - shape.cx, p[1] - shape.cy, p[2] - shape.cz))
-        norm = _norm(radial)
+    _, cx, cy, cz, radius, axis, _, _, _, _ = shape
+    r0, r1, r2 = p[0] - cx, p[1] - cy, p[2] - cz
+    if axis >= 0:  # _radial3
+        if axis == 0:
+            r0 = 0.0
+        elif axis == 1:
+            r1 = 0.0
+        else:
+            r2 = 0.0
+    norm = _norm((r0, r1, r2))
+    if len(shapes) == 1:
+        distance = abs(norm - radius) if axis < 0 else abs(_distance_at(shape, norm, p))
     if distance > tol:
         raise ValueError(f"point {list(p)} is {distance:.3g} from the nearest object's surface")
-    normal = _scale(radial, norm)
-    on_surface = [shape.cx + normal[0] * shape.radius, shape.cy + normal[1] * shape.radius,
-                  shape.cz + normal[2] * shape.radius]
-    if shape.axis >= 0:
-        on_surface[shape.axis] = p[shape.axis]
+    n0, n1, n2 = normal = (r0 / norm, r1 / norm, r2 / norm)     # _scale(radial, norm)
+    on_surface = [cx + n0 * radius, cy + n1 * radius, cz + n2 * radius]
+    if axis >= 0:
+        on_surface[axis] = p[axis]
     ku, kv = _ep1_probe_plain(shape, on_surface, seed, length, sig_s, sig_t,
                               PROBE_RADIUS, 1e-6, noise)
     u, v = _tangent_frame(normal)
-    return [ku, kv, list(normal), list(u), list(v)]
+    return [ku, kv, [n0, n1, n2], list(u), list(v)]
 
 
 def next_contact(point, objects, direction, step, *, depth=0.05) -> Optional[list]:

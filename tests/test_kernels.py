@@ -254,3 +254,92 @@ def test_finger_state_skips_only_links_that_touch_nothing():
                 expected.append([o[0], i])
         assert sim.wrist_touching(wrist, r, objects) == expected
     assert touching > 500  # the contacts are exercised, not only the skips
+
+
+# ----------------------------------------------------------------------------------
+# The rewritten EP1 and active-closure kernels against main 0110f4e's, verbatim
+# (tests/sim_reference.py): the same results bit for bit, the same errors
+
+import sim_reference as ref  # noqa: E402 - tests/ is on the path (conftest)
+
+
+def outcome(function, *args):
+    """The result of ``function(*args)`` in its exact form, or its error's type and text."""
+    try:
+        return bits(function(*args))
+    except (ValueError, ZeroDivisionError) as error:
+        return type(error).__name__, str(error)
+
+
+def near_surface(rng, s, spread):
+    """A point within ``spread`` of the surface of the plain object ``s``."""
+    radial = [rng.uniform(-1, 1) for _ in range(3)]
+    if rng.random() < 0.2:                   # some on an axis or a coordinate plane
+        radial[rng.randrange(3)] = 0.0
+    if s.axis >= 0:
+        radial[s.axis] = 0.0
+    norm = math.sqrt(sum(r * r for r in radial)) or 1.0
+    depth = s.radius + rng.uniform(-spread, spread)
+    p = [c + r / norm * depth for c, r in zip((s.cx, s.cy, s.cz), radial)]
+    if s.axis >= 0:
+        p[s.axis] = rng.uniform(s.lo - 5, s.hi + 5)
+    if rng.random() < 0.1:
+        p = [float(round(v * 2)) / 2 for v in p]     # on halves: the exact-square paths
+    return tuple(p)
+
+
+@pytest.mark.parametrize("obj", [SPHERE] + CYLINDERS + [["sphere", [1e9, 0.0, 0.0, 1e-3]]])
+def test_ep1_kernels_are_the_reference_bit_for_bit(obj):
+    shapes = sim._plain_env([obj])
+    s = shapes[0]
+    rng = random.Random(len(str(obj)))
+    for k in range(2000):
+        p = near_surface(rng, s, rng.choice([1e-9, 1e-3, 12.0]))
+        seed, noise = rng.randrange(2**40), rng.choice([0.0, 0.001, 0.3])
+        for many in (shapes, sim._plain_env([obj, FAR])):
+            args = (p, many, seed, 0.5, noise, noise, 10.0, noise)
+            assert outcome(sim._ep1_reading_plain, *args) == outcome(ref._ep1_reading_plain, *args), p
+        tol = rng.choice([1e-6, 1e-3, 0.0])
+        args = (s, p, seed, 0.5, noise, noise, 1.0, tol, noise)
+        assert outcome(sim._ep1_probe_plain, *args) == outcome(ref._ep1_probe_plain, *args), p
+        n = sim._vector([rng.uniform(-1, 1) for _ in range(3)], "n")
+        if k % 7 == 0:
+            n = (0.0, 0.0, rng.choice([1.0, -1.0]))      # vertical: the fallback direction
+        assert bits(sim._tangent_frame(n)) == bits(ref._tangent_frame(n))
+
+
+def test_the_probe_on_a_sphere_decides_at_the_thresholds_as_numpy_norm():
+    s = sim._plain_env([SPHERE])[0]
+    for gap in (1e-6, 1e-6 * (1 + 1e-15), 1e-6 * (1 - 1e-15), 0.0, -1e-6):
+        p = (s.cx - (s.radius + gap), s.cy, s.cz)
+        for tol in (1e-6, abs(gap)):
+            args = (s, p, 3, 0.5, 0.001, 0.001, 1.0, tol, 0.001)
+            assert outcome(sim._ep1_probe_plain, *args) == outcome(ref._ep1_probe_plain, *args)
+    centre = ["sphere", [0.0, 0.0, 0.0, 1e-13]]      # the centre check's threshold
+    c = sim._plain_env([centre])[0]
+    for r in (1e-13, 1e-12, 1e-12 * (1 + 1e-15), 2e-12):
+        args = (c, (r, 0.0, 0.0), 3, 0.5, 0.0, 0.0, 1.0, 1.0, 0.0)
+        assert outcome(sim._ep1_probe_plain, *args) == outcome(ref._ep1_probe_plain, *args)
+
+
+def test_triangle_and_active_closure_are_the_reference_bit_for_bit():
+    rng = random.Random(6)
+    for pts in triangles(rng, 6000):
+        assert bits(sim._triangle(pts)) == bits(ref._triangle(pts)), pts
+        centre = tuple(rng.uniform(-1, 1) * 100 for _ in range(3))
+        if rng.random() < 0.2:
+            centre = tuple(float(round(v)) for v in centre)
+        radius, mu = rng.uniform(0.1, 50), rng.choice([0.0, 0.3, 0.5, 1.0])
+        for axis in (-1, 0, 1, 2):
+            args = (pts, centre, radius, mu, axis)
+            assert outcome(sim._active_closure_plain, *args) \
+                == outcome(ref._active_closure_plain, *args), args
+
+
+def test_the_collinearity_scale_skips_what_max_of_abs_skips():
+    # the scale is max(1.0, abs(x0), ...): by comparisons it is the same double
+    for pts in [((0.0, -0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),
+                ((-3.0, 2.0, 1.0), (3.0, -2.0, 1.0), (0.5, 0.5, -3.0)),
+                ((-1e70, 0.0, 0.0), (1.0, 1.0, 1.0), (2.0, 3.0, 4.0))]:
+        assert sim._decide_collinearity(pts, 1.0, 1.0, 1.0, 1.0) \
+            == ref._decide_collinearity(pts, 1.0, 1.0, 1.0, 1.0)
