@@ -217,14 +217,13 @@ _CLOSURE_TYPES = ((_I, C.c_size_t, _I, _D, _I, _D) + _POINT_TYPES
 
 
 def _unify_closure(t: int, result) -> int:
-    angles = result.angles
+    angles, angles_ok, offset, offset_max, offset_ok, _, closure = result   # one unpacking
     helper = lean._helper
     if helper is not None:
-        return helper.unify_spec(t, b"c(ff[fff]aaa)", "closure", result.plane_offset,
-                                 result.plane_offset_max, *angles,
-                                 "true" if result.angles_ok else "false",
-                                 "true" if result.offset_ok else "false",
-                                 "true" if result.closure else "false")
+        return helper.unify_spec(t, b"c(ff[fff]aaa)", "closure", offset, offset_max, *angles,
+                                 "true" if angles_ok else "false",
+                                 "true" if offset_ok else "false",
+                                 "true" if closure else "false")
     true, false = foreign._atom("true"), foreign._atom("false")
     L, F, A = _PL_LIST, _PL_FLOAT, _PL_ATOM
     return lean._prototype(_CLOSURE_TYPES)(

@@ -1104,14 +1104,46 @@ def _decide_collinearity(pts, la: float, lb: float, lc: float, area2: float) -> 
     """:func:`_collinearity`'s verdict from the plain lengths of the edges p0 p1, p1 p2
     and p2 p0 and the plain doubled area."""
     (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = pts
-    # max(1.0, abs(x0), ..., abs(z2)) by comparisons (a builtin call per value costs
-    # more): the same double, as max keeps the first of equals and a NaN never wins
+    # max(1.0, abs(x0), ..., abs(z2)) by comparisons, written out (a builtin call per
+    # value costs more): the same double, as max keeps the first of equals and a NaN
+    # never wins
     scale = 1.0
-    for v in (x0, y0, z0, x1, y1, z1, x2, y2, z2):
-        if v > scale:
-            scale = v
-        elif -v > scale:
-            scale = -v
+    if x0 > scale:
+        scale = x0
+    elif -x0 > scale:
+        scale = -x0
+    if y0 > scale:
+        scale = y0
+    elif -y0 > scale:
+        scale = -y0
+    if z0 > scale:
+        scale = z0
+    elif -z0 > scale:
+        scale = -z0
+    if x1 > scale:
+        scale = x1
+    elif -x1 > scale:
+        scale = -x1
+    if y1 > scale:
+        scale = y1
+    elif -y1 > scale:
+        scale = -y1
+    if z1 > scale:
+        scale = z1
+    elif -z1 > scale:
+        scale = -z1
+    if x2 > scale:
+        scale = x2
+    elif -x2 > scale:
+        scale = -x2
+    if y2 > scale:
+        scale = y2
+    elif -y2 > scale:
+        scale = -y2
+    if z2 > scale:
+        scale = z2
+    elif -z2 > scale:
+        scale = -z2
     if not scale < _PLAIN_RANGE:  # also a NaN
         return _collinearity_exact(pts)
     tiny = 1e-12 * scale
