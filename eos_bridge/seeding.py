@@ -12,6 +12,8 @@ result against ``default_rng`` bit for bit.
 
 from __future__ import annotations
 
+import threading
+
 import numpy as np
 
 __all__ = ["seeded_normals"]
@@ -152,6 +154,9 @@ def _packed(state: int, inc: int) -> bytes:
 
 
 _set_state = _direct_state_setter() or _set_state_by_dict
+_DRAWS = np.empty(4)
+_LOCK = threading.Lock()
+_acquire, _release = _LOCK.acquire, _LOCK.release   # cheaper than a with statement
 #: the blocks of :func:`_pcg_block` last used, by their first seed (at most 8 kept)
 _BLOCKS: dict = {}
 
@@ -176,8 +181,13 @@ def seeded_normals(seed: int) -> list:
     state, inc, packed = block[seed - base]
     setter = _set_state
     packed_setter = getattr(setter, "packed", None)
-    if packed_setter is not None:
-        packed_setter(packed)
-    else:
-        setter(state, inc)
-    return _normal(4).tolist()
+    _acquire()   # one state and one buffer for every caller: set, draw and read at once
+    try:
+        if packed_setter is not None:
+            packed_setter(packed)
+        else:
+            setter(state, inc)
+        _normal(out=_DRAWS)   # the draws of standard_normal(4), into the buffer
+        return _DRAWS.tolist()
+    finally:
+        _release()

@@ -328,21 +328,25 @@ def _norm(v) -> float:
     if s - s != 0.0:  # |a| beyond the doubles' squares: the exact path says so
         return _norm_exact(v)
     if b:
-        if 1e-60 < abs(b) < 1e60:
+        if not 1e-60 < abs(b) < 1e60:
+            s = _fma(b, b, s)
+        elif s:
             t = _SPLIT * b
             h = t - (t - b)
             lo = b - h
-            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo)) if lo and s else s + b * b
-        else:
-            s = _fma(b, b, s)
+            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo)) if lo else s + b * b
+        else:   # fma(b, b, +0.0) is the rounded square
+            s = b * b
     if c:
-        if 1e-60 < abs(c) < 1e60:
+        if not 1e-60 < abs(c) < 1e60:
+            s = _fma(c, c, s)
+        elif s:
             t = _SPLIT * c
             h = t - (t - c)
             lo = c - h
-            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo)) if lo and s else s + c * c
-        else:
-            s = _fma(c, c, s)
+            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo)) if lo else s + c * c
+        else:   # fma(c, c, +0.0) is the rounded square
+            s = c * c
     return _sqrt(s) if s else 0.0
 
 
@@ -904,7 +908,7 @@ def _ep1_probe_plain(s, p, seed: int, length: float, sig_s: float, sig_t: float,
         rho = _sqrt(rx * rx + ry * ry + rz * rz)
         slack = 1e-12 * (rho + radius)
         if not (1e-140 < rho < 1e140 and abs(rho - radius) + slack <= tol
-                and rho - slack > 1e-12 * max(1.0, radius)):
+                and rho - slack > 1e-12 * (radius if radius > 1.0 else 1.0)):   # max(1.0, r)
             _probe_checks(s, p, (rx, ry, rz), tol)  # raises where numpy's norm fails them
         # a sphere's normal curvature is the same in every direction
         ku = kv = 1.0 / radius
@@ -1050,9 +1054,12 @@ def _triangle(pts, check: bool = True) -> tuple:
         problem = _decide_collinearity(pts, la, lb, lc, n0)
         if problem is not None:
             return problem, None, None
-    with _ATAN_LOCK:   # one buffer for the six arguments; numpy's arctan2 of its halves
+    _atan_acquire()   # one buffer for the six arguments; numpy's arctan2 of its halves
+    try:
         _pack_into("6d", _ATAN_ARGS, 0, n0, n1, n2, d0, d1, d2)
         t0, t1, t2 = _arctan2(_ATAN_Y, _ATAN_X).tolist()
+    finally:
+        _atan_release()
     return None, [t0 * _DEGREES, t1 * _DEGREES, t2 * _DEGREES], (gx, gy, gz)
 
 
@@ -1064,6 +1071,7 @@ _pack_into = struct.pack_into
 _ATAN_ARGS = np.empty(6)
 _ATAN_Y, _ATAN_X = _ATAN_ARGS[:3], _ATAN_ARGS[3:]
 _ATAN_LOCK = threading.Lock()
+_atan_acquire, _atan_release = _ATAN_LOCK.acquire, _ATAN_LOCK.release
 _DEGREES = 180.0 / math.pi  # math.degrees(x) is x * (180 / pi), one rounding
 
 
