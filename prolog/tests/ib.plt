@@ -216,4 +216,34 @@ test(computed_actual_label_refused, [error(permission_error(access, actual_state
     atom_concat(en, v, Label),
     bb_get(Label, _).
 
+%   The storage: one dynamic predicate per label name in module ib, one
+%   clause per label (owner [] for a global label).
+
+test(one_predicate_per_label_name, Clauses == [[]-info, wrist-5, finger1-7]) :-
+    bb_put(stage, info),
+    bb_put(wrist:iterations, 5),
+    bb_put(finger1:iterations, 7),
+    ib:label_functor(stage, Stage),
+    ib:label_functor(iterations, Iterations),
+    findall(Owner-Value,
+            (   member(Functor, [Stage, Iterations]),
+                functor(Clause, Functor, 2),
+                clause(ib:Clause, true),
+                Clause =.. [_, Owner, Value]
+            ),
+            Clauses).
+
+%   An agent label whose agent is known only at run time, compiled with
+%   the actual-state test decided from actual_label/1's facts
+%   (`sim:_`): the simulation's own labels are still refused.
+
+test(computed_owner_actual_refused, [error(permission_error(access, actual_state, sim:memo))]) :-
+    atom_concat(si, m, Owner),
+    bb_get(Owner:memo, _).
+
+test(computed_owner_as_compiled, V == 3) :-
+    atom_concat(wri, st, Owner),
+    bb_put(Owner:probes, 3),
+    bb_get(wrist:probes, V).
+
 :- end_tests(ib).
