@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Optional
 
 __all__ = ["PHYSICS_SCOPES", "grasped", "physics_todo", "verify_results", "verify_records",
-           "quality_section"]
+           "PhysicsFollowUps", "physics_task", "quality_section"]
 
 
 def grasped(records: list) -> list:
@@ -137,6 +137,85 @@ def _verify_each(todo: list, jobs: int, cache) -> float:
 #: check with the search costs about 3-17 s, so ``all`` at 10 seeds (about 1,100
 #: grasps) is hours of CPU where ``table8`` is minutes.
 PHYSICS_SCOPES = ("table8", "all", "none")
+
+
+def physics_task(task: dict) -> Optional[dict]:
+    """The physics check of a follow-up task (``kind`` ``physics``, made by
+    :class:`PhysicsFollowUps`), in a sweep's worker: what :func:`_verify_task` gives."""
+    return _verify_task((None, task["final"], task["mu"], task["options"]))[1]
+
+
+class PhysicsFollowUps:
+    """The physics checks of a reproduction run in its episode workers, each as soon as
+    its episode is stored (``follow`` of :func:`eos_bridge.sweep.run_tasks`).
+
+    They fill the cache of :func:`verify_records` (the ``physics`` table of the store),
+    which then reads every verdict back: the records, which of them are checked and
+    with which options stay :func:`verify_records`' own.  Here a check is made for an
+    episode of ``experiment_tasks`` that :func:`physics_todo` would check under
+    ``scope``, with the grip search at the first of ``seeds`` (for ``table8``; the
+    first seed with a grasp, which :func:`physics_todo` takes, is that one unless no
+    radius grasps at it: then :func:`verify_records` checks what is missing itself).
+
+    Parameters
+    ----------
+    scope : str
+        :data:`PHYSICS_SCOPES`.
+    experiment_tasks : list
+        ``[(experiment, tasks)]`` of the reproduction (its main experiments).
+    seeds : list of int
+    cache : str or Path
+        The store's file.
+    """
+
+    def __init__(self, scope: str, experiment_tasks: list, seeds: list, cache):
+        if scope not in PHYSICS_SCOPES:
+            raise ValueError(f"physics scope must be one of {', '.join(PHYSICS_SCOPES)}, "
+                             f"got {scope!r}")
+        self.grip: dict = {}  # episode key -> find_grip
+        first = min(seeds) if seeds else 0
+        for name, tasks in experiment_tasks:
+            for t in tasks:
+                if scope == "table8" and name == "table8":
+                    self.grip[t["key"]] = t["seed"] == first
+                elif scope == "all" and name not in ("jaw", "closure"):
+                    self.grip[t["key"]] = True
+        self.cache = None
+        if self.grip:
+            try:
+                from . import physics
+
+                physics._mujoco()
+            except Exception:  # no MuJoCo: no check (verify_records says so)
+                self.grip = {}
+            else:
+                self.cache = _Cache(cache)
+
+    def __call__(self, task: dict, reply: dict) -> list:
+        """``[(follow-up task, done)]`` for one stored episode (none or one)."""
+        grip = self.grip.get(task["key"])
+        result = reply.get("result") or {}
+        if grip is None or reply.get("status") != "done" or result.get("outcome") != "tip_grasp" \
+                or not (result.get("final") or {}).get("quality"):
+            return []
+        kwargs = {} if grip else {"find_grip": False}
+        final, mu = result["final"], result["config"]["mu"]
+        key = _cache_key(final, mu, kwargs)
+        if key is None or self.cache.get(key) is not None:
+            return []
+
+        def done(answer: dict) -> None:
+            if answer.get("status") == "done" and answer.get("result") is not None:
+                self.cache.put(key, answer["result"])
+            # an error is not kept: verify_records then runs that check itself
+
+        return [({"key": f"physics:{key}", "kind": "physics", "final": final, "mu": mu,
+                  "options": kwargs}, done)]
+
+    def close(self) -> None:
+        if self.cache is not None:
+            self.cache.close()
+            self.cache = None
 
 
 def physics_todo(records: list, scope: str = "table8") -> list:

@@ -938,54 +938,100 @@ def draw_behaviour(trace: list, objects: list, directory) -> None:
                       title="Agent Execution Profile - first 100 cycles", cycles=(1, 100))
 
 
-def _behaviour_figures(ctx: Context, jobs: int = 1) -> Optional["_Background"]:
-    """The behaviour run's trace file and figures, from its stored trace: drawn here,
-    or with ``jobs`` > 1 by a child process, which is returned (None otherwise)."""
+def _behaviour_figures(ctx: Context) -> None:
+    """The behaviour run's trace file and figures, from its stored trace (if any)."""
     if not ctx.trace:
-        return None
+        return
     directory = ctx.out / "behaviour"
     _write_trace(ctx.trace, directory)
-    if jobs > 1:
-        return _Background(directory, _behaviour_objects(ctx))
     draw_behaviour(ctx.trace, _behaviour_objects(ctx), directory)
-    return None
 
 
 class _Background:
-    """The behaviour figures drawn by a child process (``python -m eos_bridge.report``)
-    while this one writes the other sections: they are a third to a half of the
-    report's time.  The child reads the trace file written in ``directory``; it runs
-    in its own session, so that a Ctrl-C reaches this process alone, which then stops
-    it (:meth:`stop`).  :meth:`wait` raises ``RuntimeError`` with the child's last
-    line of error if it failed."""
+    """``work()`` done by a child process while this one writes the other sections: the
+    behaviour figures (a third to a half of the report's time) and what the caller puts
+    beside them (``eos reproduce``: its JSON files).
 
-    def __init__(self, directory: Path, objects: list):
-        import subprocess
-        import sys
+    The child is a fork of this process, so it has the records, the trace and the
+    imported matplotlib as they are here; it writes into the same staged folder and
+    ends with ``os._exit`` (never back into this process's frames).  It runs in its own
+    session with SIGINT ignored (blocked from before the fork until then), so that a
+    Ctrl-C reaches this process alone, which then stops it (:meth:`stop`).
+    :meth:`wait` raises ``RuntimeError`` naming the step (``what[0]``, which ``work``
+    updates) and the child's error if it failed."""
 
-        self.proc = subprocess.Popen(
-            [sys.executable, "-m", "eos_bridge.report", str(directory), json.dumps(objects)],
-            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-            start_new_session=True)
-        self.done = False
+    def __init__(self, work, what: list):
+        import os
+        import signal
+
+        self.what, self.done = what, False  # what: [the step], updated by work()
+        read, write = os.pipe()
+        blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        try:
+            pid = os.fork()
+        except BaseException:
+            signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+            os.close(read)
+            os.close(write)
+            raise
+        if pid == 0:  # pragma: no cover - the child (its work is tested through wait)
+            code = 1
+            try:
+                os.close(read)
+                signal.signal(signal.SIGINT, signal.SIG_IGN)
+                os.setsid()
+                signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+                work()
+                code = 0
+            except BaseException as error:  # noqa: BLE001 - said to the parent
+                try:
+                    message = " ".join(f"{what[0]} failed: {type(error).__name__}: "
+                                       f"{error}".split())
+                    os.write(write, message.encode(errors="replace")[:4000])
+                except BaseException:  # noqa: BLE001
+                    pass
+            finally:
+                os._exit(code)
+        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+        os.close(write)
+        self.pid, self.pipe = pid, read
+
+    def _reap(self) -> int:
+        import os
+
+        _, status = os.waitpid(self.pid, 0)
+        self.done = True
+        os.close(self.pipe)
+        return status
 
     def wait(self) -> None:
-        _, err = self.proc.communicate()
-        self.done = True
-        if self.proc.returncode != 0:
-            last = (err.decode(errors="replace").strip().splitlines() or ["no message"])[-1]
-            raise RuntimeError(f"drawing the behaviour figures failed: {last}")
+        import os
+
+        chunks = []
+        while chunk := os.read(self.pipe, 1 << 16):
+            chunks.append(chunk)
+        status = self._reap()
+        if status != 0:
+            message = b"".join(chunks).decode(errors="replace").strip() or \
+                f"the report's child process failed: exit status " \
+                f"{os.waitstatus_to_exitcode(status)}"
+            raise RuntimeError(message)
 
     def stop(self) -> None:
         """Kill the child if it still runs (a section failed, or a Ctrl-C came)."""
+        import os
+        import signal
+
         if not self.done:
-            self.proc.kill()
-            self.proc.communicate()
-            self.done = True
+            try:
+                os.kill(self.pid, signal.SIGKILL)
+            except ProcessLookupError:  # pragma: no cover - it had just ended
+                pass
+            self._reap()
 
 
 def write_report(out, records: list, found: list, *, seeds=None, ablations=None, timing=None,
-                 trace=None, sections=None, jobs: int = 1) -> Path:
+                 trace=None, sections=None, jobs: int = 1, beside=None) -> Path:
     """Write ``report.md`` and its figures into ``out``; returns the report's path.
 
     Parameters
@@ -1001,8 +1047,11 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
         Default :data:`SECTIONS`.
     jobs : int
         With 2 or more (``eos reproduce`` passes its worker count), a child process
-        draws the behaviour run's figures while this one writes the other sections;
-        the report and the figures are the same as with 1.
+        draws the behaviour run's figures (and runs ``beside``) while this one writes
+        the other sections; the report and the figures are the same as with 1.
+    beside : callable, optional
+        Called with no argument before the behaviour figures, in that child with
+        ``jobs`` > 1, else here first (``eos reproduce`` writes its JSON files so).
 
     The figures and the report are staged together (:class:`eos_bridge.paths.Outputs`)
     and renamed into ``out`` only when every section is done: a failure or a Ctrl-C
@@ -1020,7 +1069,21 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
         ctx = Context(out=stage, records=records, cells=collapse(records), found=found,
                       seeds=list(seeds), ablations=list(ablations or []), timing=timing,
                       trace=trace)
-        background = _behaviour_figures(ctx, jobs)
+
+        step = ["writing beside the report"]
+
+        def work() -> None:
+            if beside is not None:
+                beside()
+            step[0] = "drawing the behaviour figures"
+            _behaviour_figures(ctx)
+
+        background = None
+        if jobs > 1 and (ctx.trace or beside is not None):
+            _pyplot()  # imported once, here: the child has it too
+            background = _Background(work, step)
+        else:
+            work()
         try:
             # the behaviour section lists the behaviour figures: it comes once they are drawn
             parts = {i: section(ctx) for i, section in enumerate(chosen)
@@ -1035,19 +1098,3 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
         lines = [line for i in range(len(chosen)) for line in parts[i]]
         (stage / "report.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
     return out / "report.md"
-
-
-def _main(argv: list) -> int:
-    """``python -m eos_bridge.report DIRECTORY OBJECTS_JSON``: draw the behaviour
-    figures of ``DIRECTORY/trace.jsonl`` there (:class:`_Background`)."""
-    directory, objects = Path(argv[0]), json.loads(argv[1])
-    trace = [json.loads(line) for line in
-             (directory / "trace.jsonl").read_text(encoding="utf-8").splitlines() if line]
-    draw_behaviour(trace, objects, directory)
-    return 0
-
-
-if __name__ == "__main__":  # pragma: no cover - run by _Background, tested through it
-    import sys
-
-    sys.exit(_main(sys.argv[1:]))

@@ -217,6 +217,24 @@ def _write_json(path: Path, value) -> None:
     tmp.replace(path)
 
 
+def _preload_pyplot():
+    """Import matplotlib's pyplot (the report's) in a thread: the parent mostly waits for
+    its workers, and the import then costs nothing after them.  Returns the thread."""
+    import threading
+
+    from .report import _pyplot
+
+    def load() -> None:
+        try:
+            _pyplot()
+        except Exception:  # noqa: BLE001 - the report then meets (and says) it itself
+            pass
+
+    thread = threading.Thread(target=load, name="eos-preload", daemon=True)
+    thread.start()
+    return thread
+
+
 def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
               ablations=None, quiet: bool = True, note=None, physics: str = "table8") -> dict:
     """Run the experiments into the store and write ``results.json``, ``findings.json``
@@ -273,19 +291,27 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
     all_tasks = [t for _, tasks in main for t in tasks]
     all_tasks += [t for _, ok, _, runs in ablation_runs if ok for _, tasks in runs for t in tasks]
     store_path = Path(store) if store is not None else out / "store.sqlite"
-    with Store(store_path) as st:
-        summary = run_tasks(all_tasks, st, jobs=jobs, quiet=quiet, desc="reproduce", note=note)
-        phases = {"episodes": time.perf_counter() - start}
-        records, seconds = _records(st, main)
-        from .quality_report import verify_records
+    from .quality_report import PhysicsFollowUps, verify_records
 
-        # issue 12: the physics check, each grasp once (its verdict kept in the store)
+    with Store(store_path) as st:
+        # issue 12: the physics check, each grasp once (its verdict kept in the store), on
+        # the episodes' workers as soon as its episode is stored
+        follow = PhysicsFollowUps(physics, main, seed_list, store_path)
+        preload = _preload_pyplot()  # while the workers run, not after them
+        try:
+            summary = run_tasks(all_tasks, st, jobs=jobs, quiet=quiet, desc="reproduce",
+                                note=note, follow=follow)
+        finally:
+            follow.close()
+        phases = {"episodes and physics checks": time.perf_counter() - start}
+        records, seconds = _records(st, main)
+        # every verdict read back from the store (any check still missing is run here)
         verify_records(records, jobs or os.cpu_count() or 1, cache=store_path, scope=physics)
         if "closure" in names:  # the stricter acceptances' grasps, verdicts only
             from .closure_report import verify_closure_records
 
             verify_closure_records(records, jobs or os.cpu_count() or 1, cache=store_path)
-        phases["physics"] = time.perf_counter() - start - phases["episodes"]
+        phases["physics read back"] = time.perf_counter() - start - sum(phases.values())
         trace = None
         if "behaviour" in names:
             first = next(t for t in main[names.index("behaviour")][1] if t["seed"] == 0)
@@ -316,7 +342,7 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
                 entry["versus"] = findings(subset + jaw)
             ab_out.append(entry)
     found = findings(records)
-    phases["findings"] = time.perf_counter() - start - phases["episodes"] - phases["physics"]
+    phases["findings"] = time.perf_counter() - start - sum(phases.values())
     timing = {"wall_s": time.perf_counter() - start, "phases": phases, "runs": summary["total"],
               "ran": summary["ran"],
               "workers": (f"{summary['workers']} worker processes" if summary["workers"]
@@ -324,13 +350,17 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
               "seconds": seconds}
     from .paths import Outputs
 
+    preload.join()
     with Outputs() as staged:  # the JSON, the figures and the report appear together or not
         stage = staged.directory(out)
-        _write_json(stage / "results.json", records)
-        _write_json(stage / "findings.json", found)
-        _write_json(stage / "ablations.json", ab_out)
+
+        def json_files() -> None:  # beside the report's sections (a child, with 2+ jobs)
+            _write_json(stage / "results.json", records)
+            _write_json(stage / "findings.json", found)
+            _write_json(stage / "ablations.json", ab_out)
+
         write_report(stage, records, found, seeds=seed_list, ablations=ab_out, timing=timing,
-                     trace=trace, jobs=jobs or os.cpu_count() or 1)
+                     trace=trace, jobs=jobs or os.cpu_count() or 1, beside=json_files)
     report_path = out / "report.md"
     return {"records": records, "findings": found, "ablations": ab_out,
             "wall_s": time.perf_counter() - start, "summary": summary,

@@ -352,6 +352,24 @@ def _normal_params(kind: str, point: dict, seed: int) -> tuple:
     return params, kwargs, None
 
 
+def _other_seed(first: tuple, seed: int) -> Optional[tuple]:
+    """:func:`_normal_params` of an episode's point at another seed, from its first seed's
+    ``(params, kwargs)`` (the scene and every check but the seed's do not depend on the
+    seed); None if the seed itself is bad (the caller then checks it all again)."""
+    import copy
+
+    from .limits import SEED_MAX, check_int
+    from .scene import ArgumentError
+
+    try:
+        check_int(seed, "seed", 0, SEED_MAX)
+    except ArgumentError:
+        return None
+    params, kwargs = copy.deepcopy(first)
+    kwargs["seed"] = seed
+    return params, kwargs, None
+
+
 def spec_tasks(spec: Spec, model: Optional[str] = None) -> list:
     """Every episode of a spec as a task dict, in grid order (axes as written, then seed).
 
@@ -377,8 +395,12 @@ def spec_tasks(spec: Spec, model: Optional[str] = None) -> list:
                 point[name] = value
         if overrides:
             point["params"] = overrides
+        first = None  # the point's first seed, checked: the others differ by the seed alone
         for seed in seeds:
-            params, kwargs, refused = _normal_params(spec.kind, point, seed)
+            params, kwargs, refused = (first and _other_seed(first, seed)) or \
+                _normal_params(spec.kind, point, seed)
+            if first is None and refused is None and spec.kind == "episode":
+                first = (params, kwargs)
             keyed = dict(params, extras=sorted(spec.extras)) if spec.extras else params
             tasks.append({"key": episode_key(spec.kind, keyed, seed, model), "sweep": spec.name,
                           "kind": spec.kind, "params": params, "seed": seed, "kwargs": kwargs,
@@ -388,8 +410,17 @@ def spec_tasks(spec: Spec, model: Optional[str] = None) -> list:
     return tasks
 
 
+#: The kinds of follow-up task (:func:`run_tasks`' ``follow``) that :func:`execute`
+#: runs besides episodes: ``kind -> "module:function"``, the function called with the
+#: task and returning the reply's result (JSON).  ``physics``: the reproduction's
+#: MuJoCo check of a grasped run (:func:`eos_bridge.quality_report.physics_task`).
+FOLLOW_KINDS = {"physics": "eos_bridge.quality_report:physics_task"}
+
+
 def execute(task: dict) -> dict:
     """Run one task in this process's engine; never raises (an error is a reply).
+
+    A task of a kind in :data:`FOLLOW_KINDS` runs that function instead of an episode.
 
     Returns
     -------
@@ -402,6 +433,14 @@ def execute(task: dict) -> dict:
     start = time.perf_counter()
     reply = {"key": task["key"], "host": socket.gethostname(), "pid": os.getpid()}
     try:
+        if task["kind"] in FOLLOW_KINDS:  # a follow-up (run_tasks' follow), not an episode
+            module, name = FOLLOW_KINDS[task["kind"]].split(":")
+            import importlib
+
+            result = getattr(importlib.import_module(module), name)(task)
+            reply.update(status="done", result=result, error=None)
+            reply["wall_s"] = time.perf_counter() - start
+            return reply
         if task["kind"] == "jaw":
             from .jaw import run_jaw
 
@@ -475,6 +514,9 @@ PREFETCH = 2
 def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
     """Run ``tasks`` on ``min(jobs, len(tasks))`` worker processes; ``on_reply`` each reply.
 
+    ``on_reply`` may return a list of further tasks: they run on the same workers before
+    the tasks still queued (and their replies come to ``on_reply`` too).
+
     Each worker holds :data:`PREFETCH` tasks: it starts the next as soon as it has
     written a reply, while this process stores that reply (a worker that waited for
     its next task idled for that turnaround after every run).  A worker that dies
@@ -511,10 +553,14 @@ def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
                         attempts[task["key"]] = attempts.get(task["key"], 0) + 1
                         if attempts[task["key"]] >= 2:
                             pending -= 1
-                            on_reply({"key": task["key"], "status": "error", "result": None,
-                                      "error": f"the worker died (exit {w.proc.returncode}) "
-                                               "twice running it", "wall_s": None,
-                                      "host": socket.gethostname(), "pid": w.proc.pid})
+                            more = on_reply({"key": task["key"], "status": "error",
+                                             "result": None,
+                                             "error": f"the worker died (exit "
+                                                      f"{w.proc.returncode}) twice running it",
+                                             "wall_s": None, "host": socket.gethostname(),
+                                             "pid": w.proc.pid}) or ()
+                            queue.extend(reversed(more))
+                            pending += len(more)
                         else:
                             queue.append(task)
                     if queue:
@@ -529,9 +575,15 @@ def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
                     reply = json.loads(line)
                     w.tasks.pop(0)
                     pending -= 1
-                    on_reply(reply)
+                    more = on_reply(reply) or ()
+                    queue.extend(reversed(more))  # follow-ups first, in their order
+                    pending += len(more)
                     if queue:
                         w.send(queue.pop())
+                if queue:  # a follow-up may find another worker idle
+                    for other in workers:
+                        while queue and len(other.tasks) < PREFETCH:
+                            other.send(queue.pop())
     finally:
         for w in workers:
             w.stop()
@@ -617,7 +669,7 @@ def _progress(total: int, quiet: bool, desc: str):
 
 def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Optional[str] = None,
               force: bool = False, quiet: bool = True, desc: str = "episodes",
-              note: Optional[Callable] = None) -> dict:
+              note: Optional[Callable] = None, follow: Optional[Callable] = None) -> dict:
     """Run the tasks not yet done into ``store``, committing each as it finishes.
 
     Parameters
@@ -636,13 +688,22 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         No progress bar (it is also silent when stdout is not a terminal).
     note : callable, optional
         Called with one line saying what is about to run.
+    follow : callable, optional
+        ``follow(task, reply) -> [(task, done)]``, called once an episode run now is
+        stored: further work for the same local workers (the reproduction's physics
+        checks, :class:`eos_bridge.quality_report.PhysicsFollowUps`), each a task of a
+        kind in :data:`FOLLOW_KINDS` with a key of its own, run before the episodes
+        still queued; ``done(reply)`` gets its reply (an error reply too).  Nothing of
+        it is stored here.  On a Dask cluster no follow-up runs (the caller does what
+        is left afterwards).
 
     Returns
     -------
     dict
         ``total`` (distinct episodes), ``skipped`` (done before), ``ran``,
         ``errors`` (error rows written now, refusals included), ``workers``,
-        ``capped`` (the ``--jobs`` asked, if more than the runs), ``wall_s``.
+        ``capped`` (the ``--jobs`` asked, if more than the runs), ``followed``
+        (follow-ups run), ``wall_s``.
 
     Raises
     ------
@@ -650,6 +711,8 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         On SIGINT, after stopping the workers; what finished is in the store.
     """
     start = time.perf_counter()
+    if scheduler is not None:
+        follow = None  # local workers only
     unique = {}
     for t in tasks:
         first = unique.setdefault(t["key"], t)
@@ -695,11 +758,24 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
              + (f"; {len(refused)} refused" if refused else ""))
     bar = _progress(len(todo), quiet, desc)
     ran = [0]
+    waiting: dict = {}  # follow-ups sent: key -> done
+    followed = [0]
 
-    def on_reply(reply: dict) -> None:
-        write(by_key[reply["key"]], reply)
+    def on_reply(reply: dict) -> list:
+        task = by_key.get(reply["key"])
+        if task is None:  # a follow-up's reply
+            waiting.pop(reply["key"])(reply)
+            followed[0] += 1
+            return []
+        write(task, reply)
         ran[0] += 1
         bar.update(1)
+        more = []
+        for extra, done in (follow(task, reply) if follow is not None else ()):
+            if extra["key"] not in waiting and extra["key"] not in by_key:
+                waiting[extra["key"]] = done
+                more.append(extra)
+        return more
 
     try:
         if todo:
@@ -714,7 +790,7 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
     bar.close()
     return {"total": len(unique), "skipped": skipped, "ran": ran[0], "errors": errors[0],
             "workers": workers, "capped": n_jobs if scheduler is None and n_jobs > len(todo)
-            else None, "wall_s": time.perf_counter() - start}
+            else None, "followed": followed[0], "wall_s": time.perf_counter() - start}
 
 
 def run_sweep(spec, store_path, **options) -> dict:
