@@ -693,8 +693,8 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         stored: further work for the same local workers (the reproduction's physics
         checks, :class:`eos_bridge.quality_report.PhysicsFollowUps`), each a task of a
         kind in :data:`FOLLOW_KINDS` with a key of its own, run before the episodes
-        still queued; ``done(reply)`` gets its reply (an error reply too).  Nothing of
-        it is stored here.  On a Dask cluster no follow-up runs (the caller does what
+        still queued, each key once; ``done(reply)`` gets its reply (an error reply
+        too).  Nothing of it is stored here.  On a Dask cluster no follow-up runs (the caller does what
         is left afterwards).
 
     Returns
@@ -758,7 +758,8 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
              + (f"; {len(refused)} refused" if refused else ""))
     bar = _progress(len(todo), quiet, desc)
     ran = [0]
-    waiting: dict = {}  # follow-ups sent: key -> done
+    waiting: dict = {}  # follow-ups sent and not answered yet: key -> done
+    asked: set = set()  # every follow-up key asked for: each runs once
     followed = [0]
 
     def on_reply(reply: dict) -> list:
@@ -772,7 +773,8 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         bar.update(1)
         more = []
         for extra, done in (follow(task, reply) if follow is not None else ()):
-            if extra["key"] not in waiting and extra["key"] not in by_key:
+            if extra["key"] not in asked and extra["key"] not in by_key:
+                asked.add(extra["key"])
                 waiting[extra["key"]] = done
                 more.append(extra)
         return more

@@ -189,6 +189,29 @@ def test_the_full_reproduction_at_one_seed(full):
     assert "agree by construction" in done.stdout
 
 
+def test_physics_on_the_episode_workers_loses_and_reorders_nothing(full):
+    """The physics checks run on the episodes' workers as each grasp is stored
+    (quality_report.PhysicsFollowUps): results.json is still one record per run in plan
+    order, and a check's verdict is the one computed here from the record (the search
+    for the grip too), but for its seconds."""
+    from eos_bridge.quality_report import _verify_task
+
+    out, done = full
+    records = json.loads((out / "results.json").read_text())
+    assert [(r["experiment"], r["params"]) for r in records] == rp.plan(seeds=[0])
+    checked = [r for r in records if r["experiment"] == "table8" and "verify" in r["result"]]
+    searched = [r for r in checked if r["result"]["verify"]["grip_searched"]]
+    assert searched and len(searched) == len(checked)  # one seed: each with the search
+    for r in sorted(searched, key=lambda r: r["result"]["verify"]["wall_s"])[:2]:
+        _, again = _verify_task((0, r["result"]["final"], r["result"]["config"]["mu"], {}))
+        stored = dict(r["result"]["verify"])
+        for key in ("wall_s", "check_s"):
+            stored.pop(key), again.pop(key)
+        assert stored == json.loads(json.dumps(again))
+    text = (out / "report.md").read_text()
+    assert "(episodes and physics checks " in text
+
+
 def _worker_children(pid):
     out = []
     for entry in Path("/proc").iterdir():
@@ -296,13 +319,24 @@ def test_the_behaviour_figures_drawn_beside_are_the_same(full, tmp_path):
     trace = [json.loads(line) for line in
              (full[0] / "behaviour" / "trace.jsonl").read_text().splitlines()][:120]
     found = rp.findings(records)
-    report.write_report(tmp_path / "serial", records, found, trace=trace, jobs=1)
-    report.write_report(tmp_path / "beside", records, found, trace=trace, jobs=2)
+    parent = os.getpid()
+
+    def json_file(name):  # eos reproduce writes its JSON files so, beside the sections
+        def write():
+            (tmp_path / name).write_text(json.dumps([os.getpid() != parent, records]))
+        return write
+
+    report.write_report(tmp_path / "serial", records, found, trace=trace, jobs=1,
+                        beside=json_file("serial.json"))
+    report.write_report(tmp_path / "beside", records, found, trace=trace, jobs=2,
+                        beside=json_file("beside.json"))
     serial, beside = _files(tmp_path / "serial"), _files(tmp_path / "beside")
     assert {"behaviour/profile.png", "behaviour/profile_first100.png",
             "behaviour/trace.jsonl"} <= set(serial)
     assert any(name.startswith("behaviour/snapshot_cycle") for name in serial)
     assert beside == serial
+    here, there = (json.loads((tmp_path / f"{n}.json").read_text()) for n in ("serial", "beside"))
+    assert here == [False, records] and there == [True, records]  # the child wrote that one
 
 
 def test_a_failed_child_is_one_error_and_leaves_nothing(full, tmp_path):
@@ -317,6 +351,23 @@ def test_a_failed_child_is_one_error_and_leaves_nothing(full, tmp_path):
         report.write_report(tmp_path / "rep", records, rp.findings(records),
                             trace=[{"cycle": 1}], jobs=2)
     assert list(tmp_path.iterdir()) == []  # no report, no staging left
+
+
+def test_a_failure_beside_the_report_is_one_error_and_leaves_nothing(full, tmp_path):
+    """What runs beside the sections in the child (eos reproduce's JSON files) fails:
+    one RuntimeError naming it, and no report, no figure, no staging left."""
+    from eos_bridge import report
+
+    records = [r for r in json.loads((full[0] / "results.json").read_text())
+               if r["experiment"] == "table8"]
+
+    def broken():
+        raise OSError("no space left on the device")
+
+    with pytest.raises(RuntimeError, match="writing beside the report failed: OSError: no space"):
+        report.write_report(tmp_path / "rep", records, rp.findings(records), jobs=2,
+                            beside=broken)
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_sigint_while_the_figures_are_drawn_leaves_none(full, tmp_path):

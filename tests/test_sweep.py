@@ -503,3 +503,79 @@ def test_local_worker_killed_holding_a_prefetched_task(tmp_path):
     assert sorted(r["key"] for r in replies) == sorted(t["key"] for t in tasks)
     assert all(r["status"] == "done" for r in replies), [r.get("error") for r in replies]
     assert not _worker_pids()  # none left behind
+
+
+# ---------------------------------------------------------------------------
+# Follow-ups: more work on the same workers (the reproduction's physics checks)
+# ---------------------------------------------------------------------------
+
+
+def test_follow_ups_run_once_each_on_the_episodes_workers_before_the_queue(tmp_path):
+    """run_tasks' ``follow``: a stored episode asks for a follow-up (here the physics check
+    of a fixed grasp, kind ``physics``), which runs on the episodes' own workers before
+    the episodes still queued; each once (two asks with one key: one run), its reply to
+    its ``done`` alone (nothing of it in the store), its verdict the one computed here."""
+    from test_physics import R15_FINAL
+
+    from eos_bridge import physics
+
+    spec = sw.load_spec(write_spec(tmp_path / "f.toml", seeds=range(3), radii=(25.0, 30.0),
+                                   max_cycles=120))
+    tasks = sw.spec_tasks(spec, model="m")
+    index = {t["key"]: i for i, t in enumerate(tasks)}
+    events, replies = [], {}
+
+    def follow(task, reply):
+        i = index[task["key"]]
+        events.append(("stored", i))
+        key = "physics:last two" if i >= 4 else f"physics:{i}"  # episodes 5 and 6 share one
+
+        def done(answer):
+            events.append(("checked", key))
+            replies.setdefault(key, []).append(answer)
+
+        return [({"key": key, "kind": "physics", "final": R15_FINAL, "mu": 0.5,
+                  "options": {"find_grip": False}}, done)]
+
+    with Store(tmp_path / "f.sqlite") as store:
+        summary = sw.run_tasks(tasks, store, jobs=2, follow=follow)
+        rows = store.rows()
+    assert summary["ran"] == 6 and summary["followed"] == 5
+    assert sorted(r["key"] for r in rows) == sorted(index)  # episodes only in the store
+    assert sorted(replies) == ["physics:0", "physics:1", "physics:2", "physics:3",
+                               "physics:last two"]
+    assert all(len(v) == 1 and v[0]["status"] == "done" for v in replies.values())
+    assert {v[0]["pid"] for v in replies.values()} <= {r["pid"] for r in rows}
+    # two workers hold two tasks each: episodes 5 and 6 start after a follow-up replied
+    stored = [i for what, i in events if what == "stored"]
+    assert events.index(("stored", stored[4])) > next(
+        k for k, e in enumerate(events) if e[0] == "checked")
+    expected = physics.verify_final(R15_FINAL, 0.5, find_grip=False)
+    for v in replies.values():
+        got = dict(v[0]["result"])
+        for key in ("wall_s", "check_s"):
+            got.pop(key), expected.pop(key, None)
+        assert got == json.loads(json.dumps(expected))
+
+
+def test_spec_tasks_checks_a_point_once_for_all_its_seeds():
+    """spec_tasks builds a point's scene at its first seed only: every task is what the
+    point's own check at that seed gives (_normal_params), refusals included."""
+    spec = sw.parse_spec({"name": "p", "seeds": [0, 7, 3], "fixed": {"shape": "sphere"},
+                          "axes": {"radius": [20.0, 500.0], "position": ["1", "3c"],
+                                   "finger": [2, 3]}})
+    tasks = sw.spec_tasks(spec, model="m")
+    assert len(tasks) == 24 and any(t["refused"] for t in tasks)
+    i = 0
+    for radius in (20.0, 500.0):
+        for position in ("1", "3c"):
+            for finger in (2, 3):
+                for seed in (0, 7, 3):
+                    point = {"shape": "sphere", "radius": radius, "position": position,
+                             "finger": finger}
+                    params, kwargs, refused = sw._normal_params("episode", point, seed)
+                    t = tasks[i]
+                    assert (t["params"], t["kwargs"], t["refused"], t["seed"]) == \
+                        (params, kwargs, refused, seed)
+                    assert t["key"] == episode_key("episode", params, seed, "m")
+                    i += 1
