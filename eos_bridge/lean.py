@@ -24,7 +24,10 @@ built by ``make setup`` when a C compiler and Python's headers are present) the 
 read their scalars with one call (``get_floats``, a tuple of floats) and unify
 ``finger_cycle/15``'s five outputs with another (``unify_finger``, walking the Python
 lists with the C API), with no ctypes marshalling; without it, the ctypes calls above
-do the same (:func:`use_helper` chooses; the tests run both).
+do the same (:func:`use_helper` chooses; the tests run both).  The helper is also the
+predicates' entry (:func:`register_varargs`): the C function Prolog calls holds the GIL
+and calls the Python body, as a ctypes callback (:func:`_wrap`, the fallback) does, at
+about a fifth of its cost.
 
 Only term conversion happens here; the numbers come from the same kernels as
 :func:`eos_bridge.sim.finger_state` and :func:`eos_bridge.sim.wrist_touching`
@@ -195,9 +198,9 @@ def _int_at(t: int) -> int:
 
 HELPER_PATH = Path(__file__).with_name("_eos_terms.so")
 #: the eos_terms.c this module is written for (its EOS_TERMS_VERSION)
-HELPER_VERSION = 2
+HELPER_VERSION = 3
 HELPER_FUNCTIONS = ("init", "get_floats", "get_float_lists", "get_args", "record_key",
-                    "unify_finger", "unify_spec")
+                    "unify_finger", "unify_spec", "errors", "environments", "register")
 _helper = None
 _LOADED: dict = {}
 
@@ -223,6 +226,9 @@ def _load_helper():
             module = None
         if module is not None:
             module.init(foreign._atom_cache, foreign._atom)   # the same atom handles
+            module.errors(foreign._raise_in_prolog, foreign._INTERRUPT)   # as _wrap's
+            from . import rare   # noqa: PLC0415 - rare imports this module
+            module.environments(rare._ENVS, rare._parse_env)   # the table rare._shapes keeps
     _LOADED[path] = module
     return module
 
@@ -305,24 +311,79 @@ _KEEP: list = []
 
 
 def _wrap(name: str, arity: int, body: Callable[[int], int], generic: Callable = None):
-    """The C callback of ``body`` (of t0, returning 0/1); a body that returns None
-    hands the call to ``generic`` (of the term handles: eos_bridge/rare.py)."""
+    """The ctypes callback of ``body`` (of t0, returning 0/1); a body that returns None
+    hands the call to ``generic`` (of the term handles: eos_bridge/rare.py).
+
+    The entry of :func:`register_varargs` without the C helper (the tested fallback):
+    the helper's ``register`` does the same in C (eos_terms.c, ``dispatch``).
+    """
     def callback(t0, _arity, _context):
         try:
             if foreign._INTERRUPT:  # Ctrl-C during the query (see foreign._on_sigint)
                 raise KeyboardInterrupt("interrupted")
             answer = body(t0)
+            if answer is None:
+                return 0 if generic is None else generic(*range(t0, t0 + arity))
+            return 1 if answer else 0
         except BaseException as error:  # noqa: BLE001 - every error must reach Prolog
             try:
                 foreign._raise_in_prolog(name, arity, error)
             except BaseException:  # pragma: no cover - conversion of the error failed
                 pass
             return 0
-        if answer is None:
-            return generic(*range(t0, t0 + arity))
-        return int(answer)
 
     return _VARARGS_TYPE(callback)
+
+
+#: every predicate of :func:`register_varargs`: (module, name, arity) -> (body, generic)
+_VARARGS: dict = {}
+_ENTRY = ["c"]
+
+
+def register_varargs(module: str, name: str, arity: int, body: Callable,
+                     generic: Callable = None, specs: tuple = None) -> None:
+    """Register ``module:name/arity`` as a ``PL_FA_VARARGS`` foreign predicate that calls
+    ``body``.
+
+    Without ``specs``, ``body(t0)`` gets the first term handle and answers 1 (succeed),
+    0 (fail) or None (``generic`` takes the call, with the ``arity`` term handles).
+    With ``specs = (in_spec, out_spec, body_of_t0)``, ``body`` gets the arguments as
+    ``in_spec`` reads them and may also return the leaves of ``out_spec``, unified with
+    the last argument (eos_terms.c ``register``; ``body_of_t0`` does the same in Python,
+    for the ctypes entry: eos_bridge/rare.py).  An exception the body raises, and a
+    Ctrl-C flagged during the query, reach Prolog as
+    ``error(python_error(Name/Arity, Type, Message), _)``.  The entry is the C helper's
+    (a C function per predicate, eos_terms.c ``dispatch``) when it is built, else a
+    ctypes callback (:func:`_wrap`); :func:`use_entry` chooses.
+
+    Raises ``RuntimeError`` if Prolog refuses the registration.
+    """
+    _VARARGS[(module, name, arity)] = (body, generic, specs)
+    helper = _load_helper() if _ENTRY[0] == "c" else None
+    if helper is not None:
+        if specs is None:
+            ok = helper.register(module, name, arity, body, generic)
+        else:
+            ok = helper.register(module, name, arity, body, generic, specs[0], specs[1])
+    else:
+        c_callback = _wrap(name, arity, body if specs is None else specs[2], generic)
+        _KEEP.append(c_callback)
+        ok = foreign._register_foreign_in_module(
+            module.encode(), name.encode(), arity, C.cast(c_callback, C.c_void_p), _PL_FA_VARARGS)
+    if not ok:
+        raise RuntimeError(f"could not register foreign predicate {module}:{name}/{arity}")
+
+
+def use_entry(kind: str = "c") -> str:
+    """Enter the predicates of :func:`register_varargs` through the C helper (``"c"``,
+    if it is built) or through ctypes callbacks (``"ctypes"``, the tested fallback),
+    registering each again; returns the entry in use."""
+    if kind not in ("c", "ctypes"):
+        raise ValueError(f"entry must be 'c' or 'ctypes', got {kind!r}")
+    _ENTRY[0] = kind if kind == "ctypes" or _load_helper() is not None else "ctypes"
+    for (module, name, arity), (body, generic, specs) in list(_VARARGS.items()):
+        register_varargs(module, name, arity, body, generic, specs)
+    return _ENTRY[0]
 
 
 def register_lean(module: str = foreign.FOREIGN_MODULE) -> None:
@@ -330,10 +391,5 @@ def register_lean(module: str = foreign.FOREIGN_MODULE) -> None:
     C helper if it is built)."""
     use_helper(True)
     for name, arity, body in LEAN_PREDICATES:
-        c_callback = _wrap(name, arity, body)
-        _KEEP.append(c_callback)
-        ok = foreign._register_foreign_in_module(
-            module.encode(), name.encode(), arity, C.cast(c_callback, C.c_void_p), _PL_FA_VARARGS)
-        if not ok:
-            raise RuntimeError(f"could not register foreign predicate {module}:{name}/{arity}")
+        register_varargs(module, name, arity, body)
         foreign._REGISTERED[(name, arity)] = body

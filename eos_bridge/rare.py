@@ -5,20 +5,24 @@ Through the generic bridge (:func:`eos_bridge.foreign.register`) one of these ca
 cost 300-500 k instructions, almost all of it conversion (each argument read term by
 term, the objects parsed again, the result written as text and parsed by Prolog) and,
 for ``ep1_reading``, numpy's seeding.  Here each is registered ``PL_FA_VARARGS`` under
-its own name and arity, so no Prolog caller changes:
+its own name and arity (:func:`eos_bridge.lean.register_varargs`), so no Prolog
+caller changes, and each body is a plain function of its arguments:
 
-* points and angles (lists of exactly three numbers) are read by one call of the C
-  helper (``get_args``/``get_float_lists`` of the extension module built from
-  ``eos_terms.c``: a tuple of floats) or, without it, into a C array by ctypes
-  calls (the tested fallback, :func:`eos_bridge.lean.use_helper`);
+* with the C helper (the extension module built from ``eos_terms.c``), the C function
+  Prolog calls reads the arguments as the predicate's ``in_spec`` says (``p`` a list
+  of exactly three finite numbers as a 3-tuple of floats, ``P`` three such lists,
+  ``f`` a number, ``i`` an integer, ``a`` an atom's handle, ``e`` the parsed objects),
+  calls the body with them, and unifies the leaves it returns with the last argument
+  as its ``out_spec`` says (``unify_spec``'s notation); without the helper, the
+  ctypes callback of :func:`_of_t0` does the same in Python (the tested fallback,
+  :func:`eos_bridge.lean.use_entry` and :func:`eos_bridge.lean.use_helper`);
 * the objects are recognised by their serialised form (``PL_record_external``, one
   C call): the same term gives the same bytes, so each environment is parsed once
-  (:func:`eos_bridge.lean.env_id`'s table);
-* the result is unified by one call of the helper's ``unify_spec`` or, without it,
-  by one ``PL_unify_term`` call with a cached prototype;
+  (the table :data:`_ENVS`, shared by both entries);
 * anything that is not of that plain form (a list of another length, a pair for
-  the noise, a non-finite number, an output NaN) goes to the generic callback of
-  the same predicate, so the answers and the error terms are the generic bridge's.
+  the noise, a non-finite number, an environment that does not parse, an output
+  NaN) goes to the generic callback of the same predicate, so the answers and the
+  error terms are the generic bridge's.
 
 The numbers come from the same kernels as :mod:`eos_bridge.sim`'s public functions.
 ``ep1_reading`` seeds its four normal draws as ``numpy.random.default_rng(seed)``
@@ -43,7 +47,7 @@ _erase_external = foreign._c("PL_erase_external", C.c_int, C.c_void_p)
 _get_nil = foreign._c("PL_get_nil", C.c_int, term_t)
 _unify_atom = foreign._c("PL_unify_atom", C.c_int, term_t, foreign.atom_t)
 
-_PL_ATOM, _PL_FLOAT, _PL_LIST, _PL_FUNCTOR = 2, 5, 12, 11
+_PL_ATOM, _PL_INTEGER, _PL_FLOAT, _PL_LIST, _PL_FUNCTOR = 2, 3, 5, 12, 11
 _I, _D, _A = C.c_int, C.c_double, foreign.atom_t
 
 # ----------------------------------------------------------------------------------
@@ -69,21 +73,6 @@ def _lists_ctypes(t0: int, nargs: int, n: int) -> bool:
         if not _get_nil(rest):
             return False
     return True
-
-
-def _read_lists(t0: int, nargs: int, n: int = 3):
-    """The ``nargs`` arguments at t0, each a list of ``n`` finite numbers, as one
-    tuple of floats; None if they are not of that form."""
-    helper = lean._helper
-    if helper is not None:
-        return helper.get_float_lists(t0, nargs, n)
-    if not _lists_ctypes(t0, nargs, n):
-        return None
-    values = _floats[:nargs * n]
-    for v in values:
-        if v - v != 0.0:  # inf or nan
-            return None
-    return values
 
 
 def _args_ctypes(t0: int, spec: bytes) -> bool:
@@ -160,8 +149,19 @@ def _read_rows_ctypes(t: int, rows: int, n: int = 3):
 _ENVS: dict = {}
 
 
+def _parse_env(t: int):
+    """The parsed objects of the environment term at ``t``, or None if it is not a
+    plain environment (then the generic bridge takes the call and names what is
+    wrong, as it would have)."""
+    try:
+        return lean.env_shapes(lean.env_id(foreign.read_term(t)))
+    except (TypeError, ValueError):
+        return None
+
+
 def _shapes(t: int):
-    """The parsed objects of the term at ``t``, recognised by its serialised form."""
+    """The parsed objects of the term at ``t``, recognised by its serialised form
+    (the C entry does the same with the same table, eos_terms.c ``env_of``)."""
     helper = lean._helper
     key = helper.record_key(t) if helper is not None else None
     if key is None:
@@ -174,7 +174,9 @@ def _shapes(t: int):
             _erase_external(record)
     shapes = _ENVS.get(key)
     if shapes is None:
-        shapes = lean.env_shapes(lean.env_id(foreign.read_term(t)))
+        shapes = _parse_env(t)
+        if shapes is None:
+            return None
         if len(_ENVS) >= 256:
             _ENVS.clear()
         _ENVS[key] = shapes
@@ -183,116 +185,129 @@ def _shapes(t: int):
 
 # ----------------------------------------------------------------------------------
 # Writing the results: with the C helper, one call of its unify_spec (eos_terms.c)
-# with the numbers and atoms as arguments; without it, PL_unify_term
-# with a cached prototype (lean._prototype)
+# with the leaves as arguments; without it, PL_unify_term with a prototype built
+# from the spec once (lean._prototype)
 
-_POINT_TYPES = (_I, _I, _I, _D, _I, _D, _I, _D)
+_SPEC_PLANS: dict = {}
 
 
-def _unify_point(t: int, p) -> int:
+def _spec_plan(spec: bytes) -> tuple:
+    """(types, ops) of PL_unify_term for ``spec`` (unify_spec's notation: ``f`` a float,
+    ``a`` an atom, ``i`` an integer, ``[...]`` a list, ``c(...)`` a compound named by the
+    next leaf): ``ops`` has a constant (int) or a leaf's kind (str) per argument."""
+    plan = _SPEC_PLANS.get(spec)
+    if plan is not None:
+        return plan
+    types: list = []
+    ops: list = []
+
+    def item(k: int) -> int:
+        c = spec[k:k + 1]
+        if c in (b"f", b"a", b"i"):
+            types.extend((_I, {b"f": _D, b"a": _A, b"i": C.c_long}[c]))
+            ops.extend(({b"f": _PL_FLOAT, b"a": _PL_ATOM, b"i": _PL_INTEGER}[c], c.decode()))
+            return k + 1
+        if c == b"[" or spec[k:k + 2] == b"c(":
+            close = b"]" if c == b"[" else b")"
+            k += 1 if c == b"[" else 2
+            slot = len(ops)
+            types.extend((_I, _I if c == b"[" else C.c_size_t))
+            ops.extend((_PL_LIST if c == b"[" else _PL_FUNCTOR, None))
+            n = 0
+            while spec[k:k + 1] != close:
+                if k >= len(spec):
+                    raise ValueError(f"malformed spec {spec!r}")
+                k = item(k)
+                n += 1
+            ops[slot + 1] = n if c == b"[" else ("functor", n)
+            return k + 1
+        raise ValueError(f"malformed spec {spec!r}")
+
+    if item(0) != len(spec):
+        raise ValueError(f"malformed spec {spec!r}")
+    plan = _SPEC_PLANS[spec] = (tuple(types), tuple(ops))
+    return plan
+
+
+def _unify_leaves(t: int, spec: bytes, leaves) -> int:
+    """Unify the term at ``t`` with ``spec``'s term, its leaves taken in order."""
     helper = lean._helper
     if helper is not None:
-        return helper.unify_spec(t, b"[fff]", *p)
-    L, F = _PL_LIST, _PL_FLOAT
-    return lean._prototype(_POINT_TYPES)(t, L, 3, F, p[0], F, p[1], F, p[2])
-
-
-_READING_TYPES = (_I, _I, _I, _D, _I, _D) + _POINT_TYPES * 3
-
-
-def _unify_reading(t: int, ku: float, kv: float, n, u, v) -> int:
-    helper = lean._helper
-    if helper is not None:
-        return helper.unify_spec(t, b"[ff[fff][fff][fff]]", ku, kv, *n, *u, *v)
-    L, F = _PL_LIST, _PL_FLOAT
-    return lean._prototype(_READING_TYPES)(
-        t, L, 5, F, ku, F, kv,
-        L, 3, F, n[0], F, n[1], F, n[2],
-        L, 3, F, u[0], F, u[1], F, u[2],
-        L, 3, F, v[0], F, v[1], F, v[2])
-
-
-_CLOSURE_TYPES = ((_I, C.c_size_t, _I, _D, _I, _D) + _POINT_TYPES
-                  + (_I, _A, _I, _A, _I, _A))
-
-
-def _unify_closure(t: int, result) -> int:
-    angles, angles_ok, offset, offset_max, offset_ok, _, closure = result   # one unpacking
-    helper = lean._helper
-    if helper is not None:
-        return helper.unify_spec(t, b"c(ff[fff]aaa)", "closure", offset, offset_max, *angles,
-                                 "true" if angles_ok else "false",
-                                 "true" if offset_ok else "false",
-                                 "true" if closure else "false")
-    true, false = foreign._atom("true"), foreign._atom("false")
-    L, F, A = _PL_LIST, _PL_FLOAT, _PL_ATOM
-    return lean._prototype(_CLOSURE_TYPES)(
-        t, _PL_FUNCTOR, foreign._functor("closure", 6),
-        F, result.plane_offset, F, result.plane_offset_max,
-        L, 3, F, angles[0], F, angles[1], F, angles[2],
-        A, true if result.angles_ok else false,
-        A, true if result.offset_ok else false,
-        A, true if result.closure else false)
+        return helper.unify_spec(t, spec, *leaves)
+    types, ops = _spec_plan(spec)
+    args = []
+    it = iter(leaves)
+    for op in ops:
+        if op.__class__ is int:
+            args.append(op)
+        elif op == "f":
+            args.append(float(next(it)))
+        elif op == "a":
+            leaf = next(it)
+            args.append(foreign._atom(leaf) if isinstance(leaf, str) else leaf)
+        elif op == "i":
+            args.append(int(next(it)))
+        else:   # ("functor", n): the compound's name is the next leaf
+            args.append(foreign._functor(next(it), op[1]))
+    return lean._prototype(types)(t, *args)
 
 
 # ----------------------------------------------------------------------------------
-# The callbacks: each returns the answer, or None to hand the call to the generic one
+# The bodies: each takes its arguments as its in_spec reads them (eos_terms.c
+# read_args: 'p' a 3-tuple of floats, 'P' three of them, 'f' a float, 'i' an int,
+# 'a' an atom's handle, 'e' the parsed objects) and returns the leaves of its
+# out_spec (unified with the last argument), 0 to fail, or None to hand the call
+# to the generic callback of the same predicate
 
 _AXES = {"none": -1, "x": 0, "y": 1, "z": 2}
 
 
-def _grasp_triangle(t0: int):
-    v = _read_lists(t0, 3)
-    if v is None:
-        return None
-    angles = sim._grasp_triangle_plain(v[0:3], v[3:6], v[6:9])
-    return _unify_point(t0 + 3, angles)
+def _grasp_triangle(p1, p2, p3):
+    return sim._grasp_triangle_plain(p1, p2, p3)
 
 
-def _next_contact(t0: int):
-    v = _args(t0, b"p-pf")
-    if v is None or not v[6] > 0:
+def _next_contact(p, shapes, d, step):
+    if not step > 0 or not shapes:
         return None
-    shapes = _shapes(t0 + 1)
-    if not shapes:
-        return None
-    new = sim._next_contact_plain(tuple(v[0:3]), shapes, v[3:6], v[6], 0.05)
-    return 0 if new is None else _unify_point(t0 + 4, new)
+    new = sim._next_contact_plain(p, shapes, d, step, 0.05)
+    return 0 if new is None else new
 
 
-def _ep1_reading(t0: int):
-    v = _args(t0, b"p-iff")
-    if v is None or v[3] < 0 or not v[4] > 0 or v[5] < 0:
+def _ep1_reading(p, shapes, seed, length, noise):
+    if seed < 0 or not length > 0 or noise < 0 or not shapes:
         return None
-    shapes = _shapes(t0 + 1)
-    if not shapes:
-        return None
-    noise = v[5]
-    ku, kv, n, u, w = sim._ep1_reading_plain(tuple(v[0:3]), shapes, int(v[3]), v[4], noise,
-                                             noise, 10.0, noise)
-    return _unify_reading(t0 + 5, ku, kv, n, u, w)
+    ku, kv, n, u, w = sim._ep1_reading_plain(p, shapes, seed, length, noise, noise, 10.0, noise)
+    return (ku, kv, *n, *u, *w)
 
 
 _AXIS_BY_ATOM: dict = {}
+_TRUTH = ("false", "true")
 
 
-def _active_closure(t0: int):
-    v = _args(t0, b"Ppffa")
-    if v is None or not v[12] > 0 or v[13] < 0:
+def _active_closure(pts, c, r, mu, axis_atom):
+    if not r > 0 or mu < 0:
         return None
     if not _AXIS_BY_ATOM:
-        _AXIS_BY_ATOM.update({float(foreign._atom(name)): axis for name, axis in _AXES.items()})
-    axis = _AXIS_BY_ATOM.get(v[14])
+        _AXIS_BY_ATOM.update({foreign._atom(name): axis for name, axis in _AXES.items()})
+    axis = _AXIS_BY_ATOM.get(axis_atom)
     if axis is None:
         return None
-    pts = (v[0:3], v[3:6], v[6:9])
-    result = sim._active_closure_plain(pts, v[9:12], v[12], v[13], axis)
-    if not result.non_collinear:  # NaN in the result: the generic writer's business
+    angles, angles_ok, offset, offset_max, offset_ok, non_collinear, closure = \
+        sim._active_closure_plain(pts, c, r, mu, axis)
+    if not non_collinear:  # NaN in the result: the generic writer's business
         return None
-    return _unify_closure(t0 + 5, result)
+    return ("closure", offset, offset_max, *angles,
+            _TRUTH[angles_ok], _TRUTH[offset_ok], _TRUTH[closure])
+
+
+def _classify_curvature(ku, kv, r_max, ratio):
+    if not r_max > 0 or ratio < 1.0:
+        return None
+    return (sim.classify_curvature(ku, kv, r_max=r_max, ratio=ratio),)
 
 
 def _wrist_touching(t0: int):
+    """Of t0 (its output's length varies): the wrist and radius, the objects."""
     v = _args(t0, b"pf")
     if v is None or not v[3] > 0:
         return None
@@ -302,29 +317,58 @@ def _wrist_touching(t0: int):
     return lean._unify_pairs(t0 + 3, sim._wrist_touching(v[0], v[1], v[2], v[3], shapes))
 
 
-def _classify_curvature(t0: int):
-    v = _args(t0, b"ffff")
-    if v is None:
-        return None
-    ku, kv, r_max, ratio = v
-    if not r_max > 0 or ratio < 1.0:
-        return None
-    return _unify_atom(t0 + 4, foreign._atom(sim.classify_curvature(ku, kv, r_max=r_max,
-                                                                    ratio=ratio)))
+def _of_t0(arity: int, in_spec: bytes, out_spec: bytes, body):
+    """``body`` as a callback of t0 (the ctypes entry): its arguments read and its
+    answer unified in Python as the C entry does (eos_terms.c ``dispatch``)."""
+    numbers = in_spec.replace(b"e", b"-")
+    kinds = bytes(c for c in in_spec if c != 0x2d)   # what body gets, in order
+    envs = [a for a, c in enumerate(in_spec) if c == 0x65]
+
+    def callback(t0: int):
+        v = _args(t0, numbers)
+        if v is None:
+            return None
+        shapes = []
+        for a in envs:     # the environments after the numbers, as read_args does
+            parsed = _shapes(t0 + a)
+            if parsed is None:
+                return None
+            shapes.append(parsed)
+        args = []
+        k = 0
+        for c in kinds:
+            if c == 0x70:                                   # 'p'
+                args.append(tuple(v[k:k + 3]))
+                k += 3
+            elif c == 0x50:                                 # 'P'
+                args.append((tuple(v[k:k + 3]), tuple(v[k + 3:k + 6]), tuple(v[k + 6:k + 9])))
+                k += 9
+            elif c == 0x66:                                 # 'f'
+                args.append(v[k])
+                k += 1
+            elif c in (0x69, 0x61):                         # 'i', 'a'
+                args.append(int(v[k]))
+                k += 1
+            else:                                           # 'e'
+                args.append(shapes.pop(0))
+        answer = body(*args)
+        if answer.__class__ is tuple or answer.__class__ is list:
+            return _unify_leaves(t0 + arity - 1, out_spec, answer)
+        return answer
+
+    return callback
 
 
-#: (name, arity, fast callback of t0)
+#: (name, arity, in_spec, out_spec, body): a body of t0 where both specs are None
 RARE = (
-    ("grasp_triangle", 4, _grasp_triangle),
-    ("next_contact", 5, _next_contact),
-    ("ep1_reading", 6, _ep1_reading),
-    ("active_closure", 6, _active_closure),
-    ("wrist_touching", 4, _wrist_touching),
-    ("classify_curvature", 5, _classify_curvature),
+    ("grasp_triangle", 4, b"ppp", b"[fff]", _grasp_triangle),
+    ("next_contact", 5, b"pepf", b"[fff]", _next_contact),
+    ("ep1_reading", 6, b"peiff", b"[ff[fff][fff][fff]]", _ep1_reading),
+    ("active_closure", 6, b"Ppffa", b"c(ff[fff]aaa)", _active_closure),
+    ("wrist_touching", 4, None, None, _wrist_touching),
+    ("classify_curvature", 5, b"ffff", b"a", _classify_curvature),
 )
-RARE_NAMES = frozenset(name for name, _, _ in RARE)
-
-_KEEP: list = []
+RARE_NAMES = frozenset(entry[0] for entry in RARE)
 
 
 def register_rare(predicates, module: str = foreign.FOREIGN_MODULE) -> None:
@@ -332,14 +376,10 @@ def register_rare(predicates, module: str = foreign.FOREIGN_MODULE) -> None:
     :data:`eos_bridge.predicates.PREDICATES`, whose generic callbacks take the calls
     that are not of the plain form."""
     table = {entry[0]: entry for entry in predicates}
-    for name, arity, fast in RARE:
+    for name, arity, in_spec, out_spec, body in RARE:
         _, function, inputs, outputs, semidet = table[name]
         generic = foreign.generic_callback(name, function, inputs, outputs, semidet=semidet)
-        c_callback = lean._wrap(name, arity, fast, generic)
-        _KEEP.append(c_callback)
-        ok = foreign._register_foreign_in_module(
-            module.encode(), name.encode(), arity, C.cast(c_callback, C.c_void_p),
-            lean._PL_FA_VARARGS)
-        if not ok:
-            raise RuntimeError(f"could not register foreign predicate {module}:{name}/{arity}")
+        specs = None if in_spec is None else (in_spec, out_spec,
+                                              _of_t0(arity, in_spec, out_spec, body))
+        lean.register_varargs(module, name, arity, body, generic, specs)
         foreign._REGISTERED[(name, arity)] = function

@@ -11,14 +11,17 @@ from test_hand_state import angle, coord, objects_strategy
 
 @pytest.fixture(params=["helper", "ctypes"])
 def path(request, eng):
-    """Both conversion paths of finger_cycle/15: the C helper (if built) and pure ctypes."""
+    """Both paths of the lean and rare predicates: the C helper (if built: its entry and
+    its conversions) and pure ctypes (ctypes callbacks and ctypes conversions)."""
     from eos_bridge import lean
 
     if request.param == "helper" and not lean.use_helper(True):
         pytest.skip("the C helper is not built (make setup builds it when cc is present)")
     if request.param == "ctypes":
         lean.use_helper(False)
+        assert lean.use_entry("ctypes") == "ctypes"
     yield request.param
+    lean.use_entry("c")
     lean.use_helper(True)
 
 

@@ -7,6 +7,14 @@
     a value (a finger number, a radius, ...) stays in Python.  The callbacks of
     lean.py and rare.py call these functions directly (no ctypes marshalling).
 
+    It is also the foreign predicates' entry (register, at the end): the C
+    function Prolog calls holds the GIL, hands the term handle (or, with an
+    in_spec, the arguments read as above) to the Python body, unifies the leaves
+    the body returns, and turns a Python exception into a Prolog one through
+    foreign._raise_in_prolog: what a ctypes callback does (lean._wrap, the tested
+    fallback), without ctypes' marshalling.  Which body runs, and what it
+    answers, is decided in Python.
+
     The PL_* symbols are resolved when the module is imported, against the
     libswipl that pyswip loaded with RTLD_GLOBAL (lean.py imports it only after
     eos_bridge.foreign); the functions are called from inside foreign predicates
@@ -25,7 +33,7 @@
 #include <string.h>
 
 /* bump when a function changes: lean.py checks it, so that an old build is not used */
-#define EOS_TERMS_VERSION 2
+#define EOS_TERMS_VERSION 3
 
 /* The atom of a Python str: lean.py passes foreign._atom_cache (str -> handle) and
    foreign._atom (which registers a new one and fills the cache), so that both paths
@@ -173,16 +181,13 @@ get_float_rows(term_t t, int rows, int n, double *out)
 
 #define ARGS_MAX 64
 
+/* a tuple of n floats, or NULL */
 static PyObject *
-finite_tuple(const double *v, int k)
-{ for(int i = 0; i < k; i++)
-  { if ( !isfinite(v[i]) )
-      Py_RETURN_NONE;
-  }
-  PyObject *out = PyTuple_New(k);
+float_tuple(const double *v, int n)
+{ PyObject *out = PyTuple_New(n);
   if ( !out )
     return NULL;
-  for(int i = 0; i < k; i++)
+  for(int i = 0; i < n; i++)
   { PyObject *f = PyFloat_FromDouble(v[i]);
     if ( !f )
     { Py_DECREF(out);
@@ -191,6 +196,15 @@ finite_tuple(const double *v, int k)
     PyTuple_SET_ITEM(out, i, f);
   }
   return out;
+}
+
+static PyObject *
+finite_tuple(const double *v, int k)
+{ for(int i = 0; i < k; i++)
+  { if ( !isfinite(v[i]) )
+      Py_RETURN_NONE;
+  }
+  return float_tuple(v, k);
 }
 
 /* get_float_lists(t0, nargs, n): the nargs arguments at t0, ..., each a proper list
@@ -280,20 +294,29 @@ eos_get_args(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
   return finite_tuple(out, k);
 }
 
-/* record_key(t): the serialised form of the term at t (PL_record_external) as
-   bytes, or None if it cannot be made. */
+/* The key of a term, its serialised form (PL_record_external): the same term gives
+   the same bytes and two different terms different bytes.  (Walking the term and
+   writing its lists, atoms and numbers out costs as much in the PL_* calls; tried.)
+   A new reference, or None if it cannot be made. */
 static PyObject *
-eos_record_key(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
-{ term_t t;
-  size_t len;
-  if ( !check_nargs(nargs, 1, "record_key") || !term_arg(args[0], &t) )
-    return NULL;
+term_key(term_t t)
+{ size_t len;
   char *rec = PL_record_external(t, &len);
   if ( !rec )
     Py_RETURN_NONE;
   PyObject *out = PyBytes_FromStringAndSize(rec, (Py_ssize_t)len);
   PL_erase_external(rec);
   return out;
+}
+
+/* record_key(t): the key of the term at t (term_key) as bytes, or None if it has
+   none. */
+static PyObject *
+eos_record_key(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{ term_t t;
+  if ( !check_nargs(nargs, 1, "record_key") || !term_arg(args[0], &t) )
+    return NULL;
+  return term_key(t);
 }
 
 /* ------------------------------------------------------------------------------ */
@@ -590,6 +613,394 @@ eos_unify_spec(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 }
 
 /* ------------------------------------------------------------------------------ */
+/* The foreign predicates' entry: register(module, name, arity, body, generic)
+
+   A predicate registered here is PL_FA_VARARGS; its C function (one of SLOTS
+   slots) holds the GIL and calls body(t0) with the first term handle as an int,
+   exactly as lean._wrap's ctypes callback does, without ctypes' marshalling:
+   - a true answer (1) succeeds and a false one (0) fails;
+   - None hands the call to generic(t0, t0+1, ..., t0+arity-1), when it is given
+     (the generic bridge's callback, which answers 0 or 1 itself);
+   - an exception (KeyboardInterrupt("interrupted") when foreign._INTERRUPT is
+     set, as the ctypes callback raises it) is raised in Prolog by
+     raise_error(name, arity, error), foreign._raise_in_prolog, and the call fails.
+   Nothing else happens here: no argument is read and no value tested; the body
+   does that (lean.py, rare.py).  Registering a name/arity again replaces its
+   body in the same slot. */
+
+typedef struct
+{ PyObject *module;             /* str */
+  PyObject *name;               /* str */
+  int arity;
+  PyObject *body;               /* callable of t0 */
+  PyObject *generic;            /* callable of the arity handles, or NULL */
+  PyObject *in_spec;            /* bytes, or NULL: body(t0) */
+  PyObject *out_spec;           /* bytes (with in_spec) */
+} slot;
+
+#define SLOTS 32
+static slot slots[SLOTS];
+static int slots_used = 0;
+static PyObject *raise_error = NULL;    /* foreign._raise_in_prolog */
+static PyObject *interrupt_flag = NULL; /* foreign._INTERRUPT (a list: set when not empty) */
+static PyObject *env_table = NULL;      /* dict: record_key bytes -> parsed objects */
+static PyObject *env_parse = NULL;      /* callable of a term handle: the parsed objects */
+
+/* the parsed objects of the environment term at t, recognised by its serialised
+   form (as rare._shapes): a new reference, None if it cannot be serialised, NULL
+   with an exception set if the parser raised */
+static PyObject *
+env_of(term_t t)
+{ if ( !env_table || !env_parse )
+  { PyErr_SetString(PyExc_RuntimeError, "eos_terms: environments() was not called");
+    return NULL;
+  }
+  PyObject *key = term_key(t);
+  if ( key == Py_None )
+    return key;
+  if ( !key )
+    return NULL;
+  PyObject *shapes = PyDict_GetItemWithError(env_table, key);
+  if ( shapes )
+  { Py_DECREF(key);
+    return Py_NewRef(shapes);
+  }
+  if ( PyErr_Occurred() )
+  { Py_DECREF(key);
+    return NULL;
+  }
+  PyObject *h = PyLong_FromSize_t((size_t)t);
+  shapes = h ? PyObject_CallOneArg(env_parse, h) : NULL;
+  Py_XDECREF(h);
+  if ( shapes && shapes != Py_None )
+  { if ( PyDict_GET_SIZE(env_table) >= 256 )
+      PyDict_Clear(env_table);
+    if ( PyDict_SetItem(env_table, key, shapes) < 0 )
+      Py_CLEAR(shapes);
+  }
+  Py_DECREF(key);
+  return shapes;
+}
+
+/* The arguments at t0, ... as in_spec reads them, one character each, into argv
+   (new references): 'p' a proper list of exactly 3 finite numbers (a tuple of 3
+   floats), 'P' a list of exactly 3 such lists (a tuple of 3 such tuples), 'f' a
+   finite number (a float), 'i' an integer within +-2^53 (an int), 'a' an atom
+   (its handle, an int), 'e' an environment (env_of: the parsed objects), '-'
+   skipped (nothing passed).  1 when all are of their form, 0 when one is not (or
+   an environment cannot be serialised), -1 with a Python exception set. */
+static int
+read_args(term_t t0, const char *spec, PyObject **argv, int *argc)
+{ term_t head = PL_new_term_ref();
+  term_t tail = PL_new_term_ref();
+  int n = 0, rc = 1;
+
+  for(int a = 0; spec[a] && rc == 1; a++)
+  { double v[9];
+    PyObject *o = NULL;
+    if ( n == ARGS_MAX )
+    { PyErr_SetString(PyExc_ValueError, "eos_terms: in_spec too long");
+      rc = -1;
+      break;
+    }
+    switch(spec[a])
+    { case 'p':
+        if ( !get_float_list(t0+a, 3, v, head, tail) ||
+             !isfinite(v[0]) || !isfinite(v[1]) || !isfinite(v[2]) )
+        { rc = 0;
+          break;
+        }
+        o = float_tuple(v, 3);
+        break;
+      case 'P':
+        if ( !get_float_rows(t0+a, 3, 3, v) )
+        { rc = 0;
+          break;
+        }
+        for(int k = 0; k < 9; k++)
+        { if ( !isfinite(v[k]) )
+            rc = 0;
+        }
+        if ( rc != 1 )
+          break;
+        o = PyTuple_New(3);
+        for(int r = 0; o && r < 3; r++)
+        { PyObject *row = float_tuple(&v[3*r], 3);
+          if ( !row )
+            Py_CLEAR(o);
+          else
+            PyTuple_SET_ITEM(o, r, row);
+        }
+        break;
+      case 'f':
+        if ( !PL_get_float(t0+a, v) || !isfinite(v[0]) )
+        { rc = 0;
+          break;
+        }
+        o = PyFloat_FromDouble(v[0]);
+        break;
+      case 'i':
+      { int64_t i;
+        if ( !PL_get_int64(t0+a, &i) || i > 9007199254740992LL || i < -9007199254740992LL )
+        { rc = 0;
+          break;
+        }
+        o = PyLong_FromLongLong((long long)i);
+        break;
+      }
+      case 'a':
+      { atom_t atom;
+        if ( !PL_get_atom(t0+a, &atom) )
+        { rc = 0;
+          break;
+        }
+        o = PyLong_FromSize_t((size_t)atom);
+        break;
+      }
+      case 'e':
+        o = env_of(t0+a);
+        if ( o == Py_None )
+        { Py_DECREF(o);
+          o = NULL;
+          rc = 0;
+        }
+        break;
+      case '-':
+        continue;
+      default:
+        PyErr_SetString(PyExc_ValueError, "eos_terms: malformed in_spec");
+        rc = -1;
+        break;
+    }
+    if ( rc != 1 )
+      break;
+    if ( !o )
+    { rc = -1;
+      break;
+    }
+    argv[n++] = o;
+  }
+  if ( rc != 1 )
+  { for(int k = 0; k < n; k++)
+      Py_DECREF(argv[k]);
+    n = 0;
+  }
+  *argc = n;
+  return rc;
+}
+
+/* unify the term at t with out_spec's term, its leaves the items of seq:
+   TRUE, FALSE, or -1 with a Python exception set */
+static int
+unify_leaves(term_t t, PyObject *out_spec, PyObject *seq)
+{ PyObject *fast = PySequence_Fast(seq, "a result must be a sequence of leaves");
+  if ( !fast )
+    return -1;
+  leaves lv = { PySequence_Fast_ITEMS(fast), PySequence_Fast_GET_SIZE(fast), 0 };
+  const char *spec = PyBytes_AS_STRING(out_spec);
+  term_t built = PL_new_term_ref();
+  int rc = put_item(built, &spec, &lv);
+  if ( rc == TRUE && (*spec != '\0' || lv.next != lv.n) )
+  { PyErr_SetString(PyExc_ValueError, "eos_terms: the result does not match out_spec");
+    rc = -1;
+  }
+  Py_DECREF(fast);
+  if ( rc == TRUE )
+    rc = PL_unify(t, built) ? TRUE : FALSE;
+  return rc;
+}
+
+static foreign_t
+dispatch(int i, term_t t0, int arity)
+{ slot *s = &slots[i];
+  PyGILState_STATE gil = PyGILState_Ensure();
+  PyObject *answer = NULL;
+  foreign_t rc = FALSE;
+
+  if ( PyErr_CheckSignals() == 0 )
+  { if ( interrupt_flag && PyList_Check(interrupt_flag) && PyList_GET_SIZE(interrupt_flag) > 0 )
+      PyErr_SetString(PyExc_KeyboardInterrupt, "interrupted");
+    else if ( s->in_spec )
+    { PyObject *argv[ARGS_MAX];
+      int argc;
+      int read = read_args(t0, PyBytes_AS_STRING(s->in_spec), argv, &argc);
+      if ( read == 1 )
+      { answer = PyObject_Vectorcall(s->body, argv, argc, NULL);
+        for(int k = 0; k < argc; k++)
+          Py_DECREF(argv[k]);
+      } else if ( read == 0 )
+        answer = Py_NewRef(Py_None);
+      if ( answer && (PyTuple_Check(answer) || PyList_Check(answer)) )
+      { int unified = unify_leaves(t0+arity-1, s->out_spec, answer);
+        Py_DECREF(answer);
+        answer = unified < 0 ? NULL : Py_NewRef(unified ? Py_True : Py_False);
+      }
+    } else
+    { PyObject *t = PyLong_FromSize_t((size_t)t0);
+      if ( t )
+      { answer = PyObject_CallOneArg(s->body, t);
+        Py_DECREF(t);
+      }
+    }
+    if ( !PyErr_Occurred() )
+    { if ( answer == Py_None && s->generic )
+      { Py_DECREF(answer);
+        answer = NULL;
+        PyObject *handles = PyTuple_New(arity);
+        if ( handles )
+        { int ok = 1;
+          for(int k = 0; k < arity && ok; k++)
+          { PyObject *h = PyLong_FromSize_t((size_t)(t0+k));
+            if ( h )
+              PyTuple_SET_ITEM(handles, k, h);
+            else
+              ok = 0;
+          }
+          if ( ok )
+            answer = PyObject_Call(s->generic, handles, NULL);
+          Py_DECREF(handles);
+        }
+      }
+      if ( answer )
+      { int truth = PyObject_IsTrue(answer);
+        Py_DECREF(answer);
+        if ( truth >= 0 )
+          rc = truth ? TRUE : FALSE;
+      }
+    } else
+      Py_XDECREF(answer);
+  }
+  if ( PyErr_Occurred() )
+  { PyObject *type, *value, *trace;
+    PyErr_Fetch(&type, &value, &trace);
+    PyErr_NormalizeException(&type, &value, &trace);
+    if ( trace && value )
+      PyException_SetTraceback(value, trace);
+    PyObject *done = NULL;
+    if ( raise_error && value )
+    { PyObject *n = PyLong_FromLong(arity);
+      if ( n )
+      { done = PyObject_CallFunctionObjArgs(raise_error, s->name, n, value, NULL);
+        Py_DECREF(n);
+      }
+    }
+    if ( !done )
+      PyErr_Clear();            /* the conversion of the error failed: the call fails */
+    Py_XDECREF(done);
+    Py_XDECREF(type);
+    Py_XDECREF(value);
+    Py_XDECREF(trace);
+    rc = FALSE;
+  }
+  PyGILState_Release(gil);
+  return rc;
+}
+
+#define SLOT(i) \
+  static foreign_t slot_##i(term_t t0, int arity, void *context) \
+  { (void)context; return dispatch(i, t0, arity); }
+SLOT(0)  SLOT(1)  SLOT(2)  SLOT(3)  SLOT(4)  SLOT(5)  SLOT(6)  SLOT(7)
+SLOT(8)  SLOT(9)  SLOT(10) SLOT(11) SLOT(12) SLOT(13) SLOT(14) SLOT(15)
+SLOT(16) SLOT(17) SLOT(18) SLOT(19) SLOT(20) SLOT(21) SLOT(22) SLOT(23)
+SLOT(24) SLOT(25) SLOT(26) SLOT(27) SLOT(28) SLOT(29) SLOT(30) SLOT(31)
+typedef foreign_t (*slot_function)(term_t, int, void *);
+static const slot_function slot_functions[SLOTS] =
+{ slot_0,  slot_1,  slot_2,  slot_3,  slot_4,  slot_5,  slot_6,  slot_7,
+  slot_8,  slot_9,  slot_10, slot_11, slot_12, slot_13, slot_14, slot_15,
+  slot_16, slot_17, slot_18, slot_19, slot_20, slot_21, slot_22, slot_23,
+  slot_24, slot_25, slot_26, slot_27, slot_28, slot_29, slot_30, slot_31
+};
+
+/* errors(raise_error, interrupt_flag): what an error becomes (see above) */
+static PyObject *
+eos_errors(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{ if ( !check_nargs(nargs, 2, "errors") )
+    return NULL;
+  if ( !PyCallable_Check(args[0]) || !PyList_Check(args[1]) )
+  { PyErr_SetString(PyExc_TypeError, "errors(callable, list)");
+    return NULL;
+  }
+  Py_XSETREF(raise_error, Py_NewRef(args[0]));
+  Py_XSETREF(interrupt_flag, Py_NewRef(args[1]));
+  Py_RETURN_NONE;
+}
+
+/* environments(table, parse): where the 'e' arguments of in_spec are looked up
+   (a dict: record_key bytes -> parsed objects, cleared at 256 entries) and what
+   parses one on first sight (a callable of the term handle) */
+static PyObject *
+eos_environments(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{ if ( !check_nargs(nargs, 2, "environments") )
+    return NULL;
+  if ( !PyDict_Check(args[0]) || !PyCallable_Check(args[1]) )
+  { PyErr_SetString(PyExc_TypeError, "environments(dict, callable)");
+    return NULL;
+  }
+  Py_XSETREF(env_table, Py_NewRef(args[0]));
+  Py_XSETREF(env_parse, Py_NewRef(args[1]));
+  Py_RETURN_NONE;
+}
+
+/* register(module, name, arity, body, generic[, in_spec, out_spec]): True, or
+   False if Prolog refused.  Without the specs the predicate calls body(t0); with
+   them, body(*arguments) as in_spec reads them (read_args), and a tuple or list
+   it returns is unified, as the leaves of out_spec (unify_spec's notation), with
+   the last argument; None still hands the call to generic, 0 fails. */
+static PyObject *
+eos_register(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{ if ( nargs != 5 && nargs != 7 )
+  { PyErr_Format(PyExc_TypeError, "register() takes 5 or 7 arguments (%zd given)", nargs);
+    return NULL;
+  }
+  PyObject *in_spec = nargs == 7 ? args[5] : NULL, *out_spec = nargs == 7 ? args[6] : NULL;
+  if ( in_spec && (!PyBytes_Check(in_spec) || !PyBytes_Check(out_spec) ||
+                   !skip_item(PyBytes_AS_STRING(out_spec)) ||
+                   *skip_item(PyBytes_AS_STRING(out_spec)) != '\0' ||
+                   PyBytes_GET_SIZE(in_spec) > ARGS_MAX) )
+  { PyErr_SetString(PyExc_ValueError, "register: in_spec and out_spec must be specs (bytes)");
+    return NULL;
+  }
+  PyObject *module = args[0], *name = args[1];
+  long arity = PyLong_AsLong(args[2]);
+  if ( arity == -1 && PyErr_Occurred() )
+    return NULL;
+  if ( !PyUnicode_Check(module) || !PyUnicode_Check(name) || arity < 0 || arity > 64 ||
+       !PyCallable_Check(args[3]) || (args[4] != Py_None && !PyCallable_Check(args[4])) )
+  { PyErr_SetString(PyExc_TypeError,
+                    "register(module: str, name: str, arity: 0..64, body, generic or None)");
+    return NULL;
+  }
+  const char *m = PyUnicode_AsUTF8(module), *n = PyUnicode_AsUTF8(name);
+  if ( !m || !n )
+    return NULL;
+  int i;
+  for(i = 0; i < slots_used; i++)
+  { if ( slots[i].arity == arity &&
+         PyUnicode_Compare(slots[i].module, module) == 0 &&
+         PyUnicode_Compare(slots[i].name, name) == 0 )
+      break;
+  }
+  if ( i == slots_used )
+  { if ( slots_used == SLOTS )
+    { PyErr_SetString(PyExc_RuntimeError, "register: no free slot");
+      return NULL;
+    }
+    slots_used++;
+    Py_XSETREF(slots[i].module, Py_NewRef(module));
+    Py_XSETREF(slots[i].name, Py_NewRef(name));
+    slots[i].arity = (int)arity;
+  }
+  Py_XSETREF(slots[i].body, Py_NewRef(args[3]));
+  Py_XSETREF(slots[i].generic, args[4] == Py_None ? NULL : Py_NewRef(args[4]));
+  Py_XSETREF(slots[i].in_spec, in_spec ? Py_NewRef(in_spec) : NULL);
+  Py_XSETREF(slots[i].out_spec, out_spec ? Py_NewRef(out_spec) : NULL);
+  if ( !PL_register_foreign_in_module(m, n, (int)arity, (pl_function_t)slot_functions[i],
+                                      PL_FA_VARARGS) )
+    Py_RETURN_FALSE;
+  Py_RETURN_TRUE;
+}
+
+/* ------------------------------------------------------------------------------ */
 
 static PyMethodDef methods[] =
 { {"init", (PyCFunction)(void(*)(void))eos_init, METH_FASTCALL,
@@ -606,6 +1017,12 @@ static PyMethodDef methods[] =
    "unify_finger(t, joints, links, tip) -> 1 or 0"},
   {"unify_spec", (PyCFunction)(void(*)(void))eos_unify_spec, METH_FASTCALL,
    "unify_spec(t, spec, *items) -> 1 or 0"},
+  {"errors", (PyCFunction)(void(*)(void))eos_errors, METH_FASTCALL,
+   "errors(raise_error, interrupt_flag): how register()'s predicates raise"},
+  {"environments", (PyCFunction)(void(*)(void))eos_environments, METH_FASTCALL,
+   "environments(table, parse): how register()'s 'e' arguments are recognised"},
+  {"register", (PyCFunction)(void(*)(void))eos_register, METH_FASTCALL,
+   "register(module, name, arity, body, generic[, in_spec, out_spec]) -> True, or False"},
   {NULL, NULL, 0, NULL}
 };
 
