@@ -143,3 +143,30 @@ def test_a_record_key_is_the_same_exactly_for_the_same_term(eng, a, b, same):
     foreign.put_term(t + 1, b)
     identical = eng.call("user", "==", a, b) is not None
     assert (helper.record_key(t) == helper.record_key(t + 1)) == identical
+
+
+@pytest.mark.parametrize("spec, leaves, want", [
+    (b"[fff]", (1.0, 2.5, -0.0), [1.0, 2.5, -0.0]),
+    (b"[ff[fff][fff][fff]]", tuple(float(i) for i in range(11)),
+     [0.0, 1.0, [2.0, 3.0, 4.0], [5.0, 6.0, 7.0], [8.0, 9.0, 10.0]]),
+    (b"[[f][]f[f[f]]]", (1.0, 2.0, 3.0, 4.0), [[1.0], [], 2.0, [3.0, [4.0]]]),
+    (b"[]", (), []),
+])
+def test_lists_of_floats_are_built_as_their_spec_says(eng, entry, spec, leaves, want):
+    from eos_bridge import rare
+
+    body = lambda x: leaves   # noqa: E731
+    lean.register_varargs("foreign", "entry_lists", 2, body, None,
+                          (b"f", spec, rare._of_t0(2, b"f", spec, body)))
+    assert eng.once("foreign", "entry_lists", 1.0, Var())[-1] == want
+
+
+def test_leaves_that_do_not_match_the_spec_are_an_error(eng, entry):
+    from eos_bridge import rare
+
+    for leaves in ((1.0, 2.0), (1.0, 2.0, 3.0, 4.0), (1.0, "x", 3.0)):
+        body = lambda x, leaves=leaves: leaves   # noqa: E731
+        lean.register_varargs("foreign", "entry_lists", 2, body, None,
+                              (b"f", b"[fff]", rare._of_t0(2, b"f", b"[fff]", body)))
+        with pytest.raises(PrologError, match="entry_lists/2"):
+            eng.once("foreign", "entry_lists", 1.0, Var())

@@ -789,6 +789,70 @@ read_args(term_t t0, const char *spec, PyObject **argv, int *argc)
   return rc;
 }
 
+/* A spec of lists and floats only ("[ff[fff][fff][fff]]"), built from its end: the
+   leaves in reverse, each consed onto the innermost open list, so that no list is
+   counted first (put_item's skip_item) and one term handle serves each depth.  At
+   t: TRUE, FALSE, or -1 with a Python exception set; the spec was checked when
+   registered. */
+#define LIST_DEPTH 8
+
+static int
+put_float_lists(term_t t, const char *spec, Py_ssize_t len, PyObject *const *items, Py_ssize_t n)
+{ term_t open = PL_new_term_refs(LIST_DEPTH);
+  term_t x = PL_new_term_ref();
+  int depth = -1;
+  Py_ssize_t next = n;
+
+  for(Py_ssize_t k = len-1; k >= 0; k--)
+  { switch(spec[k])
+    { case ']':
+        if ( ++depth == LIST_DEPTH )
+        { PyErr_SetString(PyExc_ValueError, "eos_terms: out_spec too deep");
+          return -1;
+        }
+        PL_put_nil(open+depth);
+        break;
+      case 'f':
+      { double v;
+        if ( next == 0 )
+        { PyErr_SetString(PyExc_ValueError, "eos_terms: the result does not match out_spec");
+          return -1;
+        }
+        if ( !double_of(items[--next], &v) )
+          return -1;
+        if ( !PL_put_float(x, v) || !PL_cons_list(open+depth, x, open+depth) )
+          return FALSE;
+        break;
+      }
+      case '[':
+        if ( depth > 0 )
+        { if ( !PL_cons_list(open+depth-1, open+depth, open+depth-1) )
+            return FALSE;
+        } else if ( !PL_put_term(t, open) )
+          return FALSE;
+        depth--;
+        break;
+    }
+  }
+  if ( next != 0 )
+  { PyErr_SetString(PyExc_ValueError, "eos_terms: the result does not match out_spec");
+    return -1;
+  }
+  return TRUE;
+}
+
+/* whether spec is lists of floats only (put_float_lists) */
+static int
+float_lists_only(const char *spec)
+{ if ( *spec != '[' )
+    return FALSE;
+  for(; *spec; spec++)
+  { if ( *spec != '[' && *spec != ']' && *spec != 'f' )
+      return FALSE;
+  }
+  return TRUE;
+}
+
 /* unify the term at t with out_spec's term, its leaves the items of seq:
    TRUE, FALSE, or -1 with a Python exception set */
 static int
@@ -799,7 +863,13 @@ unify_leaves(term_t t, PyObject *out_spec, PyObject *seq)
   leaves lv = { PySequence_Fast_ITEMS(fast), PySequence_Fast_GET_SIZE(fast), 0 };
   const char *spec = PyBytes_AS_STRING(out_spec);
   term_t built = PL_new_term_ref();
-  int rc = put_item(built, &spec, &lv);
+  int rc;
+  if ( float_lists_only(spec) )
+  { rc = put_float_lists(built, spec, PyBytes_GET_SIZE(out_spec), lv.items, lv.n);
+    Py_DECREF(fast);
+    return rc == TRUE ? (PL_unify(t, built) ? TRUE : FALSE) : rc;
+  }
+  rc = put_item(built, &spec, &lv);
   if ( rc == TRUE && (*spec != '\0' || lv.next != lv.n) )
   { PyErr_SetString(PyExc_ValueError, "eos_terms: the result does not match out_spec");
     rc = -1;
