@@ -321,32 +321,37 @@ def _norm(v) -> float:
     A square whose low half is zero (the number has at most 26 significant bits, as
     small integers and halves do) is exact as a plain product, and so is the plain
     sum onto a zero: either way ``s + b * b`` is rounded once, as the fused
-    multiply-add rounds it, and ``math.fsum`` is not needed.
+    multiply-add rounds it, and ``math.fsum`` is not needed.  The split is made
+    where the rounded square lies in (1e-120, 1e120), so where |b| lies in (1e-60,
+    1e60) up to a rounding: there it is exact (:func:`_fma`); elsewhere
+    :func:`_fma` decides.
     """
     a, b, c = v
     s = a * a
     if s - s != 0.0:  # |a| beyond the doubles' squares: the exact path says so
         return _norm_exact(v)
     if b:
-        if not 1e-60 < abs(b) < 1e60:
+        q = b * b
+        if not 1e-120 < q < 1e120:   # |b| beyond (1e-60, 1e60), give or take a rounding
             s = _fma(b, b, s)
         elif s:
             t = _SPLIT * b
             h = t - (t - b)
             lo = b - h
-            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo)) if lo else s + b * b
+            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo)) if lo else s + q
         else:   # fma(b, b, +0.0) is the rounded square
-            s = b * b
+            s = q
     if c:
-        if not 1e-60 < abs(c) < 1e60:
+        q = c * c
+        if not 1e-120 < q < 1e120:
             s = _fma(c, c, s)
         elif s:
             t = _SPLIT * c
             h = t - (t - c)
             lo = c - h
-            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo)) if lo else s + c * c
+            s = _fsum((s, h * h, 2.0 * h * lo, lo * lo)) if lo else s + q
         else:   # fma(c, c, +0.0) is the rounded square
-            s = c * c
+            s = q
     return _sqrt(s) if s else 0.0
 
 
@@ -359,6 +364,57 @@ def _norm_rows(v) -> float:
 def _dot(u, v) -> float:
     """u . v as numpy's BLAS dot of two (3,) vectors rounds it."""
     return _fma(u[2], v[2], _fma(u[1], v[1], u[0] * v[0]))
+
+
+def _unit_dot(x0: float, x1: float, x2: float, y0: float, y1: float, y2: float) -> float:
+    """fma(x2, y2, fma(x1, y1, x0 * y0)) (:func:`_dot` of (x0, x1, x2) and (y0, y1,
+    y2)) for a unit vector x (|xi| <= 2), the same double, each fused multiply-add
+    as :func:`_fma` makes it, written out (twice, the same lines).
+
+    Where |y| < 1e100 (checked once, on the plain sum of squares; the running sum
+    z then stays finite, below 1e101) and a term has 1e-100 < |xi yi| (checked on
+    its plain square), |xi| > 5e-201 and |yi| > 5e-101 are normal numbers below
+    1e100: Veltkamp's split of each is exact and overflows nowhere, the partial
+    products are exact (their lowest bits lie far above the subnormals) and
+    ``math.fsum`` rounds their exact sum with z once, a zero as +0.0, as
+    :func:`_fma_exact` does.  When yi has at most 26 significant bits (its low
+    half is zero) the two products of xi's halves by yi are exact already.  A zero
+    factor gives z + 0.0 (z, a zero as +0.0); any other term (a tiny one) goes to
+    :func:`_fma`, and so does every term when |y| is not below 1e100.
+    """
+    z = x0 * y0
+    if not y0 * y0 + y1 * y1 + y2 * y2 < 1e200:
+        return _fma(x2, y2, _fma(x1, y1, z))
+    t = x1 * y1
+    if 1e-200 < t * t:
+        c = _SPLIT * x1
+        h = c - (c - x1)
+        lo = x1 - h
+        c = _SPLIT * y1
+        yh = c - (c - y1)
+        yl = y1 - yh
+        if yl:
+            z = _fsum((z, h * yh, h * yl, lo * yh, lo * yl)) or 0.0
+        else:
+            z = _fsum((z, h * y1, lo * y1)) or 0.0
+    elif x1 == 0.0 or y1 == 0.0:
+        z = z + 0.0
+    else:
+        z = _fma(x1, y1, z)
+    t = x2 * y2
+    if 1e-200 < t * t:
+        c = _SPLIT * x2
+        h = c - (c - x2)
+        lo = x2 - h
+        c = _SPLIT * y2
+        yh = c - (c - y2)
+        yl = y2 - yh
+        if yl:
+            return _fsum((z, h * yh, h * yl, lo * yh, lo * yl)) or 0.0
+        return _fsum((z, h * y2, lo * y2)) or 0.0
+    if x2 == 0.0 or y2 == 0.0:
+        return z + 0.0
+    return _fma(x2, y2, z)
 
 
 def _dot_rows(u, v) -> float:
@@ -1020,10 +1076,24 @@ def _triangle(pts, check: bool = True) -> tuple:
 
     ``problem`` is :func:`_collinearity`'s verdict (``check=False``: not made);
     without one, ``angles`` are the interior angles in degrees and ``g`` is (p1 -
-    p0) x (p2 - p0).  At vertex i, with a = p[i+1] - p[i] and b = p[i+2] - p[i],
-    the angle is atan2(|a x b|, a . b), the norm and the dot rounded as numpy's
-    row-wise ones (:func:`_norm_rows`, :func:`_dot_rows`), written out on plain
-    floats; the arctangents are numpy's (its SIMD arctan2 rounds differently from
+    p0) x (p2 - p0).  The common case is :func:`_triangle_fast`'s; the rest, and
+    ``check=False``, :func:`_triangle_general`'s.
+    """
+    if check:
+        fast = _triangle_fast(pts)
+        if fast is not None:
+            angles, gx, gy, gz = fast
+            return None, angles, (gx, gy, gz)
+    return _triangle_general(pts, check)
+
+
+def _triangle_general(pts, check: bool = True) -> tuple:
+    """:func:`_triangle` for any three points: the reference form.
+
+    At vertex i, with a = p[i+1] - p[i] and b = p[i+2] - p[i], the angle is
+    atan2(|a x b|, a . b), the norm and the dot rounded as numpy's row-wise ones
+    (:func:`_norm_rows`, :func:`_dot_rows`), written out on plain floats; the
+    arctangents are numpy's (its SIMD arctan2 rounds differently from
     ``math.atan2`` in about 2 % of arguments), one call for the three.  The
     doubled area of the collinearity test, |(p1 - p0) x -(p0 - p2)|, is the first
     of those norms: the two cross products differ at most in the signs of zeros.
@@ -1054,24 +1124,103 @@ def _triangle(pts, check: bool = True) -> tuple:
         problem = _decide_collinearity(pts, la, lb, lc, n0)
         if problem is not None:
             return problem, None, None
-    _atan_acquire()   # one buffer for the six arguments; numpy's arctan2 of its halves
+    return None, _arctan_degrees(n0, n1, n2, d0, d1, d2), (gx, gy, gz)
+
+
+def _triangle_fast(pts) -> Optional[tuple]:
+    """``(angles, gx, gy, gz)`` of :func:`_triangle` for a triangle that is plainly
+    one, or None (then :func:`_triangle_general` decides).
+
+    The same doubles as :func:`_triangle_general`, with fewer operations:
+
+    * The edges are taken once: A = p1 - p0, B = p2 - p0, E = p2 - p1.  The general
+      form's other differences are their negations, exactly (round to nearest is
+      symmetric), up to the signs of zeros: p0 - p1 = -A, p0 - p2 = -B, p1 - p2 =
+      -E.  So the cross products at vertices 1 and 2 are A x E and B x E (each
+      component the same rounded products, subtracted in the same order, up to
+      the sign of a zero, which squaring removes: the norms are the same), the dot
+      at vertex 2 is B . E (the products of two negations are the same products)
+      and the dot at vertex 1 is -(E . A) (a negated sum of negated products).  A
+      dot can thus differ only in the sign of a zero, and atan2(n, +0) = atan2(n,
+      -0) = pi / 2 for n > 0; n = 0 with a zero dot cannot happen here, as |a x
+      b|^2 + (a . b)^2 = |a|^2 |b|^2 (exactly, for the computed edges) and both
+      are computed to a few units in the last place of |a| |b| > 1e-24.
+    * The collinearity test (:func:`_collinearity`) is not made, but its verdict
+      None is proved, on plain sums of squares (la2 = |A|^2, lc2 = |B|^2, g2 =
+      |A x B|^2, each within 3 units in the last place of its value), by two
+      comparisons that hold only far from the thresholds:
+
+      - ``g2 > K_AREA la2 lc2`` with K_AREA = 1e-18 (1 + 2e-12): the doubled
+        area, numpy's norm of the same computed A x B, then exceeds 1e-9 times
+        numpy's lengths of A and of p0 - p2 = -B by far more than their roundings
+        (a few 1e-16, relatively).
+      - ``g2 > 4e-24 u2 far`` with far = max(la2, lc2) and u2 = 1 + 2 (|p0|^2 +
+        far), u2 < 1e119: u2 bounds the square of the scale max(1, |coordinate|)
+        (a coordinate of p1 or p2 is at most |p0| + |A| or |p0| + |B|, and (a +
+        b)^2 <= 2 a^2 + 2 b^2); every edge X of the exact triangle has |X| >=
+        2 area / max(|A|, |B|) (2 area = |A x B| = |A x E| <= |X| times the other
+        edge), and the computed A x B is within 6e-16 |A| |B| of the exact one,
+        which is below 1e-6 of it by the first comparison; so every edge exceeds
+        1.9e-12 times the scale, where the test's threshold is 1e-12 times it.
+        u2 < 1e119 keeps every coordinate below 5e59 (no overflow anywhere); a
+        NaN or an infinity fails a comparison.
+    """
+    (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = pts
+    ax, ay, az = x1 - x0, y1 - y0, z1 - z0          # A = p1 - p0
+    bx, by, bz = x2 - x0, y2 - y0, z2 - z0          # B = p2 - p0
+    gx, gy, gz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+    g2 = (gx * gx + gy * gy) + gz * gz
+    la2 = ax * ax + ay * ay + az * az
+    lc2 = bx * bx + by * by + bz * bz
+    far = la2 if la2 > lc2 else lc2
+    u2 = 1.0 + 2.0 * ((x0 * x0 + y0 * y0 + z0 * z0) + far)
+    if not (u2 < 1e119 and g2 > _K_AREA * la2 * lc2 and g2 > 4e-24 * u2 * far):
+        return None
+    ex, ey, ez = x2 - x1, y2 - y1, z2 - z1          # E = p2 - p1
+    cx, cy, cz = ay * ez - az * ey, az * ex - ax * ez, ax * ey - ay * ex    # A x E
+    hx, hy, hz = by * ez - bz * ey, bz * ex - bx * ez, bx * ey - by * ex    # B x E
     try:
-        _pack_into("6d", _ATAN_ARGS, 0, n0, n1, n2, d0, d1, d2)
-        t0, t1, t2 = _arctan2(_ATAN_Y, _ATAN_X).tolist()
-    finally:
-        _atan_release()
-    return None, [t0 * _DEGREES, t1 * _DEGREES, t2 * _DEGREES], (gx, gy, gz)
+        args, y, x, out, view = _ATAN_LOCAL.buffers
+    except AttributeError:
+        args, y, x, out, view = _atan_buffers()
+    _pack6(args, 0, _sqrt(g2), _sqrt((cx * cx + cy * cy) + cz * cz),
+           _sqrt((hx * hx + hy * hy) + hz * hz), (ax * bx + az * bz) + ay * by,
+           -((ex * ax + ez * az) + ey * ay), (bx * ex + bz * ez) + by * ey)
+    _arctan2(y, x, out)
+    t0, t1, t2 = view
+    return [t0 * _DEGREES, t1 * _DEGREES, t2 * _DEGREES], gx, gy, gz
+
+
+def _arctan_degrees(n0: float, n1: float, n2: float, d0: float, d1: float, d2: float) -> list:
+    """[atan2(n0, d0), atan2(n1, d1), atan2(n2, d2)] in degrees, numpy's arctangents."""
+    try:
+        args, y, x, out, view = _ATAN_LOCAL.buffers
+    except AttributeError:
+        args, y, x, out, view = _atan_buffers()
+    _pack6(args, 0, n0, n1, n2, d0, d1, d2)
+    _arctan2(y, x, out)
+    t0, t1, t2 = view
+    return [t0 * _DEGREES, t1 * _DEGREES, t2 * _DEGREES]
+
+
+def _atan_buffers() -> tuple:
+    """This thread's arrays for the triangle's arctangents (made on its first call).
+
+    The six arguments are written into one array in place (a tuple is converted to
+    a new array on every call) and numpy's arctan2 of its halves is written into a
+    second one, read back through a memoryview.  Each thread has its own (the
+    reproduction's Dask workers call the kernels from several threads), so no
+    lock is needed: within a thread the write, the arctangents and the read are
+    one uninterrupted sequence of the kernel's own.
+    """
+    args, out = np.empty(6), np.empty(3)
+    buffers = _ATAN_LOCAL.buffers = (args, args[:3], args[3:], out, memoryview(out))
+    return buffers
 
 
 _arctan2 = np.arctan2
-_pack_into = struct.pack_into
-#: the arguments of :func:`_triangle`'s arctangents, written in place (a tuple is
-#: converted to a new array on every call); the lock keeps a thread from writing
-#: them while another reads them
-_ATAN_ARGS = np.empty(6)
-_ATAN_Y, _ATAN_X = _ATAN_ARGS[:3], _ATAN_ARGS[3:]
-_ATAN_LOCK = threading.Lock()
-_atan_acquire, _atan_release = _ATAN_LOCK.acquire, _ATAN_LOCK.release
+_pack6 = struct.Struct("6d").pack_into
+_ATAN_LOCAL = threading.local()
 _DEGREES = 180.0 / math.pi  # math.degrees(x) is x * (180 / pi), one rounding
 
 
@@ -1083,6 +1232,8 @@ _PLAIN_RANGE = 1e60
 #: the relative margin by which a plain length must clear a threshold for the
 #: decision to be that of the exact lengths (they differ by a few 1e-16)
 _DECIDED = 1e-12
+#: :func:`_triangle_fast`'s margin on the doubled area's threshold (squared)
+_K_AREA = 1e-18 * (1.0 + 2 * _DECIDED)
 
 
 def _collinearity(pts) -> Optional[str]:
@@ -1205,7 +1356,10 @@ def grasp_triangle(p1, p2, p3) -> np.ndarray:
 
 
 def _grasp_triangle_plain(p1, p2, p3) -> list:
-    problem, angles, _ = _triangle((p1, p2, p3))
+    fast = _triangle_fast((p1, p2, p3))
+    if fast is not None:
+        return fast[0]
+    problem, angles, _ = _triangle_general((p1, p2, p3))
     if problem is not None:
         raise ValueError(f"p1, p2, p3 make no grasp triangle: {problem}")
     return angles
@@ -1295,28 +1449,64 @@ def active_closure(contacts, center, radius, mu, *, axis=None) -> ActiveClosure:
     return closure._replace(angles=np.array(closure.angles))
 
 
-def _active_closure_plain(pts, c, r: float, mu: float, axis: int) -> "ActiveClosure":
+def _active_closure_plain(pts, c, r: float, mu: float, axis: int) -> ActiveClosure:
     """:func:`active_closure` on validated plain floats (``angles`` a list)."""
-    limit = r * math.sin(math.atan(mu))
-    problem, angles, g = _triangle(pts)
-    if problem is not None:
-        return ActiveClosure([math.nan] * 3, False, math.nan, limit, False, False, False)
+    return _new_tuple(ActiveClosure, _active_closure_fields(pts, c, r, mu, axis))
+
+
+_new_tuple = tuple.__new__   # a NamedTuple from its fields in one call (as its _make)
+
+
+def _active_closure_fields(pts, c, r: float, mu: float, axis: int) -> tuple:
+    """:func:`_active_closure_plain` as a plain 7-tuple, in the fields' order of
+    :class:`ActiveClosure`: ``(angles, angles_ok, plane_offset, plane_offset_max,
+    offset_ok, non_collinear, closure)``, ``angles`` a list of 3 floats, the rest
+    floats and bools.
+
+    ``r sin(atan(mu))`` is a pure function of the two floats: sin(atan(mu)) is
+    kept by ``mu`` (:func:`_sin_atan`) and multiplied by ``r`` as before.
+    """
+    s = _SIN_ATAN.get(mu)
+    limit = r * (_sin_atan(mu) if s is None else s)
+    fast = _triangle_fast(pts)
+    if fast is None:
+        problem, angles, g = _triangle_general(pts)
+        if problem is not None:
+            return [math.nan] * 3, False, math.nan, limit, False, False, False
+        gx, gy, gz = g
+    else:
+        angles, gx, gy, gz = fast
     a0, a1, a2 = angles
     angles_ok = a0 <= 90.0 + 1e-9 and a1 <= 90.0 + 1e-9 and a2 <= 90.0 + 1e-9
-    norm = _norm(g)
-    g0, g1, g2 = g = (g[0] / norm, g[1] / norm, g[2] / norm)    # _scale(g, norm)
-    if axis < 0:
+    norm = _norm((gx, gy, gz))
+    g0, g1, g2 = gx / norm, gy / norm, gz / norm    # _scale(g, norm)
+    if axis < 0:    # |fma(g2, c2 - z0, fma(g1, c1 - y0, g0 * (c0 - x0)))|
         x0, y0, z0 = pts[0]
-        d = abs(_fma(g2, c[2] - z0, _fma(g1, c[1] - y0, g0 * (c[0] - x0))))
+        d = abs(_unit_dot(g0, g1, g2, c[0] - x0, c[1] - y0, c[2] - z0))
     else:
+        g = (g0, g1, g2)
         radial = [_radial3(axis, _sub(p, c)) for p in pts]
         norms = [_norm_rows(v) for v in radial]
         if any(n <= 1e-12 * r for n in norms):
             raise ValueError("contacts: a contact lies on the cylinder's axis: no normal")
         d = r * max(abs(_dot_gemv(v, g)) / n for v, n in zip(radial, norms))
     offset_ok = d < limit
-    return ActiveClosure(angles, angles_ok, d, limit, offset_ok, True,
-                         bool(angles_ok and offset_ok))
+    return angles, angles_ok, d, limit, offset_ok, True, angles_ok and offset_ok
+
+
+def _sin_atan(mu: float) -> float:
+    """sin(atan(mu)), kept in :data:`_SIN_ATAN` unless ``mu`` is a zero (0.0 and
+    -0.0 are one key, and their values differ in sign)."""
+    s = math.sin(math.atan(mu))
+    if mu:
+        if len(_SIN_ATAN) >= 64:
+            _SIN_ATAN.clear()
+        _SIN_ATAN[mu] = s
+    return s
+
+
+#: sin(atan(mu)) by mu (a run has one or two); see :func:`_sin_atan`
+_SIN_ATAN: dict = {}
 
 
 # ---------------------------------------------------------------------------
