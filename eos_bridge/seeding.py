@@ -6,8 +6,9 @@ generator seeded by the probe's own seed.  Building that generator
 reading; here the same seeding is done for a block of 64 consecutive seeds at once
 with numpy's uint32 arithmetic (SeedSequence's hash constants do not depend on the
 data; a run's probes take consecutive seeds), and the draws come from one reused
-Generator whose PCG64 state is set to the seed's.  tests/test_rare.py checks the
-result against ``default_rng`` bit for bit.
+Generator (one per thread) whose PCG64 state is set to the seed's.
+tests/test_rare.py and tests/test_kernels.py check the result against
+``default_rng`` bit for bit.
 """
 
 from __future__ import annotations
@@ -85,33 +86,27 @@ def _pcg_block(base: int) -> list:
 
 _BITS = np.random.PCG64(0)
 _GENERATOR = np.random.Generator(_BITS)
-_normal = _GENERATOR.standard_normal
 _STATE = {"bit_generator": "PCG64", "state": {"state": 0, "inc": 1},
           "has_uint32": 0, "uinteger": 0}
 
 
-def _set_state_by_dict(state: int, inc: int) -> None:
-    inner = _STATE["state"]
-    inner["state"], inner["inc"] = state, inc
-    _BITS.state = _STATE
+def _set_state_by_dict(state: int, inc: int, bits=_BITS) -> None:
+    bits.state = {"bit_generator": "PCG64", "state": {"state": state, "inc": inc},
+                  "has_uint32": 0, "uinteger": 0}
 
 
 _M64 = (1 << 64) - 1
 _ZEROS = bytes(8)
 
 
-def _direct_state_setter():
-    """A setter that writes the PCG64 state words in place, or None.
+def _state_views(bits):
+    """Memoryviews of the PCG64 state words and of its cached fields, or None.
 
     ``PCG64.state = {...}`` validates a dict on every call (about half of a
     reading's seeding).  numpy's bit generator exposes the address of its state
     (``ctypes.state_address``: a ``pcg64_state``, whose first member points at the
     generator's two 128-bit words, state then increment, least significant half
-    first on this machine, and whose ``has_uint32``/``uinteger`` follow); the
-    setter below writes those words, as 32 bytes into a memoryview of them (one
-    copy), and clears the two cached fields.  That layout is numpy's, not a
-    documented interface, so it is used only if it reproduces ``default_rng``
-    here for a few seeds, and the dict setter is kept otherwise.
+    first on this machine, and whose ``has_uint32``/``uinteger`` follow).
     """
     import ctypes as C
     import sys
@@ -119,31 +114,38 @@ def _direct_state_setter():
     if sys.byteorder != "little":
         return None
     try:
-        address = _BITS.ctypes.state_address
+        address = bits.ctypes.state_address
         words = (C.c_uint8 * 32).from_address(C.c_void_p.from_address(address).value)
         cached = (C.c_uint8 * 8).from_address(address + C.sizeof(C.c_void_p))
-        words_view, cached_view = memoryview(words).cast("B"), memoryview(cached).cast("B")
+        return memoryview(words).cast("B"), memoryview(cached).cast("B")
     except (AttributeError, TypeError, ValueError):  # pragma: no cover - another numpy
         return None
+
+
+def _direct_state_setter(bits=_BITS, generator=_GENERATOR):
+    """A setter that writes the PCG64 state words of ``bits`` in place, or None.
+
+    The setter writes the words (:func:`_state_views`), as 32 bytes into a
+    memoryview of them (one copy), and clears the two cached fields.  That layout
+    is numpy's, not a documented interface, so it is used only if it reproduces
+    ``default_rng`` here for a few seeds, and the dict setter is kept otherwise.
+    """
+    views = _state_views(bits)
+    if views is None:  # pragma: no cover - another numpy or machine
+        return None
+    words_view, cached_view = views
 
     def setter(state: int, inc: int) -> None:
         words_view[:] = _packed(state, inc)
         cached_view[:] = _ZEROS
 
-    def packed_setter(packed: bytes) -> None:
-        # the cached fields need no clearing here: only next_uint32 sets them, and
-        # this module's generator draws standard normals only (next_uint64 and
-        # next_double), so they stay as the setter above left them
-        words_view[:] = packed
-
     for seed in (0, 1, 63, 2**32 + 7, 2**63 + 5):
         base = seed - seed % _BLOCK
         setter(*_pcg_block(base)[seed - base])
-        got = _GENERATOR.standard_normal(4).tolist()
+        got = generator.standard_normal(4).tolist()
         if got != np.random.default_rng(seed).standard_normal(4).tolist():  # pragma: no cover
             return None
-    setter(0, 1)   # the cached fields cleared once, for packed_setter
-    setter.packed = packed_setter
+    setter(0, 1)   # the cached fields cleared
     return setter
 
 
@@ -153,16 +155,17 @@ def _packed(state: int, inc: int) -> bytes:
         + (inc & _M64).to_bytes(8, "little") + (inc >> 64).to_bytes(8, "little")
 
 
-_set_state = _direct_state_setter() or _set_state_by_dict
-_DRAWS = np.empty(4)
-_LOCK = threading.Lock()
-_acquire, _release = _LOCK.acquire, _LOCK.release   # cheaper than a with statement
+#: whether the state words are written in place (the layout reproduces default_rng)
+_DIRECT = _direct_state_setter() is not None
 #: the blocks of :func:`_pcg_block` last used, by their first seed (at most 8 kept)
 _BLOCKS: dict = {}
+#: each thread's generator (:func:`_drawer`)
+_LOCAL = threading.local()
+_F64 = np.dtype(np.float64)
 
 
 def _block(base: int) -> list:
-    """:func:`_pcg_block` of ``base`` with each seed's words packed, kept."""
+    """:func:`_pcg_block` of ``base`` as (state, inc, packed words), kept."""
     block = _BLOCKS.get(base)
     if block is None:
         if len(_BLOCKS) >= 8:
@@ -172,22 +175,42 @@ def _block(base: int) -> list:
     return block
 
 
+def _drawer() -> tuple:
+    """This thread's generator, made on its first reading: (the memoryview of its
+    state words or None, its standard_normal, the array of the draws, that array's
+    tolist, its bit generator).
+
+    Each thread has its own (the reproduction's Dask workers read from several
+    threads; numpy releases the GIL while it draws), so no lock is needed.  Its
+    cached fields (``has_uint32``, ``uinteger``) are cleared once: only
+    ``next_uint32`` sets them, and this generator draws standard normals only
+    (``next_uint64`` and ``next_double``), so writing the state words is enough.
+    """
+    bits = np.random.PCG64(0)
+    views = _state_views(bits) if _DIRECT else None
+    if views is not None:
+        views[1][:] = _ZEROS
+    draws = np.empty(4)
+    drawer = _LOCAL.drawer = (views and views[0], np.random.Generator(bits).standard_normal,
+                              draws, draws.tolist, bits)
+    return drawer
+
+
 def seeded_normals(seed: int) -> list:
     """``numpy.random.default_rng(seed).standard_normal(4).tolist()``, for 0 <= seed < 2**64."""
     if not 0 <= seed < 1 << 64:
         return np.random.default_rng(seed).standard_normal(4).tolist()
-    base = seed - seed % _BLOCK
+    offset = seed & 63      # seed % _BLOCK
+    base = seed - offset
     block = _BLOCKS.get(base) or _block(base)
-    state, inc, packed = block[seed - base]
-    setter = _set_state
-    packed_setter = getattr(setter, "packed", None)
-    _acquire()   # one state and one buffer for every caller: set, draw and read at once
     try:
-        if packed_setter is not None:
-            packed_setter(packed)
-        else:
-            setter(state, inc)
-        _normal(out=_DRAWS)   # the draws of standard_normal(4), into the buffer
-        return _DRAWS.tolist()
-    finally:
-        _release()
+        words, normal, draws, tolist, bits = _LOCAL.drawer
+    except AttributeError:
+        words, normal, draws, tolist, bits = _drawer()
+    if words is not None:
+        words[:] = block[offset][2]
+    else:
+        state, inc, _ = block[offset]
+        _set_state_by_dict(state, inc, bits)
+    normal(None, _F64, draws)   # the draws of standard_normal(4), into the array
+    return tolist()

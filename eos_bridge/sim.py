@@ -851,16 +851,42 @@ def _normal_curvature(s, direction) -> float:
 def _tangent_frame(normal) -> tuple:
     """EP1 roll directions: u = z x n (horizontal), or y if n is vertical; v = n x u.
 
-    The cross products are :func:`_cross`'s, written out (``1.0 * x`` is ``x``).
+    As tuples; :func:`_tangent_lists` makes them.
     """
-    n0, n1, n2 = normal
-    u0, u1, u2 = 0.0 * n2 - n1, n0 - 0.0 * n2, 0.0 * n1 - 0.0 * n0
-    norm = _norm((u0, u1, u2))
+    u, v = _tangent_lists(normal[0], normal[1], normal[2])
+    return tuple(u), tuple(v)
+
+
+def _tangent_lists(n0: float, n1: float, n2: float) -> tuple:
+    """:func:`_tangent_frame` of (n0, n1, n2) as two lists.
+
+    The cross products are :func:`_cross`'s, written out (``1.0 * x`` is ``x``;
+    ``0.0 * n2``, whose sign is that of n2, is taken once), and so is
+    :func:`_norm` of u, whose last component (a zero) it skips.
+    """
+    z = 0.0 * n2
+    u0, u1, u2 = z - n1, n0 - z, 0.0 * n1 - 0.0 * n0
+    s = u0 * u0     # _norm((u0, u1, u2)), written out: u2 is a zero
+    if s - s != 0.0:
+        norm = _norm_exact((u0, u1, u2))
+    else:
+        if u1:
+            q = u1 * u1
+            if not 1e-120 < q < 1e120:
+                s = _fma(u1, u1, s)
+            elif s:
+                t = _SPLIT * u1
+                h = t - (t - u1)
+                lo = u1 - h
+                s = _fsum((s, h * h, 2.0 * h * lo, lo * lo)) if lo else s + q
+            else:
+                s = q
+        norm = _sqrt(s) if s else 0.0
     if norm > 1e-9:
         u0, u1, u2 = u0 / norm, u1 / norm, u2 / norm
     else:
         u0, u1, u2 = 0.0, 1.0, 0.0
-    return (u0, u1, u2), (n1 * u2 - n2 * u1, n2 * u0 - n0 * u2, n0 * u1 - n1 * u0)
+    return [u0, u1, u2], [n1 * u2 - n2 * u1, n2 * u0 - n0 * u2, n0 * u1 - n1 * u0]
 
 
 def _noise_pair(noise) -> tuple:
@@ -973,14 +999,16 @@ def _ep1_probe_plain(s, p, seed: int, length: float, sig_s: float, sig_t: float,
         rho = _probe_checks(s, p, radial, tol)
         u, v = _tangent_frame(_scale(radial, rho))
         ku, kv = _normal_curvature(s, u), _normal_curvature(s, v)
-    draws = seeded_normals(seed)  # default_rng(seed).standard_normal(4), bit for bit
-    s_u, s_v = length + sig_s * draws[0], length + sig_s * draws[2]
-    theta_u = length * (ku + 1.0 / rf) + sig_t * draws[1]
-    theta_v = length * (kv + 1.0 / rf) + sig_t * draws[3]
+    # default_rng(seed).standard_normal(4), bit for bit
+    draw_su, draw_tu, draw_sv, draw_tv = seeded_normals(seed)
+    s_u, s_v = length + sig_s * draw_su, length + sig_s * draw_sv
+    k = 1.0 / rf    # the same double each time it was written
+    theta_u = length * (ku + k) + sig_t * draw_tu
+    theta_v = length * (kv + k) + sig_t * draw_tv
     if s_u <= 0.0 or s_v <= 0.0:
         raise ValueError(f"noise {noise!r} is too large for rolls {length:g}: "
                          f"a measured arc length came out <= 0")
-    return theta_u / s_u - 1.0 / rf, theta_v / s_v - 1.0 / rf
+    return theta_u / s_u - k, theta_v / s_v - k
 
 
 def _probe_checks(s, p, radial, tol: float) -> float:
@@ -1961,8 +1989,8 @@ def _ep1_reading_plain(p, shapes, seed: int, length: float, sig_s: float, sig_t:
         on_surface[axis] = p[axis]
     ku, kv = _ep1_probe_plain(shape, on_surface, seed, length, sig_s, sig_t,
                               PROBE_RADIUS, 1e-6, noise)
-    u, v = _tangent_frame(normal)
-    return [ku, kv, [n0, n1, n2], list(u), list(v)]
+    u, v = _tangent_lists(n0, n1, n2)
+    return [ku, kv, [n0, n1, n2], u, v]
 
 
 def next_contact(point, objects, direction, step, *, depth=0.05) -> Optional[list]:

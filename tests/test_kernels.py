@@ -7,6 +7,7 @@ next_contact the answers of the general path over several objects."""
 import math
 import random
 import struct
+import threading
 
 import numpy as np
 import pytest
@@ -163,14 +164,32 @@ def test_the_probe_is_the_public_functions_on_the_surface():
 @pytest.mark.parametrize("setter", ["direct", "dict"])
 def test_both_state_setters_give_default_rng(setter, monkeypatch):
     if setter == "dict":
-        monkeypatch.setattr(seeding, "_set_state", seeding._set_state_by_dict)
-    else:
-        direct = seeding._direct_state_setter()
-        if direct is None:
-            pytest.skip("numpy's PCG64 state is not laid out as the direct setter needs")
-        monkeypatch.setattr(seeding, "_set_state", direct)
-    for seed in [0, 5, 64, 2**32 + 1, 2**64 - 1] + list(range(1000, 1100)):
+        monkeypatch.setattr(seeding, "_DIRECT", False)
+    elif seeding._direct_state_setter() is None:
+        pytest.skip("numpy's PCG64 state is not laid out as the direct setter needs")
+    monkeypatch.setattr(seeding, "_LOCAL", threading.local())   # a new generator
+    for seed in [0, 5, 63, 64, 2**32 - 1, 2**32, 2**32 + 1, 2**64 - 1] + list(range(1000, 1100)):
         assert seeding.seeded_normals(seed) == np.random.default_rng(seed).standard_normal(4).tolist()
+    words = seeding._LOCAL.drawer[0]
+    assert (words is None) == (setter == "dict")
+
+
+def test_seeded_normals_from_several_threads_at_once_are_default_rng():
+    """Each thread draws on its own generator: readings interleaved across threads
+    are each seed's default_rng draws."""
+    seeds = [[t * 1000 + 7 * k for k in range(300)] for t in range(4)]
+    got = {}
+
+    def run(t):
+        got[t] = [seeding.seeded_normals(seed) for seed in seeds[t]]
+
+    threads = [threading.Thread(target=run, args=(t,)) for t in range(4)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    for t in range(4):
+        assert got[t] == [np.random.default_rng(s).standard_normal(4).tolist() for s in seeds[t]]
 
 
 def test_finger_state_near_the_surface_is_the_segment_test_and_the_exact_clearance():
