@@ -286,7 +286,7 @@ def outcome(function, *args):
     """The result of ``function(*args)`` in its exact form, or its error's type and text."""
     try:
         return bits(function(*args))
-    except (ValueError, ZeroDivisionError) as error:
+    except (ValueError, ZeroDivisionError, OverflowError) as error:
         return type(error).__name__, str(error)
 
 
@@ -362,3 +362,153 @@ def test_the_collinearity_scale_skips_what_max_of_abs_skips():
                 ((-1e70, 0.0, 0.0), (1.0, 1.0, 1.0), (2.0, 3.0, 4.0))]:
         assert sim._decide_collinearity(pts, 1.0, 1.0, 1.0, 1.0) \
             == ref._decide_collinearity(pts, 1.0, 1.0, 1.0, 1.0)
+
+
+# ----------------------------------------------------------------------------------
+# The fast paths of the rare calls' kernels (sim._triangle_fast, sim._unit_dot, the
+# guards of sim._norm, sim._tangent_lists, sim._active_closure_fields) against the
+# reference forms, bit for bit, with the edge cases their exactness arguments use
+
+def special_triangles():
+    """Right angles at each vertex (a zero dot, whose sign the fast path may flip),
+    signed zeros, thin triangles near the collinearity test's thresholds, and
+    coordinates at the ends of the plain range, beyond it, tiny, infinite, NaN."""
+    out = []
+    right = [(0.0, 0.0, 0.0), (3.0, 0.0, 0.0), (0.0, 4.0, 0.0)]
+    for k in range(3):               # the right angle at vertex k
+        pts = right[k:] + right[:k]
+        out.append(tuple(pts))
+        out.append(tuple(tuple(-v for v in p) for p in pts))        # -0.0 coordinates
+        out.append(tuple((v, -0.0, w) for v, _, w in pts))
+    for big in (1e10, 1e58, 2e59, 5e59, 1e60, 1e61, 1e150):
+        out.append(((0.0, 0.0, 0.0), (big, 0.0, 0.0), (0.0, big, 0.0)))
+        out.append(((big, big, 0.0), (big, -big, 1.0), (-big, 0.5 * big, big)))
+    for tiny in (1e-11, 1e-12, 1e-13, 1e-100, 1e-200, 1e-310):
+        out.append(((0.0, 0.0, 0.0), (tiny, 0.0, 0.0), (0.0, tiny, 0.0)))
+        out.append(((100.0, 0.0, 0.0), (100.0 + tiny * 1e3, 0.0, 0.0), (100.0, 1.0, 0.0)))
+    for eps in (1e-7, 1e-9, 1.0000001e-9, 0.9999999e-9, 1e-10, 1e-16):
+        out.append(((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.5, eps, 0.0)))      # collinear?
+        out.append(((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (1.0 + eps, eps, 0.0)))
+    for scale in (1.0, 1e3):         # a thin triangle with a short edge of 2e-12 scale
+        out.append(((0.0, 0.0, 0.0), (scale, 0.0, 0.0), (0.0, 2.1e-12 * scale, 0.0)))
+        out.append(((0.0, 0.0, 0.0), (scale, 0.0, 0.0), (0.0, 1.9e-12 * scale, 0.0)))
+    for bad in (math.inf, -math.inf, math.nan):
+        for k in range(9):
+            coords = [1.0, 2.0, 3.0, 4.0, -5.0, 6.0, 7.0, 8.0, -9.0]
+            coords[k] = bad
+            out.append((tuple(coords[0:3]), tuple(coords[3:6]), tuple(coords[6:9])))
+    return out
+
+
+def test_fast_triangle_is_the_reference_bit_for_bit():
+    rng = random.Random(17)
+    fast = 0
+    cases = triangles(rng, 20000) + special_triangles()
+    for pts in cases:
+        assert outcome(sim._triangle, pts) == outcome(ref._triangle, pts), pts
+        quick = sim._triangle_fast(pts)
+        if quick is None:
+            continue
+        want = ref._triangle(pts)
+        fast += 1                        # only where the verdict is None, the same values
+        assert want[0] is None, pts
+        assert bits(quick) == bits((want[1],) + tuple(want[2])), pts
+    for pts in cases:                    # grasp_triangle's kernel: the answer or the error
+        assert outcome(sim._grasp_triangle_plain, *pts) == outcome(
+            lambda *p: _reference_grasp(p), *pts), pts
+    assert fast > 0.7 * len(cases)       # the common case is the fast one
+
+
+def _reference_grasp(pts):
+    problem, angles, _ = ref._triangle(pts)
+    if problem is not None:
+        raise ValueError(f"p1, p2, p3 make no grasp triangle: {problem}")
+    return angles
+
+
+def test_numpy_arctan2_of_a_signed_zero_is_the_same():
+    # _triangle_fast may give a zero dot the other sign: atan2(n, +0) = atan2(n, -0)
+    y = np.array([1.0, 5e-324, 1e-300, 0.5, 3.0, 1e300, 7.0, 2.0 ** 52] * 2)
+    for n in (1, 2, 3, 4, 16):
+        plus, minus = np.zeros(n), np.zeros(n)
+        minus[:] = -0.0
+        assert np.arctan2(y[:n], plus).tobytes() == np.arctan2(y[:n], minus).tobytes()
+
+
+def unit_vectors(rng, n):
+    out = []
+    for _ in range(n):
+        v = [rng.gauss(0, 1) for _ in range(3)]
+        mode = rng.random()
+        if mode < 0.2:
+            v[rng.randrange(3)] = rng.choice([0.0, -0.0])
+        elif mode < 0.3:
+            v[rng.randrange(3)] = rng.choice([1e-250, -1e-120, 1e-101, 5e-324])
+        norm = math.sqrt(sum(x * x for x in v))
+        out.append(tuple(x / norm for x in v))
+    return out
+
+
+def test_unit_dot_is_the_exact_fused_dot_bit_for_bit():
+    rng = random.Random(23)
+    for x in unit_vectors(rng, 6000):
+        y = []
+        for _ in range(3):
+            mode = rng.random()
+            if mode < 0.15:
+                y.append(float(rng.randint(-300, 300)))                       # short
+            elif mode < 0.25:
+                y.append(rng.choice([0.0, -0.0, 5e-324, 1e-101, 1e-99, 1e99, 1e100,
+                                     1.0000001e100, 1e200, -1e300]))
+            else:
+                y.append(rng.uniform(-1, 1) * 10.0 ** rng.uniform(-120, 120))
+        want = sim._fma_exact(x[2], y[2], sim._fma_exact(x[1], y[1], x[0] * y[0]))
+        assert bits(sim._unit_dot(*x, *y)) == bits(want), (x, y)
+        assert bits(sim._dot(x, y)) == bits(want), (x, y)
+
+
+def test_norm_guards_are_the_exact_norm_bit_for_bit():
+    rng = random.Random(29)
+    edges = [1e-60, 1e60, 1e-61, 1e61, 1.0000000000000002e-60, 0.9999999999999999e60,
+             1e-120, 1e-160, 1e154, 1e-200, 0.5, 3.0, 2.0 ** 26 + 1.0, 0.0, -0.0]
+    for _ in range(6000):
+        v = []
+        for _ in range(3):
+            if rng.random() < 0.3:
+                v.append(rng.choice(edges) * rng.choice([1.0, -1.0]))
+            else:
+                v.append(rng.uniform(-1, 1) * 10.0 ** rng.uniform(-70, 70))
+        assert outcome(sim._norm, tuple(v)) == outcome(sim._norm_exact, tuple(v)), v
+
+
+def test_tangent_lists_are_the_reference_frame_bit_for_bit():
+    rng = random.Random(31)
+    normals = [(0.0, 0.0, 1.0), (0.0, 0.0, -1.0), (-0.0, 0.0, 1.0), (0.0, -0.0, -1.0),
+               (-0.0, -0.0, 1.0), (1.0, 0.0, 0.0), (-1.0, -0.0, 0.0), (0.0, 1.0, -0.0),
+               (-0.0, -1.0, 0.0), (1e-10, 0.0, 1.0), (0.6, 0.8, 0.0), (-0.6, 0.0, -0.8)]
+    normals += [tuple(v / math.sqrt(sum(w * w for w in n)) for v in n)
+                for n in ([rng.gauss(0, 1) for _ in range(3)] for _ in range(3000))]
+    for n in normals:
+        u, v = sim._tangent_lists(*n)
+        assert bits((tuple(u), tuple(v))) == bits(ref._tangent_frame(n)), n
+        assert bits(sim._tangent_frame(n)) == bits(ref._tangent_frame(n)), n
+
+
+def test_active_closure_fields_are_the_reference_in_its_order():
+    rng = random.Random(37)
+    centres = [(150.0, 0.0, -40.0), (0.0, 0.0, 0.0), (1e99, 0.0, 1.0), (1e101, 2.0, 3.0),
+               (-1e200, 5.0, 0.0), (1e-300, 0.0, -0.0)]
+    cases = [(((140.0, -20.0, -20.0), (140.0, 20.0, -20.0), (125.0, 0.0, -50.0)), c)
+             for c in centres]
+    cases += [(pts, tuple(rng.uniform(-1, 1) * 10.0 ** rng.uniform(-3, 4) for _ in range(3)))
+              for pts in triangles(rng, 3000)]
+    cases += [(pts, (1.0, 2.0, 3.0)) for pts in special_triangles() if pts[0][0] == pts[0][0]]
+    for pts, centre in cases:
+        r = rng.choice([30.0, 0.5, 1e-3])
+        mu = rng.choice([0.0, -0.0, 0.5, 0.5, 1.0, 1e-300, 1e300, math.inf])
+        for axis in (-1, 0, 1, 2):
+            args = (pts, centre, r, mu, axis)
+            want = outcome(lambda *a: tuple(ref._active_closure_plain(*a)), *args)
+            assert outcome(sim._active_closure_fields, *args) == want, args
+            assert outcome(lambda *a: tuple(sim._active_closure_plain(*a)), *args) == want
+    assert sim._active_closure_plain(*cases[0], 30.0, 0.5, -1)._fields == sim.ActiveClosure._fields
