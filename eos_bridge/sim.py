@@ -1511,13 +1511,29 @@ def _active_closure_fields(pts, c, r: float, mu: float, axis: int) -> tuple:
     if axis < 0:    # |fma(g2, c2 - z0, fma(g1, c1 - y0, g0 * (c0 - x0)))|
         x0, y0, z0 = pts[0]
         d = abs(_unit_dot(g0, g1, g2, c[0] - x0, c[1] - y0, c[2] - z0))
-    else:
-        g = (g0, g1, g2)
-        radial = [_radial3(axis, _sub(p, c)) for p in pts]
-        norms = [_norm_rows(v) for v in radial]
-        if any(n <= 1e-12 * r for n in norms):
-            raise ValueError("contacts: a contact lies on the cylinder's axis: no normal")
-        d = r * max(abs(_dot_gemv(v, g)) / n for v, n in zip(radial, norms))
+    else:   # r max_i |_dot_gemv(radial_i, g)| / _norm_rows(radial_i), written out
+        cx, cy, cz = c
+        rows = []
+        for px, py, pz in pts:
+            vx, vy, vz = px - cx, py - cy, pz - cz      # _radial3(axis, _sub(p, c))
+            if axis == 0:
+                vx = 0.0
+            elif axis == 1:
+                vy = 0.0
+            else:
+                vz = 0.0
+            rows.append((vx, vy, vz, _sqrt((vx * vx + vy * vy) + vz * vz)))
+        for row in rows:
+            if row[3] <= 1e-12 * r:
+                raise ValueError("contacts: a contact lies on the cylinder's axis: no normal")
+        d = None
+        for vx, vy, vz, n in rows:
+            # _dot_gemv(v, g) = fma(v2, g2, fma(v0, g0, v1 * g1)): the products and the
+            # fused multiply-adds commute, so it is _unit_dot of g's (g1, g0, g2)
+            q = abs(_unit_dot(g1, g0, g2, vy, vx, vz)) / n
+            if d is None or q > d:      # max keeps the first of the largest
+                d = q
+        d = r * d
     offset_ok = d < limit
     return angles, angles_ok, d, limit, offset_ok, True, angles_ok and offset_ok
 

@@ -503,6 +503,8 @@ def test_active_closure_fields_are_the_reference_in_its_order():
     cases += [(pts, tuple(rng.uniform(-1, 1) * 10.0 ** rng.uniform(-3, 4) for _ in range(3)))
               for pts in triangles(rng, 3000)]
     cases += [(pts, (1.0, 2.0, 3.0)) for pts in special_triangles() if pts[0][0] == pts[0][0]]
+    cases += [(((0.0, 0.0, k), (10.0, 0.0, 0.0), (0.0, 10.0, 1.0)), (0.0, 0.0, 0.0))
+              for k in (5.0, 0.0, -0.0)]        # a contact on the z axis (and on x's, y's)
     for pts, centre in cases:
         r = rng.choice([30.0, 0.5, 1e-3])
         mu = rng.choice([0.0, -0.0, 0.5, 0.5, 1.0, 1e-300, 1e300, math.inf])
