@@ -997,7 +997,7 @@ def _ep1_probe_plain(s, p, seed: int, length: float, sig_s: float, sig_t: float,
     else:
         radial = _radial3(axis, (rx, ry, rz))
         rho = _probe_checks(s, p, radial, tol)
-        u, v = _tangent_frame(_scale(radial, rho))
+        u, v = _tangent_lists(radial[0] / rho, radial[1] / rho, radial[2] / rho)  # _scale
         ku, kv = _normal_curvature(s, u), _normal_curvature(s, v)
     # default_rng(seed).standard_normal(4), bit for bit
     draw_su, draw_tu, draw_sv, draw_tv = seeded_normals(seed)
@@ -2031,21 +2031,28 @@ def next_contact(point, objects, direction, step, *, depth=0.05) -> Optional[lis
 
 
 def _next_contact_plain(p, shapes, d, s_: float, depth: float) -> Optional[list]:
-    """:func:`next_contact` on validated plain floats and parsed objects."""
+    """:func:`next_contact` on validated plain floats and parsed objects (the
+    object's fields unpacked, :func:`_radial3` and :func:`_scale` written out)."""
     shape = shapes[0] if len(shapes) == 1 else _touched_shape_plain(p, shapes)[1]
-    target = (p[0] + s_ * d[0], p[1] + s_ * d[1], p[2] + s_ * d[2])
-    radial = _radial3(shape.axis, (target[0] - shape.cx, target[1] - shape.cy,
-                                   target[2] - shape.cz))
-    norm = _norm(radial)
+    _, cx, cy, cz, radius, axis, lo, hi, _, _ = shape
+    t0, t1, t2 = p[0] + s_ * d[0], p[1] + s_ * d[1], p[2] + s_ * d[2]     # the target
+    r0, r1, r2 = t0 - cx, t1 - cy, t2 - cz
+    if axis == 0:
+        r0 = 0.0
+    elif axis == 1:
+        r1 = 0.0
+    elif axis == 2:
+        r2 = 0.0
+    norm = _norm((r0, r1, r2))
     if norm == 0.0:
         return None
-    normal = _scale(radial, norm)
-    if normal[0] >= -1e-9:  # the hand approaches along +x: only the front face is reachable
+    n0 = r0 / norm
+    if n0 >= -1e-9:  # the hand approaches along +x: only the front face is reachable
         return None
-    reach = shape.radius - depth
-    new = [shape.cx + normal[0] * reach, shape.cy + normal[1] * reach, shape.cz + normal[2] * reach]
-    if shape.axis >= 0:
-        new[shape.axis] = target[shape.axis]
-        if not shape.lo <= new[shape.axis] <= shape.hi:
+    reach = radius - depth
+    new = [cx + n0 * reach, cy + r1 / norm * reach, cz + r2 / norm * reach]
+    if axis >= 0:
+        new[axis] = coordinate = (t0, t1, t2)[axis]
+        if not lo <= coordinate <= hi:
             return None
     return new

@@ -170,3 +170,24 @@ def _active_closure_plain(pts, c, r: float, mu: float, axis: int) -> "ActiveClos
     offset_ok = d < limit
     return ActiveClosure(angles, angles_ok, d, limit, offset_ok, True,
                          bool(angles_ok and offset_ok))
+
+
+def _next_contact_plain(p, shapes, d, s_: float, depth: float) -> Optional[list]:
+    """:func:`next_contact` on validated plain floats and parsed objects (main 5757c3e)."""
+    shape = shapes[0] if len(shapes) == 1 else _touched_shape_plain(p, shapes)[1]
+    target = (p[0] + s_ * d[0], p[1] + s_ * d[1], p[2] + s_ * d[2])
+    radial = _radial3(shape.axis, (target[0] - shape.cx, target[1] - shape.cy,
+                                   target[2] - shape.cz))
+    norm = _norm(radial)
+    if norm == 0.0:
+        return None
+    normal = _scale(radial, norm)
+    if normal[0] >= -1e-9:  # the hand approaches along +x: only the front face is reachable
+        return None
+    reach = shape.radius - depth
+    new = [shape.cx + normal[0] * reach, shape.cy + normal[1] * reach, shape.cz + normal[2] * reach]
+    if shape.axis >= 0:
+        new[shape.axis] = target[shape.axis]
+        if not shape.lo <= new[shape.axis] <= shape.hi:
+            return None
+    return new

@@ -514,3 +514,19 @@ def test_active_closure_fields_are_the_reference_in_its_order():
             assert outcome(sim._active_closure_fields, *args) == want, args
             assert outcome(lambda *a: tuple(sim._active_closure_plain(*a)), *args) == want
     assert sim._active_closure_plain(*cases[0], 30.0, 0.5, -1)._fields == sim.ActiveClosure._fields
+
+
+@pytest.mark.parametrize("obj", [SPHERE] + CYLINDERS + [["sphere", [1e9, 0.0, 0.0, 1e-3]]])
+def test_next_contact_is_the_reference_bit_for_bit(obj):
+    shapes = sim._plain_env([obj])
+    s = shapes[0]
+    rng = random.Random(len(str(obj)) + 1)
+    for _ in range(3000):
+        p = near_surface(rng, s, rng.choice([1e-9, 1e-3, 12.0]))
+        d = tuple(rng.choice([0.0, -0.0, 1.0, rng.uniform(-1, 1)]) for _ in range(3))
+        step = rng.choice([0.5, 3.0, 5.0, 1e-12])
+        for many in (shapes, sim._plain_env([obj, FAR])):
+            args = (p, many, d, step, rng.choice([0.05, 0.0]))
+            assert outcome(sim._next_contact_plain, *args) == outcome(ref._next_contact_plain, *args)
+    centre = (s.cx, s.cy, s.cz)     # a target at the centre (or on the axis): no normal
+    assert sim._next_contact_plain(centre, shapes, (0.0, 0.0, 0.0), 1.0, 0.05) is None
