@@ -198,7 +198,7 @@ def _drawer() -> tuple:
 
 def seeded_normals(seed: int) -> list:
     """``numpy.random.default_rng(seed).standard_normal(4).tolist()``, for 0 <= seed < 2**64."""
-    if not 0 <= seed < 1 << 64:
+    if seed >> 64:   # not 0 <= seed < 2**64 (a negative seed shifts to -1)
         return np.random.default_rng(seed).standard_normal(4).tolist()
     offset = seed & 63      # seed % _BLOCK
     base = seed - offset
