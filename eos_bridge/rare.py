@@ -293,7 +293,7 @@ def _active_closure(pts, c, r, mu, axis_atom):
     if axis is None:
         return None
     angles, angles_ok, offset, offset_max, offset_ok, non_collinear, closure = \
-        sim._active_closure_plain(pts, c, r, mu, axis)
+        sim._active_closure_fields(pts, c, r, mu, axis)
     if not non_collinear:  # NaN in the result: the generic writer's business
         return None
     return ("closure", offset, offset_max, *angles,
