@@ -51,19 +51,30 @@ def _rare_calls_us(eng, calls: int, empty: float) -> dict:
 
 
 def _rare_goals(eng) -> dict:
-    """The rare foreign calls, each as a goal ``foreign:Goal`` with typical arguments."""
+    """The rare foreign calls, each as a goal ``foreign:Goal`` with typical arguments.
+
+    The points, contacts and centre are values the baseline episode (seed 0) passes:
+    full mantissas, as every contact of a run has.  (Integer-valued arguments would
+    take the kernels' cheaper short-mantissa paths of the exact fused multiply-adds,
+    eos_bridge/sim.py, and flatter the figures.)
+    """
     from .foreign import Compound, Var
 
     env = [["sphere", [150.0, 0.0, -40.0, 30.0]]]
-    point = [120.5, 0.0, -40.0]
+    point = [120.4068134667929, 4.923749669795451, -40.0]          # ep1's second probe
+    triangle = ([200.30757792209195, -1.381308985318615, 12.44678273361663],
+                [196.9690945471661, 28.618691014681385, 4.386970892113567],
+                [202.93089847240793, 13.618691014681385, -7.469298423564421])
+    contacts = [[148.76254684914258, -1.381308985318615, 32.730135868754815],
+                [146.24356383575503, 28.618691014681385, 27.185707165558824],
+                [146.84386530319256, 13.618691014681385, -24.3081033219142]]
+    centre = [153.71068427912266, 9.106750941530331, 4.716685831469601]   # the estimate
     goals = {
-        "ep1_reading": Compound("ep1_reading", (point, env, 7, 0.5, 0.001, Var())),
-        "grasp_triangle": Compound("grasp_triangle", ([120.0, -15.0, 0.0], [125.0, 15.0, 0.0],
-                                                      [130.0, 0.0, -30.0], Var())),
+        "ep1_reading": Compound("ep1_reading", (point, env, 2, 0.5, 0.001, Var())),
+        "grasp_triangle": Compound("grasp_triangle", (*triangle, Var())),
         "next_contact": Compound("next_contact", (point, env, [0.0, 1.0, 0.0], 5.0, Var())),
         "active_closure": Compound("active_closure", (
-            [[140.0, -20.0, -20.0], [140.0, 20.0, -20.0], [125.0, 0.0, -50.0]],
-            [150.0, 0.0, -40.0], 30.0, 0.5, "none", Var())),
+            contacts, centre, 31.269472378084583, 0.5, "none", Var())),
         "wrist_touching": Compound("wrist_touching", ([0.0, 0.0, 0.0], 40.0, env, Var())),
     }
     (_, ident) = eng.once("foreign", "env_id", env, Var())
