@@ -11,7 +11,10 @@ A benchmark, not a test: it measures, it asserts nothing.  Reported (besides
   nothing, measured from Prolog in a loop of ``calls`` calls (the loop's own cost
   subtracted);
 * ``foreign_list9_us``: the same for a foreign predicate that takes a list of 9
-  floats and returns one, through the project's conversion (:mod:`eos_bridge.foreign`).
+  floats and returns one, through the project's conversion (:mod:`eos_bridge.foreign`);
+* ``rare_calls_us`` and ``rare_calls_median_us``: each rare foreign call
+  (:func:`_rare_goals`, with arguments of the baseline episode), from Prolog, the best and
+  the median of :data:`RARE_LOOPS` loops (the loop's own cost subtracted).
 """
 
 from __future__ import annotations
@@ -44,10 +47,19 @@ def _loop_us(eng, goal, calls: int) -> float:
     return (time.perf_counter() - t0) / calls * 1e6
 
 
-def _rare_calls_us(eng, calls: int, empty: float) -> dict:
-    """Microseconds per call, from Prolog, of the calls made now and then (best of 3)."""
-    return {name: round(min(_loop_us(eng, goal, calls) for _ in range(3)) - empty, 1)
-            for name, goal in _rare_goals(eng).items()}
+#: loops of the rare calls' measurement: their best and their median are reported
+RARE_LOOPS = 15
+
+
+def _rare_calls_us(eng, calls: int, empty: float) -> tuple:
+    """Microseconds per call, from Prolog, of the calls made now and then: the best and
+    the median of :data:`RARE_LOOPS` loops of ``calls`` calls each (two dicts)."""
+    best, median = {}, {}
+    for name, goal in _rare_goals(eng).items():
+        times = sorted(_loop_us(eng, goal, calls) - empty for _ in range(RARE_LOOPS))
+        best[name] = round(times[0], 1)
+        median[name] = round(times[len(times) // 2], 1)
+    return best, median
 
 
 def _rare_goals(eng) -> dict:
@@ -137,13 +149,14 @@ def bench(calls: int = 20000, repeats: int = 5) -> dict:
         best = min(best, time.perf_counter() - t0)
         (cycles,) = eng.once("eos", "bb_get", "cycle", Var())[1:]
     us = best / cycles * 1e6
-    rare = _rare_calls_us(eng, calls // 10, empty)
+    rare, rare_median = _rare_calls_us(eng, calls // 10, empty)
     return {
         "us_per_cycle": round(us, 1),
         "cycles_per_s": round(1e6 / us, 1),
         "foreign_noop_us": round(noop, 2),
         "foreign_list9_us": round(list9, 2),
         "rare_calls_us": rare,
+        "rare_calls_median_us": rare_median,
         "cycles": cycles,
         "outcome": outcome,
         "machine": f"{platform.machine()}, {platform.python_implementation()} {platform.python_version()}",
@@ -176,14 +189,15 @@ def main_bench(as_json: bool, instructions: bool = False, long_run: bool = False
     result = bench()
     if as_json:
         keys = ("us_per_cycle", "cycles_per_s", "foreign_noop_us", "foreign_list9_us",
-                "rare_calls_us")
+                "rare_calls_us", "rare_calls_median_us")
         print(json.dumps({k: result[k] for k in keys}))
     else:
         print(f"baseline: {result['cycles']} cycles ({result['outcome']}), "
               f"{result['us_per_cycle']} us per cycle, {result['cycles_per_s']} cycles/s")
         print(f"foreign call: empty {result['foreign_noop_us']} us, "
               f"9 floats in and out {result['foreign_list9_us']} us")
-        print("rare calls (us): " + ", ".join(f"{k} {v}" for k, v in result["rare_calls_us"].items()))
+        print("rare calls (us, best / median of {} loops): ".format(RARE_LOOPS) + ", ".join(
+            f"{k} {v} / {result['rare_calls_median_us'][k]}" for k, v in result["rare_calls_us"].items()))
         ratio = result["us_per_cycle"] / max(result["foreign_noop_us"], 1e-9)
         print(f"a cycle costs {ratio:.0f} empty foreign calls (goal: 20) on {result['machine']}")
     return 0
