@@ -55,7 +55,7 @@ from typing import Callable
 
 from . import foreign, sim
 
-__all__ = ["env_id", "env_shapes", "register_lean", "LEAN_PREDICATES"]
+__all__ = ["env_id", "env_shapes", "register_lean", "register_varargs", "use_entry", "LEAN_PREDICATES"]
 
 _lib = foreign._lib
 term_t = foreign.term_t
@@ -335,7 +335,7 @@ def _wrap(name: str, arity: int, body: Callable[[int], int], generic: Callable =
     return _VARARGS_TYPE(callback)
 
 
-#: every predicate of :func:`register_varargs`: (module, name, arity) -> (body, generic)
+#: every predicate of :func:`register_varargs`: (module, name, arity) -> (body, generic, specs)
 _VARARGS: dict = {}
 _ENTRY = ["c"]
 
