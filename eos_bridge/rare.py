@@ -329,7 +329,7 @@ def _of_t0(arity: int, in_spec: bytes, out_spec: bytes, body):
         if v is None:
             return None
         shapes = []
-        for a in envs:     # the environments after the numbers, as read_args does
+        for a in envs:     # after the numbers: either way a call not of the form is generic
             parsed = _shapes(t0 + a)
             if parsed is None:
                 return None
