@@ -199,7 +199,7 @@ def _int_at(t: int) -> int:
 HELPER_PATH = Path(__file__).with_name("_eos_terms.so")
 #: the eos_terms.c this module is written for (its EOS_TERMS_VERSION)
 HELPER_VERSION = 3
-HELPER_FUNCTIONS = ("init", "get_floats", "get_float_lists", "get_args", "record_key",
+HELPER_FUNCTIONS = ("init", "get_floats", "get_args", "record_key",
                     "unify_finger", "unify_spec", "errors", "environments", "register")
 _helper = None
 _LOADED: dict = {}

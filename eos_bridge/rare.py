@@ -45,7 +45,6 @@ term_t = foreign.term_t
 _record_external = foreign._c("PL_record_external", C.c_void_p, term_t, C.POINTER(C.c_size_t))
 _erase_external = foreign._c("PL_erase_external", C.c_int, C.c_void_p)
 _get_nil = foreign._c("PL_get_nil", C.c_int, term_t)
-_unify_atom = foreign._c("PL_unify_atom", C.c_int, term_t, foreign.atom_t)
 
 _PL_ATOM, _PL_INTEGER, _PL_FLOAT, _PL_LIST, _PL_FUNCTOR = 2, 3, 5, 12, 11
 _I, _D, _A = C.c_int, C.c_double, foreign.atom_t

@@ -181,8 +181,8 @@ def test_the_helper_converts_and_refuses(eng):
     assert helper.get_floats(t0, 3) == 3                      # the 1-based position of 'x'
     assert helper.get_args(t0, b"if-p") == (1.0, 2.5, 1.0, 2.0, 3.0)
     assert helper.get_args(t0, b"ii") is None                 # 2.5 is no integer
-    assert helper.get_float_lists(t0 + 3, 1, 3) == (1.0, 2.0, 3.0)
-    assert helper.get_float_lists(t0 + 3, 1, 2) is None       # not exactly 2 numbers
+    assert helper.get_args(t0 + 3, b"p") == (1.0, 2.0, 3.0)
+    assert helper.get_args(t0 + 2, b"p") is None              # "x" is no list of 3 numbers
     key = helper.record_key(t0 + 3)
     foreign.put_term(t0 + 2, [1, 2, 3])
     assert helper.record_key(t0 + 2) == key and isinstance(key, bytes)

@@ -207,31 +207,6 @@ finite_tuple(const double *v, int k)
   return float_tuple(v, k);
 }
 
-/* get_float_lists(t0, nargs, n): the nargs arguments at t0, ..., each a proper list
-   of exactly n finite numbers, as one tuple of nargs*n floats; None if one is not. */
-static PyObject *
-eos_get_float_lists(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
-{ term_t t0;
-  double v[ARGS_MAX];
-  if ( !check_nargs(nargs, 3, "get_float_lists") || !term_arg(args[0], &t0) )
-    return NULL;
-  long na = PyLong_AsLong(args[1]);
-  long n = PyLong_AsLong(args[2]);
-  if ( PyErr_Occurred() )
-    return NULL;
-  if ( na < 0 || n < 0 || na*n > ARGS_MAX )
-  { PyErr_SetString(PyExc_ValueError, "get_float_lists: too many numbers");
-    return NULL;
-  }
-  term_t head = PL_new_term_ref();
-  term_t tail = PL_new_term_ref();
-  for(int a = 0; a < na; a++)
-  { if ( !get_float_list(t0+a, (int)n, &v[a*n], head, tail) )
-      Py_RETURN_NONE;
-  }
-  return finite_tuple(v, (int)(na*n));
-}
-
 /* get_args(t0, spec): the arguments at t0, t0+1, ... as spec (bytes) says, one
    character each: 'p' a list of exactly 3 numbers (3 floats), 'P' a list of
    exactly 3 such lists (9 floats), 'f' a number (1 float), 'i' an integer within
@@ -1077,8 +1052,6 @@ static PyMethodDef methods[] =
    "init(atom_cache, atom_function): how a str becomes an atom handle"},
   {"get_floats", (PyCFunction)(void(*)(void))eos_get_floats, METH_FASTCALL,
    "get_floats(t0, n) -> tuple of n floats, or the 1-based position of a non-number"},
-  {"get_float_lists", (PyCFunction)(void(*)(void))eos_get_float_lists, METH_FASTCALL,
-   "get_float_lists(t0, nargs, n) -> tuple of nargs*n finite floats, or None"},
   {"get_args", (PyCFunction)(void(*)(void))eos_get_args, METH_FASTCALL,
    "get_args(t0, spec) -> tuple of finite floats, or None"},
   {"record_key", (PyCFunction)(void(*)(void))eos_record_key, METH_FASTCALL,
