@@ -130,7 +130,7 @@ def validate_run(shape=None, radius=30.0, axis="z", length=None, center=None, ca
 def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
                 overrides: Optional[dict] = None, learned: Optional[str] = None,
                 context: bool = False, extra_agents=(), *, trace: Any = "memory",
-                progress: bool = False) -> list:
+                progress: bool = False, detail: bool = False) -> list:
     """The ``Setup`` argument of ``eos:episode/2``: a list of ``Key-Value`` pairs.
 
     ``overrides`` (from :func:`eos_bridge.overrides.validate_overrides`) becomes
@@ -141,7 +141,8 @@ def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
     agents from outside the package, added to this run's ``agents`` list.
     ``trace`` is ``"memory"``, ``"none"`` or a path (the ``file(Path)`` trace,
     streamed as the cycles run); ``progress`` asks for a progress line on
-    standard error once the run has taken 5 s.
+    standard error once the run has taken 5 s; ``detail`` adds the ``detail``
+    entry (the viewer's sub-ratings and estimated shapes in every trace entry).
     """
     from .foreign import Compound
     from .overrides import override_terms
@@ -166,6 +167,8 @@ def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
         pairs.append(("extra_agents", [str(a) for a in extra_agents]))
     if progress:
         pairs.append(("progress", "true"))
+    if detail:
+        pairs.append(("detail", "true"))
     return [Compound("-", (key, value)) for key, value in pairs]
 
 
@@ -378,7 +381,7 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
                 finger=None, position="1", weights=(0.30, 0.70), seed=0, max_cycles=2000,
                 *, allow_other_contacts=False, params=None, trace=False,
                 trace_file=None, learned=None, context=False, agents_dir=None,
-                closure=None) -> Episode:
+                closure=None, detail=False) -> Episode:
     """Run one EOS episode in the embedded Prolog.
 
     Parameters
@@ -452,6 +455,14 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
         shape >= E; ``"physics"`` the MuJoCo check holding the true object.  It
         sets the constants ``closure_acceptance`` and ``closure_epsilon``
         (in ``config`` and ``config["overrides"]``).
+    detail : bool, optional
+        Record in every trace entry what the episode viewer shows besides the
+        default trace (:mod:`eos_bridge.view`): ``subratings``, each agent's
+        ``[default, opportunistic]`` sub-ratings as its cycle rated it (the
+        agents whose pre-condition failed too), and ``estimated``, the
+        estimated shapes at the end of the cycle.  It changes no decision,
+        and implies nothing about keeping the trace (give ``trace`` or
+        ``trace_file``).
 
     A run on a terminal that takes over 5 s shows a progress line on standard error.
 
@@ -482,10 +493,12 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
         run_params["context"] = True
     agents_dirs(agents_dir)                      # checked before anything loads
     run_params["extra_agents"] = load_agents_dirs(agents_dir)
-    return run_scene(scene, run_params, trace=trace or bool(context), trace_file=trace_file)
+    return run_scene(scene, run_params, trace=trace or bool(context), trace_file=trace_file,
+                     detail=bool(detail))
 
 
-def run_scene(scene: Scene, run_params: dict, *, trace=False, trace_file=None) -> Episode:
+def run_scene(scene: Scene, run_params: dict, *, trace=False, trace_file=None,
+              detail=False) -> Episode:
     """:func:`run_episode` on a built scene and validated parameters (see it).
 
     ``run_params`` may hold ``learned`` (a checked table file), ``context`` and
@@ -501,13 +514,14 @@ def run_scene(scene: Scene, run_params: dict, *, trace=False, trace_file=None) -
         with atomic_path(trace_file) as temporary:
             setup = setup_terms(scene, run_params["weights"], run_params["seed"],
                                 run_params["max_cycles"], run_params["overrides"], *extra,
-                                trace=temporary, progress=progress)
+                                trace=temporary, progress=progress, detail=detail)
             outcome, wall_s = _run(eng, setup)
         entries = read_trace(trace_file) if trace else []
     else:
         setup = setup_terms(scene, run_params["weights"], run_params["seed"],
                             run_params["max_cycles"], run_params["overrides"], *extra,
-                            trace="memory" if trace else "none", progress=progress)
+                            trace="memory" if trace else "none", progress=progress,
+                            detail=detail)
         outcome, wall_s = _run(eng, setup)
         entries = None
     result_text, constants_text = eng.once("eos", "result_json", Var(), Var())

@@ -8,6 +8,7 @@
             trace_reset/0,
             set_trace_mode/1,           % +Mode
             set_progress/1,             % +Hook
+            start_subratings/0,
             stage_count/2,              % +Stage, -Cycles
             executed_count/2            % +Agent, -Executions
           ]).
@@ -336,11 +337,51 @@ record(Mode, Cycle, Stage, Executed, Rating, Changes) :-
     ->  snapshot(Labels, Snapshot0)
     ;   Snapshot0 = []
     ),
-    Snapshot = [[changes, Changes]|Snapshot0],
+    with_subratings(Snapshot0, Snapshot1),
+    Snapshot = [[changes, Changes]|Snapshot1],
     Entry = trace(Cycle, Stage, Executed, Rating, Snapshot),
     (   Mode = call(Goal)
     ->  call(Goal, Entry)
     ;   assertz(trace_entry(Entry))
+    ).
+
+%!  start_subratings is det.
+%
+%   From now on (until trace_reset/0) every trace entry also holds
+%   `[subratings, Subs]`: each agent of the IB's `agents` list as
+%   `[Agent, Default, Opportunistic]`, the values its cycle rated it with
+%   (Equation 2), `none` for a sub-rating with no value.  They are the IB's
+%   values between two cycles: kept here at the start and at each record,
+%   for the next cycle (no pre-condition writes a sub-rating; a test checks
+%   every rating against them).  The driver calls it once the initial IB is
+%   written, for a run that asks for the viewer's detail.
+
+start_subratings :-
+    sub_ratings(Subs),
+    nb_setval('$eos_subratings', Subs).
+
+with_subratings(Snapshot0, Snapshot) :-
+    (   nb_current('$eos_subratings', Rated),
+        Rated \== none
+    ->  sub_ratings(Next),
+        nb_setval('$eos_subratings', Next),
+        Snapshot = [[subratings, Rated]|Snapshot0]
+    ;   Snapshot = Snapshot0
+    ).
+
+sub_ratings(Subs) :-
+    bb_get(agents, Agents),
+    findall([Agent, Default, Opportunistic],
+            ( member(Agent, Agents),
+              ib_or_none(Agent:default, Default),
+              ib_or_none(Agent:opportunistic, Opportunistic)
+            ),
+            Subs).
+
+ib_or_none(Label, Value) :-
+    (   bb_get(Label, Value0)
+    ->  Value = Value0
+    ;   Value = none
     ).
 
 snapshot([], []).
@@ -428,6 +469,7 @@ trace_entries(Entries) :-
 %   trace in memory: the start of a new run.
 
 trace_reset :-
+    nb_setval('$eos_subratings', none),
     retractall(trace_entry(_)),
     retractall(trace_mode(_)),
     retractall(progress_hook(_)),

@@ -92,7 +92,9 @@ eos_reset :-
 %   params.pl for this run, default []), `learned` (the file of a table of
 %   learned sub-ratings, Equation 24, read by learned:load_table/2; no
 %   key: an empty table), `context` (`true`: the trace records each
-%   cycle's learned context, see trace_json/1), `extra_agents` (agents
+%   cycle's learned context, see trace_json/1), `detail` (`true`: the
+%   trace also records each cycle's sub-ratings and estimated shapes, for
+%   the episode viewer, see trace_json/1), `extra_agents` (agents
 %   from outside the package, declared by agents:extra_agent/3, put after
 %   the others on the `agents` list for this run; extensions.pl) and
 %   `trace`: `memory` (the default: every entry kept, for trace_json/1),
@@ -169,9 +171,13 @@ run_episode(Setup, TraceMode, Outcome) :-
     bb_put(est_shape, []),
     bb_put(pshape, []),
     bb_put(foreign_pts, []),
-    TraceLabels = [ wrist_coord, f1_angles, f2_angles, f3_angles,
+    TraceLabels0 = [ wrist_coord, f1_angles, f2_angles, f3_angles,
                     f1_contact, f2_contact, f3_contact, tip1, tip2, tip3
                   ],
+    (   memberchk(detail-true, Setup)           % the viewer's detail
+    ->  append(TraceLabels0, [est_shape], TraceLabels)
+    ;   TraceLabels = TraceLabels0
+    ),
     (   observing(Setup, Weights)                % Equation (24): learned.pl
     ->  bb_put(simulation, [sim:simulate, learned:observe]),
         append(TraceLabels, [learned:seen], AllLabels),
@@ -183,6 +189,10 @@ run_episode(Setup, TraceMode, Outcome) :-
     simulate,                                   % what the hand feels at the start
     (   observing(Setup, Weights)
     ->  observe                                 % the context of cycle 1
+    ;   true
+    ),
+    (   memberchk(detail-true, Setup)
+    ->  start_subratings                        % what cycle 1 rates with
     ;   true
     ),
     run(MaxCycles, Outcome),
@@ -374,6 +384,8 @@ json_value(Value, Json) :-
 %   0) adds `context`, the learned context (learned.pl) in
 %   which the cycle's agent was chosen: `stage`, `shape`, `contacts` (each
 %   finger's `none`, `link` or `tip`) and `verified` (true or false).
+%   A run with `detail-true` adds `subratings` and `estimated`
+%   (with_detail/3).
 
 trace_json(Json) :-
     trace_entries(Entries),
@@ -421,7 +433,36 @@ entry_json(History, trace(Cycle, Stage, Agent, Rating, Snapshot), Dict) :-
                tips: _{'1': T1, '2': T2, '3': T3},
                changes: Changes,
                objects: Objects },
-    with_context(Stage, Snapshot, Dict0, Dict).
+    with_context(Stage, Snapshot, Dict0, Dict1),
+    with_detail(Snapshot, Dict1, Dict).
+
+%   with_detail(+Snapshot, +Dict0, -Dict): a run with the setup key
+%   `detail-true` adds `subratings` (each agent's `[Default,
+%   Opportunistic]` as its cycle rated it, null for one with no value) and
+%   `estimated` (the estimated shapes at the end of the cycle, as the
+%   result's `estimated_shapes`).  Otherwise Dict is Dict0.
+
+with_detail(Snapshot, Dict0, Dict) :-
+    (   memberchk([subratings, Subs], Snapshot)
+    ->  findall(Agent-[D, O],
+                ( member([Agent, D0, O0], Subs),
+                  none_null(D0, D),
+                  none_null(O0, O)
+                ),
+                Pairs),
+        dict_pairs(SubDict, _, Pairs),
+        put_dict(subratings, Dict0, SubDict, Dict1)
+    ;   Dict1 = Dict0
+    ),
+    (   memberchk([est_shape, Shapes], Snapshot),
+        is_list(Shapes)
+    ->  maplist(shape_json, Shapes, ShapesJson),
+        put_dict(estimated, Dict1, ShapesJson, Dict)
+    ;   Dict = Dict1
+    ).
+
+none_null(none, Value) => Value = null.
+none_null(Value0, Value) => Value = Value0.
 
 snap(Label, Snapshot, Value) :-
     (   memberchk([Label, Value0], Snapshot)
