@@ -1,4 +1,4 @@
-# make setup: bootstrap only (SWI-Prolog if missing, a .venv, an editable install)
+# make setup: bootstrap only (SWI-Prolog, valgrind, chromium if missing, a .venv, an editable install)
 # make test:  bootstrap, then the whole suite (pytest, which also runs the plunit files)
 # make run:   bootstrap, then the thesis's baseline episode
 # make examples: run every example of examples/; each checks what it prints (make test runs it)
@@ -7,9 +7,9 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup swipl valgrind helper test run examples clean
+.PHONY: setup swipl valgrind browser helper test run examples clean
 
-setup: swipl valgrind $(STAMP) helper
+setup: swipl valgrind browser $(STAMP) helper
 
 swipl:
 	@command -v swipl >/dev/null 2>&1 || { \
@@ -23,6 +23,16 @@ valgrind:
 	    echo "valgrind not found: installing Debian's valgrind"; \
 	    $(SUDO) apt-get update -qq && \
 	    DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq valgrind; }
+
+# Debian's chromium: tests/test_view.py opens the episode viewer in it through Playwright
+# (never `playwright install`, which downloads a browser build of its own).  If it cannot
+# be installed, that test says so and skips, and fails under CI.
+browser:
+	@command -v chromium >/dev/null 2>&1 || { \
+	    echo "chromium not found: installing Debian's chromium"; \
+	    { $(SUDO) apt-get update -qq && \
+	      DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium; } || \
+	    echo "chromium could not be installed: the viewer's browser test will skip"; }
 
 # the optional C helper of eos_bridge/lean.py and rare.py (term conversion only), a
 # CPython extension module; without a C compiler or Python's headers the pure-ctypes
@@ -48,7 +58,7 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install -q --upgrade pip
 	@# setuptools' editable install always adds a note ("Editable installation ...
 	@# folders with the same name as your package"): informational, so silenced here
-	PYTHONWARNINGS='ignore:Editable installation' $(PY) -m pip install -q -e '.[dev,physics,sweep]'
+	PYTHONWARNINGS='ignore:Editable installation' $(PY) -m pip install -q -e '.[dev,physics,sweep,view]'
 	@touch $@
 
 test: setup

@@ -278,6 +278,33 @@ class Episode:
 
         return write_into(directory, lambda stage: plot_episode(self, stage))
 
+    def view(self, path) -> Path:
+        """Write the episode's viewer page, one HTML file that works offline, atomically.
+
+        The page (:func:`eos_bridge.view.write_view`) shows the hand and the
+        objects at each cycle in 3D, a cycle slider, the agent execution
+        profile and every agent's ratings.  Run the episode with
+        ``trace=True, detail=True`` for the sub-ratings and the estimated
+        shapes; without ``detail`` the page shows the ratings alone.
+
+        Returns
+        -------
+        pathlib.Path
+
+        Raises
+        ------
+        ValueError
+            If the episode kept no trace, or ``path`` cannot be written (an
+            :class:`eos_bridge.scene.ArgumentError` naming ``path``).
+        eos_bridge.view.ViewerUnavailable
+            If plotly (the ``view`` extra) is not installed.
+        """
+        from .paths import check_writable_file
+        from .view import write_view
+
+        check_writable_file("path", path)
+        return write_view(self, path)["path"]
+
 
 @contextmanager
 def atomic_path(path):

@@ -86,6 +86,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--json", action="store_true", help="print the result as one JSON object")
     run.add_argument("--trace", metavar="FILE", help="write one JSON line per cycle")
     run.add_argument("--plot", metavar="DIR", help="write the figures (PNG) into DIR")
+    run.add_argument("--view", metavar="PAGE.html",
+                     help="write the episode's viewer page (one HTML file; eos view)")
     verify_cli.add_options(run, with_flag=True)
     verify = commands.add_parser("verify", help="simulate a run's final grasp in MuJoCo "
                                                 "(input: eos run --json output)")
@@ -165,6 +167,11 @@ def _parser() -> argparse.ArgumentParser:
                      help="the dual EOS of Section 6.5.1: one EOS per disc, verified together")
     jaw.add_argument("--json", action="store_true", help="print the result as one JSON object")
     jaw.add_argument("--plot", metavar="DIR", help="write the figure (PNG) into DIR")
+    jaw.add_argument("--view", metavar="PAGE.html",
+                     help="write the run's viewer page (one HTML file; single EOS only)")
+    from .view._command import add_command as add_view
+
+    add_view(commands)
     return parser
 
 
@@ -411,6 +418,15 @@ def _check_run(args) -> dict:
 
         if Path(args.trace).resolve() == Path(args.plot).resolve():
             raise _BadOption("--plot", f"names the same path as --trace, {clip(args.plot)}")
+    if args.view is not None:
+        from pathlib import Path
+
+        from .view._command import check_view_option
+
+        check_view_option("--view", args.view)
+        for flag, other in (("--trace", args.trace), ("--plot", args.plot)):
+            if other is not None and Path(other).resolve() == Path(args.view).resolve():
+                raise _BadOption("--view", f"names the same path as {flag}, {clip(args.view)}")
     return kwargs
 
 
@@ -447,7 +463,8 @@ def _run(args) -> int:
         with Outputs() as out:  # the trace and the figures appear together, or not at all
             # the trace streams into its staged file as the cycles run
             trace_file = out.file(args.trace) if args.trace else None
-            episode = run_episode(**kwargs, trace=bool(args.plot), trace_file=trace_file)
+            episode = run_episode(**kwargs, trace=bool(args.plot or args.view),
+                                  trace_file=trace_file, detail=bool(args.view))
             if args.stansfield:  # read from the engine right after the episode
                 from .stansfield import episode_stansfield
 
@@ -461,6 +478,10 @@ def _run(args) -> int:
                 stage = out.directory(args.plot)
                 figures = [Path(args.plot) / p.relative_to(stage)
                            for p in plot_episode(episode, stage)]
+            if args.view:
+                from .view import write_view
+
+                write_view(episode, out.file(args.view))
             result = episode.to_json()
             if args.verify:  # inside the block: a check that fails leaves nothing written
                 try:
@@ -492,6 +513,8 @@ def _run(args) -> int:
             print(f"trace: {args.trace}")
         for path in figures:
             print(f"figure: {path}")
+        if args.view:
+            print(f"view: {args.view}")
     return 0
 
 
@@ -581,6 +604,10 @@ def _main(argv: list[str] | None) -> int:
         from .jaw import jaw_command
 
         return jaw_command(args)
+    if args.command == "view":
+        from .view._command import view_command
+
+        return view_command(args)
     if args.command == "bench":
         from .bench import main_bench
 

@@ -243,6 +243,15 @@ class JawRun:
 
         return write_into(directory, lambda stage: plot_run(self, stage))
 
+    def view(self, path) -> Path:
+        """Write the run's viewer page (the disc, its pins and the face in 2D at each
+        cycle, the disc execution profile, the discs' ratings), atomically."""
+        from .paths import check_writable_file
+        from .view import write_jaw_view
+
+        check_writable_file("path", path)
+        return write_jaw_view(self, path)["path"]
+
 
 def _run_from_json(result: dict, trace: list, thesis: Optional[dict], wall_s: float,
                    face: str, edges: list, config: dict, shape: list) -> JawRun:
@@ -645,6 +654,16 @@ def jaw_command(args) -> int:
             from .paths import check_writable_dir
 
             check_writable_dir("--plot", args.plot)
+        view = getattr(args, "view", None)
+        if view is not None:
+            from .view._command import check_view_option
+
+            if args.dual:
+                raise ArgumentError("view", "shows one EOS run; the dual EOS (--dual) has "
+                                            "two, drawn by --plot")
+            check_view_option("--view", view)
+            if args.plot is not None and Path(args.plot).resolve() == Path(view).resolve():
+                raise ArgumentError("view", f"names the same path as --plot, {view}")
     except ArgumentError as error:
         print(f"eos: error: --{error.argument.replace('_', '-')} {error.reason}", file=sys.stderr)
         return 2
@@ -657,10 +676,14 @@ def jaw_command(args) -> int:
         print(f"eos: error: the Prolog side failed: {message}", file=sys.stderr)
         return 1
     figures = run.plot(args.plot) if args.plot else []
+    if view is not None:
+        run.view(view)
     if args.json:
         print(json.dumps(run.to_json()))
     else:
         print(_dual_summary(run) if args.dual else _summary(run))
         for path in figures:
             print(f"figure: {path}")
+        if view is not None:
+            print(f"view: {view}")
     return 0

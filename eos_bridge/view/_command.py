@@ -1,0 +1,69 @@
+"""``eos view TRACE.jsonl [--out PAGE.html]``: a trace's viewer page."""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+from pathlib import Path
+
+from ..limits import ArgumentError, clip
+from ._data import TraceError
+
+__all__ = ["add_command", "view_command", "check_view_option", "available"]
+
+
+def available() -> bool:
+    """Whether plotly (the ``view`` extra) is installed, without importing it."""
+    return importlib.util.find_spec("plotly") is not None
+
+
+def _error(message: str, status: int = 2) -> int:
+    print(f"eos: error: {' '.join(str(message).split())}", file=sys.stderr)
+    return status
+
+
+def add_command(commands) -> None:
+    """Add ``eos view`` to the ``eos`` command's sub-parsers."""
+    view = commands.add_parser(
+        "view", help="write an episode's viewer page (one HTML file that works offline)",
+        description="Write TRACE's interactive viewer: the hand at each cycle in 3D, a cycle "
+                    "slider, the agent execution profile and every agent's ratings.")
+    view.add_argument("trace", metavar="TRACE.jsonl", help="a trace of eos run --trace "
+                      "(eos run --trace FILE --view PAGE also records the sub-ratings)")
+    view.add_argument("--out", metavar="PAGE.html",
+                      help="the page to write (default: TRACE with the suffix .html)")
+
+
+def check_view_option(flag: str, path) -> None:
+    """``--view``/``--out``: plotly installed and the path writable, or ArgumentError."""
+    from ..paths import check_writable_file
+
+    if not available():
+        raise ArgumentError(flag.lstrip("-"), "needs plotly: pip install 'eos-bridge[view]' "
+                                              "(make setup installs it)")
+    check_writable_file(flag, path)
+
+
+def view_command(args) -> int:
+    """``eos view``: read and check TRACE, then write the page; one line and exit 2 on bad input."""
+    from . import read_trace_file, write_view
+
+    out = args.out if args.out is not None else str(Path(args.trace).with_suffix(".html"))
+    try:
+        if Path(out).resolve() == Path(args.trace).resolve():
+            raise ArgumentError("out", f"names the trace itself, {clip(out)}")
+        check_view_option("--out", out)
+        entries = read_trace_file(args.trace)
+    except ArgumentError as error:
+        return _error(f"--{error.argument} {error.reason}")
+    except TraceError as error:
+        return _error(str(error))
+    try:
+        written = write_view(entries, out, title=f"EOS trace {Path(args.trace).name}: "
+                                                 f"{len(entries)} cycles")
+    except OSError as error:
+        return _error(f"could not write {clip(out)} ({error.strerror or error}); nothing was "
+                      f"written", 1)
+    print(f"view: {written['path']} ({written['bytes'] / 1e6:.1f} MB, {written['frames']} of "
+          f"{written['cycles']} cycles as frames)")
+    return 0
