@@ -211,8 +211,8 @@
     if (drawing) { pending = i; return; }
     drawing = true;
     try {
-      if (D.kind === "jaw") await Plotly.react("scene", jawTraces(i), jawLayout, { responsive: false });
-      else await Plotly.react("scene", handTraces(i), sceneLayout, { responsive: false });
+      if (D.kind === "jaw") await Plotly.react("scene-plot", jawTraces(i), jawLayout, { responsive: false });
+      else await Plotly.react("scene-plot", handTraces(i), sceneLayout, { responsive: false });
       await Plotly.relayout("profile", { "shapes[0].x0": F.cycle[i], "shapes[0].x1": F.cycle[i] });
     } finally {
       drawing = false;

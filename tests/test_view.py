@@ -1,0 +1,324 @@
+"""The episode viewer (eos_bridge.view): its data, its command, and the page in a real browser.
+
+The browser test opens the page in Debian's chromium (``make browser``) through
+Playwright.  Without a browser it is skipped with one line, except under CI
+(the environment variable ``CI`` set, as ``.ci/run`` runs), where it fails.
+"""
+
+import base64
+import gzip
+import json
+import os
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from eos_bridge import run_episode, sim
+from eos_bridge.cli import main
+from eos_bridge.plot import PROFILE_ROWS
+from eos_bridge.view import (MAX_BYTES, TraceError, check_entries, hand_document,
+                             read_trace_file, write_jaw_view, write_view)
+
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+
+
+@pytest.fixture(scope="module")
+def baseline():
+    """The baseline episode with the viewer's detail (663 cycles)."""
+    return run_episode(trace=True, detail=True)
+
+
+@pytest.fixture(scope="module")
+def page(baseline, tmp_path_factory):
+    path = tmp_path_factory.mktemp("view") / "episode.html"
+    return path, baseline.view(path)
+
+
+def _document(path: Path) -> dict:
+    text = path.read_text(encoding="utf-8")
+    data = re.search(r'id="eos-data" data-encoding="gzip\+base64">([^<]*)<', text).group(1)
+    return json.loads(gzip.decompress(base64.b64decode(data)))
+
+
+# ---------------------------------------------------------------------------
+# The trace's detail and the page's data
+# ---------------------------------------------------------------------------
+
+
+def test_detail_subratings_give_every_rating_by_equation_2(baseline):
+    wd, wo = baseline.config["weights"]
+    checked = 0
+    for entry in baseline.trace:
+        subs = entry["subratings"]
+        assert set(subs) == set(baseline.executions)  # every agent, rated or not
+        for agent, rating in entry["ratings"].items():
+            d, o = subs[agent]
+            assert d * wd + o * wo == rating, (entry["cycle"], agent)
+            checked += 1
+    assert checked > 2000
+
+
+def test_detail_starts_from_the_initial_sub_ratings(baseline):
+    first = baseline.trace[0]["subratings"]
+    assert first["finger1"] == [0.6, 0.0]           # Table 7's 0.60, no opportunity yet
+    assert first["ep1"][1] == 1.0                   # EP1 is what the hand does first
+    assert baseline.trace[0]["estimated"] == []     # nothing estimated before EP1 ran
+    assert baseline.trace[-1]["estimated"] == baseline.estimated_shapes
+
+
+def test_without_detail_the_trace_is_as_before():
+    entry = run_episode(trace=True, max_cycles=3).trace[0]
+    assert "subratings" not in entry and "estimated" not in entry
+
+
+def test_the_document_draws_the_packages_kinematics(baseline):
+    doc = hand_document(baseline.trace)
+    frames, tables = doc["frames"], doc["tables"]
+    i = frames["cycle"].index(476)
+    entry = baseline.trace[475]
+    assert doc["stages"][frames["stage"][i]] == "grasp"
+    assert doc["agents"][frames["agent"][i]] == entry["agent"]
+    for f in (1, 2, 3):
+        joints = np.array(tables["pose"][frames["pose"][i][f - 1]])
+        want = sim.fingertip(f, entry["wrist"], entry["angles"][str(f)])
+        assert np.allclose(joints, want, atol=0.005)
+    angles = frames["triangle"][i]
+    assert angles is not None and abs(sum(angles) - 180.0) < 0.2
+    assert frames["triangle"][0] is None            # no triangle in the info stage
+    assert len(doc["profile"]["cycle"]) == len(frames["cycle"]) == 663
+
+
+def test_sampling_keeps_the_profile_and_each_stages_first_cycle(baseline):
+    doc = hand_document(baseline.trace, stride=10)
+    cycles = doc["frames"]["cycle"]
+    assert cycles[0] == 1 and cycles[-1] == 663 and 476 in cycles  # 476: the grasp's first
+    assert len(cycles) < 80 and len(doc["profile"]["cycle"]) == 663
+
+
+def test_a_bad_trace_is_named():
+    with pytest.raises(TraceError, match="entry 2 .*no cycle"):
+        check_entries([{"cycle": 1, "stage": "info", "agent": "ep1", "wrist": [0, 0, 0],
+                        "angles": {"1": [0, 0, 0], "2": [0, 0, 0], "3": [0, 0, 0]}}, {"a": 1}])
+    with pytest.raises(TraceError, match="no cycle entries"):
+        check_entries([])
+
+
+# ---------------------------------------------------------------------------
+# Writing the page
+# ---------------------------------------------------------------------------
+
+
+def test_the_baseline_page_is_one_file_under_5_mb(page):
+    path, written = page
+    text = path.read_text(encoding="utf-8")
+    assert written == path and path.stat().st_size < 5_000_000
+    assert "<script src" not in text and "http://" not in text.split("<script>")[0]
+    assert _document(path)["frames_shown"] == 663
+    assert "every one of its 663 cycles is a frame" in text
+
+
+def test_a_long_run_stays_under_the_limit_compressed(tmp_path):
+    long_run = run_episode(weights=(1, 0), max_cycles=2000, trace=True, detail=True)
+    assert long_run.cycles["total"] == 2000
+    big = write_view(long_run, tmp_path / "long.html")
+    assert big["bytes"] < MAX_BYTES and big["stride"] == 1 and big["frames"] == 2000
+    assert "stored gzip-compressed" in (tmp_path / "long.html").read_text(encoding="utf-8")
+
+
+def test_a_page_past_its_limit_samples_and_says_so(baseline, tmp_path):
+    size = write_view(baseline, tmp_path / "full.html")["bytes"]
+    limit = size - 20_000
+    tight = write_view(baseline, tmp_path / "tight.html", max_bytes=limit)
+    assert tight["stride"] > 1 and tight["bytes"] <= limit
+    text = (tmp_path / "tight.html").read_text(encoding="utf-8")
+    assert f"{tight['frames']} of its 663 cycles are frames (every {tight['stride']}th" in text
+    assert len(_document(tmp_path / "tight.html")["profile"]["cycle"]) == 663
+
+
+def test_an_episode_without_trace_has_nothing_to_view(tmp_path):
+    with pytest.raises(ValueError, match="kept no trace"):
+        run_episode(max_cycles=3).view(tmp_path / "x.html")
+    assert not (tmp_path / "x.html").exists()
+
+
+def test_the_jaw_page(tmp_path):
+    from eos_bridge.jaw import run_jaw
+
+    run = run_jaw("square2")
+    write_jaw_view(run, tmp_path / "jaw.html")
+    doc = _document(tmp_path / "jaw.html")
+    assert doc["kind"] == "jaw" and doc["agents"] == ["A", "B", "C", "D"]
+    last = len(doc["frames"]["cycle"]) - 1
+    contacts = doc["tables"]["contacts"][doc["frames"]["contacts"][last]]
+    assert len(contacts["edge"]) == run.edge_contacts and len(contacts["face"]) == run.face_contacts
+    assert doc["agents"][doc["frames"]["disc"][last]] == run.disc
+
+
+# ---------------------------------------------------------------------------
+# The commands: bad input is one line and exit 2, and nothing is written
+# ---------------------------------------------------------------------------
+
+
+def _one_error(capsys) -> str:
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("eos: error: "), err
+    return err
+
+
+def test_eos_view_writes_the_page_beside_the_trace(tmp_path, capsys, baseline):
+    trace = tmp_path / "t.jsonl"
+    baseline.write_trace(trace)
+    assert main(["view", str(trace)]) == 0
+    assert "view: " in capsys.readouterr().out
+    assert _document(tmp_path / "t.html")["has_subratings"] is True
+
+
+@pytest.mark.parametrize("case, says", [
+    ("missing", "t.jsonl does not exist"),
+    ("not_json", "t.jsonl is not a trace: line 2 is not JSON"),
+    ("not_a_trace", "t.jsonl: entry 1 is not a cycle of a hand episode"),
+    ("empty", "t.jsonl is not a trace: it is empty"),
+    ("directory", "t.jsonl is a directory"),
+])
+def test_eos_view_refuses_what_is_not_a_trace(tmp_path, capsys, monkeypatch, case, says):
+    monkeypatch.chdir(tmp_path)
+    trace = Path("t.jsonl")
+    if case == "not_json":
+        trace.write_text('{"cycle": 1}\nhello\n')
+    elif case == "not_a_trace":
+        trace.write_text('{"cycle": 1}\n')
+    elif case == "empty":
+        trace.write_text("\n")
+    elif case == "directory":
+        trace.mkdir()
+    out = Path("page.html")
+    out.write_text("old")
+    assert main(["view", str(trace), "--out", str(out)]) == 2
+    assert says in _one_error(capsys)
+    assert out.read_text() == "old"                 # a page that was there is left alone
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["page.html"] + (
+        [] if case == "missing" else ["t.jsonl"]))   # no temporary file left
+
+
+@pytest.mark.parametrize("where", ["directory", "no_folder", "read_only"])
+def test_eos_view_refuses_an_output_it_cannot_write(tmp_path, capsys, baseline, where):
+    trace = tmp_path / "t.jsonl"
+    baseline.write_trace(trace)
+    if where == "directory":
+        out = tmp_path
+    elif where == "no_folder":
+        out = tmp_path / "missing" / "p.html"
+    else:
+        out = Path("/proc/eos-view.html")
+    assert main(["view", str(trace), "--out", str(out)]) == 2
+    assert "--out" in _one_error(capsys)
+
+
+def test_eos_run_view_checks_before_running(tmp_path, capsys):
+    assert main(["run", "--view", str(tmp_path)]) == 2
+    assert "--view must name a file" in _one_error(capsys)
+    same = tmp_path / "a.html"
+    assert main(["run", "--trace", str(same), "--view", str(same)]) == 2
+    assert "same path as --trace" in _one_error(capsys)
+    assert not same.exists()
+
+
+def test_eos_run_view_writes_trace_and_page(tmp_path, capsys):
+    trace, view = tmp_path / "t.jsonl", tmp_path / "v.html"
+    assert main(["run", "--max-cycles", "40", "--trace", str(trace), "--view", str(view)]) == 0
+    assert f"view: {view}" in capsys.readouterr().out
+    assert "subratings" in read_trace_file(trace)[0]  # --view records the detail
+    assert _document(view)["cycles_total"] == 40
+
+
+def test_eos_jaw_view(tmp_path, capsys):
+    assert main(["jaw", "--face", "square1", "--dual", "--view", str(tmp_path / "j.html")]) == 2
+    assert "--view" in _one_error(capsys)
+    assert main(["jaw", "--face", "square1", "--view", str(tmp_path / "j.html")]) == 0
+    assert _document(tmp_path / "j.html")["kind"] == "jaw"
+
+
+# ---------------------------------------------------------------------------
+# In a real browser
+# ---------------------------------------------------------------------------
+
+
+def _browser():
+    """Playwright's Chromium driver over Debian's chromium, or a skip (a failure under CI)."""
+    reason = None
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        reason = "Playwright is not installed (pip install -e '.[dev]')"
+    if reason is None and not os.access(CHROMIUM, os.X_OK):
+        reason = "no chromium (make browser installs Debian's)"
+    if reason is not None:
+        if os.environ.get("CI"):
+            pytest.fail(f"the viewer's browser test cannot run under CI: {reason}")
+        pytest.skip(f"the viewer's browser test is skipped: {reason}")
+    return sync_playwright
+
+
+def _colours(png: bytes) -> int:
+    from io import BytesIO
+
+    from PIL import Image
+
+    pixels = np.asarray(Image.open(BytesIO(png)).convert("RGB")).reshape(-1, 3)
+    return len(np.unique(pixels, axis=0))
+
+
+def test_the_page_in_headless_chromium(page, baseline):
+    sync_playwright = _browser()
+    path, _ = page
+    problems, remote = [], []
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM)
+        try:
+            view = browser.new_page(viewport={"width": 1280, "height": 980})
+            view.on("console", lambda m: problems.append(m.text) if m.type == "error" else None)
+            view.on("pageerror", lambda e: problems.append(str(e)))
+            view.on("request", lambda r: remote.append(r.url)
+                    if not r.url.startswith(("file:", "data:", "blob:")) else None)
+            view.goto(path.as_uri(), timeout=180_000)
+            view.wait_for_selector("body[data-ready=true]", timeout=180_000)
+            assert view.inner_text("#cycle-label").startswith("1 of 663")
+
+            view.fill("#cycle", "476")
+            view.wait_for_function(
+                "document.getElementById('cycle-label').textContent.startsWith('476 ')")
+            executed = baseline.trace[475]["agent"]
+            assert view.inner_text("#stage") == "grasp"
+            assert view.inner_text("#agent") == executed
+            assert view.get_attribute("#ratings tr.winner", "data-agent") == executed
+            failed = view.eval_on_selector_all("#ratings tr.failed",
+                                               "rows => rows.map(r => r.dataset.agent)")
+            assert set(failed) == set(baseline.executions) - set(baseline.trace[475]["ratings"])
+
+            view.keyboard.press("ArrowRight")
+            view.wait_for_function(
+                "document.getElementById('cycle-label').textContent.startsWith('477 ')")
+
+            view.wait_for_timeout(500)              # the scene's canvas drawn
+            assert _colours(view.locator("#scene-plot").screenshot()) > 50
+
+            # click the one mark of the orientation agent in the profile
+            target = next(e["cycle"] for e in baseline.trace if e["agent"] == "orientation")
+            x, y = view.evaluate(
+                """([cycle, row]) => {
+                    const gd = document.getElementById('profile'), L = gd._fullLayout;
+                    const box = gd.getBoundingClientRect();
+                    return [box.left + L.margin.l + L.xaxis.l2p(cycle),
+                            box.top + L.margin.t + L.yaxis.l2p(row)];
+                }""", [target, PROFILE_ROWS.index("orientation")])
+            view.mouse.move(x, y)
+            view.mouse.click(x, y)
+            view.wait_for_function(
+                f"document.getElementById('cycle-label').textContent.startsWith('{target} ')")
+            assert view.inner_text("#agent") == "orientation"
+        finally:
+            browser.close()
+    assert problems == [] and remote == []
