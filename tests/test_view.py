@@ -271,54 +271,96 @@ def _colours(png: bytes) -> int:
     return len(np.unique(pixels, axis=0))
 
 
-def test_the_page_in_headless_chromium(page, baseline):
+@pytest.fixture(scope="module")
+def chromium():
+    """Debian's chromium under Playwright (one per module), or a skip (a failure under CI)."""
     sync_playwright = _browser()
-    path, _ = page
-    problems, remote = [], []
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=CHROMIUM)
         try:
-            view = browser.new_page(viewport={"width": 1280, "height": 980})
-            view.on("console", lambda m: problems.append(m.text) if m.type == "error" else None)
-            view.on("pageerror", lambda e: problems.append(str(e)))
-            view.on("request", lambda r: remote.append(r.url)
-                    if not r.url.startswith(("file:", "data:", "blob:")) else None)
-            view.goto(path.as_uri(), timeout=180_000)
-            view.wait_for_selector("body[data-ready=true]", timeout=180_000)
-            assert view.inner_text("#cycle-label").startswith("1 of 663")
-
-            view.fill("#cycle", "476")
-            view.wait_for_function(
-                "document.getElementById('cycle-label').textContent.startsWith('476 ')")
-            executed = baseline.trace[475]["agent"]
-            assert view.inner_text("#stage") == "grasp"
-            assert view.inner_text("#agent") == executed
-            assert view.get_attribute("#ratings tr.winner", "data-agent") == executed
-            failed = view.eval_on_selector_all("#ratings tr.failed",
-                                               "rows => rows.map(r => r.dataset.agent)")
-            assert set(failed) == set(baseline.executions) - set(baseline.trace[475]["ratings"])
-
-            view.keyboard.press("ArrowRight")
-            view.wait_for_function(
-                "document.getElementById('cycle-label').textContent.startsWith('477 ')")
-
-            view.wait_for_timeout(500)              # the scene's canvas drawn
-            assert _colours(view.locator("#scene-plot").screenshot()) > 50
-
-            # click the one mark of the orientation agent in the profile
-            target = next(e["cycle"] for e in baseline.trace if e["agent"] == "orientation")
-            x, y = view.evaluate(
-                """([cycle, row]) => {
-                    const gd = document.getElementById('profile'), L = gd._fullLayout;
-                    const box = gd.getBoundingClientRect();
-                    return [box.left + L.margin.l + L.xaxis.l2p(cycle),
-                            box.top + L.margin.t + L.yaxis.l2p(row)];
-                }""", [target, PROFILE_ROWS.index("orientation")])
-            view.mouse.move(x, y)
-            view.mouse.click(x, y)
-            view.wait_for_function(
-                f"document.getElementById('cycle-label').textContent.startsWith('{target} ')")
-            assert view.inner_text("#agent") == "orientation"
+            yield browser
         finally:
             browser.close()
+
+
+def _open(browser, path: Path):
+    """A new tab on ``path``, ready; its console errors and off-machine requests listed."""
+    problems, remote = [], []
+    view = browser.new_page(viewport={"width": 1280, "height": 980})
+    view.on("console", lambda m: problems.append(m.text) if m.type == "error" else None)
+    view.on("pageerror", lambda e: problems.append(str(e)))
+    view.on("request", lambda r: remote.append(r.url)
+            if not r.url.startswith(("file:", "data:", "blob:")) else None)
+    view.goto(path.as_uri(), timeout=180_000)
+    view.wait_for_selector("body[data-ready=true]", timeout=180_000)
+    return view, problems, remote
+
+
+def _at(view, cycle: int) -> None:
+    view.wait_for_function(
+        f"document.getElementById('cycle-label').textContent.startsWith('{cycle} ')")
+
+
+def _middle(view, selector: str) -> bytes:
+    """A screenshot of the middle half of an element (where the hand is drawn)."""
+    box = view.locator(selector).bounding_box()
+    x, y, w, h = box["x"], box["y"], box["width"], box["height"]
+    return view.screenshot(clip={"x": x + w / 4, "y": y + h / 4, "width": w / 2, "height": h / 2})
+
+
+def test_the_page_in_headless_chromium(chromium, page, baseline):
+    path, _ = page
+    view, problems, remote = _open(chromium, path)
+    try:
+        assert view.inner_text("#cycle-label").startswith("1 of 663")
+
+        view.fill("#cycle", "476")
+        _at(view, 476)
+        executed = baseline.trace[475]["agent"]
+        assert view.inner_text("#stage") == "grasp"
+        assert view.inner_text("#agent") == executed
+        assert view.get_attribute("#ratings tr.winner", "data-agent") == executed
+        failed = view.eval_on_selector_all("#ratings tr.failed",
+                                           "rows => rows.map(r => r.dataset.agent)")
+        assert set(failed) == set(baseline.executions) - set(baseline.trace[475]["ratings"])
+
+        view.keyboard.press("ArrowRight")
+        _at(view, 477)
+
+        view.wait_for_timeout(500)              # the scene's canvas drawn
+        assert _colours(_middle(view, "#scene-plot")) > 50  # the WebGL scene, not the legend
+
+        # click the one mark of the orientation agent in the profile
+        target = next(e["cycle"] for e in baseline.trace if e["agent"] == "orientation")
+        x, y = view.evaluate(
+            """([cycle, row]) => {
+                const gd = document.getElementById('profile'), L = gd._fullLayout;
+                const box = gd.getBoundingClientRect();
+                return [box.left + L.margin.l + L.xaxis.l2p(cycle),
+                        box.top + L.margin.t + L.yaxis.l2p(row)];
+            }""", [target, PROFILE_ROWS.index("orientation")])
+        view.mouse.move(x, y)
+        view.mouse.click(x, y)
+        _at(view, target)
+        assert view.inner_text("#agent") == "orientation"
+    finally:
+        view.close()
+    assert problems == [] and remote == []
+
+
+def test_the_jaw_page_in_headless_chromium(chromium, tmp_path):
+    from eos_bridge.jaw import run_jaw
+
+    run = run_jaw("square2")
+    view, problems, remote = _open(chromium, run.view(tmp_path / "jaw.html"))
+    try:
+        view.fill("#cycle", "170")
+        _at(view, 170)
+        disc = run.trace[169]["disc"]
+        assert view.inner_text("#agent") == disc and view.inner_text("#stage") == "run"
+        assert view.get_attribute("#ratings tr.winner", "data-agent") == disc
+        view.wait_for_timeout(300)
+        assert _colours(view.locator("#scene-plot").screenshot()) > 20
+    finally:
+        view.close()
     assert problems == [] and remote == []

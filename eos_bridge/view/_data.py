@@ -168,7 +168,7 @@ def _subratings_row(entry, agents: list):
     return row
 
 
-def _changed(before, after, agents: list) -> list:
+def _changed(before, after) -> list:
     """What differs between two entries' end-of-cycle states, as the trace shows it."""
     out = []
     if before is None:
@@ -293,7 +293,7 @@ def hand_document(entries: list, *, title: str = "EOS episode", config: Optional
         cols["subratings"].append(-1 if row is None else subs.index(row))
         cols["triangle"].append(_triangle(tips) if entry["stage"] == "grasp" else None)
         following = entries[i + 1] if i + 1 < len(entries) else None
-        changed = _changed(entries[i - 1] if i else None, entry, agents)
+        changed = _changed(entries[i - 1] if i else None, entry)
         if following is not None:
             changed += _sub_changes(entry.get("subratings"), following.get("subratings"))
         cols["changed"].append(changed)

@@ -28,7 +28,7 @@
   }
 
   // ---- the scene ---------------------------------------------------------
-  function surface(obj, steps) {
+  function surface(obj) {
     const xs = [], ys = [], zs = [];
     const nu = 28, nv = obj.kind === "sphere" ? 14 : 2;
     for (let i = 0; i <= nu; i++) {
@@ -53,6 +53,15 @@
     return { x: xs, y: ys, z: zs };
   }
 
+  // one grid per distinct object: the same arrays each frame, which plotly need not redraw
+  const grids = new Map();
+  function grid(o) {
+    const key = JSON.stringify(o);
+    if (!grids.has(key)) grids.set(key, surface(o));
+    const g = grids.get(key);
+    return { x: g.x, y: g.y, z: g.z };
+  }
+
   const fingerColours = ["#2ca02c", "#9467bd", "#d62728"];
   function handTraces(i) {
     const out = [];
@@ -68,13 +77,13 @@
                  line: { color: fingerColours[k], width: 7 }, marker: { size: 3, color: fingerColours[k] } });
     });
     T.objects[F.objects[i]].forEach((o, k) => {
-      const s = surface(o);
+      const s = grid(o);
       out.push(Object.assign(s, { type: "surface", name: "object " + (k + 1) + " (" + o.kind + ")",
         showscale: false, opacity: 0.45, colorscale: [[0, "#4c8bd6"], [1, "#4c8bd6"]],
         showlegend: true, hoverinfo: "name" }));
     });
     T.estimated[F.estimated[i]].forEach((o, k) => {
-      const s = surface(o);
+      const s = grid(o);
       out.push(Object.assign(s, { type: "surface", name: "estimated " + o.kind + " (conf " + fmt(o.conf, 2) + ")",
         showscale: false, opacity: 0.22, colorscale: [[0, "#e6a000"], [1, "#e6a000"]],
         showlegend: true, hoverinfo: "name" }));
@@ -102,7 +111,7 @@
              xaxis: { title: { text: "x" }, range: D.range[0] },
              yaxis: { title: { text: "y" }, range: D.range[1] },
              zaxis: { title: { text: "z" }, range: D.range[2] },
-             camera: { eye: { x: -1.5, y: -1.3, z: 0.7 } } },
+             camera: { eye: { x: -1.25, y: -1.05, z: 0.55 } } },
   };
 
   function jawTraces(i) {
@@ -164,18 +173,21 @@
     const seen = new Set(rated.map((p) => p[0]));
     const order = rated.map((p, k) => [p, k]).sort((a, b) => (b[0][1] - a[0][1]) || (a[1] - b[1])).map((x) => x[0]);
     const w = D.weights;
-    let h = "<table><thead><tr><th>agent</th><th>default</th><th>opportunistic</th>" +
+    const jaw = D.kind === "jaw";                   // the jaw's trace has no sub-ratings
+    let h = "<table><thead><tr><th>" + (jaw ? "disc" : "agent") + "</th>" +
+            (jaw ? "" : "<th>default</th><th>opportunistic</th>") +
             (w && !D.sub_note ? "<th>rating (" + w.map((v) => fmt(v, 2)).join("\u00b7D + ") + "\u00b7O)</th>" : "<th>rating</th>") +
             "</tr></thead><tbody>";
     const row = (a, cls, rating) => {
       const s = subs ? subs[a] : null;
       return "<tr class='" + cls + "' data-agent='" + D.agents[a] + "'><td>" + (cls === "winner" ? "\u2605 " : "") + D.agents[a] +
-             "</td><td>" + fmt(s && s[0], 4) + "</td><td>" + fmt(s && s[1], 4) + "</td><td>" + rating + "</td></tr>";
+             "</td>" + (jaw ? "" : "<td>" + fmt(s && s[0], 4) + "</td><td>" + fmt(s && s[1], 4) + "</td>") +
+             "<td>" + rating + "</td></tr>";
     };
     order.forEach((p) => { h += row(p[0], p[0] === winner ? "winner" : "rated", fmt(p[1], 4)); });
     const failed = D.agents.map((_, k) => k).filter((k) => !seen.has(k) && (subs ? subs[k] !== null : true));
     if (failed.length) {
-      h += "<tr><td class='sep' colspan='4'>pre-condition failed (not rated)</td></tr>";
+      h += "<tr><td class='sep' colspan='" + (jaw ? 2 : 4) + "'>pre-condition failed (not rated)</td></tr>";
       failed.forEach((k) => { h += row(k, "failed", "\u2013"); });
     }
     h += "</tbody></table>";
