@@ -74,6 +74,15 @@ def test_without_detail_the_trace_is_as_before():
     assert "subratings" not in entry and "estimated" not in entry
 
 
+def test_a_trace_without_detail_has_ratings_and_no_sub_ratings():
+    trace = run_episode(trace=True, max_cycles=30).trace
+    doc = hand_document(trace)
+    assert doc["has_subratings"] is False and set(doc["frames"]["subratings"]) == {-1}
+    first = doc["tables"]["ratings"][doc["frames"]["ratings"][0]]
+    assert {doc["agents"][a]: r for a, r in first} == pytest.approx(trace[0]["ratings"], abs=1e-6)
+    assert "ep3" not in trace[0]["ratings"]         # so the page lists it apart
+
+
 def test_the_document_draws_the_packages_kinematics(baseline):
     doc = hand_document(baseline.trace)
     frames, tables = doc["frames"], doc["tables"]
@@ -326,6 +335,15 @@ def test_the_page_in_headless_chromium(chromium, page, baseline):
 
         view.keyboard.press("ArrowRight")
         _at(view, 477)
+        view.click("#play")
+        view.wait_for_function("parseInt(document.getElementById('cycle-label').textContent) > 478")
+        view.click("#play")
+        assert view.inner_text("#play") == "play"
+        paused = view.inner_text("#cycle-label")
+        view.wait_for_timeout(300)
+        assert view.inner_text("#cycle-label") == paused  # paused: no more steps
+        view.click("#prev")
+        _at(view, int(paused.split()[0]) - 1)
 
         view.wait_for_timeout(500)              # the scene's canvas drawn
         assert _colours(_middle(view, "#scene-plot")) > 50  # the WebGL scene, not the legend

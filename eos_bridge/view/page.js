@@ -266,5 +266,6 @@
   });
   if (D.kind === "jaw") { el("stage-key").textContent = "action"; el("agent-key").textContent = "disc"; }
   await draw(0);
+  document.body.dataset.readyMs = String(Math.round(performance.now()));  // since navigation
   document.body.dataset.ready = "true";
 })().catch((err) => { console.error("viewer: " + (err && err.stack || err)); });
