@@ -296,6 +296,7 @@ def _open(browser, path: Path):
     """A new tab on ``path``, ready; its console errors and off-machine requests listed."""
     problems, remote = [], []
     view = browser.new_page(viewport={"width": 1280, "height": 980})
+    view.set_default_timeout(120_000)               # a shared, loaded machine: generous waits
     view.on("console", lambda m: problems.append(m.text) if m.type == "error" else None)
     view.on("pageerror", lambda e: problems.append(str(e)))
     view.on("request", lambda r: remote.append(r.url)

@@ -176,7 +176,8 @@
     const jaw = D.kind === "jaw";                   // the jaw's trace has no sub-ratings
     let h = "<table><thead><tr><th>" + (jaw ? "disc" : "agent") + "</th>" +
             (jaw ? "" : "<th>default</th><th>opportunistic</th>") +
-            (w && !D.sub_note ? "<th>rating (" + w.map((v) => fmt(v, 2)).join("\u00b7D + ") + "\u00b7O)</th>" : "<th>rating</th>") +
+            (w && !jaw && w.length === 2 ? "<th>rating (" + w.map((v) => fmt(v, 2)).join("\u00b7D + ") + "\u00b7O)</th>" :
+             w && !jaw ? "<th>rating (Equation 24; the learned sub-rating not shown)</th>" : "<th>rating</th>") +
             "</tr></thead><tbody>";
     const row = (a, cls, rating) => {
       const s = subs ? subs[a] : null;
