@@ -383,3 +383,12 @@ def test_the_jaw_page_in_headless_chromium(chromium, tmp_path):
     finally:
         view.close()
     assert problems == [] and remote == []
+
+
+def test_without_plotly_view_is_refused_before_the_run(tmp_path, capsys, monkeypatch):
+    from eos_bridge.view import _command
+
+    monkeypatch.setattr(_command, "available", lambda: False)
+    assert main(["run", "--view", str(tmp_path / "v.html")]) == 2
+    assert "--view needs plotly: pip install 'eos-bridge[view]'" in _one_error(capsys)
+    assert list(tmp_path.iterdir()) == []
