@@ -92,7 +92,7 @@ def env_id(objects) -> int:
         key = None
     if known is not None:
         return known
-    shapes = sim._plain_env(objects)
+    shapes = sim._shapes(objects)
     _ENV_SHAPES.append(shapes)
     ident = len(_ENV_SHAPES) - 1
     if key is not None:

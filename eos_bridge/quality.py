@@ -125,14 +125,15 @@ def _tangents(n) -> tuple:
     """
     helper = (1.0, 0.0, 0.0) if abs(n[0]) < 0.9 else (0.0, 1.0, 0.0)
     t1 = sim._cross(n, helper)
-    t1 = sim._scale(t1, sim._norm(t1))
+    norm = sim._norm(t1)
+    t1 = (t1[0] / norm, t1[1] / norm, t1[2] / norm)
     return t1, sim._cross(n, t1)
 
 
 def _unit_rows(normals) -> list:
     """The three normals as unit 3-tuples, each divided by its numpy norm."""
     rows = np.asarray(normals, dtype=float).reshape(3, 3).tolist()
-    return [sim._scale(v, sim._norm(v)) for v in rows]
+    return [tuple(x / sim._norm(v) for x in v) for v in rows]
 
 
 @lru_cache(maxsize=16)
@@ -236,7 +237,7 @@ def lp_closure(wrenches) -> bool:
 def _plane(pts: np.ndarray) -> Optional[np.ndarray]:
     g = np.cross(pts[1] - pts[0], pts[2] - pts[0])
     norm = float(np.linalg.norm(g))
-    if sim._collinearity(pts) is not None or norm == 0.0:
+    if sim._triangle(pts.tolist())[0] is not None or norm == 0.0:
         return None
     return g / norm
 

@@ -3,10 +3,10 @@
 
 Through the generic bridge (:func:`eos_bridge.foreign.register`) one of these calls
 cost 300-500 k instructions, almost all of it conversion (each argument read term by
-term, the objects parsed again, the result written as text and parsed by Prolog) and,
-for ``ep1_reading``, numpy's seeding.  Here each is registered ``PL_FA_VARARGS`` under
-its own name and arity (:func:`eos_bridge.lean.register_varargs`), so no Prolog
-caller changes, and each body is a plain function of its arguments:
+term, the objects parsed again, the result written as text and parsed by Prolog).
+Here each is registered ``PL_FA_VARARGS`` under its own name and arity
+(:func:`eos_bridge.lean.register_varargs`), so no Prolog caller changes, and each
+body is a plain function of its arguments:
 
 * with the C helper (the extension module built from ``eos_terms.c``), the C function
   Prolog calls reads the arguments as the predicate's ``in_spec`` says (``p`` a list
@@ -25,12 +25,6 @@ caller changes, and each body is a plain function of its arguments:
   error terms are the generic bridge's.
 
 The numbers come from the same kernels as :mod:`eos_bridge.sim`'s public functions.
-``ep1_reading`` seeds its four normal draws as ``numpy.random.default_rng(seed)``
-does, but the seeding (SeedSequence's hash, the PCG64 set-up) is done here, for a
-block of 64 consecutive seeds at a time with numpy's uint32 arithmetic (a run's
-probes take consecutive seeds), and the draws come from one reused Generator whose
-state is set (:func:`seeded_normals`; tests/test_rare.py checks it bit for bit
-against ``default_rng``).
 """
 
 from __future__ import annotations
@@ -262,20 +256,20 @@ _AXES = {"none": -1, "x": 0, "y": 1, "z": 2}
 
 
 def _grasp_triangle(p1, p2, p3):
-    return sim._grasp_triangle_plain(p1, p2, p3)
+    return sim._grasp_triangle(p1, p2, p3)
 
 
 def _next_contact(p, shapes, d, step):
     if not step > 0 or not shapes:
         return None
-    new = sim._next_contact_plain(p, shapes, d, step, 0.05)
+    new = sim._next_contact(p, shapes, d, step)
     return 0 if new is None else new
 
 
 def _ep1_reading(p, shapes, seed, length, noise):
     if seed < 0 or not length > 0 or noise < 0 or not shapes:
         return None
-    ku, kv, n, u, w = sim._ep1_reading_plain(p, shapes, seed, length, noise, noise, 10.0, noise)
+    ku, kv, n, u, w = sim._ep1_reading(p, shapes, seed, length, noise, noise, 10.0)
     return (ku, kv, *n, *u, *w)
 
 
@@ -292,7 +286,7 @@ def _active_closure(pts, c, r, mu, axis_atom):
     if axis is None:
         return None
     angles, angles_ok, offset, offset_max, offset_ok, non_collinear, closure = \
-        sim._active_closure_fields(pts, c, r, mu, axis)
+        sim._active_closure(pts, c, r, mu, axis)
     if not non_collinear:  # NaN in the result: the generic writer's business
         return None
     return ("closure", offset, offset_max, *angles,

@@ -1,7 +1,6 @@
 """The rare foreign calls on the lean bridge (eos_bridge/rare.py) answer as the public
 functions of eos_bridge.sim, on both conversion paths, and hand every call that is not
-of the plain form to the generic bridge (same answers, same errors); the seeding of
-eos_bridge/seeding.py is numpy's default_rng bit for bit."""
+of the plain form to the generic bridge (same answers, same errors)."""
 
 import numpy as np
 import pytest
@@ -10,26 +9,8 @@ from hypothesis import strategies as st
 
 from eos_bridge import sim
 from eos_bridge.foreign import Compound, PrologError, Var
-from eos_bridge.seeding import seeded_normals
 
 from test_lean import path  # noqa: F401 - the fixture: the C helper and pure ctypes
-
-
-@settings(max_examples=300, deadline=None)
-@given(seed=st.one_of(st.integers(0, 2**16), st.integers(0, 2**50), st.integers(0, 2**64 - 1)))
-def test_seeded_normals_are_default_rng(seed):
-    assert seeded_normals(seed) == np.random.default_rng(seed).standard_normal(4).tolist()
-
-
-@pytest.mark.parametrize("seed", [0, 63, 64, 2**32 - 1, 2**32, 2**32 + 64, 2**64 - 1, 2**64, 2**70 + 3])
-def test_seeded_normals_at_the_block_and_word_boundaries(seed):
-    assert seeded_normals(seed) == np.random.default_rng(seed).standard_normal(4).tolist()
-
-
-def test_seeded_normals_leave_the_consecutive_seeds_of_a_run_as_numpy_draws_them():
-    got = [seeded_normals(100003 * 7 + i) for i in range(200)]
-    assert got == [np.random.default_rng(100003 * 7 + i).standard_normal(4).tolist()
-                   for i in range(200)]
 
 
 coord3 = st.tuples(st.floats(100, 160), st.floats(-30, 30), st.floats(-60, 0))
@@ -112,36 +93,3 @@ def test_an_environment_is_recognised_by_its_value_not_its_first_sight(eng, path
         slid = eng.call("foreign", "next_contact", point, env, [0.0, 1.0, 0.0], 2.0, Var())
         assert (slid[-1] if slid else None) == sim.next_contact(point, env, [0.0, 1.0, 0.0], 2.0)
 
-
-finite = st.floats(allow_nan=False, allow_infinity=False)
-scaled = st.builds(lambda m, e: m * 10.0 ** e, st.floats(-1, 1), st.integers(-320, 300))
-
-
-@settings(max_examples=3000, deadline=None)
-@given(x=st.one_of(finite, scaled, st.just(0.0), st.just(-0.0)),
-       y=st.one_of(finite, scaled, st.just(0.0)),
-       z=st.one_of(finite, scaled, st.just(0.0), st.just(-0.0)), cancel=st.booleans())
-def test_fast_fma_is_the_exact_one_bit_for_bit(x, y, z, cancel):
-    import struct
-
-    if cancel and abs(x * y) < 1e300:
-        z = -(x * y)                                  # the hard case: the product cancels z
-    try:
-        want = sim._fma_exact(x, y, z)
-    except OverflowError:
-        return                                        # the exact sum is beyond the doubles
-    assert struct.pack("<d", sim._fma(x, y, z)) == struct.pack("<d", want)
-
-
-@settings(max_examples=3000, deadline=None)
-@given(v=st.tuples(*[st.one_of(finite, scaled, st.just(0.0), st.just(-0.0))] * 3))
-def test_fast_norm_is_the_exact_one_bit_for_bit(v):
-    import struct
-
-    try:
-        want = sim._norm_exact(v)
-    except OverflowError:
-        with pytest.raises(OverflowError):
-            sim._norm(v)
-        return
-    assert struct.pack("<d", sim._norm(v)) == struct.pack("<d", want)
