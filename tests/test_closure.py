@@ -1,6 +1,6 @@
 """The stricter acceptances of ``--closure thesis|epsilon:E|physics`` (issue 12, item 5).
 
-Real episodes (the default stays the thesis's run: tests/test_trace_hash.py pins it), a
+Real episodes (the default stays the thesis's run: tests/test_pinned.py pins it), a
 real MuJoCo trial for ``physics``, the closure spec's tasks, and the bad values through
 the real ``eos`` command.
 """

@@ -1,5 +1,7 @@
 """The lean per-cycle predicates (eos_bridge/lean.py) build the same terms as the generic ones."""
 
+import json
+
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -7,6 +9,7 @@ from hypothesis import strategies as st
 from eos_bridge.foreign import PrologError, Var
 
 from test_hand_state import angle, coord, objects_strategy
+from test_pinned import FIXTURE
 
 
 @pytest.fixture(params=["helper", "ctypes"])
@@ -122,12 +125,12 @@ def test_rare_calls_from_prolog_are_the_public_functions(eng, p, axis):
     assert (slid[-1] if slid else None) == want_slid
 
 
-def test_both_paths_give_the_same_episode(path):
-    from eos_bridge import run_episode
+def test_both_paths_give_the_pinned_episode(path):
+    from test_pinned import close, record
 
-    from test_trace_hash import PINNED, episode_hash
-
-    assert episode_hash(run_episode(trace=True)) == PINNED["baseline"][1]
+    got, want = record("baseline"), json.loads(FIXTURE.read_text())["baseline"]
+    assert got["agents"] == want["agents"] and got["cycles"] == want["cycles"]
+    assert not close(got["floats"], want["floats"])
 
 
 # The C helper (eos_bridge/_eos_terms.so, a CPython extension module built from

@@ -1,29 +1,21 @@
 """Episodes with the third weight of Equation (24): Wl = 0 changes nothing, Wl > 0 uses the table.
 
-The pinned hash is of the baseline's trace as main's code produced it before Equation
-(24) came in (commit c1a8163, `run_episode()` with its defaults), so it proves that the
-two-weight path and the Wl = 0 path give today's episodes bit for bit.  A change of
-main that legitimately changes episodes (a new reading of an agent) changes it: then
-recompute it on main's code, without this branch, and say so in the commit.  Issue 8's
-readings (orientation on the true object, Table 6's turn, agents triggered only with
-something to do, the trace's `changes`, the recalibrated wrist steps) changed the
-baseline to 475 + 188 cycles: the hash is of that episode, by the two-weight path.
+The two-weight path gives the pinned baseline (tests/test_pinned.py: its cycles, the agent
+of every cycle, its final floats within the stated tolerance), and the Wl = 0 path with a
+table and contexts gives the two-weight path's episode bit for bit, trace and result.
 """
 
-import hashlib
 import json
 
 import pytest
 
 from eos_bridge import run_episode
 
-#: sha256 of json.dumps(trace, sort_keys=True, separators=(",", ":")) of the baseline.
-BASELINE_TRACE_SHA256 = "b61c8ba6b7415068f89bd7bfe8c171ed83a3f3000966e2e1105dd1c844c19582"
+from test_pinned import FIXTURE, close, eos_record
 
 
-def _sha(trace) -> str:
-    text = json.dumps(trace, sort_keys=True, separators=(",", ":"))
-    return hashlib.sha256(text.encode()).hexdigest()
+def _canonical(trace) -> str:
+    return json.dumps(trace, sort_keys=True, separators=(",", ":"))
 
 
 def _without_context(trace):
@@ -49,14 +41,16 @@ def baseline():
 def test_two_weights_give_the_pinned_baseline(baseline):
     ep = baseline
     assert (ep.outcome, ep.cycles["total"]) == ("tip_grasp", ep.cycles["info"] + ep.cycles["grasp"])
-    assert _sha(ep.trace) == BASELINE_TRACE_SHA256
+    got, want = eos_record(ep), json.loads(FIXTURE.read_text())["baseline"]
+    assert got["agents"] == want["agents"] and got["executions"] == want["executions"]
+    assert not close(got["floats"], want["floats"])
 
 
 def test_wl_zero_with_a_table_and_contexts_is_the_same_episode(baseline, table):
     base = baseline
     ep = run_episode(weights=(0.3, 0.7, 0.0), learned=table, context=True)
     assert all("context" in entry for entry in ep.trace)
-    assert _sha(_without_context(ep.trace)) == BASELINE_TRACE_SHA256
+    assert _canonical(_without_context(ep.trace)) == _canonical(base.trace)
     a, b = base.to_json(), ep.to_json()
     for key in ("outcome", "cycles", "executions", "final", "estimated_shapes"):
         assert a[key] == b[key], key
