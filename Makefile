@@ -2,12 +2,13 @@
 # make test:  bootstrap, then the whole suite (pytest, which also runs the plunit files)
 # make run:   bootstrap, then the thesis's baseline episode
 # make examples: run every example of examples/; each checks what it prints (make test runs it)
+# make test-cpu: the pinned-episode and quality tests again on numpy's next lower CPU level
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup swipl valgrind helper test run examples clean
+.PHONY: setup swipl valgrind helper test test-cpu run examples clean
 
 setup: swipl valgrind $(STAMP) helper
 
@@ -54,6 +55,21 @@ $(STAMP): pyproject.toml
 test: setup
 	$(PY) -m pytest -q
 	$(MAKE) --no-print-directory examples
+
+# Another processor rounds numpy's SIMD kernels differently: run the pinned episodes and
+# the grasp-quality tests with numpy's highest CPU feature level switched off
+# (NPY_DISABLE_CPU_FEATURES, numpy's own switch): X86_V4 (AVX-512) where the processor has
+# it, else X86_V3 (AVX2, FMA), since switching off what is absent changes nothing.
+PINNED_TESTS := tests/test_pinned.py $(wildcard tests/test_quality*.py)
+test-cpu: setup
+	@level="$$($(PY) -c 'import numpy; f = numpy._core._multiarray_umath.__cpu_features__; print(next((l for l in ("X86_V4", "X86_V3") if f.get(l)), ""))')"; \
+	if [ -z "$$level" ]; then \
+	    echo "test-cpu: numpy reports neither X86_V4 nor X86_V3 here: no lower level to try"; \
+	else \
+	    [ "$$level" = X86_V4 ] || echo "test-cpu: this processor has no X86_V4 (switching it off would change nothing): switching off X86_V3"; \
+	    echo "test-cpu: NPY_DISABLE_CPU_FEATURES=$$level"; \
+	    NPY_DISABLE_CPU_FEATURES=$$level $(PY) -m pytest -q $(PINNED_TESTS); \
+	fi
 
 EXAMPLES_OUT := out/examples
 examples: setup
