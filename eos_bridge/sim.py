@@ -256,7 +256,12 @@ def _cross(u, v) -> tuple:
 
 
 def _norm(v) -> float:
-    return math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    return _sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+
+
+# the per-cycle kernels call these often: a module-level name is one lookup, math.x two
+_sqrt, _cos, _sin, _copysign = math.sqrt, math.cos, math.sin, math.copysign
+_RADIANS = math.pi / 180.0   # math.radians(t) is t * (pi / 180)
 
 
 # ---------------------------------------------------------------------------
@@ -273,18 +278,21 @@ def _joints(finger: int, wx: float, wy: float, wz: float,
     the height, each joint the previous one plus its link.
     """
     l1, l2, l3 = LINK_LENGTHS
-    ox, oy, oz = FINGER_ORIGINS[finger]
-    t1, t2, t23 = math.radians(t1), math.radians(t2), math.radians(t2 + t3)
-    c1, s1 = math.cos(t1), math.sin(t1)
-    rho2 = l1 + l2 * math.cos(t2)
-    rho3 = rho2 + l3 * math.cos(t23)
-    z2 = l2 * math.sin(t2)
-    z3 = z2 + l3 * math.sin(t23)
+    ox, oy, oz = _ORIGINS[finger]
+    t1, t2, t23 = t1 * _RADIANS, t2 * _RADIANS, (t2 + t3) * _RADIANS
+    c1, s1 = _cos(t1), _sin(t1)
+    rho2 = l1 + l2 * _cos(t2)
+    rho3 = rho2 + l3 * _cos(t23)
+    z2 = l2 * _sin(t2)
+    z3 = z2 + l3 * _sin(t23)
     x0, y0, z0 = wx + ox, wy + oy, wz + oz
     return [[x0, y0, z0],
             [x0 + l1 * c1, y0 + l1 * s1, z0],
             [x0 + rho2 * c1, y0 + rho2 * s1, z0 + z2],
             [x0 + rho3 * c1, y0 + rho3 * s1, z0 + z3]]
+
+
+_ORIGINS = dict(FINGER_ORIGINS)
 
 
 def fingertip(finger, wrist, angles_deg) -> np.ndarray:
@@ -665,8 +673,8 @@ def _segment_t(p1, p2, s: _Shape) -> Optional[float]:
     disc = b * b - a * c
     if disc < -1e-12 * (b * b + abs(a * c)):
         return None
-    sq = math.sqrt(disc) if disc > 0.0 else 0.0
-    q = -(b + math.copysign(sq, b))     # the stable form of the two roots
+    sq = _sqrt(disc) if disc > 0.0 else 0.0
+    q = -(b + _copysign(sq, b))     # the stable form of the two roots
     r1 = q / a
     r2 = c / q if q != 0.0 else r1
     if r2 < r1:
@@ -819,7 +827,11 @@ def _finger_state(finger: int, wx: float, wy: float, wz: float, a, shapes, grasp
 
 def _wrist_touching(wx: float, wy: float, wz: float, r: float, shapes) -> list:
     """``[[ShapeName, Index], ...]`` of the objects the wrist touches (9)."""
-    return [[s.kind, i] for i, s in enumerate(shapes) if _wrist_touches(wx, wy, wz, r, s)]
+    touched = []
+    for i, s in enumerate(shapes):
+        if _wrist_touches(wx, wy, wz, r, s):
+            touched.append([s.kind, i])
+    return touched
 
 
 def finger_state(finger, wrist, angles_deg, objects, *, grasp=False,
@@ -1191,18 +1203,22 @@ def _triangle(pts) -> tuple:
     """
     p0, p1, p2 = pts
     e01, e12, e20 = _sub(p1, p0), _sub(p2, p1), _sub(p0, p2)
-    shortest = min(_norm(e01), _norm(e12), _norm(e20))
-    scale = max(1.0, max(abs(v) for p in pts for v in p))
-    if not shortest > _COINCIDE * scale:
+    l01, l12, l20 = _norm(e01), _norm(e12), _norm(e20)
+    scale = max(1.0, *map(abs, p0), *map(abs, p1), *map(abs, p2))
+    if not min(l01, l12, l20) > _COINCIDE * scale:
         return "two of the points coincide", None, None
-    g = _cross(e01, _sub(p2, p0))
+    g = _cross(e20, e01)            # (p1 - p0) x (p2 - p0)
     area2 = _norm(g)
-    if not area2 > _COLLINEAR * _norm(e01) * _norm(e20):
+    if not area2 > _COLLINEAR * l01 * l20:
         return "the points lie on one straight line", None, None
-    angles = [math.degrees(math.atan2(area2, -_dot(e01, e20))),    # at p0: p1 - p0, p2 - p0
-              math.degrees(math.atan2(area2, -_dot(e12, e01))),    # at p1: p2 - p1, p0 - p1
-              math.degrees(math.atan2(area2, -_dot(e20, e12)))]    # at p2: p0 - p2, p1 - p2
+    angles = [_atan2(area2, -_dot(e01, e20)) * _DEGREES,    # at p0: p1 - p0, p2 - p0
+              _atan2(area2, -_dot(e12, e01)) * _DEGREES,    # at p1: p2 - p1, p0 - p1
+              _atan2(area2, -_dot(e20, e12)) * _DEGREES]    # at p2: p0 - p2, p1 - p2
     return None, angles, g
+
+
+_atan2 = math.atan2
+_DEGREES = 180.0 / math.pi   # math.degrees(x) is x * (180 / pi)
 
 
 def _grasp_triangle(p1, p2, p3) -> list:
