@@ -12,7 +12,7 @@ chapter 1) uses, so that a reader can check the thesis's verdict:
   (its Eq. 1.10).  ``det(G G^T)`` is the *squared* volume of the ellipsoid
   ``{G f : |f| <= 1}`` up to the unit ball's volume; the volume proper is its
   square root, ``sqrt(det(G G^T))``.  Both are reported, named ``cr_det`` and
-  ``ellipsoid_volume``.
+  ``ellipsoid_volume``; both come from the identity of :func:`wrench_ellipsoid`.
 * :func:`ferrari_canny` -- the Ferrari-Canny epsilon: the radius of the largest
   ball about the origin inside the convex hull of the friction-cone edge
   wrenches (``scipy.spatial.ConvexHull``), each cone a pyramid of ``edges``
@@ -45,23 +45,55 @@ Conventions
   ends) and divided by **the object's radius rho = r** (the torque scale), so
   that force and torque have the same unit and the measures do not depend on
   the thesis's length unit.
+
+Degenerate grasps and accuracy
+------------------------------
+* **Degenerate grasp.**  Three contacts on one line, or two that (nearly)
+  coincide, resist no torque about that line: no closure, and G has rank 5.  The
+  module decides it once, on the grasp triangle, in plain floating point (the
+  same operations on every machine): the triangle is degenerate when its height
+  over its longest side, ``2 A / L^2``, is at most :data:`DEGENERATE_HEIGHT`
+  (1e-9; a triangle of 60 mm sides is then within 60 pm of a line).  A degenerate
+  grasp has ``epsilon``, ``sigma_min``, ``cr_det`` and ``ellipsoid_volume``
+  exactly 0, no closure by the LP or by Li's test, and ``degenerate`` says why;
+  so no measure is the rounding noise of a rank-5 matrix (which is 0 on one
+  processor and 3e-14 on another).
+* **Thresholds of the hull.**  An epsilon at most :data:`EPSILON_FLOOR` (1e-12,
+  in units of the unit normal force) is 0; the wrenches' rank is taken with
+  tolerance :data:`RANK_TOL` (1e-9) of their largest entry; Li's planar grasp is
+  closure at alpha = 0 when the origin is more than 1e-12 inside its hull, and
+  ``alpha_min`` is the root of the origin's signed distance from that hull
+  (``scipy.optimize.brentq``, to about 1e-15 rad).
+* **Across machines** (another SIMD loop or BLAS kernel): the verdicts (LP, Li,
+  thesis, degenerate) are the same unless a value lies within about 1e-14 of one
+  of these thresholds; the figures agree to about 1e-12 absolute (every measure is
+  O(1) in these units) and so within 1e-9 relative wherever the grasp triangle's
+  height ratio is above 1e-6 (every grasp the rebuild makes).  The tests hold the
+  module to these tolerances and to values derived by hand
+  (``tests/test_quality.py``), never to the bits of one machine.
 """
 
 from __future__ import annotations
 
 import math
-from functools import lru_cache
-from typing import Optional, Sequence
+from typing import NamedTuple, Optional
 
 import numpy as np
+from scipy.optimize import brentq, linprog
+from scipy.spatial import ConvexHull, QhullError
 
 from . import sim
 
 __all__ = [
     "DEFAULT_EDGES",
+    "DEGENERATE_HEIGHT",
+    "EPSILON_FLOOR",
+    "RANK_TOL",
     "contact_normals",
     "object_frame",
+    "grasp_triangle",
     "grasp_matrix",
+    "wrench_ellipsoid",
     "edge_wrenches",
     "ferrari_canny",
     "lp_closure",
@@ -76,6 +108,27 @@ __all__ = [
 #: Assumed: edges of the pyramid that stands for each friction cone (a parameter
 #: of :func:`ferrari_canny`); 8 keeps the pyramid within 8 % of the cone.
 DEFAULT_EDGES = 8
+
+#: Assumed: the grasp triangle is degenerate (collinear contacts, or two that nearly
+#: coincide) when its height over its longest side is at most this; far above the
+#: rounding of the triangle's area (about 1e-16 of L^2) and far below any grasp the
+#: hand makes (its fingertips are millimetres apart).
+DEGENERATE_HEIGHT = 1e-9
+
+#: Assumed: an epsilon at most this (unit normal force) is 0, the origin on the
+#: hull's boundary within qhull's rounding (about 1e-15 here).
+EPSILON_FLOOR = 1e-12
+
+#: Assumed: relative tolerance (of the largest entry) of the wrenches' rank.
+RANK_TOL = 1e-9
+
+#: Assumed: margin of the origin inside Li's planar hull (its points are O(1))
+#: below which the planar grasp is not closure at alpha = 0.
+_PLANAR_FLOOR = 1e-12
+
+#: Li's alpha_min counts as closure above this many degrees (the root is good to
+#: about 1e-13 degrees).
+_LI_MIN_DEG = 1e-6
 
 
 def _points(contacts) -> np.ndarray:
@@ -114,32 +167,65 @@ def object_frame(obj) -> tuple:
 def contact_normals(contacts, obj) -> np.ndarray:
     """Inward unit normals (3, 3) of the object at the contacts (rows)."""
     pts = _points(contacts)
-    return np.stack([-sim.surface_normal(p, obj) for p in pts])
+    return np.stack([-np.asarray(sim.surface_normal(p, obj), dtype=float) for p in pts])
+
+
+class GraspTriangle(NamedTuple):
+    """The triangle of three contacts (:func:`grasp_triangle`)."""
+
+    area: float            # A
+    longest: float         # L, its longest side
+    sides2: float          # a^2 + b^2 + c^2
+    height_ratio: float    # 2 A / L^2 (0 if the three points coincide)
+    normal: Optional[tuple]  # unit normal of (p2 - p1) x (p3 - p1); None if degenerate
+    degenerate: Optional[str]  # why, or None
+
+
+def grasp_triangle(contacts) -> GraspTriangle:
+    """The grasp triangle of three contacts and whether it is degenerate.
+
+    In plain Python floats, so that the decision is the same on every machine.
+    The area comes from the cross product of the two sides that meet opposite the
+    longest one (the best conditioned pair); the triangle is degenerate when
+    ``2 A / L^2 <= DEGENERATE_HEIGHT``: the contacts are on one line, or two of
+    them coincide (then ``2 A <= d L`` with d their distance).
+    """
+    p = [tuple(float(v) for v in row) for row in _points(contacts)]
+    opposite = [_dist2(p[1], p[2]), _dist2(p[2], p[0]), _dist2(p[0], p[1])]
+    i = max(range(3), key=opposite.__getitem__)  # the vertex opposite the longest side
+    o, b, c = p[i], p[(i + 1) % 3], p[(i + 2) % 3]  # a cyclic shift keeps the orientation
+    u = (b[0] - o[0], b[1] - o[1], b[2] - o[2])
+    v = (c[0] - o[0], c[1] - o[1], c[2] - o[2])
+    n = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+    area2 = math.sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])
+    longest2 = opposite[i]
+    ratio = area2 / longest2 if longest2 > 0 else 0.0
+    why = None
+    if not ratio > DEGENERATE_HEIGHT:
+        why = (f"the contacts are collinear or two of them coincide: the grasp triangle's "
+               f"height is {ratio:.3g} of its longest side (at most {DEGENERATE_HEIGHT:g})")
+    normal = None if why else (n[0] / area2, n[1] / area2, n[2] / area2)
+    return GraspTriangle(0.5 * area2, math.sqrt(longest2), sum(opposite), ratio, normal, why)
+
+
+def _dist2(a, b) -> float:
+    dx, dy, dz = a[0] - b[0], a[1] - b[1], a[2] - b[2]
+    return dx * dx + dy * dy + dz * dz
+
+
+def _unit_rows(normals) -> np.ndarray:
+    rows = np.asarray(normals, dtype=float).reshape(3, 3)
+    return rows / np.sqrt((rows * rows).sum(axis=1))[:, None]
 
 
 def _tangents(n) -> tuple:
-    """Two unit tangents orthogonal to the unit normal ``n`` and to each other.
-
-    On plain floats (3-tuples), with numpy's roundings (:func:`eos_bridge.sim._norm`;
-    a cross product is the same products and differences in numpy).
-    """
-    helper = (1.0, 0.0, 0.0) if abs(n[0]) < 0.9 else (0.0, 1.0, 0.0)
-    t1 = sim._cross(n, helper)
-    t1 = sim._scale(t1, sim._norm(t1))
-    return t1, sim._cross(n, t1)
-
-
-def _unit_rows(normals) -> list:
-    """The three normals as unit 3-tuples, each divided by its numpy norm."""
-    rows = np.asarray(normals, dtype=float).reshape(3, 3).tolist()
-    return [sim._scale(v, sim._norm(v)) for v in rows]
-
-
-@lru_cache(maxsize=16)
-def _cone_directions(m: int) -> tuple:
-    """``(cos a_k, sin a_k)`` of the pyramid's edges ``a_k = 2 pi k / m``, numpy's values."""
-    angles = 2.0 * math.pi * np.arange(m) / m
-    return tuple(zip(np.cos(angles).tolist(), np.sin(angles).tolist()))
+    """Two unit tangents (numpy arrays) orthogonal to the unit normal ``n`` and to
+    each other."""
+    n = np.asarray(n, dtype=float)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    t1 = np.cross(n, helper)
+    t1 /= math.sqrt(float(t1 @ t1))
+    return t1, np.cross(n, t1)
 
 
 def grasp_matrix(contacts, normals, centre, rho) -> np.ndarray:
@@ -147,17 +233,44 @@ def grasp_matrix(contacts, normals, centre, rho) -> np.ndarray:
 
     Column block i maps contact i's force in its frame ``(n_i, t1_i, t2_i)`` to
     the object wrench ``[f, (p_i - c) x f / rho]``.  ``G G^T`` (and so the
-    singular values and ``det(G G^T)``) does not depend on the tangents chosen.
+    singular values and ``det(G G^T)``) does not depend on the tangents chosen,
+    nor on the normals: each frame is orthonormal.
     """
-    pts = _points(contacts).tolist()
-    c0, c1, c2 = np.asarray(centre, dtype=float).reshape(3).tolist()
-    columns = []
-    for p, n in zip(pts, _unit_rows(normals)):
-        t1, t2 = _tangents(n)
-        r = ((p[0] - c0) / rho, (p[1] - c1) / rho, (p[2] - c2) / rho)
-        for e in (n, t1, t2):
-            columns.append(e + sim._cross(r, e))
-    return np.array(columns).T
+    pts = _points(contacts)
+    nrm = _unit_rows(normals)
+    c = np.asarray(centre, dtype=float).reshape(3)
+    g = np.empty((6, 9))
+    for i in range(3):
+        frame = np.column_stack((nrm[i],) + _tangents(nrm[i]))
+        r = (pts[i] - c) / rho
+        g[:3, 3 * i:3 * i + 3] = frame
+        g[3:, 3 * i:3 * i + 3] = np.cross(r, frame.T).T
+    return g
+
+
+def wrench_ellipsoid(contacts, rho) -> tuple:
+    """Seed 003's ``Cr = det(G G^T)`` and the ellipsoid's volume ``sqrt(Cr)``.
+
+    With orthonormal contact frames ``G G^T = [[3 I, -[s]x], [[s]x, D]]`` with
+    ``r_i = (p_i - c) / rho``, ``s = sum r_i`` and ``D = sum (|r_i|^2 I - r_i r_i^T)``,
+    so ``det(G G^T) = 27 det(J)``, J the Schur complement ``D - (|s|^2 I - s s^T) / 3``:
+    the inertia tensor of unit masses at the r_i about their centroid.  For three
+    points in a plane its eigenvalues are m1, m2 and m1 + m2 (m the in-plane second
+    moments), with ``m1 m2 = 4 A^2 / (3 rho^4)`` and ``m1 + m2 = (a^2 + b^2 + c^2) /
+    (3 rho^2)``.  Hence ::
+
+        det(G G^T) = 12 A^2 (a^2 + b^2 + c^2) / rho^6
+
+    (A the grasp triangle's area, a, b, c its sides).  Computed so, it keeps its
+    digits as the triangle flattens, where an LU factorisation of G G^T (error
+    about 1e-15 of its largest entry, to the fifth power) loses them all; 0 for a
+    degenerate triangle (:func:`grasp_triangle`).
+    """
+    tri = grasp_triangle(contacts)
+    if tri.degenerate:
+        return 0.0, 0.0
+    cr = 12.0 * tri.area ** 2 * tri.sides2 / rho ** 6
+    return cr, math.sqrt(cr)
 
 
 def edge_wrenches(contacts, normals, centre, rho, mu, edges=DEFAULT_EDGES) -> np.ndarray:
@@ -170,43 +283,41 @@ def edge_wrenches(contacts, normals, centre, rho, mu, edges=DEFAULT_EDGES) -> np
     pts = _points(contacts)
     mu = _mu(mu)
     m = _edges(edges)
-    c0, c1, c2 = np.asarray(centre, dtype=float).reshape(3).tolist()
-    directions = _cone_directions(m)
+    nrm = _unit_rows(normals)
+    c = np.asarray(centre, dtype=float).reshape(3)
+    cos = np.array([math.cos(2.0 * math.pi * k / m) for k in range(m)])[:, None]
+    sin = np.array([math.sin(2.0 * math.pi * k / m) for k in range(m)])[:, None]
     rows = []
-    for p, n in zip(pts.tolist(), _unit_rows(normals)):
-        n0, n1, n2 = n
-        (u0, u1, u2), (v0, v1, v2) = _tangents(n)
-        r = ((p[0] - c0) / rho, (p[1] - c1) / rho, (p[2] - c2) / rho)
-        for ck, sk in directions:
-            f = (n0 + mu * (ck * u0 + sk * v0), n1 + mu * (ck * u1 + sk * v1),
-                 n2 + mu * (ck * u2 + sk * v2))
-            rows.append(f + sim._cross(r, f))
-    return np.array(rows)
+    for i in range(3):
+        t1, t2 = _tangents(nrm[i])
+        f = nrm[i] + mu * (cos * t1 + sin * t2)
+        rows.append(np.hstack([f, np.cross((pts[i] - c) / rho, f)]))
+    return np.vstack(rows)
+
+
+def _full_rank(w: np.ndarray) -> bool:
+    return bool(np.linalg.matrix_rank(w, tol=RANK_TOL * max(1.0, float(np.abs(w).max()))) == 6)
 
 
 def ferrari_canny(wrenches) -> float:
     """The Ferrari-Canny epsilon of a set of wrenches (N, 6).
 
     The radius of the largest ball about the origin inside their convex hull
-    (``scipy.spatial.ConvexHull``); 0 if the hull is flat (fewer than six
-    independent wrenches, e.g. mu = 0 or collinear contacts) or if the origin is
-    not strictly inside it.
+    (``scipy.spatial.ConvexHull``); 0 if the hull is flat (rank below 6 with
+    tolerance :data:`RANK_TOL`, e.g. mu = 0 or collinear contacts) or if the
+    origin is not inside it by more than :data:`EPSILON_FLOOR`.
     """
-    from scipy.spatial import ConvexHull
-    from scipy.spatial import QhullError
-
     w = np.asarray(wrenches, dtype=float)
     if w.ndim != 2 or w.shape[1] != 6:
         raise ValueError(f"wrenches must have shape (N, 6), got {w.shape}")
-    if w.shape[0] < 7 or np.linalg.matrix_rank(w, tol=1e-9 * max(1.0, np.abs(w).max())) < 6:
+    if w.shape[0] < 7 or not _full_rank(w):
         return 0.0
     try:
         hull = ConvexHull(w)
     except QhullError:
         return 0.0
-    offsets = -hull.equations[:, -1]  # unit facet normals: n . x + offset <= 0 inside
-    eps = float(offsets.min())
-    return eps if eps > 1e-12 else 0.0
+    eps = float(-hull.equations[:, -1].max())  # unit facet normals: n . x + offset <= 0 inside
+    return eps if eps > EPSILON_FLOOR else 0.0
 
 
 def lp_closure(wrenches) -> bool:
@@ -218,27 +329,27 @@ def lp_closure(wrenches) -> bool:
     some strictly positive combination of them is zero (Goldman and Tucker's
     theorem of the alternative): find ``lam >= 1`` with ``W^T lam = 0``
     (``scipy.optimize.linprog``, HiGHS).  One LP gives the same verdict as the
-    12 LPs ``W^T lam = +-e_k, lam >= 0`` (checked on 1,500 random sphere and
-    cylinder grasps, 437 of them closure) at about a sixth of the cost.
+    12 LPs ``W^T lam = +-e_k, lam >= 0`` (a test checks it).
     """
-    from scipy.optimize import linprog
-
     w = np.asarray(wrenches, dtype=float)
     if w.ndim != 2 or w.shape[1] != 6:
         raise ValueError(f"wrenches must have shape (N, 6), got {w.shape}")
     n = w.shape[0]
-    if n < 7 or np.linalg.matrix_rank(w, tol=1e-9 * max(1.0, np.abs(w).max())) < 6:
+    if n < 7 or not _full_rank(w):
         return False
     res = linprog(np.zeros(n), A_eq=w.T, b_eq=np.zeros(6), bounds=(1.0, None), method="highs")
     return res.status == 0
 
 
-def _plane(pts: np.ndarray) -> Optional[np.ndarray]:
-    g = np.cross(pts[1] - pts[0], pts[2] - pts[0])
-    norm = float(np.linalg.norm(g))
-    if sim._collinearity(pts) is not None or norm == 0.0:
-        return None
-    return g / norm
+def _hull_margin(points) -> float:
+    """The origin's signed distance from the boundary of the convex hull of
+    ``points`` (N, d): positive inside; -1 if the points span no full-dimensional
+    hull."""
+    try:
+        hull = ConvexHull(np.asarray(points, dtype=float))
+    except QhullError:
+        return -1.0
+    return float(-hull.equations[:, -1].max())
 
 
 def li_angle(contacts, normals, mu) -> dict:
@@ -247,10 +358,11 @@ def li_angle(contacts, normals, mu) -> dict:
     Returns
     -------
     dict
-        ``alpha_min_deg``: the margin in degrees (None if the contacts are
-        collinear or the grasp plane misses a friction cone); ``sector_deg``: the
+        ``alpha_min_deg``: the margin in degrees (None if the grasp triangle is
+        degenerate or the grasp plane misses a friction cone); ``sector_deg``: the
         half-angles of the three planar sectors (None where the plane misses the
-        cone); ``force_closure``: ``alpha_min > 0``; ``reason`` when it fails.
+        cone); ``force_closure``: ``alpha_min > 0`` (above 1e-6 degrees);
+        ``reason`` when it fails.
 
     Notes
     -----
@@ -261,24 +373,27 @@ def li_angle(contacts, normals, mu) -> dict:
     ``beta_i >= theta``.  Three forces in equilibrium are coplanar, in the
     plane of the three contacts, so the grasp is force closure when the planar
     grasp of the sectors is: the origin lies strictly inside the convex hull of
-    the six planar edge wrenches ``(b, x_i x b / rho)``.  ``alpha_min`` is the
-    largest alpha for which that still holds with every sector's half-angle
-    narrowed to ``phi_i - alpha``, found by bisection.
+    the six planar edge wrenches ``(b, x_i x b / rho)``.  Narrowing every
+    sector's half-angle to ``phi_i - alpha`` shrinks their positive span, so
+    closure holds below one alpha and fails above it: ``alpha_min`` is that
+    alpha, the root of the origin's signed distance from the hull
+    (``scipy.optimize.brentq``), and at most ``min phi_i``.
     """
     pts = _points(contacts)
     mu = _mu(mu)
-    nrm = np.asarray(normals, dtype=float).reshape(3, 3)
-    g = _plane(pts)
-    if g is None:
+    nrm = _unit_rows(normals)
+    tri = grasp_triangle(pts)
+    if tri.degenerate:
         return {"alpha_min_deg": None, "sector_deg": None, "force_closure": False,
-                "reason": "the contacts are collinear: no grasp plane"}
+                "reason": tri.degenerate + ": no grasp plane"}
+    g = np.array(tri.normal)
     theta = math.atan(mu)
-    e1 = (pts[1] - pts[0]) / np.linalg.norm(pts[1] - pts[0])
+    e1 = pts[1] - pts[0]
+    e1 /= math.sqrt(float(e1 @ e1))
     e2 = np.cross(g, e1)
     xy = np.column_stack([(pts - pts[0]) @ e1, (pts - pts[0]) @ e2])
     axes, phis = [], []
-    for i in range(3):
-        n = nrm[i] / np.linalg.norm(nrm[i])
+    for n in nrm:
         beta = math.asin(min(1.0, abs(float(n @ g))))
         if beta >= theta:
             phis.append(None)
@@ -286,248 +401,33 @@ def li_angle(contacts, normals, mu) -> dict:
             continue
         phis.append(math.acos(min(1.0, math.cos(theta) / math.cos(beta))))
         u = np.array([n @ e1, n @ e2])
-        axes.append(u / np.linalg.norm(u))
+        axes.append(u / math.hypot(u[0], u[1]))
     sector_deg = [None if p is None else math.degrees(p) for p in phis]
     if any(p is None for p in phis):
         return {"alpha_min_deg": None, "sector_deg": sector_deg, "force_closure": False,
                 "reason": "the grasp plane misses a friction cone"}
-    rho = float(max(np.linalg.norm(xy - xy.mean(axis=0), axis=1).max(), 1e-12))
-    centred = ((xy - xy.mean(axis=0)) / rho).tolist()
-    axes = [u.tolist() for u in axes]  # plain floats: the same arithmetic, without numpy scalars
+    centred = xy - xy.mean(axis=0)
+    centred /= np.sqrt((centred * centred).sum(axis=1)).max()
 
-    def planar_closure(alpha: float) -> bool:
-        """Force closure of the planar grasp with every sector narrowed by alpha."""
+    def margin(alpha: float) -> float:
+        """The origin's margin inside the planar hull, every sector narrowed by alpha."""
         rows = []
-        for i in range(3):
-            psi = phis[i] - alpha
-            if psi <= 0:
-                return False
-            u0, u1 = axes[i]
-            x0, x1 = centred[i]
+        for phi, (u0, u1), (x0, x1) in zip(phis, axes, centred):
+            psi = max(phi - alpha, 0.0)
             for side in (1.0, -1.0):
                 c, s_ = math.cos(side * psi), math.sin(side * psi)
-                b0, b1 = c * u0 - s_ * u1, s_ * u0 + c * u1  # an edge of sector i
+                b0, b1 = c * u0 - s_ * u1, s_ * u0 + c * u1  # an edge of the sector
                 rows.append((b0, b1, x0 * b1 - x1 * b0))
-        return _origin_inside(rows)
+        return _hull_margin(rows)
 
-    lo, hi = 0.0, min(phis)
-    if not planar_closure(lo):
+    top = min(phis)
+    if not margin(0.0) > _PLANAR_FLOOR:
         return {"alpha_min_deg": 0.0, "sector_deg": sector_deg, "force_closure": False,
                 "reason": "the planar grasp of the three sectors is not force closure"}
-    for _ in range(30):  # to 1e-9 of the sector's half-angle
-        mid = 0.5 * (lo + hi)
-        if planar_closure(mid):
-            lo = mid
-        else:
-            hi = mid
-    alpha = math.degrees(lo)
-    return {"alpha_min_deg": alpha, "sector_deg": sector_deg, "force_closure": alpha > 1e-6}
-
-
-def _origin_inside(points, tol: float = 1e-9) -> bool:
-    """True if the origin lies strictly inside the convex hull of ``points`` (N, d):
-    the points have full rank (``numpy.linalg.matrix_rank`` with tolerance 1e-9) and
-    the origin is farther than ``tol`` from every facet of their hull.
-
-    Six points in 3-D (the planar test of :func:`li_angle`) are decided on plain
-    floats by :func:`_origin_inside_plain`, which enumerates the hull's facets; only
-    where that leaves the answer open (near-degenerate points, or the origin's
-    distance from a facet near a threshold) does qhull decide
-    (:func:`_origin_inside_qhull`), so that the decisions are qhull's.
-    """
-    if len(points) == 6 and len(points[0]) == 3:
-        decided = _origin_inside_plain(points, tol)
-        if decided is not None:
-            return decided
-    return _origin_inside_qhull(np.asarray(points, dtype=float), tol)
-
-
-#: relative distance of a point from a candidate facet's plane, over the facet's
-#: sine, below which :func:`_origin_inside_plain` leaves the facet structure to
-#: qhull (qhull merges facets only within about 1e-15 of its points' scale)
-_FACET_MARGIN = 1e-12
-#: relative margin, divided by the facet's sine, by which a facet's distance from
-#: the origin must clear a threshold of :func:`_origin_inside_qhull` for the plain
-#: decision to be its own (both hyperplanes are good to a few 1e-15 of the scale
-#: over the sine)
-_DISTANCE_MARGIN = 1e-13
-#: squared sine of a triple's largest angle below which its plane is left to
-#: qhull (sine 1e-3: the plane's unit normal is then good to about 1.4e-12)
-_FLAT_SIN2 = 1e-6
-#: the tolerance of :func:`_origin_inside_qhull`'s rank
-_RANK_TOL = 1e-9
-
-
-def _origin_inside_plain(points, tol: float = 1e-9) -> Optional[bool]:
-    """:func:`_origin_inside_qhull`'s answer for six points in 3-D, or None when open.
-
-    A hull facet of points in general position is a triple whose plane has every
-    other point strictly on one side; its distance from the origin (positive
-    inside) is that of the plane with its unit normal pointing away from the other
-    points, the form of qhull's ``equations``.  The answer is given only when it
-    cannot depend on roundings.  The points are exact doubles, so an edge ``a =
-    p_j - p_i`` is good to one rounding and ``a x b`` (at the triangle's largest
-    angle) to about 6 of its length's roundings: the plane's unit normal is good
-    to about 1.4e-15 over the triple's sine (above 1e-3, else open) and every
-    distance from it (points within 2 sqrt(3) of the scale of one another) to
-    about 5e-15 of the scale over the sine.  Open also when a point lies within
-    1e-12 of the scale over the sine of a triple's plane (so that the hull is
-    simplicial and its facets are exactly these triples, as qhull finds them),
-    or when a facet's distance from the origin is within 1e-13 of the scale over
-    its sine of ``tol`` or, for the nearest facet, of the rank's tolerance 1e-9; a
-    facet clearly nearer than ``tol`` decides False at once (qhull's hull has it
-    too).  The facets of the last complete scan are tried first (:func:`_scan`).
-    """
-    scale = 1.0
-    for p in points:
-        for v in p:
-            if v > scale:
-                scale = v
-            elif -v > scale:
-                scale = -v
-    margin = _FACET_MARGIN * scale
-    near = _DISTANCE_MARGIN * scale
-    pts = tuple(points)
-    hint = _FACET_HINT[0]
-    nearest = _STALE
-    if hint is not None:  # last call's facets: still the hull's, if each is still a facet
-        nearest = _scan(pts, hint, margin, near, tol, None)
-    if nearest is _STALE:
-        found = []
-        nearest = _scan(pts, _TRIPLES, margin, near, tol, found)
-        if found and nearest is not None and nearest is not False:
-            _FACET_HINT[0] = tuple(found)
-    if nearest is None or nearest is False:
-        return nearest
-    if math.inf > nearest > max(tol, _RANK_TOL):
-        # every facet clears tol; and the points' smallest singular value is at
-        # least the origin's distance from the hull's boundary (a ball of that
-        # radius lies inside it), so above the rank's tolerance by far more than
-        # the SVD's error: numpy's rank is full
-        return True
-    return None
-
-
-#: the facets found by the last complete scan of :func:`_origin_inside_plain` (a
-#: hint: a bisection's hulls mostly share their facets)
-_FACET_HINT = [None]
-_STALE = object()
-
-
-def _scan(pts, triples, margin: float, near: float, tol: float, found):
-    """The facets among ``triples`` of the six points ``pts`` (see
-    :func:`_origin_inside_plain`): their smallest distance from the origin less its
-    margin, False if one is clearly nearer than ``tol``, None if open.  With
-    ``found`` a list, every triple is tried and the facets are appended to it;
-    with None, ``triples`` are a complete facet set of earlier points (a closed
-    surface) and a triple that is no longer a facet gives ``_STALE``.  If each of
-    them is still a facet, they are still all the hull's facets: a closed surface
-    of hull facets, each edge in two of them, is the whole boundary (two facets
-    of a simplicial hull meet at each edge, and its facets are connected).
-    """
-    nearest = math.inf  # the facets' smallest distance, less its margin
-    sqrt = math.sqrt
-    for triple in triples:
-        i, j, k, a, b, c = triple
-        xi, yi, zi = pts[i]
-        xj, yj, zj = pts[j]
-        xk, yk, zk = pts[k]
-        # the normal from the two edges at the triangle's largest angle (opposite
-        # its longest edge): a triangle with two nearly equal points is then as
-        # well conditioned as its shape allows
-        ux, uy, uz = xj - xi, yj - yi, zj - zi
-        vx, vy, vz = xk - xi, yk - yi, zk - zi
-        wx, wy, wz = xk - xj, yk - yj, zk - zj
-        lu = ux * ux + uy * uy + uz * uz
-        lv = vx * vx + vy * vy + vz * vz
-        lw = wx * wx + wy * wy + wz * wz
-        if lw >= lu and lw >= lv:      # at p_i: u x v
-            ab2 = lu * lv
-            bx, by, bz = xi, yi, zi
-        elif lv >= lu:                 # at p_j: (p_i - p_j) x (p_k - p_j) = -u x w
-            ux, uy, uz = -ux, -uy, -uz
-            vx, vy, vz = wx, wy, wz
-            ab2 = lu * lw
-            bx, by, bz = xj, yj, zj
-        else:                          # at p_k: (p_i - p_k) x (p_j - p_k) = -v x -w
-            ux, uy, uz = -vx, -vy, -vz
-            vx, vy, vz = -wx, -wy, -wz
-            ab2 = lv * lw
-            bx, by, bz = xk, yk, zk
-        nx, ny, nz = uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx
-        nn2 = nx * nx + ny * ny + nz * nz
-        if not nn2 > _FLAT_SIN2 * ab2:
-            return None  # a nearly collinear triple: its plane is ill-conditioned
-        nn = sqrt(nn2)
-        over_sin = sqrt(ab2) / nn
-        s = nx * bx + ny * by + nz * bz
-        lim = margin * over_sin * nn  # the margin on the unnormalised n . p - s
-        x, y, z = pts[a]
-        d = nx * x + ny * y + nz * z - s
-        if d > lim:
-            side = 1.0
-        elif d < -lim:
-            side = -1.0
-        else:
-            return None
-        x, y, z = pts[b]
-        d = (nx * x + ny * y + nz * z - s) * side
-        if not d > lim:
-            if d < -lim:
-                if found is None:
-                    return _STALE  # a facet of the hint is no longer one
-                continue  # points on both sides: not a facet
-            return None
-        x, y, z = pts[c]
-        d = (nx * x + ny * y + nz * z - s) * side
-        if not d > lim:
-            if d < -lim:
-                if found is None:
-                    return _STALE
-                continue
-            return None
-        distance = -side * s / nn  # the outward normal is -side * n / |n|
-        slack = near * over_sin
-        if distance < tol - slack:
-            return False  # a facet at most tol from the origin (or facing it)
-        if distance - slack < nearest:
-            nearest = distance - slack
-        if found is not None:
-            found.append(triple)
-    return nearest
-
-
-#: every triple (i, j, k) of six points with the other three (a, b, c)
-_TRIPLES = tuple((i, j, k) + tuple(m for m in range(6) if m not in (i, j, k))
-                 for i in range(6) for j in range(i + 1, 6) for k in range(j + 1, 6))
-
-
-def _origin_inside_qhull(points: np.ndarray, tol: float = 1e-9) -> bool:
-    """:func:`_origin_inside` by qhull (``scipy.spatial.ConvexHull``), any N and d.
-
-    The hull is built first and the rank is computed only when it could change the
-    answer: an origin at distance m from every facet means that the points reach at
-    least m along every direction, so that their smallest singular value is at
-    least m; with m above twice the rank's tolerance (hull and singular values
-    are both good to about 1e-15 here) the rank is full (the SVD is a third of a
-    planar test of :func:`li_angle`).
-    """
-    from scipy.spatial import ConvexHull
-    from scipy.spatial import QhullError
-
-    d = points.shape[1]
-    if points.shape[0] <= d:
-        return False
-    try:
-        hull = ConvexHull(points)
-    except QhullError:
-        return False
-    sides = hull.equations[:, -1]
-    if not np.all(sides < -tol):
-        return False
-    if -float(sides.max()) > 2e-9:
-        return True
-    return bool(np.linalg.matrix_rank(points, tol=_RANK_TOL) >= d)
+    alpha = top if margin(top) > 0 else brentq(margin, 0.0, top, xtol=1e-15)
+    alpha_deg = math.degrees(alpha)
+    return {"alpha_min_deg": alpha_deg, "sector_deg": sector_deg,
+            "force_closure": alpha_deg > _LI_MIN_DEG}
 
 
 def thesis_test(contacts, obj, mu) -> dict:
@@ -597,7 +497,8 @@ def grasp_quality(contacts, obj, mu, *, edges=DEFAULT_EDGES, estimate: Optional[
     dict
         ``epsilon``, ``force_closure_lp``, ``grasp_matrix`` (6 x 9 rows),
         ``sigma_min``, ``cr_det`` (det(G G^T), seed 003's Cr), ``ellipsoid_volume``
-        (its square root), ``li`` (:func:`li_angle`), ``thesis_true`` and
+        (its square root), ``degenerate`` (None, or why the grasp triangle is
+        degenerate: then every measure is 0 and no test finds closure), ``li`` (:func:`li_angle`), ``thesis_true`` and
         ``thesis_estimate`` (:func:`thesis_test`), and the conventions used.
     """
     pts = _points(contacts)
@@ -605,16 +506,22 @@ def grasp_quality(contacts, obj, mu, *, edges=DEFAULT_EDGES, estimate: Optional[
     m = _edges(edges)
     centre, rho = object_frame(obj)
     normals = contact_normals(pts, obj)
+    tri = grasp_triangle(pts)
     g = grasp_matrix(pts, normals, centre, rho)
-    gg = g @ g.T
-    cr = float(np.linalg.det(gg))
-    w = edge_wrenches(pts, normals, centre, rho, mu, m)
+    cr, volume = wrench_ellipsoid(pts, rho)
+    if tri.degenerate:  # no closure, rank 5: defined answers, not rounding noise
+        epsilon, closure_lp, sigma_min = 0.0, False, 0.0
+    else:
+        w = edge_wrenches(pts, normals, centre, rho, mu, m)
+        epsilon, closure_lp = ferrari_canny(w), lp_closure(w)
+        sigma_min = float(np.linalg.svd(g, compute_uv=False)[-1])
     out = {
-        "epsilon": ferrari_canny(w),
-        "force_closure_lp": lp_closure(w),
-        "sigma_min": float(np.linalg.svd(g, compute_uv=False).min()),
+        "epsilon": epsilon,
+        "force_closure_lp": closure_lp,
+        "sigma_min": sigma_min,
         "cr_det": cr,
-        "ellipsoid_volume": math.sqrt(max(cr, 0.0)),
+        "ellipsoid_volume": volume,
+        "degenerate": tri.degenerate,
         "li": li_angle(pts, normals, mu),
         "thesis_true": thesis_test(pts, obj, mu),
         "thesis_estimate": None if estimate is None else thesis_test(pts, estimate, mu),

@@ -1,4 +1,8 @@
-"""Grasp quality measures (eos_bridge.quality) against analytic cases and properties."""
+"""Grasp quality measures (eos_bridge.quality) against values derived by hand and properties.
+
+Tolerances: the measures are O(1) (unit normal force, torques over the object's radius) and
+good to about 1e-12 absolute on any machine; analytic values are asserted to 1e-12
+relative where the computation is a few roundings, 1e-9 where it is an SVD or a root."""
 
 import math
 
@@ -25,11 +29,48 @@ EQ120 = ring([0, 120, 240])
 def test_equatorial_120_grasp_matrix_is_analytic():
     # unit lever arms r_i summing to 0: G G^T = diag(3, 3, 3, 1.5, 1.5, 3)
     Q = q.grasp_quality(EQ120, SPHERE, 0.5)
-    assert Q["cr_det"] == pytest.approx(27 * 1.5 * 1.5 * 3)
-    assert Q["ellipsoid_volume"] == pytest.approx(math.sqrt(182.25))
-    assert Q["sigma_min"] == pytest.approx(math.sqrt(1.5))
+    assert Q["cr_det"] == pytest.approx(27 * 1.5 * 1.5 * 3, rel=1e-12)
+    assert Q["ellipsoid_volume"] == pytest.approx(math.sqrt(182.25), rel=1e-12)
+    assert Q["sigma_min"] == pytest.approx(math.sqrt(1.5), rel=1e-12)
+    assert Q["degenerate"] is None
     g = np.array(Q["grasp_matrix"])
     assert g @ g.T == pytest.approx(np.diag([3, 3, 3, 1.5, 1.5, 3]), abs=1e-12)
+
+
+def test_antipodal_pair_and_a_third_contact_is_analytic():
+    # r = (1,0,0), (-1,0,0), (0,1,0): s = (0,1,0), D = diag(1,2,3). G G^T decouples into
+    # (fx, tz): [[3,-1],[-1,3]] -> 2, 4; (fz, tx): [[3,1],[1,1]] -> 2 +- sqrt 2; fy: 3;
+    # ty: 2.  det = 96 = 12 A^2 (a^2 + b^2 + c^2) with A = 1, sides^2 = 4 + 2 + 2.
+    pts = np.array([[R, 0, 0], [-R, 0, 0], [0, R, 0]])
+    Q = q.grasp_quality(pts, SPHERE, 0.5)
+    g = np.array(Q["grasp_matrix"])
+    expected = sorted([2, 4, 2 + math.sqrt(2), 2 - math.sqrt(2), 3, 2])
+    assert np.sort(np.linalg.eigvalsh(g @ g.T)) == pytest.approx(expected, abs=1e-12)
+    assert Q["sigma_min"] == pytest.approx(math.sqrt(2 - math.sqrt(2)), rel=1e-12)
+    assert Q["cr_det"] == pytest.approx(96.0, rel=1e-12)
+    assert Q["ellipsoid_volume"] == pytest.approx(math.sqrt(96.0), rel=1e-12)
+    # the normals lie in the grasp plane and meet at the centre: every sector is the
+    # whole cone, and the forces at +-x may tilt toward +y by any angle below atan mu
+    assert Q["li"]["alpha_min_deg"] == pytest.approx(math.degrees(math.atan(0.5)), rel=1e-9)
+    assert Q["epsilon"] > 0 and Q["force_closure_lp"] and Q["li"]["force_closure"]
+    assert Q["thesis_true"]["grasp_triangle_deg"] == pytest.approx([45, 45, 90])
+
+
+@pytest.mark.parametrize("latitude", [10.0, 20.0, 26.0])
+def test_li_sectors_of_a_ring_off_the_equator(latitude):
+    # a 120-degree ring at latitude b: the plane z = R sin b meets each inward normal at
+    # b, so each sector's half-angle is phi = acos(cos(atan mu) / cos b); the projected
+    # normals meet at the ring's centre, so the margin is the whole sector
+    mu = 0.5
+    Q = q.grasp_quality(ring([0, 120, 240], latitude=latitude), SPHERE, mu)
+    phi = math.degrees(math.acos(math.cos(math.atan(mu)) / math.cos(math.radians(latitude))))
+    assert Q["li"]["sector_deg"] == pytest.approx([phi] * 3, rel=1e-12)
+    assert Q["li"]["alpha_min_deg"] == pytest.approx(phi, rel=1e-9)
+    assert Q["li"]["force_closure"]
+    # beyond atan mu = 26.57 degrees the plane misses every cone
+    missed = q.grasp_quality(ring([0, 120, 240], latitude=27.0), SPHERE, mu)["li"]
+    assert missed["alpha_min_deg"] is None and missed["reason"] == \
+        "the grasp plane misses a friction cone"
 
 
 def test_equatorial_120_epsilon_is_mu_over_root3_from_below():
@@ -171,32 +212,3 @@ def test_episode_carries_the_true_final_objects_and_the_quality(eng):
     assert quality["epsilon"] > 0 and quality["force_closure_lp"]
     assert quality["contact_gap"] < 1e-6
     assert ep.to_json()["final"]["quality"]["torque_scale"] == 30.0
-
-
-def test_origin_inside_skips_the_rank_only_where_it_cannot_matter():
-    """The hull first, the rank only for a margin under twice its tolerance: the verdicts
-    of the rank-first test, on random, flat and nearly flat point sets."""
-    from scipy.spatial import ConvexHull, QhullError
-
-    from eos_bridge.quality import _origin_inside
-
-    def rank_first(points, tol=1e-9):
-        if points.shape[0] <= points.shape[1] or np.linalg.matrix_rank(points, tol=1e-9) < 3:
-            return False
-        try:
-            hull = ConvexHull(points)
-        except QhullError:
-            return False
-        return bool(np.all(hull.equations[:, -1] < -tol))
-
-    rng = np.random.default_rng(5)
-    verdicts = []
-    for k in range(600):
-        p = rng.normal(0, 1, (6, 3))
-        if k % 3 == 1:
-            p[:, 2] *= 10.0 ** rng.uniform(-12, -6)        # nearly flat
-        elif k % 3 == 2:
-            p[:, 2] = p[:, 0] * 1e-9 * rng.uniform(0, 3)   # a plane through the origin
-        verdicts.append(_origin_inside(p))
-        assert verdicts[-1] == rank_first(p)
-    assert any(verdicts) and not all(verdicts)
