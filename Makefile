@@ -2,12 +2,13 @@
 # make test:  bootstrap, then the whole suite (pytest, which also runs the plunit files)
 # make run:   bootstrap, then the thesis's baseline episode
 # make examples: run every example of examples/; each checks what it prints (make test runs it)
+# make constraints: pin again the versions of constraints.txt (UPGRADE=1: the newest allowed)
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup swipl valgrind helper test run examples clean
+.PHONY: setup swipl valgrind helper test run examples clean constraints
 
 setup: swipl valgrind $(STAMP) helper
 
@@ -43,13 +44,31 @@ $(HELPER): eos_bridge/csrc/eos_terms.c $(STAMP)
 	        echo "the C helper did not build: the pure-ctypes path is used"; }; \
 	else echo "no C compiler: the lean bridge uses its pure-ctypes path"; fi
 
-$(STAMP): pyproject.toml
+# the project and its extras at the versions of constraints.txt (docs/install.md)
+EXTRAS := .[dev,physics,sweep]
+$(STAMP): pyproject.toml constraints.txt
 	@[ -x $(PY) ] || python3 -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	@# setuptools' editable install always adds a note ("Editable installation ...
 	@# folders with the same name as your package"): informational, so silenced here
-	PYTHONWARNINGS='ignore:Editable installation' $(PY) -m pip install -q -e '.[dev,physics,sweep]'
+	PYTHONWARNINGS='ignore:Editable installation' $(PY) -m pip install -q -c constraints.txt -e '$(EXTRAS)'
 	@touch $@
+
+# constraints.txt again from a fresh venv: the pinned versions kept and any new dependency
+# of pyproject.toml added at its newest version; UPGRADE=1 resolves everything anew.
+CVENV := build/constraints-venv
+constraints:
+	rm -rf $(CVENV)
+	python3 -m venv $(CVENV)
+	$(CVENV)/bin/python -m pip install -q --upgrade pip
+	PYTHONWARNINGS='ignore:Editable installation' $(CVENV)/bin/python -m pip install -q \
+	    $(if $(UPGRADE),,-c constraints.txt) -e '$(EXTRAS)'
+	{ sed -n '/^#/p' constraints.txt; \
+	  $(CVENV)/bin/python -m pip freeze --exclude-editable | grep -iv '^eos[-_]bridge'; \
+	} > constraints.txt.tmp
+	mv constraints.txt.tmp constraints.txt
+	rm -rf $(CVENV)
+	@git diff --stat -- constraints.txt 2>/dev/null || true
 
 test: setup
 	$(PY) -m pytest -q
