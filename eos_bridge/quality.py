@@ -63,7 +63,8 @@ Degenerate grasps and accuracy
   tolerance :data:`RANK_TOL` (1e-9) of their largest entry; Li's planar grasp is
   closure at alpha = 0 when the origin is more than 1e-12 inside its hull, and
   ``alpha_min`` is the root of the origin's signed distance from that hull
-  (``scipy.optimize.brentq``, to about 1e-15 rad).
+  (``scipy.optimize.brentq``, to about 1e-15 rad), or the whole narrowest sector
+  if closure holds to within 1e-9 of it.
 * **Across machines** (another SIMD loop or BLAS kernel): the verdicts (LP, Li,
   thesis, degenerate) are the same unless a value lies within about 1e-14 of one
   of these thresholds; the figures agree to about 1e-12 absolute (every measure is
@@ -125,6 +126,10 @@ RANK_TOL = 1e-9
 #: Assumed: margin of the origin inside Li's planar hull (its points are O(1))
 #: below which the planar grasp is not closure at alpha = 0.
 _PLANAR_FLOOR = 1e-12
+
+#: Li's alpha_min is the whole narrowest sector when the planar grasp is still
+#: closure with every sector narrowed by this fraction of it less than that.
+_WHOLE_SECTOR = 1e-9
 
 #: Li's alpha_min counts as closure above this many degrees (the root is good to
 #: about 1e-13 degrees).
@@ -343,12 +348,12 @@ def lp_closure(wrenches) -> bool:
 
 def _hull_margin(points) -> float:
     """The origin's signed distance from the boundary of the convex hull of
-    ``points`` (N, d): positive inside; -1 if the points span no full-dimensional
-    hull."""
+    ``points`` (N, d): positive inside; 0 if the points span no full-dimensional
+    hull (nothing is inside it; the limit of a hull that flattens)."""
     try:
         hull = ConvexHull(np.asarray(points, dtype=float))
     except QhullError:
-        return -1.0
+        return 0.0
     return float(-hull.equations[:, -1].max())
 
 
@@ -377,7 +382,8 @@ def li_angle(contacts, normals, mu) -> dict:
     sector's half-angle to ``phi_i - alpha`` shrinks their positive span, so
     closure holds below one alpha and fails above it: ``alpha_min`` is that
     alpha, the root of the origin's signed distance from the hull
-    (``scipy.optimize.brentq``), and at most ``min phi_i``.
+    (``scipy.optimize.brentq``), and at most ``min phi_i`` (that, if closure holds
+    to within 1e-9 of it).
     """
     pts = _points(contacts)
     mu = _mu(mu)
@@ -424,7 +430,10 @@ def li_angle(contacts, normals, mu) -> dict:
     if not margin(0.0) > _PLANAR_FLOOR:
         return {"alpha_min_deg": 0.0, "sector_deg": sector_deg, "force_closure": False,
                 "reason": "the planar grasp of the three sectors is not force closure"}
-    alpha = top if margin(top) > 0 else brentq(margin, 0.0, top, xtol=1e-15)
+    # at alpha = top the narrowest sector is a ray (three rays: a flat hull, undecided);
+    # closure within _WHOLE_SECTOR of it is closure of the whole sector
+    near_top = top * (1.0 - _WHOLE_SECTOR)
+    alpha = top if margin(near_top) > 0 else brentq(margin, 0.0, near_top, xtol=1e-15)
     alpha_deg = math.degrees(alpha)
     return {"alpha_min_deg": alpha_deg, "sector_deg": sector_deg,
             "force_closure": alpha_deg > _LI_MIN_DEG}

@@ -255,18 +255,28 @@ def planar_closure_lp(pts, normals, mu, alpha):
 
 
 def test_li_margin_is_where_the_planar_lp_changes_its_verdict():
-    checked = 0
-    for pts, obj, mu in grasps(4, 80, (sphere_grasp, cylinder_grasp)):
+    # a sphere's sectors are equal and its normals meet at the centre of the contacts'
+    # circle: the margin is the whole sector for an acute grasp triangle, less (a root)
+    # for an obtuse one; a cylinder's sectors differ
+    checked = {"root": 0, "whole sector": 0, "none": 0}
+    for pts, obj, mu in grasps(4, 90, (sphere_grasp, cylinder_grasp)):
         normals = q.contact_normals(pts, obj)
         li = q.li_angle(pts, normals, mu)
         alpha = li["alpha_min_deg"]
-        if not alpha or alpha == pytest.approx(min(li["sector_deg"]), rel=1e-9):
-            continue  # no closure, or the margin is a whole sector (no boundary to find)
+        if not alpha:
+            assert not li["force_closure"]
+            if alpha == 0.0:
+                assert not planar_closure_lp(pts, normals, mu, 0.0)
+            checked["none"] += 1
+            continue
         a = math.radians(alpha)
         assert planar_closure_lp(pts, normals, mu, a * (1 - 1e-6))
-        assert not planar_closure_lp(pts, normals, mu, a * (1 + 1e-6))
-        checked += 1
-    assert checked >= 10
+        if alpha == pytest.approx(min(li["sector_deg"]), rel=1e-12):
+            checked["whole sector"] += 1   # nothing beyond: a sector narrower than 0
+        else:
+            assert not planar_closure_lp(pts, normals, mu, a * (1 + 1e-6))
+            checked["root"] += 1
+    assert min(checked.values()) >= 8, checked
 
 
 # -- degenerate grasps: decided by the triangle's height over its longest side --------------
