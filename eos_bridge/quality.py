@@ -69,9 +69,11 @@ Degenerate grasps and accuracy
   thesis, degenerate) are the same unless a value lies within about 1e-14 of one
   of these thresholds; the figures agree to about 1e-12 absolute (every measure is
   O(1) in these units) and so within 1e-9 relative wherever the grasp triangle's
-  height ratio is above 1e-6 (every grasp the rebuild makes).  The tests hold the
-  module to these tolerances and to values derived by hand
-  (``tests/test_quality.py``), never to the bits of one machine.
+  height ratio is above 1e-6 (the hand's grasps are far from that: 0.47 and more
+  on 27 grasped episodes of both shapes, three radii and fingers).  The tests
+  hold the module to values derived by hand (``tests/test_quality.py``) and to
+  independent computations within these tolerances
+  (``tests/test_quality_tolerance.py``), never to one machine's bits.
 """
 
 from __future__ import annotations
@@ -92,6 +94,7 @@ __all__ = [
     "RANK_TOL",
     "contact_normals",
     "object_frame",
+    "GraspTriangle",
     "grasp_triangle",
     "grasp_matrix",
     "wrench_ellipsoid",
@@ -507,8 +510,9 @@ def grasp_quality(contacts, obj, mu, *, edges=DEFAULT_EDGES, estimate: Optional[
         ``epsilon``, ``force_closure_lp``, ``grasp_matrix`` (6 x 9 rows),
         ``sigma_min``, ``cr_det`` (det(G G^T), seed 003's Cr), ``ellipsoid_volume``
         (its square root), ``degenerate`` (None, or why the grasp triangle is
-        degenerate: then every measure is 0 and no test finds closure), ``li`` (:func:`li_angle`), ``thesis_true`` and
-        ``thesis_estimate`` (:func:`thesis_test`), and the conventions used.
+        degenerate: then every measure is 0 and no test finds closure), ``li``
+        (:func:`li_angle`), ``thesis_true`` and ``thesis_estimate``
+        (:func:`thesis_test`), and the conventions used.
     """
     pts = _points(contacts)
     mu = _mu(mu)
