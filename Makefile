@@ -2,12 +2,14 @@
 # make test:  bootstrap, then the whole suite (pytest, which also runs the plunit files)
 # make run:   bootstrap, then the thesis's baseline episode
 # make examples: run every example of examples/; each checks what it prints (make test runs it)
+# make test-cpu: the pinned-episode and quality tests again on numpy's next lower CPU level
+# make constraints: pin again the versions of constraints.txt (UPGRADE=1: the newest allowed)
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup swipl valgrind browser helper test run examples clean
+.PHONY: setup swipl valgrind browser helper test test-cpu run examples clean constraints
 
 setup: swipl valgrind browser $(STAMP) helper
 
@@ -53,17 +55,50 @@ $(HELPER): eos_bridge/csrc/eos_terms.c $(STAMP)
 	        echo "the C helper did not build: the pure-ctypes path is used"; }; \
 	else echo "no C compiler: the lean bridge uses its pure-ctypes path"; fi
 
-$(STAMP): pyproject.toml
+# the project and its extras at the versions of constraints.txt (docs/install.md)
+EXTRAS := .[dev,physics,sweep,view]
+$(STAMP): pyproject.toml constraints.txt
 	@[ -x $(PY) ] || python3 -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	@# setuptools' editable install always adds a note ("Editable installation ...
 	@# folders with the same name as your package"): informational, so silenced here
-	PYTHONWARNINGS='ignore:Editable installation' $(PY) -m pip install -q -e '.[dev,physics,sweep,view]'
+	PYTHONWARNINGS='ignore:Editable installation' $(PY) -m pip install -q -c constraints.txt -e '$(EXTRAS)'
 	@touch $@
+
+# constraints.txt again from a fresh venv: the pinned versions kept and any new dependency
+# of pyproject.toml added at its newest version; UPGRADE=1 resolves everything anew.
+CVENV := build/constraints-venv
+constraints:
+	rm -rf $(CVENV)
+	python3 -m venv $(CVENV)
+	$(CVENV)/bin/python -m pip install -q --upgrade pip
+	PYTHONWARNINGS='ignore:Editable installation' $(CVENV)/bin/python -m pip install -q \
+	    $(if $(UPGRADE),,-c constraints.txt) -e '$(EXTRAS)'
+	{ sed -n '/^#/p' constraints.txt; \
+	  $(CVENV)/bin/python -m pip freeze --exclude-editable | grep -iv '^eos[-_]bridge'; \
+	} > constraints.txt.tmp
+	mv constraints.txt.tmp constraints.txt
+	rm -rf $(CVENV)
+	@git diff --stat -- constraints.txt 2>/dev/null || true
 
 test: setup
 	$(PY) -m pytest -q
 	$(MAKE) --no-print-directory examples
+
+# Another processor rounds numpy's SIMD kernels differently: run the pinned episodes and
+# the grasp-quality tests with numpy's highest CPU feature level switched off
+# (NPY_DISABLE_CPU_FEATURES, numpy's own switch): X86_V4 (AVX-512) where the processor has
+# it, else X86_V3 (AVX2, FMA), since switching off what is absent changes nothing.
+PINNED_TESTS := tests/test_pinned.py $(wildcard tests/test_quality*.py)
+test-cpu: setup
+	@level="$$($(PY) -c 'import numpy; f = numpy._core._multiarray_umath.__cpu_features__; print(next((l for l in ("X86_V4", "X86_V3") if f.get(l)), ""))')"; \
+	if [ -z "$$level" ]; then \
+	    echo "test-cpu: numpy reports neither X86_V4 nor X86_V3 here: no lower level to try"; \
+	else \
+	    [ "$$level" = X86_V4 ] || echo "test-cpu: this processor has no X86_V4 (switching it off would change nothing): switching off X86_V3"; \
+	    echo "test-cpu: NPY_DISABLE_CPU_FEATURES=$$level"; \
+	    NPY_DISABLE_CPU_FEATURES=$$level $(PY) -m pytest -q $(PINNED_TESTS); \
+	fi
 
 EXAMPLES_OUT := out/examples
 examples: setup
