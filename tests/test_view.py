@@ -107,6 +107,13 @@ def test_sampling_keeps_the_profile_and_each_stages_first_cycle(baseline):
     assert len(cycles) < 80 and len(doc["profile"]["cycle"]) == 663
 
 
+def test_a_cycle_without_an_agent_gets_a_row_of_its_own(baseline):
+    entries = [dict(e) for e in baseline.trace[:3]]
+    entries[1].update(agent="none", ratings={})    # no agent passed its pre-condition
+    doc = hand_document(entries)
+    assert doc["agents"][-1] == "none" and doc["profile"]["row"][1] == len(doc["agents"]) - 1
+
+
 def test_a_bad_trace_is_named():
     with pytest.raises(TraceError, match="entry 2 .*no cycle"):
         check_entries([{"cycle": 1, "stage": "info", "agent": "ep1", "wrist": [0, 0, 0],

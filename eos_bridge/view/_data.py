@@ -235,6 +235,8 @@ def hand_document(entries: list, *, title: str = "EOS episode", config: Optional
         extra += [a for a in (e.get("ratings") or {}) if a not in PROFILE_ROWS]
         extra += [a for a in (e.get("subratings") or {}) if a not in PROFILE_ROWS]
     agents = list(PROFILE_ROWS) + [a for a in dict.fromkeys(extra) if a != "none"]
+    if any(e["agent"] == "none" for e in entries):  # a cycle in which no agent passed pre
+        agents.append("none")
     stages = list(dict.fromkeys(str(e["stage"]) for e in entries))
     keep = set(range(0, len(entries), max(1, int(stride))))
     keep.add(len(entries) - 1)
