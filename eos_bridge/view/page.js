@@ -108,9 +108,9 @@
     margin: { l: 0, r: 0, t: 0, b: 0 }, uirevision: "keep", showlegend: true,
     legend: { x: 0, y: 1, font: { size: 11 }, bgcolor: "rgba(255,255,255,0.7)" },
     scene: { uirevision: "keep", aspectmode: "cube",
-             xaxis: { title: { text: "x" }, range: D.range[0] },
-             yaxis: { title: { text: "y" }, range: D.range[1] },
-             zaxis: { title: { text: "z" }, range: D.range[2] },
+             xaxis: { title: { text: "x" }, range: D.range[0], nticks: 4 },
+             yaxis: { title: { text: "y" }, range: D.range[1], nticks: 4 },
+             zaxis: { title: { text: "z" }, range: D.range[2], nticks: 4 },
              camera: { eye: { x: -1.25, y: -1.05, z: 0.55 } } },
   };
 
