@@ -169,9 +169,14 @@ def _parser() -> argparse.ArgumentParser:
     jaw.add_argument("--plot", metavar="DIR", help="write the figure (PNG) into DIR")
     jaw.add_argument("--view", metavar="PAGE.html",
                      help="write the run's viewer page (one HTML file; single EOS only)")
-    from .view._command import add_command as add_view
-
-    add_view(commands)
+    view = commands.add_parser(
+        "view", help="write an episode's viewer page (one HTML file that works offline)",
+        description="Write TRACE's interactive viewer: the hand at each cycle in 3D, a cycle "
+                    "slider, the agent execution profile and every agent's ratings.")
+    view.add_argument("trace", metavar="TRACE.jsonl", help="a trace of eos run --trace "
+                      "(eos run --trace FILE --view PAGE also records the sub-ratings)")
+    view.add_argument("--out", metavar="PAGE.html",
+                      help="the page to write (default: TRACE with the suffix .html)")
     return parser
 
 

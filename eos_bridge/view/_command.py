@@ -1,4 +1,5 @@
-"""``eos view TRACE.jsonl [--out PAGE.html]``: a trace's viewer page."""
+"""``eos view TRACE.jsonl [--out PAGE.html]``: a trace's viewer page (the parser is cli.py's;
+this module is imported only to run it, or to check a ``--view`` option)."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ from pathlib import Path
 from ..limits import ArgumentError, clip
 from ._data import TraceError
 
-__all__ = ["add_command", "view_command", "check_view_option", "available"]
+__all__ = ["view_command", "check_view_option", "available"]
 
 
 def available() -> bool:
@@ -20,18 +21,6 @@ def available() -> bool:
 def _error(message: str, status: int = 2) -> int:
     print(f"eos: error: {' '.join(str(message).split())}", file=sys.stderr)
     return status
-
-
-def add_command(commands) -> None:
-    """Add ``eos view`` to the ``eos`` command's sub-parsers."""
-    view = commands.add_parser(
-        "view", help="write an episode's viewer page (one HTML file that works offline)",
-        description="Write TRACE's interactive viewer: the hand at each cycle in 3D, a cycle "
-                    "slider, the agent execution profile and every agent's ratings.")
-    view.add_argument("trace", metavar="TRACE.jsonl", help="a trace of eos run --trace "
-                      "(eos run --trace FILE --view PAGE also records the sub-ratings)")
-    view.add_argument("--out", metavar="PAGE.html",
-                      help="the page to write (default: TRACE with the suffix .html)")
 
 
 def check_view_option(flag: str, path) -> None:
