@@ -551,18 +551,20 @@ def _shape(obj, name: str = "obj") -> _Shape:
         return _parse_object(obj, name)
 
 
-def _off_axis(v, axis: int) -> tuple:
-    """``v`` without its component along a cylinder's axis (``axis`` < 0: ``v``)."""
+def _off_axis(vx: float, vy: float, vz: float, axis: int) -> tuple:
+    """(vx, vy, vz) without its component along a cylinder's axis (``axis`` < 0: as is)."""
     if axis < 0:
-        return tuple(v)
-    out = list(v)
-    out[axis] = 0.0
-    return tuple(out)
+        return vx, vy, vz
+    if axis == 0:
+        return 0.0, vy, vz
+    if axis == 1:
+        return vx, 0.0, vz
+    return vx, vy, 0.0
 
 
 def _radial(s: _Shape, p) -> tuple:
     """p minus the centre, without the component along a cylinder's axis."""
-    return _off_axis((p[0] - s.cx, p[1] - s.cy, p[2] - s.cz), s.axis)
+    return _off_axis(p[0] - s.cx, p[1] - s.cy, p[2] - s.cz, s.axis)
 
 
 def _distance(s: _Shape, p) -> float:
@@ -799,27 +801,29 @@ def _tip_status(tip, contact, shapes, limit: float, probe_radius: float = PROBE_
 def _finger_state(finger: int, wx: float, wy: float, wz: float, a, shapes, grasp: bool,
                   limit: float) -> list:
     """``[Joints, [L1, L2, L3], Tip]`` of one finger (:func:`finger_state`)."""
-    joints = _joints(finger, wx, wy, wz, a[0], a[1], a[2])
+    t1, t2, t3 = a
+    joints = _joints(finger, wx, wy, wz, t1, t2, t3)
     links = [[], [], []]
     ox, oy, oz = joints[0]
     for s in shapes:
+        kind, cx, cy, cz, _, _, _, _, bound = s
         # every point of the finger lies within its length of its link-1 origin, and
         # of each link within the link's length of its start: an object whose bounding
         # ball is farther cannot touch it
-        dx, dy, dz = s.cx - ox, s.cy - oy, s.cz - oz
-        reach = _FINGER_REACH + s.bound
+        dx, dy, dz = cx - ox, cy - oy, cz - oz
+        reach = _FINGER_REACH + bound
         if dx * dx + dy * dy + dz * dz > reach * reach:
             continue
         for j in (0, 1, 2):
             p1 = joints[j]
-            dx, dy, dz = s.cx - p1[0], s.cy - p1[1], s.cz - p1[2]
-            reach = _LINK_REACH[j] + s.bound
+            dx, dy, dz = cx - p1[0], cy - p1[1], cz - p1[2]
+            reach = _LINK_REACH[j] + bound
             if dx * dx + dy * dy + dz * dz > reach * reach:
                 continue
             p2 = joints[j + 1]
             t = _segment_t(p1, p2, s)
             if t is not None:
-                links[j].append([s.kind, _along(p1, p2, t)])
+                links[j].append([kind, _along(p1, p2, t)])
     if grasp and links[2]:
         return [joints, links, _tip_status(joints[3], links[2][0][1], shapes, limit)]
     return [joints, links, 0]
@@ -1146,7 +1150,7 @@ def _next_contact(p, shapes, d, step: float, depth: float = SLIDE_DEPTH) -> Opti
     """The point ``step`` along ``d`` from ``p``, projected radially onto the touched
     object ``depth`` inside its surface; None when it leaves the object's front face
     or a cylinder's ends (:func:`next_contact`)."""
-    s, _ = _touched(p, shapes)
+    s = shapes[0] if len(shapes) == 1 else _touched(p, shapes)[0]
     target = (p[0] + step * d[0], p[1] + step * d[1], p[2] + step * d[2])
     r = _radial(s, target)
     norm = _norm(r)
@@ -1198,22 +1202,27 @@ def _triangle(pts) -> tuple:
     an edge is at most 1e-12 of the points' scale (max(1, |coordinate|)); they are
     collinear when twice the area, |g| with g = (p1 - p0) x (p2 - p0), is at most
     1e-9 of the product of the two edges at p0.  Otherwise ``angles`` are the
-    interior angles at p0, p1, p2 in degrees, each atan2(|a x b|, a . b) of the two
-    edges a, b leaving the vertex (|a x b| is the same doubled area at every vertex).
+    interior angles at p0, p1, p2 in degrees, each atan2(|u x v|, u . v) of the two
+    edges u, v leaving the vertex (|u x v| is the same doubled area at every vertex).
     """
-    p0, p1, p2 = pts
-    e01, e12, e20 = _sub(p1, p0), _sub(p2, p1), _sub(p0, p2)
-    l01, l12, l20 = _norm(e01), _norm(e12), _norm(e20)
-    scale = max(1.0, *map(abs, p0), *map(abs, p1), *map(abs, p2))
-    if not min(l01, l12, l20) > _COINCIDE * scale:
+    (x0, y0, z0), (x1, y1, z1), (x2, y2, z2) = pts
+    ax, ay, az = x1 - x0, y1 - y0, z1 - z0      # the edges: a = p1 - p0,
+    bx, by, bz = x2 - x1, y2 - y1, z2 - z1      # b = p2 - p1,
+    cx, cy, cz = x0 - x2, y0 - y2, z0 - z2      # c = p0 - p2
+    la = _sqrt(ax * ax + ay * ay + az * az)
+    lb = _sqrt(bx * bx + by * by + bz * bz)
+    lc = _sqrt(cx * cx + cy * cy + cz * cz)
+    scale = max(1.0, abs(x0), abs(y0), abs(z0), abs(x1), abs(y1), abs(z1),
+                abs(x2), abs(y2), abs(z2))
+    if not min(la, lb, lc) > _COINCIDE * scale:
         return "two of the points coincide", None, None
-    g = _cross(e20, e01)            # (p1 - p0) x (p2 - p0)
-    area2 = _norm(g)
-    if not area2 > _COLLINEAR * l01 * l20:
+    g = (cy * az - cz * ay, cz * ax - cx * az, cx * ay - cy * ax)   # c x a = (p1 - p0) x (p2 - p0)
+    area2 = _sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2])
+    if not area2 > _COLLINEAR * la * lc:
         return "the points lie on one straight line", None, None
-    angles = [_atan2(area2, -_dot(e01, e20)) * _DEGREES,    # at p0: p1 - p0, p2 - p0
-              _atan2(area2, -_dot(e12, e01)) * _DEGREES,    # at p1: p2 - p1, p0 - p1
-              _atan2(area2, -_dot(e20, e12)) * _DEGREES]    # at p2: p0 - p2, p1 - p2
+    angles = [_atan2(area2, -(ax * cx + ay * cy + az * cz)) * _DEGREES,   # at p0: a, -c
+              _atan2(area2, -(bx * ax + by * ay + bz * az)) * _DEGREES,   # at p1: b, -a
+              _atan2(area2, -(cx * bx + cy * by + cz * bz)) * _DEGREES]   # at p2: c, -b
     return None, angles, g
 
 
@@ -1284,7 +1293,7 @@ def _active_closure(pts, c, r: float, mu: float, axis: int) -> ActiveClosure:
         d = abs(_dot(g, _sub(c, pts[0])))
     else:
         # the cylinder: r max_i |g . n_i|, n_i the radial normal at contact i
-        radials = [_off_axis(_sub(p, c), axis) for p in pts]
+        radials = [_off_axis(*_sub(p, c), axis) for p in pts]
         norms = [_norm(v) for v in radials]
         if min(norms) <= 1e-12 * r:
             raise ValueError("contacts: a contact lies on the cylinder's axis: no normal")
