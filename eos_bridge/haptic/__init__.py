@@ -1,0 +1,29 @@
+"""The control basis of seed 002 (Coelho, Grupen et al.) beside the EOS.
+
+A grasp forms as a closed-loop response to contact feedback: Φ1 moves the contacts
+downhill on the squared wrench residual ε_w, and the trace of (ε_w, ε̇_w), its
+*haptic model*, tells objects apart and predicts the grasp's friction need μ0.  The
+supervisor composing the controllers is Prolog (``prolog/haptic/supervisor.pl``),
+its constants ``prolog/haptic/params.pl``; this room holds the numbers
+(``_core``: planar objects, ε_w, Φ1, μ0), the trials, the models, their store, the
+figures and the reproduction of the seed's Tables 5-7 (``eos haptic``).
+See docs/haptic.md.
+"""
+
+from ._api import (build_model, build_models, figure20_run, grasp_trial, initial_contacts,
+                   recognise, trials_per_second)
+from ._core import Arc, Contact, Line, Shape, force_closure, mu0
+from ._model import Grid, Model, Recogniser, equilibrium_clusters, similarity
+from ._objects import CANDIDATES, FIGURE11, OBJECTS, PRISMS, shape
+from ._plot import phase_plane, phase_planes
+from ._store import HapticStore
+from ._trial import TrialResult, params
+
+__all__ = [
+    "grasp_trial", "build_model", "build_models", "recognise", "figure20_run",
+    "trials_per_second", "initial_contacts",
+    "Arc", "Contact", "Line", "Shape", "force_closure", "mu0",
+    "Grid", "Model", "Recogniser", "equilibrium_clusters", "similarity",
+    "CANDIDATES", "FIGURE11", "OBJECTS", "PRISMS", "shape",
+    "phase_plane", "phase_planes", "HapticStore", "TrialResult", "params",
+]

@@ -1,0 +1,136 @@
+"""The control basis's Python API: trials, models, recognition, the Figure 20 run."""
+
+from __future__ import annotations
+
+import math
+import random
+import time
+from typing import Iterable, Optional, Sequence
+
+from . import _core as core
+from ._model import Grid, Model, Recogniser
+from ._objects import shape as named_shape
+from ._trial import TrialResult, params, run_trial
+
+__all__ = ["grasp_trial", "build_model", "build_models", "recognise", "figure20_run",
+           "trials_per_second", "initial_contacts"]
+
+
+def initial_contacts(obj: str, contacts: int, seed: int, thetas: Optional[Sequence] = None):
+    """The trial's initial contacts: at the angles ``thetas`` (radians, about the
+    centroid) if given, else uniform in arc length from ``Random("obj/k/seed")``."""
+    s = named_shape(obj)
+    if thetas is not None:
+        return [core.contact_at_angle(s, float(t)) for t in thetas]
+    return core.random_contacts(s, contacts, random.Random(f"{obj}/{contacts}/{seed}"))
+
+
+def grasp_trial(obj: str = "square", contacts: int = 2, seed: int = 0, *, noise: bool = True,
+                thetas: Optional[Sequence] = None, models: Optional[dict] = None,
+                policy: Optional[dict] = None) -> TrialResult:
+    """One grasp trial of Φ1 under the supervisor.
+
+    Parameters
+    ----------
+    obj : str
+        A named object (``eos haptic objects``) or ``circle-R``.
+    contacts : {2, 3}
+    seed : int
+        Seeds the initial contacts and the sensor noise.
+    noise : bool
+        The seed's sensor noise (Tables 1, 3).
+    thetas : sequence of float, optional
+        Initial contacts at these angles (radians) instead of random ones.
+    models : dict, optional
+        ``{name: {contacts: Model}}``: candidates for recognition and the
+        supervisor's compensation and (de)allocation rules.
+    policy : dict, optional
+        ``mu_task``, ``allocate``, ``compensate``.
+
+    Returns
+    -------
+    TrialResult
+    """
+    if contacts not in (2, 3):
+        raise ValueError(f"contacts must be 2 or 3, got {contacts}")
+    s = named_shape(obj)
+    start = initial_contacts(obj, contacts, seed, thetas)
+    p = params()
+    recogniser = None
+    if models:
+        recogniser = Recogniser(models, radius=p["match_radius"], allowance=p["miss_allowance"])
+    return run_trial(s, start, seed, noise=noise, recogniser=recogniser, policy=policy, name=obj)
+
+
+def _grid() -> Grid:
+    p = params()
+    return Grid(eps=tuple(p["grid_eps"]), rate=tuple(p["grid_rate"]))
+
+
+def _record(result: TrialResult) -> dict:
+    record = result.to_dict()
+    record["interpolated"] = [list(s) for s in result.interpolated]
+    record["final_state"] = list(result.final_state)
+    return record
+
+
+def build_model(obj: str, contacts: int, trials: int, *, seed: int = 0, noise: bool = True,
+                store=None, progress=None) -> Model:
+    """The haptic model of ``obj`` for ``contacts`` contacts from ``trials`` trials
+    (seeds ``seed`` .. ``seed + trials - 1``), each from random initial contacts.
+
+    With ``store`` (a :class:`~eos_bridge.haptic.HapticStore`) a trial already in it is
+    read, not rerun, and every new trial is written.
+    """
+    from ._store import trial_key
+
+    model = Model(obj, contacts, grid=_grid())
+    for s in range(seed, seed + trials):
+        record = None
+        key = None
+        if store is not None:
+            key = trial_key(obj, contacts, s, noise)
+            record = store.get(key)
+        if record is None:
+            record = _record(grasp_trial(obj, contacts, s, noise=noise))
+            if store is not None:
+                store.put(key, record, noise)
+        mu = record["mu0"]
+        model.add_trial([tuple(x) for x in record["interpolated"]],
+                        math.inf if mu is None else mu,
+                        final=tuple(record["final_state"]), probes=record["probes"])
+        if progress is not None:
+            progress()
+    return model
+
+
+def build_models(objects: Iterable[str], contacts: Iterable[int], trials: int, **kwargs) -> dict:
+    """``{name: {k: Model}}`` for every object and contact count."""
+    return {obj: {k: build_model(obj, k, trials, **kwargs) for k in contacts} for obj in objects}
+
+
+def recognise(states: Sequence, models: dict, contacts: int) -> list:
+    """The candidates of ``models`` still consistent with a trace of ``(eps, rate)``
+    states (``rate`` None at a first probe) of ``contacts`` contacts."""
+    p = params()
+    rec = Recogniser(models, radius=p["match_radius"], allowance=p["miss_allowance"])
+    for eps, rate in states:
+        rec.observe(contacts, eps, rate)
+    return rec.candidates
+
+
+def figure20_run(models: dict, obj: str = "trapezoid", seed: int = 0, mu_task: float = 0.1,
+                 thetas: Sequence = (0.0, math.pi)) -> TrialResult:
+    """Section 4.2's run (Figure 20): ``obj`` among the candidates of ``models``, two
+    contacts at θ = (0, π), recognition and the (de)allocation rules on."""
+    return grasp_trial(obj, len(thetas), seed, thetas=thetas, models=models,
+                       policy={"mu_task": mu_task, "allocate": True, "compensate": False})
+
+
+def trials_per_second(obj: str = "square", contacts: int = 3, trials: int = 40) -> float:
+    """Trials per second on this core (noise on, random initial contacts, no store)."""
+    grasp_trial(obj, contacts, 0)          # the engine's start is not a trial's cost
+    start = time.perf_counter()
+    for s in range(trials):
+        grasp_trial(obj, contacts, s)
+    return trials / (time.perf_counter() - start)
