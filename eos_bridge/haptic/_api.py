@@ -13,7 +13,7 @@ from ._objects import shape as named_shape
 from ._trial import TrialResult, params, run_trial
 
 __all__ = ["grasp_trial", "build_model", "build_models", "recognise", "figure20_run",
-           "trials_per_second", "initial_contacts"]
+           "figure20_lines", "trials_per_second", "initial_contacts"]
 
 
 def initial_contacts(obj: str, contacts: int, seed: int, thetas: Optional[Sequence] = None):
@@ -125,6 +125,49 @@ def figure20_run(models: dict, obj: str = "trapezoid", seed: int = 0, mu_task: f
     contacts at θ = (0, π), recognition and the (de)allocation rules on."""
     return grasp_trial(obj, len(thetas), seed, thetas=thetas, models=models,
                        policy={"mu_task": mu_task, "allocate": True, "compensate": False})
+
+
+def figure20_lines(result: TrialResult, candidates: Sequence, mu_task: float = 0.1) -> list:
+    """The run's steps in the seed's words (Section 4.2, Figure 20)."""
+    lines = []
+    known = list(candidates)
+    notes = {(n[0], n[1]): n for n in result.notes}
+    runs = []                                   # compensations: [first, last, count]
+    for event in result.events:
+        t, what = event[0], event[1]
+        if what != "compensate" and runs and runs[-1][3] is None:
+            runs[-1][3] = len(lines)
+        if what == "compensate":
+            if runs and runs[-1][3] is None:
+                runs[-1][1], runs[-1][2] = t, runs[-1][2] + 1
+            else:
+                runs.append([t, t, 1, None])
+        elif what == "candidates":
+            now = event[2]
+            gone = [n for n in known if n not in now]
+            if gone:
+                lines.append(f"t = {t}: rejects {', '.join(gone)}; candidates: "
+                             f"{', '.join(now) if now else 'none'}")
+            known = now
+        elif what == "allocate":
+            n = notes.get((t, "inserted"))
+            lines.append(f"t = {t}: inserts contact {n[2]} at theta = {n[3]:.0f} deg"
+                         if n else f"t = {t}: inserts a contact")
+        elif what == "remove":
+            n = notes.get((t, "removed"))
+            lines.append(f"t = {t}: removes contact {event[2]}"
+                         + (f" (theta = {n[3]:.0f} deg)" if n else ""))
+        elif what in ("converged", "limit"):
+            verdict = "<=" if result.mu0_true <= mu_task else ">"
+            lines.append(f"t = {t}: {'converges' if what == 'converged' else 'stops at the probe limit'}"
+                         f" with {len(result.final_points)} contacts, mu0 = {result.mu0_true:.3f} "
+                         f"{verdict} mu_task = {mu_task:g}; candidates: "
+                         f"{', '.join(result.candidates or []) or 'none'}")
+    for first, last, count, at in reversed(runs):
+        text = (f"t = {first}..{last}: {count} random compensatory actions" if count > 1
+                else f"t = {first}: a random compensatory action")
+        lines.insert(len(lines) if at is None else at, text)
+    return lines
 
 
 def trials_per_second(obj: str = "square", contacts: int = 3, trials: int = 40) -> float:

@@ -290,21 +290,21 @@ def random_contacts(shape: Shape, count: int, rng: random.Random) -> list:
             return [_at_length(shape, s[i]) for i in order]
 
 
-def move(shape: Shape, contact: Contact, du: float) -> Contact:
+def move(shape: Shape, contact: Contact, du: float, across_vertices: bool = False) -> Contact:
     """Slide ``contact`` by ``du`` along the boundary: across smooth junctions, stopping
-    at a vertex."""
+    at a vertex (or, ``across_vertices``, past it: a finger placed anew, not slid)."""
     j, u = contact.piece, contact.u + du
     pieces, count = shape.pieces, len(shape.pieces)
     for _ in range(4 * count):
         length = pieces[j].length
         if u > length:
-            if shape.vertex[j]:
+            if shape.vertex[j] and not across_vertices:
                 return Contact(j, length)
             u -= length
             j = (j + 1) % count
         elif u < 0.0:
             before = (j - 1) % count
-            if shape.vertex[before]:
+            if shape.vertex[before] and not across_vertices:
                 return Contact(j, 0.0)
             j = before
             u += pieces[j].length

@@ -72,6 +72,7 @@ class TrialResult:
     final_normals: list
     events: list = field(default_factory=list)
     candidates: Optional[list] = None
+    notes: list = field(default_factory=list)
 
     @property
     def final_state(self):
@@ -86,7 +87,7 @@ class TrialResult:
                 "outcome": self.outcome, "probes": self.probes, "mu0": mu(self.mu0),
                 "mu0_true": mu(self.mu0_true), "final_eps": self.states[-1][2],
                 "final_points": self.final_points, "final_normals": self.final_normals,
-                "events": self.events, "candidates": self.candidates,
+                "events": self.events, "candidates": self.candidates, "notes": self.notes,
                 "states": self.states}
 
 
@@ -107,9 +108,10 @@ class Trial:
         self.sensed: Optional[core.Sensed] = None
         self.previous: Optional[tuple] = None         # (eps, sensed) of the last probe
         self.last_step: Optional[float] = None
+        self.after_random = False
         self.states: list = []
         self.interpolated: list = []
-        self.events: list = []
+        self.notes: list = []           # [t, "inserted"/"removed", contact, theta_deg]
 
     # --- what the foreign predicates do
     def sense(self):
@@ -125,7 +127,10 @@ class Trial:
         self.interpolated.append((eps, rate))
         self.states.append([self.t, len(self.contacts), eps, rate, eps_true])
         if self.recogniser is not None:
-            self.recogniser.observe(len(self.contacts), eps, rate)
+            # a random action's transition is not the fixed policy's the models hold:
+            # the state after it is matched by its eps_w alone
+            self.recogniser.observe(len(self.contacts), eps, None if self.after_random else rate)
+        self.after_random = False
         self.sensed = sensed
         self.previous = (eps, sensed)
         return eps, rate
@@ -159,9 +164,10 @@ class Trial:
                                        self.p["gain"], self.p["max_step"],
                                        self.p["moment_length"])
         if random_size:
-            new = [core.move(self.shape, c, self.rng.uniform(-random_size, random_size))
-                   for c in new]
-        self.last_step = max(abs(s) for s in steps)
+            new = [core.move(self.shape, c, self.rng.uniform(-random_size, random_size),
+                             across_vertices=True) for c in new]
+        self.last_step = None if random_size else max(abs(s) for s in steps)
+        self.after_random = bool(random_size)
         self.contacts = new
 
     def add_contact(self) -> float:
@@ -176,6 +182,7 @@ class Trial:
         i = max(range(len(gaps)), key=lambda j: (gaps[j], -j))
         theta = (angles[i] + gaps[i] / 2) % (2 * math.pi)
         self.contacts.append(core.contact_at_angle(self.shape, theta, (cx, cy)))
+        self.notes.append([self.t, "inserted", len(self.contacts) - 1, math.degrees(theta)])
         self.previous = None
         self.last_step = None
         return theta
@@ -183,6 +190,9 @@ class Trial:
     def remove_contact(self, index: int) -> None:
         if not 0 <= index < len(self.contacts):
             raise ValueError(f"no contact {index} of {len(self.contacts)}")
+        cx, cy = self.shape.centroid()
+        p = core.geometry(self.shape, self.contacts[index])[0]
+        self.notes.append([self.t, "removed", index, math.degrees(math.atan2(p[1] - cy, p[0] - cx))])
         del self.contacts[index]
         self.previous = None
         self.last_step = None
@@ -232,6 +242,11 @@ def _phi1(handle):
     _TRIALS[handle].phi1()
 
 
+def _mu0(handle):
+    trial = _TRIALS[handle]
+    return _mu_term(core.mu0(trial.sensed.points, trial.sensed.normals, trial.p["moment_length"]))
+
+
 def _random(handle):
     trial = _TRIALS[handle]
     trial.phi1(random_size=trial.p["random_step"])
@@ -267,6 +282,7 @@ _PREDICATES = (
     ("haptic_sense", _sense, ("int",), ("State",)),
     ("haptic_phi1", _phi1, ("int",), ()),
     ("haptic_random", _random, ("int",), ()),
+    ("haptic_mu0", _mu0, ("int",), ("Mu",)),
     ("haptic_candidates", _candidates, ("int",), ("Names",)),
     ("haptic_predicted", _predicted, ("int", "int"), ("Pairs",)),
     ("haptic_removals", _removals, ("int",), ("Options",)),
@@ -333,4 +349,4 @@ def run_trial(shape: core.Shape, contacts: Sequence, seed: int, *, noise: bool =
         final_points=[list(p) for p in trial.sensed.points],
         final_normals=[list(n) for n in trial.sensed.normals],
         events=[_event_text(e) for e in events],
-        candidates=None if recogniser is None else recogniser.candidates)
+        candidates=None if recogniser is None else recogniser.candidates, notes=trial.notes)

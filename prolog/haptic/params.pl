@@ -53,8 +53,8 @@ haptic_constant(max_probes, 120,
     "assumed: a trial's limit; Table 5's trials average 5.6-13 probes, the seed's Figure 20 run converges at t = 87").
 haptic_constant(interpolation_steps, 4,
     "assumed: Section 3.1.2's first-order interpolation inserts this many states between two probes (Table 5: 2.5-8.4 states per probe)").
-haptic_constant(random_step, 4.0,
-    "assumed: Section 4.1's random compensatory action moves each contact uniformly within this (mm), one max_step").
+haptic_constant(random_step, 12.0,
+    "assumed: Section 4.1's random compensatory action re-places each contact uniformly within this (mm) of where Phi1 put it, past a vertex if it lands there (a finger placed anew, not slid); three max_steps").
 % --- the phase plane (Section 3.1.3) -------------------------------------------
 haptic_constant(grid_eps, [-6.0, 1.0, 0.1],
     "assumed: the cells of log10 eps_w, from -6 to 1 in tenths of a decade (the seed does not give its grid)").

@@ -29,6 +29,8 @@ predicates on a trial handle, an integer:
     Eps along the boundary).
   - foreign:haptic_random(+Trial) is det: Φ1's step with a random action
     superimposed (Section 4.1).
+  - foreign:haptic_mu0(+Trial, -Mu) is det: the least friction for force
+    closure of the sensed contacts (`inf` for none).
   - foreign:haptic_candidates(+Trial, -Names) is det: the candidate objects
     whose models are still consistent with the trace.
   - foreign:haptic_predicted(+Trial, +K, -Pairs) is det: Name-Mu0 per
@@ -104,11 +106,14 @@ quiet(state(_, _, _, _, Step), context(Tr, Mu, Al, Co, Q0, Rm, Kn),
 
 %!  next_action(+State, +Context, -Action) is det.
 %
-%   The supervisor's rules, in order: stop when converged or at the probe
-%   limit; allocate a contact; remove one; compensate; else descend (Φ1).
+%   The supervisor's rules, in order: stop when converged to a grasp that
+%   meets the task (or under the fixed policy π_c, which only descends) or at
+%   the probe limit; allocate a contact; remove one; compensate; else
+%   descend (Φ1).
 
 next_action(State, Context, stop(converged)) :-
-    converged(State, Context), !.
+    converged(State, Context),
+    \+ unsuitable(State, Context), !.
 next_action(state(T, _, _, _, _), _, stop(limit)) :-
     haptic_param(max_probes, Max),
     T >= Max, !.
@@ -118,6 +123,8 @@ next_action(State, Context, remove(I)) :-
     removal_chosen(State, Context, I), !.
 next_action(State, Context, compensate) :-
     compensation_wanted(State, Context), !.
+next_action(State, Context, stop(converged)) :-
+    converged(State, Context), !.
 next_action(_, _, descend).
 
 %!  converged(+State, +Context) is semidet.
@@ -129,17 +136,37 @@ converged(_, context(_, _, _, _, Quiet, _, _)) :-
     haptic_param(converged_probes, N),
     Quiet >= N.
 
-%!  allocation_wanted(+State, +Context) is semidet.
-%
-%   Section 4.2: every consistent candidate needs more friction than the task
-%   allows, the hand has a free finger (three in all) and no contact has been
-%   removed in this trial (a removed contact is not put back).
+% unsuitable(+State, +Context): converged, under a policy that can act on it,
+% to a grasp needing more friction than the task allows (the sensed
+% contacts' own mu0).
+unsuitable(State, Context) :-
+    Context = context(Trial, MuTask, Allocate, Compensate, _, _, _),
+    ( Allocate == true ; Compensate == true ),
+    converged(State, Context),
+    foreign:haptic_mu0(Trial, Mu),
+    above(Mu, MuTask).
 
-allocation_wanted(state(_, K, _, _, _), context(Trial, MuTask, true, _, _, false, _)) :-
-    K < 3,
+% poor(+State, +Context): the outcome is poor, predicted (every consistent
+% candidate's model predicts more friction than the task allows) or reached.
+poor(state(_, K, _, _, _), context(Trial, MuTask, _, _, _, _, _)) :-
     foreign:haptic_predicted(Trial, K, Pairs),
     Pairs \== [],
-    forall(member(_-Mu, Pairs), above(Mu, MuTask)).
+    forall(member(_-Mu, Pairs), above(Mu, MuTask)), !.
+poor(State, Context) :-
+    unsuitable(State, Context).
+
+%!  allocation_wanted(+State, +Context) is semidet.
+%
+%   Section 4.2: the outcome is poor (every consistent candidate needs more
+%   friction than the task allows, or Φ1 converged to such a grasp), the
+%   hand has a free finger (three in all) and no contact has been removed in
+%   this trial (a removed contact is not put back).
+
+allocation_wanted(State, Context) :-
+    State = state(_, K, _, _, _),
+    Context = context(_, _, true, _, _, false, _),
+    K < 3,
+    poor(State, Context).
 
 %!  removal_chosen(+State, +Context, -Contact) is semidet.
 %
@@ -157,13 +184,13 @@ removal_chosen(state(_, K, _, _, _), context(Trial, MuTask, true, _, _, false, _
 
 %!  compensation_wanted(+State, +Context) is semidet.
 %
-%   Section 4.1: the models of every consistent candidate predict a grasp
-%   needing more friction than the task allows.
+%   Section 4.1: the outcome is poor (predicted by every consistent
+%   candidate's model, or reached): a random action, until the trace enters
+%   a state from which a good outcome is predicted.
 
-compensation_wanted(state(_, K, _, _, _), context(Trial, MuTask, _, true, _, _, _)) :-
-    foreign:haptic_predicted(Trial, K, Pairs),
-    Pairs \== [],
-    forall(member(_-Mu, Pairs), above(Mu, MuTask)).
+compensation_wanted(State, Context) :-
+    Context = context(_, _, _, true, _, _, _),
+    poor(State, Context).
 
 above(inf, _) => true.
 above(Mu, MuTask) => Mu > MuTask.

@@ -1,0 +1,142 @@
+"""The control basis beside the EOS on the EOS's sphere and cylinder.
+
+The EOS runs through its public API (:func:`eos_bridge.run_episode`); its final grasp
+is three fingertip contacts in space.  The control basis grasps the object's planar
+cross-section: for the cylinder the circle perpendicular to its axis, for the sphere
+the circle cut by the plane of the EOS's three contacts (the grasp height).  Beside
+each other:
+
+* the EOS's ``final.quality`` (its Ferrari-Canny ε at the run's μ, its LP force
+  closure) and μ0 of its grasp in space (the least μ with LP force closure, hard
+  fingers, the quality module's friction pyramids);
+* μ0 of the EOS's contacts in the cross-section (the planar model of this room);
+* the control basis's grasp of that circle: Φ1 from the EOS's own contacts, and
+  the median μ0 of Φ1 from random starts (3 contacts, the seed's noise).
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+from typing import Optional
+
+import numpy as np
+
+from . import _core as core
+from ._api import grasp_trial
+from ._trial import params, run_trial
+
+__all__ = ["beside_eos", "eos_mu0"]
+
+
+def eos_mu0(contacts, obj, edges: int = 8, tolerance: float = 1e-3) -> float:
+    """The least μ with LP force closure of the EOS's grasp in space (``inf`` above
+    the constant mu_max)."""
+    from .. import quality
+
+    pts = np.asarray(contacts, dtype=float)
+    centre, rho = quality.object_frame(obj)
+    normals = quality.contact_normals(pts, obj)
+
+    def closes(mu):
+        return quality.lp_closure(quality.edge_wrenches(pts, normals, centre, rho, mu, edges))
+
+    high = params()["mu_max"]
+    if not closes(high):
+        return math.inf
+    low = 0.0
+    while high - low > tolerance:
+        mid = (low + high) / 2
+        if closes(mid):
+            high = mid
+        else:
+            low = mid
+    return high
+
+
+def _section(obj, pts: np.ndarray):
+    """(radius, 2-D points, centre) of the cross-section and the contacts in it."""
+    kind, values = obj[0], obj[1]
+    if kind == "sphere":
+        centre, radius = np.asarray(values[:3], float), float(values[3])
+        normal = np.cross(pts[1] - pts[0], pts[2] - pts[0])
+        normal /= np.linalg.norm(normal)
+        offset = float(np.dot(centre - pts[0], normal))
+        centre = centre - offset * normal              # the section's centre
+        r = math.sqrt(max(radius * radius - offset * offset, 1e-9))
+    else:
+        axis = {"x": 0, "y": 1, "z": 2}[obj[2]]
+        normal = np.zeros(3)
+        normal[axis] = 1.0
+        centre = np.asarray(values[:3], float).copy()
+        centre[axis] = float(np.mean(pts[:, axis]))
+        r = float(values[3])
+    e1 = pts[0] - centre
+    e1 -= np.dot(e1, normal) * normal
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(normal, e1)
+    flat = [(float(np.dot(p - centre, e1)), float(np.dot(p - centre, e2))) for p in pts]
+    return r, flat
+
+
+def beside_eos(shapes=("sphere", "cylinder"), random_trials: int = 20) -> list:
+    """One row per EOS object (see the module's docstring)."""
+    from ..api import run_episode
+
+    p = params()
+    lam = p["moment_length"]
+    rows = []
+    for shape in shapes:
+        episode = run_episode(shape=shape)
+        final = episode.final
+        quality = final.get("quality") or {}
+        pts = np.asarray([c["point"] for c in final["contacts"]], float)
+        obj = final["objects"][quality.get("object_index", 0)]
+        r, flat = _section(obj, pts)
+        circle = core.circle(f"circle-{r:.3f}", r)
+        thetas = [math.atan2(y, x) for x, y in flat]
+        eos_planar = core.mu0([(r * math.cos(t), r * math.sin(t)) for t in thetas],
+                              [(math.cos(t), math.sin(t)) for t in thetas], lam)
+        from_eos = run_trial(circle, [core.contact_at_angle(circle, t, (0.0, 0.0)) for t in thetas],
+                             0, name=circle.name)
+        randoms = [grasp_trial(f"circle-{r:.3f}", 3, s) for s in range(random_trials)]
+        mus = [t.mu0_true for t in randoms]
+        cb = statistics.median(mus)
+        row = {
+            "object": shape, "eos_outcome": episode.outcome,
+            "eos_contacts": pts.tolist(), "section_radius": r,
+            "eos_contact_angles_deg": [math.degrees(t) for t in thetas],
+            "eos_quality": {k: quality.get(k) for k in ("epsilon", "force_closure_lp", "mu")},
+            "eos_mu0_space": eos_mu0(pts, obj),
+            "eos_mu0_section": eos_planar,
+            "phi1_from_eos_mu0": from_eos.mu0_true, "phi1_from_eos_probes": from_eos.probes,
+            "phi1_from_eos_angles_deg": [math.degrees(math.atan2(pt[1], pt[0]))
+                                         for pt in from_eos.final_points],
+            "phi1_random_median_mu0": cb, "phi1_random_max_mu0": max(mus),
+            "phi1_random_trials": random_trials,
+        }
+        row["less_friction"] = ("control basis" if cb < row["eos_mu0_section"]
+                                else "EOS" if cb > row["eos_mu0_section"] else "equal")
+        rows.append(row)
+    return rows
+
+
+def format_beside(rows) -> str:
+    lines = []
+    for row in rows:
+        q = row["eos_quality"]
+        lines += [
+            f"{row['object']}: EOS {row['eos_outcome']}, final.quality epsilon "
+            f"{q['epsilon']:.4f} at mu {q['mu']:g} (LP force closure {q['force_closure_lp']}); "
+            f"mu0 in space {row['eos_mu0_space']:.3f}",
+            f"  cross-section: a circle of radius {row['section_radius']:.2f}; the EOS's contacts at "
+            + ", ".join(f"{a:.0f}" for a in row["eos_contact_angles_deg"])
+            + f" deg need mu0 {row['eos_mu0_section']:.3f}",
+            f"  control basis: Phi1 from the EOS's contacts ends at "
+            + ", ".join(f"{a:.0f}" for a in row["phi1_from_eos_angles_deg"])
+            + f" deg, mu0 {row['phi1_from_eos_mu0']:.3f} ({row['phi1_from_eos_probes']} probes); "
+            f"from {row['phi1_random_trials']} random starts median mu0 "
+            f"{row['phi1_random_median_mu0']:.3f} (max {row['phi1_random_max_mu0']:.3f})",
+            f"  less friction: {row['less_friction']}",
+        ]
+    return "\n".join(lines)
