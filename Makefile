@@ -64,6 +64,7 @@ examples: setup
 	$(PY) examples/custom_object.py --out $(EXAMPLES_OUT)/custom_object
 	$(PY) examples/notebook_style.py --out $(EXAMPLES_OUT)/notebook_style
 	$(PY) examples/jaw_face.py --out $(EXAMPLES_OUT)/jaw_face
+	$(PY) examples/haptic_recognition.py --out $(EXAMPLES_OUT)/haptic_recognition
 
 run: setup
 	mkdir -p out

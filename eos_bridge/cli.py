@@ -15,6 +15,7 @@ import math
 import sys
 
 from . import __version__, verify_cli
+from .haptic._cli import add_parser as add_haptic_parser
 from .limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, MAX_CYCLES_MAX, RADIUS_MAX, RADIUS_MIN,
                      SEED_MAX, ArgumentError, clip)
 
@@ -165,6 +166,7 @@ def _parser() -> argparse.ArgumentParser:
                      help="the dual EOS of Section 6.5.1: one EOS per disc, verified together")
     jaw.add_argument("--json", action="store_true", help="print the result as one JSON object")
     jaw.add_argument("--plot", metavar="DIR", help="write the figure (PNG) into DIR")
+    add_haptic_parser(commands)
     return parser
 
 
@@ -581,6 +583,10 @@ def _main(argv: list[str] | None) -> int:
         from .jaw import jaw_command
 
         return jaw_command(args)
+    if args.command == "haptic":
+        from .haptic._cli import main_haptic
+
+        return main_haptic(args)
     if args.command == "bench":
         from .bench import main_bench
 

@@ -12,7 +12,8 @@ See docs/haptic.md.
 
 from ._api import (build_model, build_models, figure20_run, grasp_trial, initial_contacts,
                    recognise, trials_per_second)
-from ._core import Arc, Contact, Line, Shape, force_closure, mu0
+from ._core import (Arc, Contact, Line, Shape, circle, force_closure, leaf, mu0, polygon,
+                    regular_polygon, rounded_polygon, two_lobes)
 from ._model import Grid, Model, Recogniser, equilibrium_clusters, similarity
 from ._objects import CANDIDATES, FIGURE11, OBJECTS, PRISMS, shape
 from ._plot import phase_plane, phase_planes
@@ -22,7 +23,8 @@ from ._trial import TrialResult, params
 __all__ = [
     "grasp_trial", "build_model", "build_models", "recognise", "figure20_run",
     "trials_per_second", "initial_contacts",
-    "Arc", "Contact", "Line", "Shape", "force_closure", "mu0",
+    "Arc", "Contact", "Line", "Shape", "force_closure", "mu0", "polygon", "regular_polygon",
+    "rounded_polygon", "circle", "two_lobes", "leaf",
     "Grid", "Model", "Recogniser", "equilibrium_clusters", "similarity",
     "CANDIDATES", "FIGURE11", "OBJECTS", "PRISMS", "shape",
     "phase_plane", "phase_planes", "HapticStore", "TrialResult", "params",

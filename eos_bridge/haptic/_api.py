@@ -16,24 +16,30 @@ __all__ = ["grasp_trial", "build_model", "build_models", "recognise", "figure20_
            "figure20_lines", "trials_per_second", "initial_contacts"]
 
 
-def initial_contacts(obj: str, contacts: int, seed: int, thetas: Optional[Sequence] = None):
+def _shape(obj) -> core.Shape:
+    return obj if isinstance(obj, core.Shape) else named_shape(obj)
+
+
+def initial_contacts(obj, contacts: int, seed: int, thetas: Optional[Sequence] = None):
     """The trial's initial contacts: at the angles ``thetas`` (radians, about the
-    centroid) if given, else uniform in arc length from ``Random("obj/k/seed")``."""
-    s = named_shape(obj)
+    centroid) if given, else uniform in arc length from ``Random("name/k/seed")``."""
+    s = _shape(obj)
     if thetas is not None:
         return [core.contact_at_angle(s, float(t)) for t in thetas]
-    return core.random_contacts(s, contacts, random.Random(f"{obj}/{contacts}/{seed}"))
+    return core.random_contacts(s, contacts, random.Random(f"{s.name}/{contacts}/{seed}"))
 
 
-def grasp_trial(obj: str = "square", contacts: int = 2, seed: int = 0, *, noise: bool = True,
+def grasp_trial(obj="square", contacts: int = 2, seed: int = 0, *, noise: bool = True,
                 thetas: Optional[Sequence] = None, models: Optional[dict] = None,
                 policy: Optional[dict] = None) -> TrialResult:
     """One grasp trial of Φ1 under the supervisor.
 
     Parameters
     ----------
-    obj : str
-        A named object (``eos haptic objects``) or ``circle-R``.
+    obj : str or Shape
+        A named object (``eos haptic objects``), ``circle-R``, or a :class:`Shape`
+        of your own (:func:`polygon`, :func:`rounded_polygon`, :func:`circle`,
+        :func:`two_lobes`, :func:`leaf`).
     contacts : {2, 3}
     seed : int
         Seeds the initial contacts and the sensor noise.
@@ -53,13 +59,13 @@ def grasp_trial(obj: str = "square", contacts: int = 2, seed: int = 0, *, noise:
     """
     if contacts not in (2, 3):
         raise ValueError(f"contacts must be 2 or 3, got {contacts}")
-    s = named_shape(obj)
-    start = initial_contacts(obj, contacts, seed, thetas)
+    s = _shape(obj)
+    start = initial_contacts(s, contacts, seed, thetas)
     p = params()
     recogniser = None
     if models:
         recogniser = Recogniser(models, radius=p["match_radius"], allowance=p["miss_allowance"])
-    return run_trial(s, start, seed, noise=noise, recogniser=recogniser, policy=policy, name=obj)
+    return run_trial(s, start, seed, noise=noise, recogniser=recogniser, policy=policy, name=s.name)
 
 
 def _grid() -> Grid:
@@ -74,7 +80,7 @@ def _record(result: TrialResult) -> dict:
     return record
 
 
-def build_model(obj: str, contacts: int, trials: int, *, seed: int = 0, noise: bool = True,
+def build_model(obj, contacts: int, trials: int, *, seed: int = 0, noise: bool = True,
                 store=None, progress=None) -> Model:
     """The haptic model of ``obj`` for ``contacts`` contacts from ``trials`` trials
     (seeds ``seed`` .. ``seed + trials - 1``), each from random initial contacts.
@@ -84,15 +90,16 @@ def build_model(obj: str, contacts: int, trials: int, *, seed: int = 0, noise: b
     """
     from ._store import trial_key
 
-    model = Model(obj, contacts, grid=_grid())
+    shape = _shape(obj)
+    model = Model(shape.name, contacts, grid=_grid())
     for s in range(seed, seed + trials):
         record = None
         key = None
         if store is not None:
-            key = trial_key(obj, contacts, s, noise)
+            key = trial_key(shape, contacts, s, noise)
             record = store.get(key)
         if record is None:
-            record = _record(grasp_trial(obj, contacts, s, noise=noise))
+            record = _record(grasp_trial(shape, contacts, s, noise=noise))
             if store is not None:
                 store.put(key, record, noise)
         mu = record["mu0"]
@@ -104,9 +111,11 @@ def build_model(obj: str, contacts: int, trials: int, *, seed: int = 0, noise: b
     return model
 
 
-def build_models(objects: Iterable[str], contacts: Iterable[int], trials: int, **kwargs) -> dict:
-    """``{name: {k: Model}}`` for every object and contact count."""
-    return {obj: {k: build_model(obj, k, trials, **kwargs) for k in contacts} for obj in objects}
+def build_models(objects: Iterable, contacts: Iterable[int], trials: int, **kwargs) -> dict:
+    """``{name: {k: Model}}`` for every object (a name or a Shape) and contact count."""
+    contacts = list(contacts)
+    return {_shape(obj).name: {k: build_model(obj, k, trials, **kwargs) for k in contacts}
+            for obj in objects}
 
 
 def recognise(states: Sequence, models: dict, contacts: int) -> list:

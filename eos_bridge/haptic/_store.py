@@ -56,8 +56,11 @@ def haptic_version() -> str:
     return _VERSION[0]
 
 
-def trial_key(obj: str, contacts: int, seed: int, noise: bool) -> str:
-    text = json.dumps({"object": obj, "contacts": contacts, "seed": seed, "noise": bool(noise),
+def trial_key(shape, contacts: int, seed: int, noise: bool) -> str:
+    """The key of one trial: a digest of the object (its name and its geometry), the
+    contacts, the seed, the noise and :func:`haptic_version`."""
+    text = json.dumps({"object": shape.name, "geometry": repr(shape.pieces),
+                       "contacts": contacts, "seed": seed, "noise": bool(noise),
                        "model": haptic_version()}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:32]
 

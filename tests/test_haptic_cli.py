@@ -1,0 +1,77 @@
+"""``eos haptic``: help, JSON output, figures and bad input (one line, exit 2)."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from eos_bridge import cli
+
+
+def _run(*args, timeout=300):
+    return subprocess.run([sys.executable, "-m", "eos_bridge.cli", "haptic", *args],
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def test_help_names_every_command():
+    done = _run("--help")
+    assert done.returncode == 0
+    for command in ("objects", "trial", "model", "reproduce", "figure20", "eos", "bench"):
+        assert command in done.stdout
+
+
+@pytest.mark.parametrize("args,names", [
+    (["trial", "--object", "squar"], "--object unknown object 'squar'"),
+    (["trial", "--contacts", "4"], "--contacts must be an integer from 2 to 3, got 4"),
+    (["trial", "--seed", "-1"], "--seed must be an integer from 0"),
+    (["trial", "--theta", "0,90,180"], "--theta must be 2 angles in degrees"),
+    (["trial", "--theta", "0,nan"], "--theta must be 2 angles in degrees"),
+    (["trial", "--object", "circle-0.5"], "--object unknown object 'circle-0.5'"),
+    (["model", "--object", "square", "--trials", "0"], "--trials must be an integer from 1"),
+    (["model", "--object", "square", "--trials", "x"], "--trials must be an integer from 1"),
+    (["figure20", "--mu-task", "inf"], "--mu-task must be a number from 0 to 10"),
+    ([], "a command is needed"),
+])
+def test_bad_input_is_one_line_and_exit_2(capsys, args, names):
+    assert cli.main(["haptic", *args]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and names in err, err
+
+
+def test_a_store_that_is_not_sqlite_is_refused_and_left_alone(tmp_path, capsys):
+    other = tmp_path / "notes.txt"
+    other.write_text("mine\n")
+    assert cli.main(["haptic", "model", "--object", "square", "--store", str(other)]) == 2
+    assert "is not an SQLite store" in capsys.readouterr().err
+    assert other.read_text() == "mine\n"
+    assert cli.main(["haptic", "model", "--object", "square", "--store", str(tmp_path)]) == 2
+    assert cli.main(["haptic", "model", "--object", "square", "--plot", str(other)]) == 2
+
+
+def test_trial_json_and_figure(tmp_path, capsys):
+    assert cli.main(["haptic", "trial", "--object", "trapezoid", "--theta", "0,180", "--json",
+                     "--plot", str(tmp_path / "fig")]) == 0
+    record = json.loads(capsys.readouterr().out)
+    assert record["object"] == "trapezoid" and record["contacts"] == 2
+    assert record["outcome"] in ("converged", "limit")
+    assert record["states"][0][3] is None                        # no rate at the first probe
+    # the slanted sides of the trapezoid (15 over 45): mu0 = 1/3 when they stay there
+    assert record["mu0_true"] == pytest.approx(1 / 3, abs=0.02)
+    with open(record["figure"], "rb") as handle:
+        assert handle.read(8) == b"\x89PNG\r\n\x1a\n"
+
+
+def test_model_with_a_store_reads_its_trials_back(tmp_path, capsys):
+    store = tmp_path / "h.sqlite"
+    args = ["haptic", "model", "--object", "triangle", "--contacts", "3", "--trials", "6",
+            "--store", str(store), "--json"]
+    assert cli.main(args) == 0
+    first = json.loads(capsys.readouterr().out)
+    assert cli.main(args) == 0
+    again = json.loads(capsys.readouterr().out)
+    assert first == again and first["trials"] == 6 and first["visited_states"] > 0
+    import sqlite3
+
+    with sqlite3.connect(store) as db:
+        assert db.execute("SELECT COUNT(*) FROM haptic_trials").fetchone()[0] == 6
