@@ -75,3 +75,29 @@ def test_model_with_a_store_reads_its_trials_back(tmp_path, capsys):
 
     with sqlite3.connect(store) as db:
         assert db.execute("SELECT COUNT(*) FROM haptic_trials").fetchone()[0] == 6
+
+
+def test_reproduce_writes_the_tables_beside_the_seed(tmp_path, capsys):
+    out = tmp_path / "haptic"
+    assert cli.main(["haptic", "reproduce", "--trials", "5", "--out", str(out), "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    tables = (out / "tables.md").read_text()
+    # the seed's numbers stand beside ours (Tables 5-7)
+    assert "| Triangular prism | 2 | 20 / 5 | 207 / " in tables
+    assert "246 (47%) / " in tables and "884 (100%) / " in tables
+    for k in ("2", "3"):
+        for obj in ("triangle", "square", "circle"):
+            matches, pct = result["similarity"][k][f"{obj}/{obj}"]
+            assert pct == 100.0 and matches > 0
+            row = [r for r in result["table5"] if r["object"] == obj and r["contacts"] == int(k)][0]
+            assert matches == row["visited"] and row["trials"] == 5
+    claims = {c["claim"]: c["holds"] for c in result["claims"]}
+    assert claims["the diagonal is 100%"] is True
+    assert len(claims) == 6 and all(isinstance(v, bool) for v in claims.values())
+    assert tables.count("| yes |") + tables.count("| no |") == 6
+    # Figure 11 without noise: the polygons never rise
+    for row in result["figure11"]:
+        if row["object"] in ("triangle", "irregular-triangle"):
+            assert row["noiseless_rising"] == 0
+    assert len(result["figures"]) == 4
+    assert (out / "haptic.sqlite").is_file()

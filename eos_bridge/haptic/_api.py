@@ -77,6 +77,7 @@ def _record(result: TrialResult) -> dict:
     record = result.to_dict()
     record["interpolated"] = [list(s) for s in result.interpolated]
     record["final_state"] = list(result.final_state)
+    record["gradients"] = result.gradients
     return record
 
 
@@ -105,7 +106,8 @@ def build_model(obj, contacts: int, trials: int, *, seed: int = 0, noise: bool =
         mu = record["mu0"]
         model.add_trial([tuple(x) for x in record["interpolated"]],
                         math.inf if mu is None else mu,
-                        final=tuple(record["final_state"]), probes=record["probes"])
+                        final=tuple(record["final_state"]), probes=record["probes"],
+                        gradients=record["gradients"])
         if progress is not None:
             progress()
     return model

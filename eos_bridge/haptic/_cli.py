@@ -237,7 +237,8 @@ def _trial(args, c) -> int:
         from ._model import Grid
 
         model = Model(c["object"], c["contacts"], grid=Grid(tuple(p["grid_eps"]), tuple(p["grid_rate"])))
-        model.add_trial(result.interpolated, result.mu0, final=result.final_state)
+        model.add_trial(result.interpolated, result.mu0, final=result.final_state,
+                        gradients=result.gradients)
         c["plot"].mkdir(parents=True, exist_ok=True)
         figure = str(phase_plane(model, c["plot"] / f"trial_{c['object']}_{c['contacts']}_{c['seed']}.png"))
     if args.json:

@@ -64,6 +64,14 @@ class CellStats:
     mu_count: int = 0
     mu_inf: int = 0
     flow: list = field(default_factory=lambda: [0.0, 0.0])
+    gradient: Optional[list] = None
+
+    def control_direction(self):
+        """The mean of Φ1's normalised gradients at the visits, normalised."""
+        if self.gradient is None:
+            return None
+        norm = math.sqrt(sum(g * g for g in self.gradient))
+        return None if norm == 0 else [g / norm for g in self.gradient]
 
     @property
     def mu(self) -> float:
@@ -90,13 +98,14 @@ class Model:
     probes: int = 0
 
     def add_trial(self, states: Sequence, mu0: float, final: Optional[tuple] = None,
-                  probes: Optional[int] = None) -> None:
-        """Add one trial: its ``(eps, rate)`` states in order (interpolated ones
-        included), labelled with the trial's μ0."""
+                  probes: Optional[int] = None, gradients: Optional[Sequence] = None) -> None:
+        """Add one trial: its ``(eps, rate[, probe])`` states in order (interpolated
+        ones included), labelled with the trial's μ0; ``gradients[probe]`` is Φ1's
+        normalised gradient (sorted components) at that probe."""
         self.trials += 1
         self.probes += probes if probes is not None else len(states)
-        points = [(s[0], s[1]) for s in states if s[1] is not None]
-        for i, (eps, rate) in enumerate(points):
+        points = [(s[0], s[1], s[2] if len(s) > 2 else None) for s in states if s[1] is not None]
+        for i, (eps, rate, probe) in enumerate(points):
             key = self.grid.cell(eps, rate)
             stats = self.cells.get(key)
             if stats is None:
@@ -107,6 +116,11 @@ class Model:
                 stats.mu_count += 1
             else:
                 stats.mu_inf += 1
+            g = gradients[probe] if gradients is not None and probe is not None else None
+            if g is not None:
+                if stats.gradient is None:
+                    stats.gradient = [0.0] * len(g)
+                stats.gradient = [a + b for a, b in zip(stats.gradient, g)]
             if i + 1 < len(points):
                 nxt = points[i + 1]
                 dx = self.grid.x(nxt[0]) - self.grid.x(eps)
@@ -152,17 +166,24 @@ class Model:
         return sum(s.visits for key, s in self.cells.items() if key[1] == 1)
 
 
-def similarity(a: Model, b: Model, dot: float = 0.99) -> tuple:
+def similarity(a: Model, b: Model, dot: float = 0.99, gradient: str = "control") -> tuple:
     """(matches, percentage of ``a`` 's cells): cells occupied in both whose normalised
-    gradients have an inner product above ``dot`` (Tables 6, 7)."""
+    gradients have an inner product above ``dot`` (Tables 6, 7).  ``gradient``:
+    ``"control"``, Φ1's gradient in contact space (its components sorted), or
+    ``"phase"``, the trace's direction in the phase plane."""
+    if gradient not in ("control", "phase"):
+        raise ValueError(f"gradient must be control or phase, got {gradient!r}")
     matches = 0
     for key, stats in a.cells.items():
         other = b.cells.get(key)
         if other is None:
             continue
-        da, db = stats.direction(), other.direction()
-        if a is b or (da is not None and db is not None
-                      and da[0] * db[0] + da[1] * db[1] > dot):
+        if gradient == "phase":
+            da, db = stats.direction(), other.direction()
+        else:
+            da, db = stats.control_direction(), other.control_direction()
+        if a is b or (da is not None and db is not None and len(da) == len(db)
+                      and sum(x * y for x, y in zip(da, db)) > dot):
             matches += 1
     return matches, (100.0 * matches / a.visited if a.visited else 0.0)
 

@@ -35,11 +35,12 @@ def _draw(ax, model: Model, title: str):
     ax.scatter(xs, ys, s=14, c="black", marker="o", label="equilibria")
     ax.axhline(0.0, color="grey", linewidth=0.6)
     ticks = list(range(0, int(rows * grid.rate[2]) + 1, 2))
-    ax.set_yticks([-t for t in ticks[::-1]] + ticks[1:])
-    ax.set_yticklabels([f"-1e{grid.rate[0] + t:g}" for t in ticks[::-1]]
+    ax.set_yticks([-t for t in ticks[:0:-1]] + ticks)
+    ax.set_yticklabels([f"-1e{grid.rate[0] + t:g}" for t in ticks[:0:-1]]
+                       + [f"\u00b11e{grid.rate[0]:g}"]
                        + [f"1e{grid.rate[0] + t:g}" for t in ticks[1:]])
     ax.set_xlabel("log10 eps_w")
-    ax.set_ylabel("d eps_w / dt (per probe), log scale by sign")
+    ax.set_ylabel("d eps_w/dt per probe (log |.|, by sign)", fontsize=8)
     ax.set_title(title, fontsize=9)
     return shown
 
@@ -61,7 +62,8 @@ def phase_planes(models: Sequence[Model], path, titles: Sequence[str], columns: 
     count = len(models)
     cols = min(columns, count)
     rows = (count + cols - 1) // cols
-    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 4.2 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.6 * cols, 4.4 * rows), squeeze=False,
+                             layout="constrained")
     shown = None
     for ax, model, title in zip(axes.flat, models, titles):
         shown = _draw(ax, model, title)

@@ -142,7 +142,8 @@ def reproduce(out: Path, trials: Optional[int] = None, store=None, progress=None
             models[(obj, k)] = build_model(obj, k, trials, store=store, progress=progress)
     tables = {}
     for k in (2, 3):
-        tables[k] = {(a, b): similarity(models[(a, k)], models[(b, k)], p["similarity_dot"])
+        tables[k] = {(a, b): similarity(models[(a, k)], models[(b, k)], p["similarity_dot"],
+                                        p["similarity_gradient"])
                      for a in PRISMS for b in PRISMS}
     clusters = {key: len(equilibrium_clusters(m)) for key, m in models.items()}
     table5 = [{"object": o, "contacts": k, "trials": models[(o, k)].trials,
@@ -165,6 +166,7 @@ def reproduce(out: Path, trials: Optional[int] = None, store=None, progress=None
                 fig11_models.append(m)
     result = {
         "trials": trials,
+        "similarity_gradient": p["similarity_gradient"],
         "table5": table5,
         "similarity": {str(k): {f"{a}/{b}": list(v) for (a, b), v in tables[k].items()}
                        for k in tables},

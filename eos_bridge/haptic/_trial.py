@@ -65,7 +65,7 @@ class TrialResult:
     outcome: str
     probes: int
     states: list                 # per probe: [t, k, eps, rate, eps_true]
-    interpolated: list           # (eps, rate) with Section 3.1.2's interpolated states
+    interpolated: list           # (eps, rate, probe) with Section 3.1.2's interpolated states
     mu0: float                   # from the final sensed contacts
     mu0_true: float              # from the final true contacts
     final_points: list
@@ -73,6 +73,7 @@ class TrialResult:
     events: list = field(default_factory=list)
     candidates: Optional[list] = None
     notes: list = field(default_factory=list)
+    gradients: list = field(default_factory=list)   # per probe: Φ1's normalised gradient
 
     @property
     def final_state(self):
@@ -111,6 +112,7 @@ class Trial:
         self.after_random = False
         self.states: list = []
         self.interpolated: list = []
+        self.gradients: list = []
         self.notes: list = []           # [t, "inserted"/"removed", contact, theta_deg]
 
     # --- what the foreign predicates do
@@ -124,8 +126,9 @@ class Trial:
         if self.previous is not None and len(self.previous[1].points) == len(self.contacts):
             rate = eps - self.previous[0]
             self._interpolate(self.previous[1], sensed, self.previous[0], eps)
-        self.interpolated.append((eps, rate))
+        self.interpolated.append((eps, rate, self.t))
         self.states.append([self.t, len(self.contacts), eps, rate, eps_true])
+        self.gradients.append(None)
         if self.recogniser is not None:
             # a random action's transition is not the fixed policy's the models hold:
             # the state after it is matched by its eps_w alone
@@ -156,13 +159,17 @@ class Trial:
                       for a, b in zip(before.points, after.points)]
             eps = core.wrench_residual(core.Sensed(tuple(points), tuple(normals),
                                                    tuple(forces), after.curvatures), lam)
-            self.interpolated.append((eps, (eps - last) * (m + 1)))
+            self.interpolated.append((eps, (eps - last) * (m + 1), self.t - 1))
             last = eps
 
     def phi1(self, random_size: float = 0.0) -> None:
-        new, steps, _ = core.phi1_step(self.shape, self.contacts, self.sensed,
-                                       self.p["gain"], self.p["max_step"],
-                                       self.p["moment_length"])
+        new, steps, grads = core.phi1_step(self.shape, self.contacts, self.sensed,
+                                           self.p["gain"], self.p["max_step"],
+                                           self.p["moment_length"])
+        norm = math.sqrt(sum(g * g for g in grads))
+        if norm > 0:
+            # the contacts have no identity across objects: the components sorted
+            self.gradients[-1] = sorted((g / norm for g in grads), reverse=True)
         if random_size:
             new = [core.move(self.shape, c, self.rng.uniform(-random_size, random_size),
                              across_vertices=True) for c in new]
@@ -349,4 +356,5 @@ def run_trial(shape: core.Shape, contacts: Sequence, seed: int, *, noise: bool =
         final_points=[list(p) for p in trial.sensed.points],
         final_normals=[list(n) for n in trial.sensed.normals],
         events=[_event_text(e) for e in events],
-        candidates=None if recogniser is None else recogniser.candidates, notes=trial.notes)
+        candidates=None if recogniser is None else recogniser.candidates, notes=trial.notes,
+        gradients=trial.gradients)

@@ -62,6 +62,8 @@ haptic_constant(grid_rate, [-7.0, 0.0, 0.1],
     "assumed: the cells of log10 |d eps_w/dt| (per probe), from -7 to 0 in tenths of a decade, one row set per sign").
 haptic_constant(similarity_dot, 0.99,
     "Section 4 (seed line 385): two cells match when the inner product of their normalised gradients exceeds 0.99").
+haptic_constant(similarity_gradient, control,
+    "assumed: the 'normalised control gradient' of a cell (Section 3.1.3) is Phi1's gradient d eps_w/du over the contacts, normalised, its components sorted (contacts have no identity across objects), averaged over the cell's visits; the other reading, phase, is the trace's direction in the phase plane").
 haptic_constant(mu_max, 10.0,
     "assumed: a grasp needing more friction than this is reported as needing infinite friction (no force closure)").
 % --- recognition and compensation (Sections 3.2, 4) ------------------------------
