@@ -229,3 +229,52 @@ def test_the_figure_is_written(tmp_path):
     model = haptic.build_model("triangle", 2, 4)
     path = haptic.phase_plane(model, tmp_path / "t.png")
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+# --- recognition, compensation and (de)allocation (Sections 3.2, 4)
+
+def _square_models(trials=10):
+    return {"square": {2: haptic.build_model("square", 2, trials),
+                       3: haptic.build_model("square", 3, trials)}}
+
+
+def test_a_circle_trace_matches_the_circles_model_not_the_triangles():
+    models = {"circle": {2: haptic.build_model("circle", 2, 12)},
+              "triangle": {2: haptic.build_model("triangle", 2, 12)}}
+    trial = haptic.grasp_trial("circle", 2, 500)               # a seed no model holds
+    names = haptic.recognise([(s[2], s[3]) for s in trial.states], models, 2)
+    assert names == ["circle"]
+
+
+def test_adjacent_faces_converge_badly_and_the_policy_decides_what_follows():
+    thetas = (0.0, math.pi / 2)                                 # two adjacent faces
+    models = _square_models()
+    plain = haptic.grasp_trial("square", 2, 3, thetas=thetas, models=models)
+    assert plain.outcome == "converged" and plain.mu0 > 0.5    # stuck on its faces
+    assert not [e for e in plain.events if e[1] in ("compensate", "allocate")]
+    comp = haptic.grasp_trial("square", 2, 3, thetas=thetas, models=models,
+                              policy={"mu_task": 0.1, "compensate": True})
+    assert [e for e in comp.events if e[1] == "compensate"]
+    if comp.outcome == "converged":                             # ends only on a good grasp
+        assert comp.mu0 <= 0.1
+    alloc = haptic.grasp_trial("square", 2, 3, thetas=thetas, models=models,
+                               policy={"mu_task": 0.1, "allocate": True})
+    added = [e for e in alloc.events if e[1] == "allocate"]
+    assert len(added) == 1 and len(alloc.final_points) in (2, 3)
+    assert alloc.notes[0][1] == "inserted"
+    # the largest gap of (0, 90) degrees is halved: the new contact at 225 degrees
+    assert alloc.notes[0][3] == pytest.approx(225.0, abs=1.0)
+
+
+def test_a_removal_needs_three_contacts_and_follows_an_insertion():
+    models = {n: {k: haptic.build_model(n, k, 10) for k in (2, 3)}
+              for n in ("square", "trapezoid", "triangle")}
+    for seed in range(4):
+        r = haptic.figure20_run(models, seed=seed)
+        kinds = [e[1] for e in r.events]
+        if "remove" in kinds:
+            assert "allocate" in kinds and kinds.index("allocate") < kinds.index("remove")
+            assert len(r.final_points) == 2
+        if r.outcome == "converged":
+            assert r.mu0 <= 0.1                                  # the supervisor's stop rule
+        assert set(r.candidates) <= set(models)

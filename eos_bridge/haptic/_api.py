@@ -133,9 +133,11 @@ def recognise(states: Sequence, models: dict, contacts: int) -> list:
 def figure20_run(models: dict, obj: str = "trapezoid", seed: int = 0, mu_task: float = 0.1,
                  thetas: Sequence = (0.0, math.pi)) -> TrialResult:
     """Section 4.2's run (Figure 20): ``obj`` among the candidates of ``models``, two
-    contacts at θ = (0, π), recognition and the (de)allocation rules on."""
+    contacts at θ = (0, π), recognition, the (de)allocation rules and Section 4.1's
+    random compensation on (without it a contact never leaves its face of a polygon,
+    and the trapezoid's slanted faces need μ ≥ 1/3)."""
     return grasp_trial(obj, len(thetas), seed, thetas=thetas, models=models,
-                       policy={"mu_task": mu_task, "allocate": True, "compensate": False})
+                       policy={"mu_task": mu_task, "allocate": True, "compensate": True})
 
 
 def figure20_lines(result: TrialResult, candidates: Sequence, mu_task: float = 0.1) -> list:
