@@ -278,3 +278,27 @@ def test_a_removal_needs_three_contacts_and_follows_an_insertion():
         if r.outcome == "converged":
             assert r.mu0 <= 0.1                                  # the supervisor's stop rule
         assert set(r.candidates) <= set(models)
+
+
+# --- beside the EOS
+
+def test_beside_the_eos_on_its_sphere_and_cylinder():
+    from eos_bridge.haptic._beside import beside_eos
+
+    rows = {row["object"]: row for row in beside_eos(random_trials=2)}
+    assert set(rows) == {"sphere", "cylinder"}
+    for row in rows.values():
+        assert row["eos_outcome"] == "tip_grasp"
+        # the EOS's grasp has LP force closure at its mu = 0.5: mu0 is at most that
+        assert row["eos_quality"]["force_closure_lp"] is True
+        assert 0 < row["eos_mu0_space"] <= row["eos_quality"]["mu"] + 1e-3
+        assert row["less_friction"] in ("control basis", "EOS", "equal")
+    sphere = rows["sphere"]
+    # the section is off the sphere's centre: every normal leaves the plane by beta,
+    # tan beta = d / r, which friction alone must hold, for the EOS and for Phi1 alike
+    r = sphere["section_radius"]
+    tan_beta = math.sqrt(30.0 ** 2 - r * r) / r
+    assert r < 30.0
+    assert sphere["eos_mu0_space"] >= tan_beta - 2e-3
+    assert sphere["phi1_from_eos_mu0_space"] >= tan_beta - 2e-3
+    assert rows["cylinder"]["section_radius"] == pytest.approx(30.0)

@@ -55,7 +55,8 @@ def eos_mu0(contacts, obj, edges: int = 8, tolerance: float = 1e-3) -> float:
 
 
 def _section(obj, pts: np.ndarray):
-    """(radius, 2-D points, centre) of the cross-section and the contacts in it."""
+    """The cross-section: (radius, the contacts in it (2-D), a function taking a
+    section point of contact i back into space)."""
     kind, values = obj[0], obj[1]
     if kind == "sphere":
         centre, radius = np.asarray(values[:3], float), float(values[3])
@@ -64,6 +65,7 @@ def _section(obj, pts: np.ndarray):
         offset = float(np.dot(centre - pts[0], normal))
         centre = centre - offset * normal              # the section's centre
         r = math.sqrt(max(radius * radius - offset * offset, 1e-9))
+        axial = [0.0] * len(pts)
     else:
         axis = {"x": 0, "y": 1, "z": 2}[obj[2]]
         normal = np.zeros(3)
@@ -71,12 +73,17 @@ def _section(obj, pts: np.ndarray):
         centre = np.asarray(values[:3], float).copy()
         centre[axis] = float(np.mean(pts[:, axis]))
         r = float(values[3])
+        axial = [float(p[axis] - centre[axis]) for p in pts]   # each finger keeps its height
     e1 = pts[0] - centre
     e1 -= np.dot(e1, normal) * normal
     e1 /= np.linalg.norm(e1)
     e2 = np.cross(normal, e1)
     flat = [(float(np.dot(p - centre, e1)), float(np.dot(p - centre, e2))) for p in pts]
-    return r, flat
+
+    def lift(i, point):
+        return (centre + point[0] * e1 + point[1] * e2 + axial[i] * normal).tolist()
+
+    return r, flat, lift
 
 
 def beside_eos(shapes=("sphere", "cylinder"), random_trials: int = 20) -> list:
@@ -92,16 +99,20 @@ def beside_eos(shapes=("sphere", "cylinder"), random_trials: int = 20) -> list:
         quality = final.get("quality") or {}
         pts = np.asarray([c["point"] for c in final["contacts"]], float)
         obj = final["objects"][quality.get("object_index", 0)]
-        r, flat = _section(obj, pts)
+        r, flat, lift = _section(obj, pts)
         circle = core.circle(f"circle-{r:.3f}", r)
         thetas = [math.atan2(y, x) for x, y in flat]
         eos_planar = core.mu0([(r * math.cos(t), r * math.sin(t)) for t in thetas],
                               [(math.cos(t), math.sin(t)) for t in thetas], lam)
-        from_eos = run_trial(circle, [core.contact_at_angle(circle, t, (0.0, 0.0)) for t in thetas],
-                             0, name=circle.name)
-        randoms = [grasp_trial(f"circle-{r:.3f}", 3, s) for s in range(random_trials)]
-        mus = [t.mu0_true for t in randoms]
-        cb = statistics.median(mus)
+        start = [core.contact_at_angle(circle, t, (0.0, 0.0)) for t in thetas]
+        from_eos = run_trial(circle, start, 0, name=circle.name)
+        final_flat = [core.geometry(circle, c)[0] for c in _final_contacts(from_eos, circle)]
+        from_eos_space = eos_mu0([lift(i, q) for i, q in enumerate(final_flat)], obj)
+        randoms = [grasp_trial(circle, 3, s) for s in range(random_trials)]
+        space = []
+        for t in randoms:
+            flat_pts = [core.geometry(circle, c)[0] for c in _final_contacts(t, circle)]
+            space.append(eos_mu0([lift(i, q) for i, q in enumerate(flat_pts)], obj))
         row = {
             "object": shape, "eos_outcome": episode.outcome,
             "eos_contacts": pts.tolist(), "section_radius": r,
@@ -109,16 +120,26 @@ def beside_eos(shapes=("sphere", "cylinder"), random_trials: int = 20) -> list:
             "eos_quality": {k: quality.get(k) for k in ("epsilon", "force_closure_lp", "mu")},
             "eos_mu0_space": eos_mu0(pts, obj),
             "eos_mu0_section": eos_planar,
-            "phi1_from_eos_mu0": from_eos.mu0_true, "phi1_from_eos_probes": from_eos.probes,
-            "phi1_from_eos_angles_deg": [math.degrees(math.atan2(pt[1], pt[0]))
-                                         for pt in from_eos.final_points],
-            "phi1_random_median_mu0": cb, "phi1_random_max_mu0": max(mus),
+            "phi1_from_eos_mu0_section": from_eos.mu0_true,
+            "phi1_from_eos_mu0_space": from_eos_space,
+            "phi1_from_eos_probes": from_eos.probes,
+            "phi1_from_eos_angles_deg": [math.degrees(math.atan2(q[1], q[0])) for q in final_flat],
+            "phi1_random_median_mu0_space": statistics.median(space),
+            "phi1_random_max_mu0_space": max(space),
+            "phi1_random_median_mu0_section": statistics.median(t.mu0_true for t in randoms),
             "phi1_random_trials": random_trials,
         }
-        row["less_friction"] = ("control basis" if cb < row["eos_mu0_section"]
-                                else "EOS" if cb > row["eos_mu0_section"] else "equal")
+        cb, eos = row["phi1_from_eos_mu0_space"], row["eos_mu0_space"]
+        row["less_friction"] = ("control basis" if cb < eos - 1e-3
+                                else "EOS" if cb > eos + 1e-3 else "equal")
         rows.append(row)
     return rows
+
+
+def _final_contacts(result, circle):
+    """The trial's final contacts on ``circle`` (from their true points' angles)."""
+    return [core.contact_at_angle(circle, math.atan2(p[1], p[0]), (0.0, 0.0))
+            for p in result.final_points]
 
 
 def format_beside(rows) -> str:
@@ -134,9 +155,11 @@ def format_beside(rows) -> str:
             + f" deg need mu0 {row['eos_mu0_section']:.3f}",
             f"  control basis: Phi1 from the EOS's contacts ends at "
             + ", ".join(f"{a:.0f}" for a in row["phi1_from_eos_angles_deg"])
-            + f" deg, mu0 {row['phi1_from_eos_mu0']:.3f} ({row['phi1_from_eos_probes']} probes); "
-            f"from {row['phi1_random_trials']} random starts median mu0 "
-            f"{row['phi1_random_median_mu0']:.3f} (max {row['phi1_random_max_mu0']:.3f})",
-            f"  less friction: {row['less_friction']}",
+            + f" deg ({row['phi1_from_eos_probes']} probes): mu0 {row['phi1_from_eos_mu0_section']:.3f}"
+            f" in the section, {row['phi1_from_eos_mu0_space']:.3f} in space; from "
+            f"{row['phi1_random_trials']} random starts median mu0 in space "
+            f"{row['phi1_random_median_mu0_space']:.3f} (max {row['phi1_random_max_mu0_space']:.3f})",
+            f"  less friction (mu0 in space, Phi1 from the EOS's contacts against the EOS): "
+            f"{row['less_friction']}",
         ]
     return "\n".join(lines)
