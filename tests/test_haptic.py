@@ -302,3 +302,21 @@ def test_beside_the_eos_on_its_sphere_and_cylinder():
     assert sphere["eos_mu0_space"] >= tan_beta - 2e-3
     assert sphere["phi1_from_eos_mu0_space"] >= tan_beta - 2e-3
     assert rows["cylinder"]["section_radius"] == pytest.approx(30.0)
+
+
+def test_every_haptic_constant_is_in_the_ledger_with_its_source():
+    from pathlib import Path
+
+    root = Path(__file__).parents[1]
+    ledger = (root / "docs" / "fidelity.md").read_text().split("## Seed 002: the control basis")[1]
+    p = haptic.params()
+    assert p
+    for name in p:
+        assert f"| `{name}` |" in ledger, name
+    import re
+
+    text = (root / "prolog" / "haptic" / "params.pl").read_text()
+    sources = re.findall(r'^haptic_constant\(\w+, .*?,\n    "(.*?)"\)\.', text, re.M | re.S)
+    assert len(sources) == len(p)
+    for source in sources:
+        assert source.startswith("assumed: ") or "seed line" in source, source

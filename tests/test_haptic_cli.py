@@ -93,8 +93,8 @@ def test_reproduce_writes_the_tables_beside_the_seed(tmp_path, capsys):
             assert matches == row["visited"] and row["trials"] == 5
     claims = {c["claim"]: c["holds"] for c in result["claims"]}
     assert claims["the diagonal is 100%"] is True
-    assert len(claims) == 6 and all(isinstance(v, bool) for v in claims.values())
-    assert tables.count("| yes |") + tables.count("| no |") == 6
+    assert len(claims) == 7 and all(isinstance(v, bool) for v in claims.values())
+    assert tables.count("| yes |") + tables.count("| no |") == 7
     # Figure 11 without noise: the polygons never rise
     for row in result["figure11"]:
         if row["object"] in ("triangle", "irregular-triangle"):

@@ -14,7 +14,7 @@ from typing import Optional
 
 from ..paths import atomic_write
 from ._api import build_model
-from ._model import equilibrium_clusters, similarity
+from ._model import Model, equilibrium_clusters, similarity
 from ._objects import FIGURE11, PRISMS
 from ._plot import phase_planes
 from ._trial import params
@@ -23,12 +23,12 @@ __all__ = ["SEED_TABLE5", "SEED_SIMILARITY", "reproduce", "claims", "format_tabl
 
 _LABEL = {"triangle": "Triangular prism", "square": "Square prism", "circle": "Circular prism"}
 
-#: Table 5 (seed lines 356-363): trials, probes, visited states per object and contacts.
+#: Table 5 (seed lines 369-377): trials, probes, visited states per object and contacts.
 SEED_TABLE5 = {("triangle", 2): (20, 207, 587), ("triangle", 3): (27, 352, 884),
                ("square", 2): (20, 148, 1241), ("square", 3): (30, 167, 539),
                ("circle", 2): (12, 82, 681), ("circle", 3): (20, 213, 908)}
 
-#: Tables 6 and 7 (seed lines 389-403): matches (percentage of the row's cells).
+#: Tables 6 and 7 (seed lines 397-409): matches (percentage of the row's cells).
 SEED_SIMILARITY = {
     2: {("triangle", "triangle"): (587, 100), ("triangle", "square"): (111, 19),
         ("triangle", "circle"): (6, 1), ("square", "triangle"): (111, 9),
@@ -84,6 +84,20 @@ def claims(tables: dict, clusters: dict) -> list:
     return out
 
 
+def _figure11_claim(rows) -> dict:
+    polygons = [r for r in rows if r["object"] in ("triangle", "irregular-triangle")]
+    smooth = [r for r in rows if r["object"] in ("peanut", "rounded-triangle")]
+    holds = all(r["noiseless_rising"] == 0 for r in polygons) and \
+        all(r["noiseless_rising"] > 0 for r in smooth)
+    return {"claim": "Figure 11: convex polygons stay in the lower half plane, the rounded and "
+                     "concave shapes do not",
+            "seed": "(a), (d) lower half only; (b), (c) upper half too",
+            "ours": "without noise: " + ", ".join(
+                f"{r['object']} {r['contacts']}: {r['noiseless_rising']}/{r['noiseless_trials']} "
+                f"trials rising" for r in rows),
+            "holds": holds}
+
+
 def format_tables(result: dict) -> str:
     """The tables and verdicts as Markdown, the seed's numbers beside ours."""
     lines = ["# Seed 002, Tables 5-7: the seed beside this reproduction", "",
@@ -118,11 +132,12 @@ def format_tables(result: dict) -> str:
         ranges = ", ".join(f"{lo:.1f}..{hi:.1f} ({n})" for lo, hi, n in row["clusters"])
         lines.append(f"| {_LABEL[row['object']]} | {row['contacts']} | {len(row['clusters'])} | {ranges} |")
     lines += ["", "## Figure 11: visits of the upper half plane (eps_w rising)", "",
-              "| Shape | contacts | upper-half visits / all | trials rising without noise |",
-              "|---|---|---|---|"]
+              "| Shape | contacts | with noise: upper-half visits / all | without: trials rising "
+              "(upper-half visits) |", "|---|---|---|---|"]
     for row in result["figure11"]:
         lines.append(f"| {row['object']} | {row['contacts']} | {row['upper']} / {row['visits']} | "
-                     f"{row['noiseless_rising']} / {row['noiseless_trials']} |")
+                     f"{row['noiseless_rising']} / {row['noiseless_trials']} "
+                     f"({row['noiseless_upper']}) |")
     lines += ["", "## Verdicts", "", "| Claim | Seed | Ours | Holds |", "|---|---|---|---|"]
     for c in result["claims"]:
         lines.append(f"| {c['claim']} | {c['seed']} | {c['ours']} | {'yes' if c['holds'] else 'no'} |")
@@ -156,14 +171,20 @@ def reproduce(out: Path, trials: Optional[int] = None, store=None, progress=None
     for obj in FIGURE11:
         for k in (2, 3):
             m = build_model(obj, k, small, store=store, progress=progress)
-            noiseless = [grasp_trial(obj, k, s, noise=False) for s in range(small)]
-            rising = sum(any(st[3] is not None and st[3] > 1e-12 for st in r.states)
-                         for r in noiseless)
+            # Figure 11 is the theory's: drawn from noiseless trials
+            theory = Model(obj, k, grid=m.grid)
+            rising = 0
+            for seed in range(small):
+                r = grasp_trial(obj, k, seed, noise=False)
+                theory.add_trial(r.interpolated, r.mu0_true, final=r.final_state,
+                                 probes=r.probes, gradients=r.gradients)
+                rising += any(st[3] is not None and st[3] > 1e-12 for st in r.states)
             fig11.append({"object": obj, "contacts": k, "upper": m.upper_half(),
                           "visits": sum(c.visits for c in m.cells.values()),
-                          "noiseless_rising": rising, "noiseless_trials": small})
+                          "noiseless_rising": rising, "noiseless_trials": small,
+                          "noiseless_upper": theory.upper_half()})
             if k == 3:
-                fig11_models.append(m)
+                fig11_models.append(theory)
     result = {
         "trials": trials,
         "similarity_gradient": p["similarity_gradient"],
@@ -171,7 +192,7 @@ def reproduce(out: Path, trials: Optional[int] = None, store=None, progress=None
         "similarity": {str(k): {f"{a}/{b}": list(v) for (a, b), v in tables[k].items()}
                        for k in tables},
         "figure11": fig11,
-        "claims": claims(tables, clusters),
+        "claims": claims(tables, clusters) + [_figure11_claim(fig11)],
         "figures": [],
     }
     out.mkdir(parents=True, exist_ok=True)
@@ -182,7 +203,7 @@ def reproduce(out: Path, trials: Optional[int] = None, store=None, progress=None
                              f"Figure {number}(b): {obj}, 3 contacts"])
         result["figures"].append(str(path))
     path = phase_planes(fig11_models, out / "figure11.png",
-                        [f"Figure 11({'abcd'[i]}): {m.name}, 3 contacts"
+                        [f"Figure 11({'abcd'[i]}): {m.name}, 3 contacts, no noise"
                          for i, m in enumerate(fig11_models)])
     result["figures"].append(str(path))
     atomic_write(out / "tables.md", format_tables(result))
