@@ -46,7 +46,9 @@ def test_a_store_that_is_not_sqlite_is_refused_and_left_alone(tmp_path, capsys):
     assert "is not an SQLite store" in capsys.readouterr().err
     assert other.read_text() == "mine\n"
     assert cli.main(["haptic", "model", "--object", "square", "--store", str(tmp_path)]) == 2
+    assert "--store must name a file" in capsys.readouterr().err
     assert cli.main(["haptic", "model", "--object", "square", "--plot", str(other)]) == 2
+    assert "--plot must name a directory" in capsys.readouterr().err
 
 
 def test_trial_json_and_figure(tmp_path, capsys):
@@ -101,3 +103,26 @@ def test_reproduce_writes_the_tables_beside_the_seed(tmp_path, capsys):
             assert row["noiseless_rising"] == 0
     assert len(result["figures"]) == 4
     assert (out / "haptic.sqlite").is_file()
+
+
+def test_figure20_and_bench_as_json(capsys):
+    assert cli.main(["haptic", "figure20", "--trials", "3", "--runs", "2", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["mu_task"] == 0.1 and len(result["runs"]) == 2
+    for run in result["runs"]:
+        assert run["outcome"] in ("converged", "limit")
+        assert run["meets_task"] == (run["mu0"] is not None and run["mu0"] <= 0.1)
+        if run["outcome"] == "converged":
+            assert run["meets_task"]                 # the supervisor stops only on a good grasp
+        assert run["steps"][-1].startswith(f"t = {run['probes'] - 1}: ")
+    assert cli.main(["haptic", "bench", "--trials", "2", "--json"]) == 0
+    bench = json.loads(capsys.readouterr().out)
+    assert set(bench["trials_per_second"]) == {"square/2", "square/3", "circle/3"}
+    assert all(v > 0 for v in bench["trials_per_second"].values())
+
+
+def test_reproduce_refuses_an_out_that_is_a_file(tmp_path, capsys):
+    target = tmp_path / "file"
+    target.write_text("x")
+    assert cli.main(["haptic", "reproduce", "--out", str(target)]) == 2
+    assert "--out must name a directory" in capsys.readouterr().err and target.read_text() == "x"

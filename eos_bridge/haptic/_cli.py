@@ -118,7 +118,7 @@ def _dir(text, flag):
     try:
         return check_writable_dir(flag, text, parents=True)
     except ArgumentError as error:
-        raise _Bad(str(error)) from None
+        raise _Bad(f"{flag} {error.reason}") from None
 
 
 def _store_path(text, flag="--store"):
@@ -130,7 +130,7 @@ def _store_path(text, flag="--store"):
     try:
         path = check_writable_file(flag, text)
     except ArgumentError as error:
-        raise _Bad(str(error)) from None
+        raise _Bad(f"{flag} {error.reason}") from None
     if path.exists() and path.stat().st_size > 0:
         with open(path, "rb") as handle:
             if handle.read(16) != b"SQLite format 3\x00":
@@ -229,14 +229,13 @@ def _trial(args, c) -> int:
                          thetas=c["thetas"])
     figure = None
     if c["plot"] is not None:
-        from ._model import Model
+        from ._model import Grid, Model
         from ._plot import phase_plane
         from ._trial import params
 
         p = params()
-        from ._model import Grid
-
-        model = Model(c["object"], c["contacts"], grid=Grid(tuple(p["grid_eps"]), tuple(p["grid_rate"])))
+        model = Model(c["object"], c["contacts"],
+                      grid=Grid(tuple(p["grid_eps"]), tuple(p["grid_rate"])))
         model.add_trial(result.interpolated, result.mu0, final=result.final_state,
                         gradients=result.gradients)
         c["plot"].mkdir(parents=True, exist_ok=True)
