@@ -17,7 +17,8 @@ def _run(*args, timeout=300):
 def test_help_names_every_command():
     done = _run("--help")
     assert done.returncode == 0
-    for command in ("objects", "trial", "model", "reproduce", "figure20", "eos", "bench"):
+    for command in ("objects", "trial", "model", "reproduce", "figure20", "recognise", "eos",
+                    "bench"):
         assert command in done.stdout
 
 
@@ -126,3 +127,15 @@ def test_reproduce_refuses_an_out_that_is_a_file(tmp_path, capsys):
     target.write_text("x")
     assert cli.main(["haptic", "reproduce", "--out", str(target)]) == 2
     assert "--out must name a directory" in capsys.readouterr().err and target.read_text() == "x"
+
+
+def test_recognise_names_the_candidates_after_each_probe(capsys):
+    assert cli.main(["haptic", "recognise", "--object", "circle", "--seed", "500", "--trials", "12",
+                     "--candidates", "circle,triangle", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    steps = result["steps"]
+    assert steps[0] == {"t": 0, "candidates": ["circle", "triangle"]}
+    assert steps[-1]["candidates"] == ["circle"]
+    assert [s["t"] for s in steps] == sorted(s["t"] for s in steps)
+    assert cli.main(["haptic", "recognise", "--candidates", "square,squar"]) == 2
+    assert "--candidates: unknown object 'squar'" in capsys.readouterr().err

@@ -61,6 +61,16 @@ def add_parser(commands) -> None:
     fig20.add_argument("--store", metavar="FILE", help="an SQLite store to keep the trials in")
     fig20.add_argument("--json", action="store_true", help="print the runs as JSON")
 
+    rec = sub.add_parser("recognise", help="match a new trial's trace against candidate models")
+    rec.add_argument("--object", metavar="NAME", help="the object grasped (default circle)")
+    rec.add_argument("--contacts", metavar="2|3", help="the contacts (default 2)")
+    rec.add_argument("--seed", metavar="N", help="the trial's seed (default 1000000, beyond the models')")
+    rec.add_argument("--candidates", metavar="A,B,...",
+                     help="the candidate objects (default Figure 20's nine)")
+    rec.add_argument("--trials", metavar="N", help="trials per candidate model (default 50)")
+    rec.add_argument("--store", metavar="FILE", help="an SQLite store to keep the trials in")
+    rec.add_argument("--json", action="store_true", help="print the result as JSON")
+
     beside = sub.add_parser("eos", help="the control basis beside the EOS on its sphere and cylinder")
     beside.add_argument("--trials", metavar="N", help="random-start trials per object (default 20)")
     beside.add_argument("--json", action="store_true", help="print the rows as JSON")
@@ -186,6 +196,24 @@ def _check(args) -> dict:
         out["runs"] = _int(args.runs, "--runs", 1, 1000, 8)
         out["mu_task"] = _float(args.mu_task, "--mu-task", 0.0, 10.0, 0.1)
         out["store"] = _store_path(args.store)
+    elif c == "recognise":
+        from ._objects import CANDIDATES
+
+        out["object"] = _object(args.object or "circle")
+        out["contacts"] = _int(args.contacts, "--contacts", 2, 3, 2)
+        out["seed"] = _int(args.seed, "--seed", 0, _SEED_MAX, 1000000)
+        names = CANDIDATES if args.candidates is None else \
+            [n.strip() for n in args.candidates.split(",")]
+        if not names or len(set(names)) != len(names):
+            raise _Bad(f"--candidates must name distinct objects, got {args.candidates[:60]!r}")
+        for name in names:
+            try:
+                _object(name)
+            except _Bad:
+                raise _Bad(f"--candidates: unknown object {name[:60]!r}") from None
+        out["candidates"] = list(names)
+        out["trials"] = _int(args.trials, "--trials", 1, _TRIALS_MAX, 50)
+        out["store"] = _store_path(args.store)
     elif c == "eos":
         out["trials"] = _int(args.trials, "--trials", 1, 10000, 20)
     elif c == "bench":
@@ -201,8 +229,8 @@ def _error(message: str) -> int:
 def main_haptic(args) -> int:
     """Run ``eos haptic COMMAND``; returns the exit status."""
     if args.haptic_command is None:
-        return _error("a command is needed: objects, trial, model, reproduce, figure20, eos "
-                      "or bench (eos haptic --help)")
+        return _error("a command is needed: objects, trial, model, reproduce, figure20, "
+                      "recognise, eos or bench (eos haptic --help)")
     try:
         checked = _check(args)
     except _Bad as bad:
@@ -347,6 +375,37 @@ def _figure20(args, c) -> int:
     return 0
 
 
+def _recognise(args, c) -> int:
+    from ._api import build_model, grasp_trial, recognise
+
+    store = _open_store(c["store"])
+    try:
+        models = {n: {c["contacts"]: build_model(n, c["contacts"], c["trials"], store=store)}
+                  for n in c["candidates"]}
+    finally:
+        if store is not None:
+            store.close()
+    trial = grasp_trial(c["object"], c["contacts"], c["seed"])
+    states = [(s[2], s[3]) for s in trial.states]
+    steps = []
+    for i in range(1, len(states) + 1):
+        names = recognise(states[:i], models, c["contacts"])
+        if not steps or steps[-1][1] != names:
+            steps.append((i - 1, names))
+    if args.json:
+        print(json.dumps({"object": c["object"], "contacts": c["contacts"], "seed": c["seed"],
+                          "trials_per_model": c["trials"], "probes": trial.probes,
+                          "mu0": trial.mu0 if math.isfinite(trial.mu0) else None,
+                          "steps": [{"t": t, "candidates": n} for t, n in steps]}))
+        return 0
+    print(f"{c['object']}, {c['contacts']} contacts, seed {c['seed']}: {trial.outcome} after "
+          f"{trial.probes} probes, mu0 {_fmt_mu(trial.mu0)}; candidates ({c['trials']} trials "
+          f"per model):")
+    for t, names in steps:
+        print(f"  t = {t}: {', '.join(names) if names else 'none'}")
+    return 0
+
+
 def _eos(args, c) -> int:
     from ._beside import beside_eos, format_beside
 
@@ -376,4 +435,4 @@ def _bench(args, c) -> int:
 
 
 _COMMANDS = {"objects": _objects, "trial": _trial, "model": _model, "reproduce": _reproduce,
-             "figure20": _figure20, "eos": _eos, "bench": _bench}
+             "figure20": _figure20, "recognise": _recognise, "eos": _eos, "bench": _bench}
