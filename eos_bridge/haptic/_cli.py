@@ -6,7 +6,6 @@ error naming it, and exit status 2.  Importing this module starts nothing.
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import sys
