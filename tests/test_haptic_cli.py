@@ -17,7 +17,8 @@ def _run(*args, timeout=300):
 def test_help_names_every_command():
     done = _run("--help")
     assert done.returncode == 0
-    for command in ("objects", "trial", "model", "reproduce", "figure20", "recognise", "eos",
+    for command in ("objects", "trial", "model", "reproduce", "figure20", "compensate",
+                    "recognise", "eos",
                     "bench"):
         assert command in done.stdout
 
@@ -139,3 +140,14 @@ def test_recognise_names_the_candidates_after_each_probe(capsys):
     assert [s["t"] for s in steps] == sorted(s["t"] for s in steps)
     assert cli.main(["haptic", "recognise", "--candidates", "square,squar"]) == 2
     assert "--candidates: unknown object 'squar'" in capsys.readouterr().err
+
+
+def test_compensate_sets_random_compensation_beside_the_fixed_policy(capsys):
+    assert cli.main(["haptic", "compensate", "--object", "triangle", "--contacts", "3",
+                     "--runs", "4", "--trials", "10", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    fixed, comp = result["fixed_policy"], result["compensated"]
+    assert fixed["mean_random_actions"] == 0 and fixed["limit"] == 0
+    # a compensated trial ends before the limit only on a grasp that meets the task
+    assert comp["meets_task"] >= result["runs"] - comp["limit"]
+    assert cli.main(["haptic", "compensate", "--runs", "0"]) == 2

@@ -10,8 +10,8 @@ figures and the reproduction of the seed's Tables 5-7 (``eos haptic``).
 See docs/haptic.md.
 """
 
-from ._api import (build_model, build_models, figure20_run, grasp_trial, initial_contacts,
-                   recognise, trials_per_second)
+from ._api import (build_model, build_models, compensation_study, figure20_run, grasp_trial,
+                   initial_contacts, recognise, trials_per_second)
 from ._core import (Arc, Contact, Line, Shape, circle, force_closure, leaf, mu0, polygon,
                     regular_polygon, rounded_polygon, two_lobes)
 from ._model import Grid, Model, Recogniser, equilibrium_clusters, similarity
@@ -22,6 +22,7 @@ from ._trial import TrialResult, params
 
 __all__ = [
     "grasp_trial", "build_model", "build_models", "recognise", "figure20_run",
+    "compensation_study",
     "trials_per_second", "initial_contacts",
     "Arc", "Contact", "Line", "Shape", "force_closure", "mu0", "polygon", "regular_polygon",
     "rounded_polygon", "circle", "two_lobes", "leaf",

@@ -13,7 +13,7 @@ from ._objects import shape as named_shape
 from ._trial import TrialResult, params, run_trial
 
 __all__ = ["grasp_trial", "build_model", "build_models", "recognise", "figure20_run",
-           "figure20_lines", "trials_per_second", "initial_contacts"]
+           "figure20_lines", "compensation_study", "trials_per_second", "initial_contacts"]
 
 
 def _shape(obj) -> core.Shape:
@@ -181,6 +181,30 @@ def figure20_lines(result: TrialResult, candidates: Sequence, mu_task: float = 0
                 else f"t = {first}: a random compensatory action")
         lines.insert(len(lines) if at is None else at, text)
     return lines
+
+
+def compensation_study(obj, contacts: int, runs: int = 30, trials: int = 200, *,
+                       mu_task: float = 0.1, seed: int = 5000, store=None) -> dict:
+    """Section 4.1 measured: ``runs`` trials of ``obj`` (seeds ``seed`` ..), each once
+    under the fixed policy π_c and once with random compensation against the object's
+    own model (``trials`` trials, seeds from 0); how many end needing μ ≤ ``mu_task``,
+    how many stop at the probe limit, the mean probes and random actions per trial
+    (the seed's benchmark: "the average number of compensatory actions")."""
+    models = {_shape(obj).name: {contacts: build_model(obj, contacts, trials, store=store)}}
+    plain = [grasp_trial(obj, contacts, seed + i) for i in range(runs)]
+    comp = [grasp_trial(obj, contacts, seed + i, models=models,
+                        policy={"mu_task": mu_task, "compensate": True}) for i in range(runs)]
+
+    def summary(results):
+        return {"meets_task": sum(r.mu0_true <= mu_task for r in results),
+                "limit": sum(r.outcome == "limit" for r in results),
+                "mean_probes": sum(r.probes for r in results) / len(results),
+                "mean_random_actions": sum(sum(1 for e in r.events if e[1] == "compensate")
+                                           for r in results) / len(results)}
+
+    return {"object": _shape(obj).name, "contacts": contacts, "runs": runs,
+            "trials_per_model": trials, "mu_task": mu_task, "seed": seed,
+            "fixed_policy": summary(plain), "compensated": summary(comp)}
 
 
 def trials_per_second(obj: str = "square", contacts: int = 3, trials: int = 40) -> float:

@@ -60,6 +60,16 @@ def add_parser(commands) -> None:
     fig20.add_argument("--store", metavar="FILE", help="an SQLite store to keep the trials in")
     fig20.add_argument("--json", action="store_true", help="print the runs as JSON")
 
+    comp = sub.add_parser("compensate", help="Section 4.1: random compensation against the "
+                                             "fixed policy on one object")
+    comp.add_argument("--object", metavar="NAME", help="the object (default square)")
+    comp.add_argument("--contacts", metavar="2|3", help="the contacts (default 2)")
+    comp.add_argument("--runs", metavar="N", help="trials under each policy (default 30)")
+    comp.add_argument("--trials", metavar="N", help="trials of the object's model (default 200)")
+    comp.add_argument("--mu-task", metavar="MU", help="the task's friction (default 0.1)")
+    comp.add_argument("--store", metavar="FILE", help="an SQLite store to keep the trials in")
+    comp.add_argument("--json", action="store_true", help="print the result as JSON")
+
     rec = sub.add_parser("recognise", help="match a new trial's trace against candidate models")
     rec.add_argument("--object", metavar="NAME", help="the object grasped (default circle)")
     rec.add_argument("--contacts", metavar="2|3", help="the contacts (default 2)")
@@ -195,6 +205,13 @@ def _check(args) -> dict:
         out["runs"] = _int(args.runs, "--runs", 1, 1000, 8)
         out["mu_task"] = _float(args.mu_task, "--mu-task", 0.0, 10.0, 0.1)
         out["store"] = _store_path(args.store)
+    elif c == "compensate":
+        out["object"] = _object(args.object)
+        out["contacts"] = _int(args.contacts, "--contacts", 2, 3, 2)
+        out["runs"] = _int(args.runs, "--runs", 1, 10000, 30)
+        out["trials"] = _int(args.trials, "--trials", 1, _TRIALS_MAX, 200)
+        out["mu_task"] = _float(args.mu_task, "--mu-task", 0.0, 10.0, 0.1)
+        out["store"] = _store_path(args.store)
     elif c == "recognise":
         from ._objects import CANDIDATES
 
@@ -229,7 +246,7 @@ def main_haptic(args) -> int:
     """Run ``eos haptic COMMAND``; returns the exit status."""
     if args.haptic_command is None:
         return _error("a command is needed: objects, trial, model, reproduce, figure20, "
-                      "recognise, eos or bench (eos haptic --help)")
+                      "compensate, recognise, eos or bench (eos haptic --help)")
     try:
         checked = _check(args)
     except _Bad as bad:
@@ -374,6 +391,30 @@ def _figure20(args, c) -> int:
     return 0
 
 
+def _compensate(args, c) -> int:
+    from ._api import compensation_study
+
+    store = _open_store(c["store"])
+    try:
+        result = compensation_study(c["object"], c["contacts"], c["runs"], c["trials"],
+                                    mu_task=c["mu_task"], store=store)
+    finally:
+        if store is not None:
+            store.close()
+    if args.json:
+        print(json.dumps(result))
+        return 0
+    print(f"{result['object']}, {result['contacts']} contacts, {result['runs']} trials each, "
+          f"mu_task = {result['mu_task']:g}, the object's model of {result['trials_per_model']} trials:")
+    for label, key in (("fixed policy (Phi1 alone)", "fixed_policy"),
+                       ("random compensation (Section 4.1)", "compensated")):
+        r = result[key]
+        print(f"  {label}: {r['meets_task']} of {result['runs']} need mu <= {result['mu_task']:g}; "
+              f"{r['limit']} at the probe limit; {r['mean_probes']:.1f} probes and "
+              f"{r['mean_random_actions']:.1f} random actions per trial")
+    return 0
+
+
 def _recognise(args, c) -> int:
     from ._api import build_model, grasp_trial, recognise
 
@@ -434,4 +475,5 @@ def _bench(args, c) -> int:
 
 
 _COMMANDS = {"objects": _objects, "trial": _trial, "model": _model, "reproduce": _reproduce,
-             "figure20": _figure20, "recognise": _recognise, "eos": _eos, "bench": _bench}
+             "figure20": _figure20, "compensate": _compensate, "recognise": _recognise,
+             "eos": _eos, "bench": _bench}
