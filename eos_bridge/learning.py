@@ -27,6 +27,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Iterator, Optional
 
+from .paths import atomic_open, atomic_write, check_writable_file
+
 __all__ = [
     "Context",
     "EpisodeRecord",
@@ -315,11 +317,7 @@ def table_text(rows: list, header: Iterable[str] = ()) -> str:
 
 def write_table(rows: list, path, header: Iterable[str] = ()) -> Path:
     """Write :func:`table_text` to ``path`` (whole, or not at all); returns the path."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(table_text(rows, header), encoding="utf-8")
-    tmp.replace(path)
-    return path
+    return atomic_write(path, table_text(rows, header))
 
 
 def check_table(path) -> list:
@@ -370,11 +368,13 @@ def _open_text(path: Path, mode: str, gz: Optional[bool] = None):
 def write_episodes(records: Iterable[EpisodeRecord], path) -> Path:
     """Write records as JSON lines (gzip if the name ends in ``.gz``)."""
     path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    with _open_text(tmp, "w", gz=path.name.endswith(".gz")) as out:
-        for record in records:
-            out.write(json.dumps(record.to_json(), separators=(",", ":")) + "\n")
-    tmp.replace(path)
+    lines = (json.dumps(record.to_json(), separators=(",", ":")) + "\n" for record in records)
+    if not path.name.endswith(".gz"):
+        with atomic_open(path) as out:
+            out.writelines(lines)
+        return path
+    with atomic_open(path, "wb") as raw, gzip.open(raw, "wt", encoding="utf-8") as out:
+        out.writelines(lines)  # closing the gzip stream ends it; atomic_open closes raw
     return path
 
 
@@ -463,10 +463,10 @@ def main_learn(args) -> int:
     if not args.out:
         print("eos: error: --out TABLE.pl is needed", file=sys.stderr)
         return 2
-    out = Path(args.out)
-    if out.is_dir() or not out.parent.is_dir():
-        print(f"eos: error: --out must name a file in an existing directory, got {args.out}",
-              file=sys.stderr)
+    try:  # a new or regular file in a folder that can be written: never a device or pipe
+        out = check_writable_file("--out", args.out)
+    except ArgumentError as error:
+        print(f"eos: error: --out {error.reason}", file=sys.stderr)
         return 2
     try:
         scale = "auto" if args.scale == "auto" else float(args.scale)

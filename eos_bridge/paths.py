@@ -29,7 +29,16 @@ from typing import Iterator
 from .limits import ArgumentError, clip
 
 __all__ = ["check_writable_file", "check_writable_dir", "atomic_write", "atomic_open",
-           "Outputs"]
+           "Outputs", "NotReplaceable"]
+
+
+class NotReplaceable(ArgumentError):
+    """An output's target exists and is not what may be renamed over (a device, a pipe...).
+
+    Raised by :class:`Outputs` when a file is staged (before the work) and again just
+    before the rename, so that a device such as ``/dev/full`` or a FIFO is never turned
+    into a regular file.  Its :attr:`argument` is ``path``.
+    """
 
 
 def _error(flag: str, reason: str) -> ArgumentError:
@@ -66,7 +75,10 @@ def _text(flag: str, path, what: str) -> str:
 
 
 def _kind(path: Path) -> str:
-    mode = path.stat().st_mode
+    return _kind_of(path.stat().st_mode)
+
+
+def _kind_of(mode: int) -> str:
     if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
         return "a device"
     if stat.S_ISFIFO(mode):
@@ -222,8 +234,14 @@ class Outputs:
             self._made.append(p)
 
     def file(self, target) -> Path:
-        """A temporary file (created empty) that becomes ``target`` on commit."""
-        target = Path(target)
+        """A temporary file (created empty) that becomes ``target`` on commit.
+
+        An existing ``target`` must be a regular file (a link to one is followed:
+        the file it names is replaced); anything else is refused with
+        :class:`NotReplaceable` before anything is made.
+        """
+        target = _through_link(Path(target))
+        _replaceable(target, "file")
         self._folder(target.parent)
         fd, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
         os.close(fd)
@@ -239,14 +257,29 @@ class Outputs:
         removed), so a folder of figures is always one run's complete set.
         """
         target = Path(target)
+        _replaceable(target, "dir")
         self._folder(target.parent)
         name = tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
         self._staged.append((Path(name), target, "dir"))
         return Path(name)
 
     def commit(self) -> None:
-        """Rename every staged output into place."""
+        """Rename every staged output into place.
+
+        Every target is checked again first (it may have changed during the work): if
+        one is no longer a regular file (or a folder, for a folder), nothing is renamed,
+        every staged output is removed and :class:`NotReplaceable` is raised.
+        """
         mask = _umask()
+        try:
+            for tmp, target, kind in self._staged:
+                _replaceable(target, kind)
+                if kind == "dir" and target.is_dir():
+                    for item in tmp.iterdir():
+                        _replaceable(target / item.name, "dir" if item.is_dir() else "file")
+        except NotReplaceable:
+            self.abort()
+            raise
         for tmp, target, kind in self._staged:
             if kind == "file":
                 os.chmod(tmp, 0o666 & ~mask)
@@ -275,6 +308,33 @@ class Outputs:
             except OSError:
                 pass
         self._made.clear()
+
+
+def _through_link(target: Path) -> Path:
+    """``target``, or the path a symbolic link ``target`` names (written through)."""
+    return Path(os.path.realpath(target)) if target.is_symlink() else target
+
+
+def _replaceable(target: Path, kind: str) -> None:
+    """Raise :class:`NotReplaceable` unless ``target`` is missing or may be renamed over.
+
+    A file may replace a regular file only; a folder is merged into a folder only.
+    """
+    try:  # a file's link was followed already; a folder may be reached through one
+        mode = (os.lstat if kind == "file" else os.stat)(target).st_mode
+    except FileNotFoundError:
+        return
+    except OSError as error:
+        raise NotReplaceable("path", f"{clip(target)} cannot be examined "
+                                     f"({error.strerror or error})") from None
+    if kind == "file" and not stat.S_ISREG(mode):
+        what = "a directory" if stat.S_ISDIR(mode) else (
+            "a link" if stat.S_ISLNK(mode) else _kind_of(mode))
+        raise NotReplaceable("path", f"{clip(target)} exists and is {what}, not a regular "
+                                     "file; it is left as it is")
+    if kind == "dir" and not stat.S_ISDIR(mode):
+        raise NotReplaceable("path", f"{clip(target)} exists and is not a directory; "
+                                     "it is left as it is")
 
 
 def _replace(item: Path, dest: Path) -> None:

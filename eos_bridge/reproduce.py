@@ -212,9 +212,9 @@ def _records(store, experiment_tasks: list) -> tuple:
 
 
 def _write_json(path: Path, value) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(value, indent=1) + "\n", encoding="utf-8")
-    tmp.replace(path)
+    from .paths import atomic_write
+
+    atomic_write(path, json.dumps(value, indent=1) + "\n")
 
 
 def _preload_pyplot():
