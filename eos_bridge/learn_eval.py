@@ -39,7 +39,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
+from .learn_store import check_source
 from .learning import EpisodeRecord, LearnError, learn_table, open_episodes, write_episodes
+from .limits import ArgumentError
+from .paths import check_writable_dir
 
 __all__ = ["Plan", "RADII", "SHAPES", "FINGERS", "split_sets", "role", "draw_scenes",
            "check_split", "paired", "evaluate", "main_evaluate"]
@@ -813,14 +816,15 @@ def main_evaluate(args) -> int:
             if not wl or not all(0 < w < 1 for w in wl):
                 raise LearnError(f"--wl must be numbers in (0, 1), got {args.wl}")
             plan.wl = wl
-        out = Path(args.out or "out/learn")
-        if out.exists() and not out.is_dir():
-            raise LearnError(f"--out must name a directory, got the file {out}")
-        if not out.parent.is_dir():
-            raise LearnError(f"--out needs an existing directory {out.parent}")
+        try:  # made (with its parents) if missing: the default works in a fresh clone
+            out = check_writable_dir("--out", args.out or "out/learn", parents=True)
+        except ArgumentError as error:
+            raise LearnError(f"--out {error.reason}") from None
         store = Path(args.store) if args.store else None
         if store is not None and not store.is_file():
             raise LearnError(f"STORE {store}: no such file")
+        if store is not None:
+            check_source(store)  # a damaged or foreign store: said before anything runs
         summary = evaluate(plan, out, store)
     except LearnError as error:
         print(f"eos: error: {error}", file=sys.stderr)

@@ -4,8 +4,8 @@ The store is one SQLite file: a row per episode in ``episodes`` (``key``, ``kind
 ``params`` as JSON without the seed, ``seed``, ``model``, ``status``, ``outcome``,
 ``result`` as JSON, ...) and, for a sweep run with ``trace = true``, the episode's
 trace in ``traces`` (``key``, ``trace``: zlib-compressed JSON lines).  This module
-reads those two tables with :mod:`sqlite3` and nothing else, so that it is the one
-place that knows the store's layout.
+opens the store read-only through :class:`eos_bridge.store.Store` (which refuses a
+file that is not a store, or is damaged) and reads those two tables with one query.
 
 The learner needs each cycle's context (``run_episode(..., context=True)``).  A trace
 stored without contexts is *replayed*: the episode is run again from its parameters
@@ -24,11 +24,27 @@ from typing import Iterator
 
 from .learning import EpisodeRecord, LearnError, slim_trace
 
-__all__ = ["episodes", "store_rows"]
+__all__ = ["episodes", "store_rows", "check_source"]
 
 #: The ``params`` keys of a store row that are keywords of ``run_episode``.
 _RUN_KEYS = ("shape", "radius", "axis", "length", "center", "case", "finger", "position",
              "weights", "max_cycles", "allow_other_contacts", "params")
+
+
+def check_source(path: Path) -> None:
+    """Raise :class:`LearnError` if ``path`` is an SQLite file but not a sound store.
+
+    A file of another kind (JSON lines) is left to its reader.
+    """
+    from .store import Store, StoreError
+
+    with open(path, "rb") as head:
+        if not head.read(16).startswith(b"SQLite format 3"):
+            return
+    try:
+        Store(path, readonly=True).close()
+    except StoreError as error:
+        raise LearnError(str(error)) from None
 
 
 def store_rows(path: Path) -> list:
@@ -39,15 +55,16 @@ def store_rows(path: Path) -> list:
     LearnError
         If the file is not a results store.
     """
-    try:
-        db = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
-    except sqlite3.Error as error:
-        raise LearnError(f"{path}: cannot open the store ({error})") from None
+    from .store import Store, StoreError
+
+    try:  # read-only, and checked whole: a damaged store is said so here, in one line
+        store = Store(path, readonly=True)
+    except StoreError as error:
+        raise LearnError(str(error)) from None
+    db = store.db
     try:
         tables = {name for (name,) in db.execute(
             "SELECT name FROM sqlite_master WHERE type = 'table'")}
-        if "episodes" not in tables:
-            raise LearnError(f"{path}: not a results store of eos sweep (no episodes table)")
         has_traces = "traces" in tables
         query = ("SELECT e.key, e.params, e.seed, e.result, "
                  + ("t.trace" if has_traces else "NULL")
@@ -60,12 +77,16 @@ def store_rows(path: Path) -> list:
         except (sqlite3.Error, TypeError, ValueError) as error:
             raise LearnError(f"{path}: not a results store of eos sweep ({error})") from None
     finally:
-        db.close()
+        store.close()
 
 
-def _trace(blob) -> list:
-    text = zlib.decompress(blob).decode("utf-8")
-    return [json.loads(line) for line in text.splitlines() if line]
+def _trace(blob, key: str, path) -> list:
+    try:
+        text = zlib.decompress(blob).decode("utf-8")
+        return [json.loads(line) for line in text.splitlines() if line]
+    except (zlib.error, TypeError, ValueError) as error:
+        raise LearnError(f"{path} is damaged: the trace of episode {key} does not read "
+                         f"({error})") from None
 
 
 def _replay(key: str, params: dict, seed: int, result: dict, path: Path) -> list:
@@ -99,7 +120,7 @@ def episodes(path: Path, replay: bool = True) -> Iterator[EpisodeRecord]:
     for key, params, seed, result, blob in rows:
         params = dict(params)
         params.setdefault("max_cycles", (result.get("config") or {}).get("max_cycles"))
-        trace = _trace(blob) if blob is not None else None
+        trace = _trace(blob, key, path) if blob is not None else None
         if trace and all("context" in e for e in trace):
             trace = slim_trace(trace)
         elif replay:

@@ -511,7 +511,8 @@ class _Worker:
 PREFETCH = 2
 
 
-def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
+def _run_local(tasks: list, jobs: int, on_reply: Callable,
+               take: Optional[Callable] = None) -> None:
     """Run ``tasks`` on ``min(jobs, len(tasks))`` worker processes; ``on_reply`` each reply.
 
     ``on_reply`` may return a list of further tasks: they run on the same workers before
@@ -523,21 +524,40 @@ def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
     takes only the task it was running: that task goes back in the queue once, on a
     new worker (if that one dies too, it is an error reply); the tasks it held but
     had not begun go back as they were.
+
+    ``take(task)``, if given, is asked just before a task is sent: a task it
+    refuses (another sweep has claimed it) is dropped without a reply.
     """
     queue = list(reversed(tasks))
     attempts: dict = {}
     selector = selectors.DefaultSelector()
     workers = []
+    pending = len(tasks)
+
+    def next_task() -> Optional[dict]:
+        nonlocal pending
+        while queue:
+            task = queue.pop()
+            if take is None or take(task):
+                return task
+            pending -= 1
+        return None
+
+    def feed(w: _Worker, upto: int = PREFETCH) -> None:
+        while len(w.tasks) < upto:
+            task = next_task()
+            if task is None:
+                return
+            w.send(task)
+
     try:
         for _ in range(min(jobs, len(tasks))):
             w = _Worker()
             workers.append(w)
             selector.register(w.reader, selectors.EVENT_READ, w)
-        for _ in range(PREFETCH):
+        for depth in range(1, PREFETCH + 1):
             for w in workers:
-                if queue:
-                    w.send(queue.pop())
-        pending = len(tasks)
+                feed(w, depth)
         while pending:
             for event, _ in selector.select(timeout=5.0):
                 w = event.data
@@ -567,9 +587,7 @@ def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
                         nw = _Worker()
                         workers.append(nw)
                         selector.register(nw.reader, selectors.EVENT_READ, nw)
-                        for _ in range(PREFETCH):
-                            if queue:
-                                nw.send(queue.pop())
+                        feed(nw)
                     continue
                 for line in lines:
                     reply = json.loads(line)
@@ -578,12 +596,10 @@ def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
                     more = on_reply(reply) or ()
                     queue.extend(reversed(more))  # follow-ups first, in their order
                     pending += len(more)
-                    if queue:
-                        w.send(queue.pop())
+                    feed(w, len(w.tasks) + 1)
                 if queue:  # a follow-up may find another worker idle
                     for other in workers:
-                        while queue and len(other.tasks) < PREFETCH:
-                            other.send(queue.pop())
+                        feed(other)
     finally:
         for w in workers:
             w.stop()
@@ -704,12 +720,20 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         ``errors`` (error rows written now, refusals included), ``workers``,
         ``capped`` (the ``--jobs`` asked, if more than the runs), ``followed``
         (follow-ups run), ``wall_s``.
+        And ``elsewhere``: the episodes another sweep into the same store claimed or
+        finished while this one ran (each episode is claimed in the store just before
+        it is sent, :meth:`eos_bridge.store.Store.claim`).
 
     Raises
     ------
     SweepInterrupted
         On SIGINT, after stopping the workers; what finished is in the store.
+    eos_bridge.store.StoreFull
+        When the disk is full: its ``stored`` of ``total`` episodes are in the
+        store, which is sound (a rerun resumes).
     """
+    from .store import StoreFull
+
     start = time.perf_counter()
     if scheduler is not None:
         follow = None  # local workers only
@@ -718,19 +742,56 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         first = unique.setdefault(t["key"], t)
         if t["trace"] and not first["trace"]:
             unique[t["key"]] = dict(first, trace=True)
+    try:
+        return _run_unique(unique, store, jobs=jobs, scheduler=scheduler, force=force,
+                           quiet=quiet, desc=desc, note=note, follow=follow, start=start)
+    except StoreFull as full:  # rolled back: the store is sound; say what is in it
+        try:
+            full.stored, full.total = len(store.statuses(unique)), len(unique)
+        except Exception:  # noqa: BLE001 - the count is a courtesy
+            pass
+        raise
+    finally:
+        try:
+            store.release()  # the claims of what did not finish (a Ctrl-C, a full disk)
+        except Exception:  # noqa: BLE001 - a claim left behind is taken over by its pid
+            pass
+
+
+def _run_unique(unique: dict, store, *, jobs, scheduler, force, quiet, desc, note, follow,
+                start) -> dict:
+    """:func:`run_tasks` on tasks with distinct keys."""
+    store.join((key, t["sweep"]) for key, t in unique.items())
     have = store.statuses(unique)
     traced = store.traced([k for k, t in unique.items() if t["trace"]])
+
+    def is_done(key: str, status, t: dict) -> bool:
+        return status is not None and (
+            (status[0] == "done" and (not t["trace"] or key in traced)) or status[1] == "refused")
+
     todo, refused = [], []
     for key, t in unique.items():
-        status = have.get(key)
-        if not force and status is not None and (
-                (status[0] == "done" and (not t["trace"] or key in traced))
-                or status[1] == "refused"):
+        if not force and is_done(key, have.get(key), t):
             continue
         (refused if t["refused"] else todo).append(t)
     skipped = len(unique) - len(todo) - len(refused)
     errors = [0]
     by_key = {t["key"]: t for t in todo}
+    elsewhere: dict = {}  # key -> who ran it or holds it: another sweep at the same time
+
+    def take(t: dict) -> bool:
+        """Claim a task just before it is sent; False if another sweep has it or did it."""
+        if t["key"] not in by_key:  # a follow-up: not stored, not claimed
+            return True
+        holder = store.claim(t["key"])
+        if holder is None and not force:
+            traced.update(store.traced([t["key"]]) if t["trace"] else ())
+            if is_done(t["key"], store.statuses([t["key"]]).get(t["key"]), t):
+                holder = "another sweep"  # it finished there since this sweep began
+        if holder is None:
+            return True
+        elsewhere[t["key"]] = holder
+        return False
 
     def write(t: dict, reply: dict) -> None:
         result = reply.get("result")
@@ -782,17 +843,22 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
     try:
         if todo:
             if scheduler is None:
-                _run_local(todo, n_jobs, on_reply)
-            else:
-                _run_dask(todo, scheduler, on_reply)
+                _run_local(todo, n_jobs, on_reply, take)
+            else:  # a cluster gets every task at once: claim them all first
+                _run_dask([t for t in todo if take(t)], scheduler, on_reply)
     except KeyboardInterrupt:
-        bar.close()
         done = sum(1 for s in store.statuses(unique).values() if s[0] == "done")
         raise SweepInterrupted(done, len(unique)) from None
-    bar.close()
+    finally:
+        bar.close()
+    if note and elsewhere:
+        holders = sorted(set(elsewhere.values()))
+        note(f"{len(elsewhere)} of the episodes were left to another sweep into the same "
+             f"store ({', '.join(holders[:3])}{', ...' if len(holders) > 3 else ''})")
     return {"total": len(unique), "skipped": skipped, "ran": ran[0], "errors": errors[0],
             "workers": workers, "capped": n_jobs if scheduler is None and n_jobs > len(todo)
-            else None, "followed": followed[0], "wall_s": time.perf_counter() - start}
+            else None, "followed": followed[0], "elsewhere": len(elsewhere),
+            "wall_s": time.perf_counter() - start}
 
 
 def run_sweep(spec, store_path, **options) -> dict:
@@ -847,9 +913,9 @@ def add_commands(commands) -> None:
     results.add_argument("--parquet", metavar="FILE", help="a Parquet file (through pyarrow)")
 
 
-def _error(message: str) -> int:
+def _error(message: str, status: int = 2) -> int:
     print(f"eos: error: {message}", file=sys.stderr)
-    return 2
+    return status
 
 
 def _parse_value(text: str):
@@ -934,7 +1000,7 @@ def main_sweep(args) -> int:
                           f"tcp://host:8786, got {_short(args.scheduler)}")
     try:
         spec = _cli_spec(args)
-        from .store import Store, StoreError
+        from .store import Store, StoreError, StoreFull
 
         tasks = spec_tasks(spec)
         if all(t["refused"] for t in tasks):
@@ -945,6 +1011,8 @@ def main_sweep(args) -> int:
     store_path = Path(args.store)
     try:
         store = Store(store_path)
+    except StoreFull as full:
+        return _error(f"--store {store_path}: {full}; nothing was run", 1)
     except StoreError as error:
         return _error(f"--store {error}")
     try:
@@ -952,6 +1020,8 @@ def main_sweep(args) -> int:
                             quiet=args.quiet, desc=spec.name,
                             note=None if args.quiet else (lambda line: print(line,
                                                                               file=sys.stderr)))
+    except StoreFull as full:  # a fault, not bad input: exit 1 as eos run's write failures
+        return _error(f"{full}; the store is sound: free some space and rerun to finish", 1)
     except SweepInterrupted as stop:
         print(f"eos: interrupted: {stop.done} of {stop.total} done (in {store_path}; rerun to "
               "finish the rest)", file=sys.stderr)
@@ -959,25 +1029,29 @@ def main_sweep(args) -> int:
     finally:
         store.close()
     print(f"{spec.name}: {summary['total']} episodes, {summary['ran']} run now, "
-          f"{summary['skipped']} done before, {summary['errors']} errors; "
-          f"{summary['wall_s']:.1f} s; store {store_path}")
+          f"{summary['skipped']} done before, {summary['errors']} errors"
+          + (f", {summary['elsewhere']} left to another sweep" if summary["elsewhere"] else "")
+          + f"; {summary['wall_s']:.1f} s; store {store_path}")
     return 0
 
 
 def _where(items: list) -> dict:
+    """``{name: text}`` of ``--where NAME=VALUE`` items (typed later, by the store's rows)."""
     where = {}
     for item in items:
         name, sep, raw = item.partition("=")
         if not sep or not name.strip():
             raise SpecError(f"--where must be NAME=VALUE, got {_short(item)}")
-        where[name.strip()] = _parse_value(raw)
+        if name.strip() in where:
+            raise SpecError(f"--where names {name.strip()!r} twice")
+        where[name.strip()] = raw
     return where
 
 
 def _result_object(row: dict) -> dict:
-    return {"key": row["key"], "sweep": row["sweep"], "kind": row["kind"],
-            "params": row["params"], "seed": row["seed"], "status": row["status"],
-            "outcome": row["outcome"],
+    return {"key": row["key"], "sweep": row["sweep"], "sweeps": row["sweeps"],
+            "kind": row["kind"], "params": row["params"], "seed": row["seed"],
+            "status": row["status"], "outcome": row["outcome"],
             "cycles": (row.get("result") or {}).get("cycles")
             if row["kind"] != "jaw" else row["total"],
             "error": row["error"], "wall_s": row["wall_s"], "host": row["host"],
@@ -985,12 +1059,16 @@ def _result_object(row: dict) -> dict:
 
 
 def main_results(args) -> int:
-    """``eos results STORE``: read a store back (a summary, or JSON lines, CSV, Parquet)."""
-    from .store import Store, StoreError, iter_export
+    """``eos results STORE``: read a store back (a summary, or JSON lines, CSV, Parquet).
 
-    path = Path(args.store)
-    if not path.is_file():
-        return _error(f"STORE must be an existing store file, got {_short(args.store)}")
+    Everything is checked before the store is read: the output path (it must be a
+    regular file or new, in a folder that can be written), then the store (opened
+    read-only, checked whole), then the ``--where`` names and values against what
+    the store holds.
+    """
+    from .paths import check_writable_file
+    from .store import Store, StoreError, iter_export, model_version, parse_where, select
+
     chosen = [f for f in ("json", "csv", "parquet") if getattr(args, f) is not None]
     if len(chosen) > 1:
         return _error("give one of --json, --csv, --parquet")
@@ -1000,59 +1078,90 @@ def main_results(args) -> int:
         return _error(str(error))
     for flag in chosen:
         target = getattr(args, flag)
-        if target != "-":
-            t = Path(target)
-            if t.is_dir() or not t.parent.is_dir():
-                return _error(f"--{flag} must name a file in an existing folder, got "
-                              f"{_short(target)}")
-        elif flag == "parquet":
-            return _error("--parquet needs a FILE")
+        if target == "-":
+            if flag == "parquet":
+                return _error("--parquet needs a FILE")
+            continue
+        try:
+            check_writable_file(f"--{flag}", target)
+        except ValueError as error:
+            hint = "" if flag == "parquet" else "; for standard output give -"
+            return _error(f"--{flag} {getattr(error, 'reason', error)}{hint}")
+    path = Path(args.store)
     try:
-        store = Store(path)
+        with Store(path, readonly=True) as store:
+            rows = store.rows()
     except StoreError as error:
         return _error(f"STORE {error}")
-    with store:
-        rows = store.rows(where=where)
+    try:
+        typed = parse_where(rows, where)
+    except ValueError as error:
+        return _error(f"--where {error}")
+    rows = select(rows, typed)
     fmt = chosen[0] if chosen else None
     target = getattr(args, fmt) if fmt else None
-    if fmt == "json":
-        lines = [json.dumps(_result_object(r)) for r in rows]
-        _write_text(target, "".join(line + "\n" for line in lines))
-    elif fmt == "csv":
-        import csv
-        import io
+    try:
+        if fmt == "json":
+            lines = [json.dumps(_result_object(r)) for r in rows]
+            _write_text(target, "".join(line + "\n" for line in lines))
+        elif fmt == "csv":
+            import csv
+            import io
 
-        flat = list(iter_export(rows))
-        buf = io.StringIO()
-        names = list(flat[0]) if flat else ["key"]
-        writer = csv.DictWriter(buf, fieldnames=names)
-        writer.writeheader()
-        writer.writerows(flat)
-        _write_text(target, buf.getvalue())
-    elif fmt == "parquet":
-        import pyarrow as pa
-        import pyarrow.parquet as pq
+            flat = list(iter_export(rows))
+            buf = io.StringIO()
+            names = list(flat[0]) if flat else ["key"]
+            writer = csv.DictWriter(buf, fieldnames=names)
+            writer.writeheader()
+            writer.writerows(flat)
+            _write_text(target, buf.getvalue())
+        elif fmt == "parquet":
+            import pyarrow as pa
+            import pyarrow.parquet as pq
 
-        flat = list(iter_export(rows))
-        table = pa.Table.from_pylist(flat) if flat else pa.table({"key": pa.array([], pa.string())})
-        tmp = Path(target).with_name(Path(target).name + ".tmp")
-        pq.write_table(table, tmp)
-        os.replace(tmp, target)
-    else:
-        from collections import Counter
+            from .paths import Outputs
 
-        by = Counter((r["sweep"], r["status"], r["outcome"]) for r in rows)
-        print(f"{path}: {len(rows)} episodes" + (f" where {args.where}" if where else ""))
-        for (sweep, status, outcome), n in sorted(by.items(), key=lambda kv: tuple(
-                str(x) for x in kv[0])):
-            print(f"  {sweep:<20} {status:<6} {str(outcome):<12} {n}")
+            flat = list(iter_export(rows))
+            table = pa.Table.from_pylist(flat) if flat else \
+                pa.table({"key": pa.array([], pa.string())})
+            with Outputs() as out:
+                pq.write_table(table, out.file(target))
+        else:
+            try:
+                current = model_version()
+            except Exception:  # noqa: BLE001 - only to mark the rows of this eos's model
+                current = None
+            _summary(path, rows, args.where if where else None, current)
+    except OSError as error:
+        return _error(f"could not write --{fmt} {_short(target)} "
+                      f"({error.strerror or error}); nothing was written", 1)
+    except ValueError as error:  # the target changed into a device or a pipe meanwhile
+        return _error(f"--{fmt} {getattr(error, 'reason', error)}")
     return 0
+
+
+def _summary(path: Path, rows: list, where, current: str) -> None:
+    """Episodes per sweep (each sweep that asked for an episode counts it), model version,
+    status and outcome; the model version this eos computes is marked."""
+    from collections import Counter
+
+    by = Counter((sweep, r["model"], r["status"], r["outcome"])
+                 for r in rows for sweep in r["sweeps"])
+    models = {r["model"] for r in rows}
+    print(f"{path}: {len(rows)} episodes" + (f" where {where}" if where else "")
+          + (f", of {len(models)} model versions" if len(models) > 1 else ""))
+    if by:
+        print(f"  {'sweep':<20} {'model':<30} {'status':<6} {'outcome':<12} n")
+    for (sweep, model, status, outcome), n in sorted(by.items(), key=lambda kv: tuple(
+            str(x) for x in kv[0])):
+        mark = f"{model} (this eos)" if model == current else str(model)
+        print(f"  {sweep:<20} {mark:<30} {status:<6} {str(outcome):<12} {n}")
 
 
 def _write_text(target: str, text: str) -> None:
     if target == "-":
         sys.stdout.write(text)
         return
-    tmp = Path(target).with_name(Path(target).name + ".tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, target)
+    from .paths import atomic_write
+
+    atomic_write(target, text)

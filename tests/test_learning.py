@@ -208,6 +208,8 @@ CREATE TABLE episodes (key TEXT PRIMARY KEY, sweep TEXT NOT NULL, kind TEXT NOT 
     outcome TEXT, info INTEGER, grasp INTEGER, total INTEGER, quality TEXT, wall_s REAL,
     host TEXT, pid INTEGER, error TEXT, result TEXT, finished REAL NOT NULL);
 CREATE TABLE traces (key TEXT PRIMARY KEY, trace BLOB NOT NULL);
+CREATE TABLE meta (name TEXT PRIMARY KEY, value TEXT NOT NULL);
+INSERT INTO meta VALUES ('schema', '1');
 """
 
 
@@ -269,5 +271,6 @@ def test_not_a_store(tmp_path):
     db.execute("CREATE TABLE t (a)")
     db.commit()
     db.close()
-    with pytest.raises(LearnError, match="not a results store"):
+    with pytest.raises(LearnError, match="not an eos results store: it has no episodes, "
+                                         "traces, meta tables"):
         list(episodes(path))
