@@ -42,7 +42,7 @@ from typing import Optional
 from .learn_store import check_source
 from .learning import EpisodeRecord, LearnError, learn_table, open_episodes, write_episodes
 from .limits import ArgumentError
-from .paths import check_writable_dir
+from .paths import atomic_open, atomic_write, check_writable_dir
 
 __all__ = ["Plan", "RADII", "SHAPES", "FINGERS", "split_sets", "role", "draw_scenes",
            "check_split", "paired", "evaluate", "main_evaluate"]
@@ -480,7 +480,7 @@ def evaluate(plan: Plan, out, store: Optional[Path] = None) -> dict:
     summary["wall_s"] = time.perf_counter() - start
     summary["commit"] = _commit()
     summary["episodes_run"] = len(tasks) + (0 if store else len(records))
-    (out / "evaluation.json").write_text(json.dumps(
+    atomic_write(out / "evaluation.json", json.dumps(
         {"summary": summary, "heldout": runs, "stability": stability}, indent=1, default=str))
     write_report(out, plan, summary, runs, stability)
     return summary
@@ -623,9 +623,7 @@ def write_report(out: Path, plan: Plan, summary: dict, runs: dict, stability: li
             cells.append(", ".join(_cell(st) for st in got) or "-")
         lines.append(f"| {wd:.2f} | {1 - wd:.2f} | " + " | ".join(cells) + " |")
     lines += ["", "## Verdict", "", *verdict(s, plan), ""]
-    path = out / "report.md"
-    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    return path
+    return atomic_write(out / "report.md", "\n".join(lines) + "\n")
 
 
 def _means(runs: list) -> list:
@@ -701,6 +699,12 @@ def verdict(s: dict, plan: Plan) -> list:
     return lines
 
 
+def _save(fig, path: Path) -> None:
+    """``fig`` as a PNG at ``path``, written atomically (never into a pipe or a device)."""
+    with atomic_open(path, "wb") as handle:
+        fig.savefig(handle, format="png", dpi=110)
+
+
 def _figures(out: Path, plan: Plan, summary: dict, runs: dict, stability: list) -> dict:
     import matplotlib
 
@@ -720,7 +724,7 @@ def _figures(out: Path, plan: Plan, summary: dict, runs: dict, stability: list) 
     ax.tick_params(axis="x", rotation=30)
     fig.tight_layout()
     figs["cycles"] = out / "fig_cycles.png"
-    fig.savefig(figs["cycles"], dpi=110)
+    _save(fig, figs["cycles"])
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(5, 5))
@@ -737,7 +741,7 @@ def _figures(out: Path, plan: Plan, summary: dict, runs: dict, stability: list) 
     ax.legend()
     fig.tight_layout()
     figs["paired"] = out / "fig_paired.png"
-    fig.savefig(figs["paired"], dpi=110)
+    _save(fig, figs["paired"])
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(5.5, 4))
@@ -755,7 +759,7 @@ def _figures(out: Path, plan: Plan, summary: dict, runs: dict, stability: list) 
     ax.legend()
     fig.tight_layout()
     figs["curve"] = out / "fig_curve.png"
-    fig.savefig(figs["curve"], dpi=110)
+    _save(fig, figs["curve"])
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(6.5, 4))
@@ -777,7 +781,7 @@ def _figures(out: Path, plan: Plan, summary: dict, runs: dict, stability: list) 
     ax.legend(fontsize=7)
     fig.tight_layout()
     figs["stability"] = out / "fig_stability.png"
-    fig.savefig(figs["stability"], dpi=110)
+    _save(fig, figs["stability"])
     plt.close(fig)
     return figs
 

@@ -426,7 +426,7 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
         sp = Path(store)
         if sp.is_dir() or not sp.parent.is_dir():
             return _error(f"--store must name a file in an existing folder, got {store[:80]}")
-    from .store import StoreError
+    from .store import StoreError, StoreFull
     from .sweep import SweepInterrupted
 
     try:
@@ -440,6 +440,10 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
     except KeyboardInterrupt:
         print("eos: interrupted", file=sys.stderr)
         return 130
+    except StoreFull as full:  # a fault, not bad input: exit 1 as eos run's write failures
+        print(f"eos: error: {full}; the store is sound: free some space and rerun to finish",
+              file=sys.stderr)
+        return 1
     except StoreError as error:
         return _error(f"--store {error}")
     verdicts = Counter(f["verdict"] for f in done["findings"] if not f.get("construction"))

@@ -109,6 +109,10 @@ CREATE TABLE IF NOT EXISTS sweeps (
 #: The tables a store has.
 _TABLES = ("episodes", "traces", "meta")
 
+#: Tables that eos adds to a store besides them (the reproduction's physics verdicts,
+#: :mod:`eos_bridge.quality_report`): a file with only these is a store to create.
+_OWN = {"claims", "sweeps", "physics"}
+
 #: A row that reads whole: what every row written by :meth:`Store.put` satisfies.
 _ROW_OK = """coalesce(typeof(key) = 'text' AND typeof(sweep) = 'text' AND typeof(kind) = 'text'
     AND typeof(seed) = 'integer' AND typeof(model) = 'text' AND status IN ('done', 'error')
@@ -332,13 +336,13 @@ class Store:
             tables = {name for (name,) in self.db.execute(
                 "SELECT name FROM sqlite_master WHERE type = 'table'")}
             missing = [t for t in _TABLES if t not in tables]
-            if missing and (tables or self.readonly):
+            if missing and (tables - _OWN or self.readonly):
                 raise StoreError(
                     f"{self.path} is not an eos results store: it has no "
                     f"{', '.join(missing)} table{'s' if len(missing) > 1 else ''}"
                     + (f" (its tables: {', '.join(sorted(tables))})" if tables else "")
                     + "; it is left as it is")
-            if tables:
+            if not missing:
                 self._check_layout()
                 self._check_sound()
             if not self.readonly:
@@ -357,7 +361,7 @@ class Store:
                     if self.db.in_transaction:
                         self.db.execute("ROLLBACK")
                     raise
-                if not tables:
+                if missing:
                     self._check_layout()
         except sqlite3.Error as error:
             raise _opening_error(self.path, error) from None
