@@ -845,7 +845,9 @@ def _run_unique(unique: dict, store, *, jobs, scheduler, force, quiet, desc, not
             if scheduler is None:
                 _run_local(todo, n_jobs, on_reply, take)
             else:  # a cluster gets every task at once: claim them all first
-                _run_dask([t for t in todo if take(t)], scheduler, on_reply)
+                claimed = [t for t in todo if take(t)]
+                if claimed:
+                    _run_dask(claimed, scheduler, on_reply)
     except KeyboardInterrupt:
         done = sum(1 for s in store.statuses(unique).values() if s[0] == "done")
         raise SweepInterrupted(done, len(unique)) from None
