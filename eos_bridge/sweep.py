@@ -907,7 +907,9 @@ def add_commands(commands) -> None:
     results.add_argument("store", metavar="STORE", help="the SQLite results store")
     results.add_argument("--where", metavar="NAME=VALUE", action="append", default=[],
                          help="only rows whose column (sweep, status, outcome, seed, kind, "
-                              "host, model) or parameter equals VALUE; repeatable")
+                              "host, model), parameter (radius) or constant (params.NAME) "
+                              "equals VALUE, a value of the kind stored; sweep=S matches "
+                              "every episode S asked for; repeatable")
     results.add_argument("--json", metavar="FILE", nargs="?", const="-",
                          help="one JSON object per episode (default: on stdout)")
     results.add_argument("--csv", metavar="FILE", nargs="?", const="-",

@@ -367,3 +367,22 @@ def test_two_sweeps_at_once_share_the_work(tmp_path):
     assert db.execute("SELECT COUNT(*) FROM episodes").fetchone() == (6,)
     assert db.execute("SELECT COUNT(*) FROM claims").fetchone() == (0,)
     db.close()
+
+
+def test_a_claim_of_a_live_process_holds_and_of_a_dead_one_is_taken_over(tmp_path):
+    from eos_bridge.store import _start_token
+
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()  # reaped: its pid names no process now
+    with Store(tmp_path / "c.sqlite") as st:
+        host = st._me[0]
+        st.db.execute("INSERT INTO claims VALUES ('live', ?, 1, ?, 0)", (host, _start_token(1)))
+        st.db.execute("INSERT INTO claims VALUES ('gone', ?, ?, '12345', 0)", (host, dead.pid))
+        st.db.execute("INSERT INTO claims VALUES ('reused', ?, 1, 'another start', 0)", (host,))
+        assert st.claim("live") == f"pid 1 on {host}"
+        assert st.claim("gone") is None and st.claim("reused") is None
+        assert st.claim("new") is None and st.claim("new") is None  # one's own claim: again
+        st.put("new", sweep="s", kind="episode", params={}, seed=0, model="m", status="done",
+               result={"outcome": "x"})
+        st.release()
+        assert st.db.execute("SELECT key FROM claims").fetchall() == [("live",)]
