@@ -201,10 +201,15 @@ def test_reading_a_store_changes_no_byte_and_makes_no_file(copy):
 def test_results_on_a_read_only_file_system(store, tmp_path):
     with tmpfs(tmp_path / "ro", "1m") as folder:
         shutil.copyfile(store, folder / "s.sqlite")
+        shutil.copyfile(store, folder / "wal.sqlite")  # as a writer's crash leaves it: WAL
+        db = sqlite3.connect(folder / "wal.sqlite")
+        assert db.execute("PRAGMA journal_mode=WAL").fetchone() == ("wal",)
+        db.close()
         subprocess.run(["mount", "-o", "remount,ro", str(folder)], check=True)
-        done = eos("results", str(folder / "s.sqlite"), "--json")
-        assert done.returncode == 0, done.stderr
-        assert len(done.stdout.splitlines()) == 4
+        for name in ("s.sqlite", "wal.sqlite"):
+            done = eos("results", str(folder / name), "--json")
+            assert done.returncode == 0, done.stderr
+            assert len(done.stdout.splitlines()) == 4
         summary = eos("results", str(folder / "s.sqlite"))
         assert summary.returncode == 0 and "4 episodes" in summary.stdout
         # a sweep needs to write: one line naming the store, no traceback
