@@ -15,6 +15,7 @@ import math
 import sys
 
 from . import __version__, verify_cli
+from .haptic._cli import add_parser as add_haptic_parser
 from .limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, MAX_CYCLES_MAX, RADIUS_MAX, RADIUS_MIN,
                      SEED_MAX, ArgumentError, clip)
 
@@ -177,6 +178,7 @@ def _parser() -> argparse.ArgumentParser:
                       "(eos run --trace FILE --view PAGE also records the sub-ratings)")
     view.add_argument("--out", metavar="PAGE.html",
                       help="the page to write (default: TRACE with the suffix .html)")
+    add_haptic_parser(commands)
     return parser
 
 
@@ -613,6 +615,10 @@ def _main(argv: list[str] | None) -> int:
         from .view._command import view_command
 
         return view_command(args)
+    if args.command == "haptic":
+        from .haptic._cli import main_haptic
+
+        return main_haptic(args)
     if args.command == "bench":
         from .bench import main_bench
 

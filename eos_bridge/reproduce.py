@@ -212,9 +212,9 @@ def _records(store, experiment_tasks: list) -> tuple:
 
 
 def _write_json(path: Path, value) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(value, indent=1) + "\n", encoding="utf-8")
-    tmp.replace(path)
+    from .paths import atomic_write
+
+    atomic_write(path, json.dumps(value, indent=1) + "\n")
 
 
 def _preload_pyplot():
@@ -426,7 +426,7 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
         sp = Path(store)
         if sp.is_dir() or not sp.parent.is_dir():
             return _error(f"--store must name a file in an existing folder, got {store[:80]}")
-    from .store import StoreError
+    from .store import StoreError, StoreFull
     from .sweep import SweepInterrupted
 
     try:
@@ -440,6 +440,10 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
     except KeyboardInterrupt:
         print("eos: interrupted", file=sys.stderr)
         return 130
+    except StoreFull as full:  # a fault, not bad input: exit 1 as eos run's write failures
+        print(f"eos: error: {full}; the store is sound: free some space and rerun to finish",
+              file=sys.stderr)
+        return 1
     except StoreError as error:
         return _error(f"--store {error}")
     verdicts = Counter(f["verdict"] for f in done["findings"] if not f.get("construction"))
