@@ -163,6 +163,7 @@ setting_values(idle_agents, [never, noop]).
 setting_values(rating_clamp, [clamp, none]).
 setting_values(eq16_count, [contacts, readings]).
 setting_values(table4_behind, [table5, printed]).
+setting_values(ep1_set_period, [info, description]).
 
 %!  setting_pairs(-Pairs) is det.
 %
@@ -320,6 +321,10 @@ constant(eq16_count, contacts,
          "Equation (16), seed lines 2379-2381, 2419: n counts the contacts of the hand with ShapeX, so each wrap contact ep3 finds on an estimated shape when verifying adds c_d x c_i ('contacts'); 'readings' is the first pass's reading, only matched EP1 readings count, a named setting for the ablation").
 constant(table4_behind, table5,
          "Table 4 with Table 5's 'behind: Xmin > Xo' (seed lines 1201-1202, 1495): forward when the grasp plane is in front of the centre (x < Xo), backward when behind it; this is also the first pass's motion (issue 8 changed only its reading); 'printed' moves forward when the plane is behind (x > Xo) as Table 4 prints it with Table 5's convention, which pushes the plane further past the centre (the baseline then never grasps), a named setting to show it").
+
+% --- Readings of the third pass: the current behaviour first ---------------
+constant(ep1_set_period, info,
+         "Figure 2 (seed lines 836-837) and Section 5.1 (2852-2857: 'shape description is a regular alternation among three agents: ep1, post-shape and ep1-set') put ep1_set in shape description: 'description' fails its pre-condition once orientation has begun shape matching; 'info' (the default, the behaviour before) lets it act in the whole info stage, where post_shape's 1.00 after every reading lets it slide at the first link-3 contact of shape matching, a named setting").
 
 % --- Shape estimation (Section 4.1.3, 4.2) ---------------------------------
 constant(confidence_contact, 0.25,

@@ -27,14 +27,20 @@ FIRST_PASS = {
 NAMES = ["orientation_centre", "table6_turn", "idle_agents", "rating_clamp", "eq16_count",
          "table4_behind"]
 
+#: The third pass's readings (docs/fidelity.md, "Named settings"): name -> (default, other).
+PASS3 = {"ep1_set_period": ("info", "description")}
+
 
 def test_every_reading_has_a_setting_with_the_thesis_as_default():
     values = setting_values()
     defaults = param_defaults()
-    assert sorted(values) == sorted(NAMES)
+    assert sorted(values) == sorted(NAMES + list(PASS3))
     for name in NAMES:
         assert len(values[name]) == 2
         assert defaults[name] == values[name][0]
+    for name, pair in PASS3.items():
+        assert tuple(values[name]) == pair
+        assert defaults[name] == pair[0]
 
 
 @pytest.mark.parametrize("kwargs,cycles,executions", [
@@ -54,7 +60,8 @@ def test_all_reverted_is_the_first_pass(kwargs, cycles, executions):
 
 def test_default_config_does_not_list_the_new_settings():
     ep = run_episode(max_cycles=5)
-    for name in ("table6_turn", "idle_agents", "rating_clamp", "eq16_count", "table4_behind"):
+    for name in ("table6_turn", "idle_agents", "rating_clamp", "eq16_count", "table4_behind",
+                 *PASS3):
         assert name not in ep.config
     assert ep.config["orientation_centre"] == "object"
 
@@ -76,7 +83,7 @@ def test_idle_agents_noop_brings_back_the_livelock():
     assert run_episode(seed=0, radius=20.0).outcome == "tip_grasp"
 
 
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize("name", NAMES + list(PASS3))
 def test_a_setting_takes_only_its_values(name):
     with pytest.raises(ArgumentError, match=f"{name} must be one of"):
         validate_overrides({name: "sideways"})
@@ -89,3 +96,13 @@ def test_bad_setting_on_the_command_line_exits_2(capsys, tmp_path):
     err = capsys.readouterr().err
     assert "table6_turn must be one of figure38, plus90" in err
     assert err.count("\n") == 1
+
+
+def test_ep1_set_in_shape_description_only_grasps_sphere_17_5():
+    """M1: with ep1_set's pre-condition failing once shape matching has begun, no stray
+    slide moves the hand orientation has just centred, and sphere r 17.5 (a loop to the
+    cycle limit at the default, finger 2 off the centre) is grasped in 805 + 137 at seed 0."""
+    ep = run_episode(seed=0, radius=17.5, params={"ep1_set_period": "description"})
+    assert ep.outcome == "tip_grasp"
+    assert (ep.cycles["info"], ep.cycles["grasp"]) == (805, 137)
+    assert run_episode(seed=0, radius=17.5, max_cycles=1200).outcome == "cycle_limit"

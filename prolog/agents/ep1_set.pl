@@ -27,10 +27,15 @@ same direction along each axis until the object ends, then turns back.
 %   ep1_set acts when there is a next point to find: a finger touches with
 %   link 3 and its fingertip can slide to a new contact along one of the
 %   axis's two directions (Listing 1's triggering condition; with nothing
-%   to slide on its body would do nothing).
+%   to slide on its body would do nothing).  Its period (the named setting
+%   `ep1_set_period`): `info`, the whole info stage; `description`, shape
+%   description only (Figure 2, seed lines 836-837; "shape description is a
+%   regular alternation among three agents: ep1, post-shape and ep1-set",
+%   2852-2857), so that it fails once orientation has begun shape matching.
 
 ep1_set:pre :-
     bb_get(stage, info),
+    ep1_set_agent:in_period,
     (   params:named_setting(idle_agents, noop)  % the first pass: the stage alone
     ->  true
     ;   ep1_set_agent:plan(_)
@@ -49,6 +54,12 @@ ep1_set:body :-
     ;   true                                    % nothing to slide on
     ),
     bb_put(ep1_set:opportunistic, 0.0).
+
+in_period :-
+    (   params:named_setting(ep1_set_period, description)
+    ->  \+ bb_get(shape_matching, true)
+    ;   true
+    ).
 
 %   plan(-Slide): the move Listing 9 picks now, `slide(Axis, Sign, Contact,
 %   NewPoint)`.  Fails if there is none.  The sensor's answer is kept

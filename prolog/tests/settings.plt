@@ -51,7 +51,7 @@ centred_grasp :-
 
 test(defaults_are_the_first_values,
      Names == [orientation_centre, table6_turn, idle_agents, rating_clamp,
-               eq16_count, table4_behind]) :-
+               eq16_count, table4_behind, ep1_set_period]) :-
     set_overrides([]),
     findall(Name, ( setting_values(Name, [Default, _]),
                     param_default(Name, Default),
@@ -191,5 +191,32 @@ test(table4_printed_backward, [setup(with([table4_behind-printed])),
                                D == backward]) :-
     plane_in_front,
     wrist_agent:direction(grasp, D).
+
+%   M1. ep1_set in shape description only: with a link-3 contact it can
+%   slide from, it acts in shape matching at the default (`info`) and not
+%   with `description`, which still lets it act before shape matching.
+
+slidable :-
+    bb_put(stage, info),
+    eos:bb_put(env, [[sphere, [130, 0, 0, 30]]]),
+    eos:bb_put(env_history, [0-[]]),
+    finger_label(3, contact, L),
+    bb_put(L, [true, [], [], [[sphere, [100, 0, 0]]]]).
+
+test(ep1_set_period_info, [setup(with([]))]) :-
+    slidable,
+    bb_put(shape_matching, true),
+    ep1_set:pre.
+
+test(ep1_set_period_description, [setup(with([ep1_set_period-description])),
+                                  cleanup(set_overrides([])), fail]) :-
+    slidable,
+    bb_put(shape_matching, true),
+    ep1_set:pre.
+
+test(ep1_set_period_description_before, [setup(with([ep1_set_period-description])),
+                                         cleanup(set_overrides([]))]) :-
+    slidable,
+    ep1_set:pre.
 
 :- end_tests(settings).
