@@ -243,7 +243,10 @@ either(_, _, fail).
 %   object of the estimated class nearest the estimated centre (or, if none
 %   has that class, the nearest object), and computes Listing 11's
 %   Transition = [Wx + centre_offset + Radius, Wy, Wz] - [Xo, Yo, Zo] from it;
-%   env_mod then holds the move as Listing 11 writes it.  The estimated
+%   env_mod then holds the move as Listing 11 writes it.  With the named
+%   setting `orientation_push` = `object` the wrist's push, Listing 11's
+%   `eval(Wx + Radius - 13, NewWx)` (seed line 1451), takes the same true
+%   Radius, which the agent cannot know.  The estimated
 %   shapes move with the objects, as the agent moves them in the
 %   `estimate` setting: the hand knows how far it moved.
 
@@ -272,6 +275,12 @@ resolve_env_mod([centre_on(Class, Estimate), [Wx, Wy, Wz], RotAngle, Axis],
     add([NewXc, Wy, Wz], [-Xo, -Yo, -Zo], Transition),
     Mod = [Transition, [Xo, Yo, Zo], RotAngle, Axis],
     bb_put(env_mod, Mod),
+    (   named_setting(orientation_push, object)  % Listing 11's Radius, 1451
+    ->  param(wrist_push, Push),
+        NewWx is Wx + Radius - Push,
+        bb_put(wrist_target, [NewWx, Wy, Wz])
+    ;   true
+    ),
     bb_get(est_shape, Shapes),
     maplist(move_shape(Transition, [Xo, Yo, Zo], RotAngle, Axis), Shapes, MovedShapes),
     bb_put(est_shape, MovedShapes).

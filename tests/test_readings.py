@@ -28,7 +28,7 @@ NAMES = ["orientation_centre", "table6_turn", "idle_agents", "rating_clamp", "eq
          "table4_behind"]
 
 #: The third pass's readings (docs/fidelity.md, "Named settings"): name -> (default, other).
-PASS3 = {"ep1_set_period": ("info", "description")}
+PASS3 = {"ep1_set_period": ("info", "description"), "orientation_push": ("estimate", "object")}
 
 
 def test_every_reading_has_a_setting_with_the_thesis_as_default():
@@ -106,3 +106,13 @@ def test_ep1_set_in_shape_description_only_grasps_sphere_17_5():
     assert ep.outcome == "tip_grasp"
     assert (ep.cycles["info"], ep.cycles["grasp"]) == (805, 137)
     assert run_episode(seed=0, radius=17.5, max_cycles=1200).outcome == "cycle_limit"
+
+
+def test_push_by_the_true_radius_with_m1_gives_one_baseline():
+    """M1 + M2: with ep1_set in shape description only and Listing 11's push by the true
+    radius, the baseline is 439 + 195 at seeds 1 and 2 (seed 0: 441 + 195): the grasp
+    stage no longer depends on the EP1 estimate's error."""
+    p = {"ep1_set_period": "description", "orientation_push": "object"}
+    got = [run_episode(seed=s, params=p) for s in (0, 1, 2)]
+    assert [(e.cycles["info"], e.cycles["grasp"]) for e in got] == [
+        (441, 195), (439, 195), (439, 195)]

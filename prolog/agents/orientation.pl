@@ -21,7 +21,10 @@ estimated shapes the same way.  Listing 11 for a sphere:
 
 `[Xc, Yc, Zc]` is read as the wrist centre moved forward to the open
 fingertips (`centre_offset`, 120 units).  `[Xo, Yo, Zo, Radius]` is the
-true object's (the setting `orientation_centre` = `object`, the default):
+true object's (in both the Transition and the push when the named setting
+`orientation_push` is `object`, as the listing binds them from one
+`member/2`; the push uses the estimated radius with `estimate`, the
+default) (the setting `orientation_centre` = `object`, the default):
 the agent cannot read `env`, so the simulation computes the Transition;
 `orientation_centre` = `estimate` centres on the estimated shape instead.  The orientation: a simple sphere
 gets a Front Grasp (no rotation); a simple cylinder a Front Side Grasp, the
@@ -58,9 +61,13 @@ orientation:body :-
     must_be(oneof([object, estimate]), Centre),
     orientation_agent:centre(Centre, Primary, [Wx, Wy, Wz], RotAngle, RotAxis),
     bb_put(env_mod_pending, true),
-    param(wrist_push, Push),
-    NewWx is Wx + Radius - Push,
-    bb_put(wrist_target, [NewWx, Wy, Wz]),
+    (   Centre == object,
+        named_setting(orientation_push, object)
+    ->  true                    % pushed by the true radius: sim:apply_env_mod/0
+    ;   param(wrist_push, Push),
+        NewWx is Wx + Radius - Push,
+        bb_put(wrist_target, [NewWx, Wy, Wz])
+    ),
     forall(finger_agent(N, _), reset_finger(N)),
     bb_put(orientation:grasp, Grasp),
     bb_put(orientation:class, Class),

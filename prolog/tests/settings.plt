@@ -51,7 +51,8 @@ centred_grasp :-
 
 test(defaults_are_the_first_values,
      Names == [orientation_centre, table6_turn, idle_agents, rating_clamp,
-               eq16_count, table4_behind, ep1_set_period]) :-
+               eq16_count, table4_behind, ep1_set_period,
+               orientation_push]) :-
     set_overrides([]),
     findall(Name, ( setting_values(Name, [Default, _]),
                     param_default(Name, Default),
@@ -218,5 +219,27 @@ test(ep1_set_period_description_before, [setup(with([ep1_set_period-description]
                                          cleanup(set_overrides([]))]) :-
     slidable,
     ep1_set:pre.
+
+%   M2. Listing 11's push: the true sphere is r 32, the estimate r 30.  The
+%   default pushes the wrist by the estimate (30 - 13); `object` by the true
+%   radius the simulation centres on (32 - 13).
+
+centre_listing11(Wx) :-
+    bb_put(stage, info),
+    bb_put(cycle, 7),
+    eos:bb_put(env, [[sphere, [160, 8, -35, 32]]]),
+    eos:bb_put(env_history, [0-[]]),
+    bb_put(est_shape, [[sphere, [150, 5, -40, 30], 0.8, [[120, 5, -40]]]]),
+    orientation:body,
+    sim:apply_env_mod,
+    bb_get(wrist_target, [Wx, 0, 0]).
+
+test(orientation_push_estimate, [setup(with([])), true(Wx =:= 30 - 13)]) :-
+    centre_listing11(Wx).
+
+test(orientation_push_object, [setup(with([orientation_push-object])),
+                               cleanup(set_overrides([])),
+                               true(Wx =:= 32 - 13)]) :-
+    centre_listing11(Wx).
 
 :- end_tests(settings).
