@@ -95,7 +95,7 @@ plan(info) :-
     ;   bb_get(shape_matching, true)
     ->  true
     ;   param(orientation_start, OrientationO),
-        param(ep3_start, Ep3O),
+        ep3_start(Ep3O),
         bb_put(orientation:opportunistic, OrientationO),
         bb_put(ep3:opportunistic, Ep3O)
     ).
@@ -118,6 +118,19 @@ plan(grasp) :-
     bb_put(goal, tip_grasp),
     param(end_trigger, End),
     bb_put(end:opportunistic, End).
+
+%   ep3_start(-Rate): NewEP3OppRate of Listing 22 (seed line 2375), which
+%   the listing leaves without a value.  The named setting `ep3_start_rate`:
+%   `assumed` takes `ep3_start`; `listing5` takes the one value the thesis
+%   prints for ep3 coordinating the fingers, Listing 5's 0.20 (seed line
+%   1253, `ep3_stimulate`).
+
+ep3_start(Rate) :-
+    (   named_setting(ep3_start_rate, listing5)
+    ->  param(ep3_stimulate, Stimulate),
+        memberchk(ep3-Rate, Stimulate)
+    ;   param(ep3_start, Rate)
+    ).
 
 %   Section 5.5: within graspable_margin of the opening, not graspable.
 

@@ -165,6 +165,7 @@ setting_values(eq16_count, [contacts, readings]).
 setting_values(table4_behind, [table5, printed]).
 setting_values(ep1_set_period, [info, description]).
 setting_values(orientation_push, [estimate, object]).
+setting_values(ep3_start_rate, [assumed, listing5]).
 
 %!  setting_pairs(-Pairs) is det.
 %
@@ -328,6 +329,8 @@ constant(ep1_set_period, info,
          "Figure 2 (seed lines 836-837) and Section 5.1 (2852-2857: 'shape description is a regular alternation among three agents: ep1, post-shape and ep1-set') put ep1_set in shape description: 'description' fails its pre-condition once orientation has begun shape matching; 'info' (the default, the behaviour before) lets it act in the whole info stage, where post_shape's 1.00 after every reading lets it slide at the first link-3 contact of shape matching, a named setting").
 constant(orientation_push, estimate,
          "Listing 11, seed lines 1433-1451: member([sphere,[Xo,Yo,Zo,Radius]],Objects) binds the Radius of both the Transition and the push eval(Wx + Radius - 13, NewWx), so with 'object' the push takes the true radius (the simulation writes it, as it computes the Transition; only with orientation_centre=object); 'estimate' (the default, the behaviour before) pushes by the estimated radius, a named setting").
+constant(ep3_start_rate, assumed,
+         "Listing 22, seed line 2375, leaves NewEP3OppRate, ep3's sub-rating when shape matching starts, without a value: 'listing5' takes the only value the thesis prints for ep3 coordinating the fingers, Listing 5's 0.20 (seed line 1253, ep3_stimulate); 'assumed' (the default, the behaviour before) takes ep3_start, a named setting").
 
 % --- Shape estimation (Section 4.1.3, 4.2) ---------------------------------
 constant(confidence_contact, 0.25,

@@ -28,7 +28,8 @@ NAMES = ["orientation_centre", "table6_turn", "idle_agents", "rating_clamp", "eq
          "table4_behind"]
 
 #: The third pass's readings (docs/fidelity.md, "Named settings"): name -> (default, other).
-PASS3 = {"ep1_set_period": ("info", "description"), "orientation_push": ("estimate", "object")}
+PASS3 = {"ep1_set_period": ("info", "description"), "orientation_push": ("estimate", "object"),
+         "ep3_start_rate": ("assumed", "listing5")}
 
 
 def test_every_reading_has_a_setting_with_the_thesis_as_default():
@@ -116,3 +117,12 @@ def test_push_by_the_true_radius_with_m1_gives_one_baseline():
     got = [run_episode(seed=s, params=p) for s in (0, 1, 2)]
     assert [(e.cycles["info"], e.cycles["grasp"]) for e in got] == [
         (441, 195), (439, 195), (439, 195)]
+
+
+def test_ep3_start_listing5_shortens_the_info_stage():
+    """R1: ep3 starting shape matching at Listing 5's 0.20 rather than the assumed 0.5
+    lets the wrist win more turns there: the baseline's info stage is 475 -> 334 cycles at
+    seed 0 (grasp 188 -> 206)."""
+    ep = run_episode(seed=0, params={"ep3_start_rate": "listing5"})
+    assert ep.outcome == "tip_grasp"
+    assert (ep.cycles["info"], ep.cycles["grasp"]) == (334, 206)

@@ -52,7 +52,7 @@ centred_grasp :-
 test(defaults_are_the_first_values,
      Names == [orientation_centre, table6_turn, idle_agents, rating_clamp,
                eq16_count, table4_behind, ep1_set_period,
-               orientation_push]) :-
+               orientation_push, ep3_start_rate]) :-
     set_overrides([]),
     findall(Name, ( setting_values(Name, [Default, _]),
                     param_default(Name, Default),
@@ -241,5 +241,24 @@ test(orientation_push_object, [setup(with([orientation_push-object])),
                                cleanup(set_overrides([])),
                                true(Wx =:= 32 - 13)]) :-
     centre_listing11(Wx).
+
+%   R1. When the confidence starts shape matching (Listing 22) the
+%   controller gives ep3 `ep3_start` (0.5) by default, Listing 5's 0.20 with
+%   `listing5`.
+
+start_matching(E) :-
+    bb_put(stage, info),
+    bb_put(est_shape, [[sphere, [150, 0, 0, 30], 0.8, []]]),
+    bb_put(ep3:opportunistic, 0.0),
+    controller:plan(info),
+    bb_get(orientation:opportunistic, 1.0),
+    bb_get(ep3:opportunistic, E).
+
+test(ep3_start_assumed, [setup(with([])), true(E =:= 0.5)]) :-
+    start_matching(E).
+
+test(ep3_start_listing5, [setup(with([ep3_start_rate-listing5])),
+                          cleanup(set_overrides([])), true(E =:= 0.20)]) :-
+    start_matching(E).
 
 :- end_tests(settings).
