@@ -199,11 +199,18 @@ raise_opportunistic(Agent, Amount) :-
 
 %!  decay_opportunistic(+Agent, +Factor) is det.
 %
-%   decrease(...): multiply by Factor.
+%   decrease(...) of Listings 2 and 3, printed without a rule (seed lines
+%   1124, 1160).  The named setting `decrease_rule`: `factor` multiplies by
+%   Factor; `step` subtracts what Factor takes from a full sub-rating,
+%   1 - Factor, floored at 0 ((II-3) bounds a sub-rating at 0), the mirror
+%   of increase/2's capped addition.
 
 decay_opportunistic(Agent, Factor) :-
     bb_get(Agent:opportunistic, O0),
-    O is O0 * Factor,
+    (   named_setting(decrease_rule, step)
+    ->  O is max(0.0, O0 - (1 - Factor))
+    ;   O is O0 * Factor
+    ),
     bb_put(Agent:opportunistic, O).
 
 %!  set_opportunistic(+Agent, +Value) is det.

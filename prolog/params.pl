@@ -166,6 +166,7 @@ setting_values(table4_behind, [table5, printed]).
 setting_values(ep1_set_period, [info, description]).
 setting_values(orientation_push, [estimate, object]).
 setting_values(ep3_start_rate, [assumed, listing5]).
+setting_values(decrease_rule, [factor, step]).
 
 %!  setting_pairs(-Pairs) is det.
 %
@@ -331,6 +332,8 @@ constant(orientation_push, estimate,
          "Listing 11, seed lines 1433-1451: member([sphere,[Xo,Yo,Zo,Radius]],Objects) binds the Radius of both the Transition and the push eval(Wx + Radius - 13, NewWx), so with 'object' the push takes the true radius (the simulation writes it, as it computes the Transition; only with orientation_centre=object); 'estimate' (the default, the behaviour before) pushes by the estimated radius, a named setting").
 constant(ep3_start_rate, assumed,
          "Listing 22, seed line 2375, leaves NewEP3OppRate, ep3's sub-rating when shape matching starts, without a value: 'listing5' takes the only value the thesis prints for ep3 coordinating the fingers, Listing 5's 0.20 (seed line 1253, ep3_stimulate); 'assumed' (the default, the behaviour before) takes ep3_start, a named setting").
+constant(decrease_rule, factor,
+         "Listings 2-3, seed lines 1124, 1160, print decrease(FingerO, NewFingerO) without a rule, and the wrist's and tip's own decreases are not printed: 'step' subtracts what the factor (finger_decay, wrist_decay, tip_decay) takes from a full sub-rating, 1 - factor, floored at 0 (Equation II-3 bounds a sub-rating at 0), the mirror of increase's capped addition, so an opportunistic sub-rating can reach 0; 'factor' (the default, the behaviour before) multiplies, a named setting").
 
 % --- Shape estimation (Section 4.1.3, 4.2) ---------------------------------
 constant(confidence_contact, 0.25,

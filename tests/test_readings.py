@@ -29,7 +29,8 @@ NAMES = ["orientation_centre", "table6_turn", "idle_agents", "rating_clamp", "eq
 
 #: The third pass's readings (docs/fidelity.md, "Named settings"): name -> (default, other).
 PASS3 = {"ep1_set_period": ("info", "description"), "orientation_push": ("estimate", "object"),
-         "ep3_start_rate": ("assumed", "listing5")}
+         "ep3_start_rate": ("assumed", "listing5"),
+         "decrease_rule": ("factor", "step")}
 
 
 def test_every_reading_has_a_setting_with_the_thesis_as_default():
@@ -126,3 +127,12 @@ def test_ep3_start_listing5_shortens_the_info_stage():
     ep = run_episode(seed=0, params={"ep3_start_rate": "listing5"})
     assert ep.outcome == "tip_grasp"
     assert (ep.cycles["info"], ep.cycles["grasp"]) == (334, 206)
+
+
+def test_decrease_as_a_step_ends_weights_0_1():
+    """R2: with "decrease" a subtraction floored at 0 the opportunistic sub-ratings can
+    reach 0, and at Wd = 0 the run ends by the end agent (the thesis's "inappropriate
+    termination", seed lines 3502-3506) where the multiplying decrease grasps."""
+    ep = run_episode(seed=0, weights=(0.0, 1.0), params={"decrease_rule": "step"})
+    assert ep.outcome == "ended"
+    assert run_episode(seed=0, weights=(0.0, 1.0)).outcome == "tip_grasp"

@@ -52,7 +52,7 @@ centred_grasp :-
 test(defaults_are_the_first_values,
      Names == [orientation_centre, table6_turn, idle_agents, rating_clamp,
                eq16_count, table4_behind, ep1_set_period,
-               orientation_push, ep3_start_rate]) :-
+               orientation_push, ep3_start_rate, decrease_rule]) :-
     set_overrides([]),
     findall(Name, ( setting_values(Name, [Default, _]),
                     param_default(Name, Default),
@@ -260,5 +260,22 @@ test(ep3_start_assumed, [setup(with([])), true(E =:= 0.5)]) :-
 test(ep3_start_listing5, [setup(with([ep3_start_rate-listing5])),
                           cleanup(set_overrides([])), true(E =:= 0.20)]) :-
     start_matching(E).
+
+%   R2. decrease(...): the wrist at 0.7 with its factor 0.5 falls to 0.35
+%   by default; by the step 1 - 0.5 to 0.2, then to 0, never below.
+
+test(decrease_factor, [setup(with([])), true(O =:= 0.7 * 0.5)]) :-
+    bb_put(wrist:opportunistic, 0.7),
+    decay_opportunistic(wrist, 0.5),
+    bb_get(wrist:opportunistic, O).
+
+test(decrease_step, [setup(with([decrease_rule-step])),
+                     cleanup(set_overrides([])),
+                     true((abs(O1 - 0.2) < 1.0e-12, O2 =:= 0.0))]) :-
+    bb_put(wrist:opportunistic, 0.7),
+    decay_opportunistic(wrist, 0.5),
+    bb_get(wrist:opportunistic, O1),
+    decay_opportunistic(wrist, 0.5),
+    bb_get(wrist:opportunistic, O2).
 
 :- end_tests(settings).
