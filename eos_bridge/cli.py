@@ -124,7 +124,8 @@ def _parser() -> argparse.ArgumentParser:
                            "DIR/store.sqlite); a rerun resumes from it")
     reproduce.add_argument("--ablations", metavar="NAME,...|none", help="the ablations to run "
                            "(default all that this model has but the optional ones; "
-                           "'readings': issue 8's six readings, each reverted alone, at 1 seed)")
+                           "'readings': issue 8's readings, each reverted alone, at 1 seed, "
+                           "and the third pass's, each at its other value, at 3 seeds)")
     reproduce.add_argument("--physics", metavar="table8|all|none",
                            help="which grasped runs the MuJoCo check covers (default table8: "
                                 "Table 8's at every seed, the grip needed searched at the first; "

@@ -1,4 +1,4 @@
-"""Issue 8's six readings, each reverted alone: ``eos reproduce --ablations readings``.
+"""The readings of the thesis, each set to its other value alone: ``eos reproduce --ablations readings``.
 
 Each reading of the thesis that issue 8 changed is a named setting of ``prolog/params.pl``
 (docs/fidelity.md, "Named settings"): its default is the thesis's reading, its other value
@@ -11,12 +11,18 @@ motion: the first pass's motion is the default's, so there is nothing to run and
 can move (:data:`IDENTICAL`).  ``table4_printed`` (Table 4 as printed, read with Table 5's
 "behind") is a further opt-in ablation, not a revert.
 
+The third pass's readings (:data:`PASS3`: M1, M2, R1, R2, M3 of docs/fidelity.md, "Named
+settings: the third pass") are ablations of the same group, each at 3 seeds: one setting
+at its other value, everything else at the default.  ``pass3_all`` (in :data:`EXTRA`) sets
+all of them together.  Which value is the thesis's reading is each entry's ``thesis``.
+
 None of these is part of the default reproduction (each is ``optional``).
 """
 
 from __future__ import annotations
 
-__all__ = ["READINGS", "IDENTICAL", "EXTRA", "GROUP", "PRE_CALIBRATION", "section_readings"]
+__all__ = ["READINGS", "PASS3", "IDENTICAL", "EXTRA", "GROUP", "PRE_CALIBRATION",
+           "section_readings"]
 
 #: The name ``--ablations`` expands to the five ablations of :data:`READINGS`.
 GROUP = "readings"
@@ -59,6 +65,46 @@ READINGS = (
                + _FIRST},
 )
 
+_PASS3 = ("its other value, everything else at the default; at the first 3 seeds, against "
+          "the default at the same seeds.")
+
+#: The third pass's readings, one ablation each: the setting at its other value.
+#: ``thesis`` is the value that is the thesis's reading.
+PASS3 = (
+    {"name": "m1_ep1_set_period", "reading": "M1", "group": GROUP, "optional": True,
+     "seeds": 3, "label": "M1: ep1_set in shape description", "commit": "8e319ce",
+     "setting": "ep1_set_period", "thesis": "description",
+     "change": "ep1_set acts in shape description only (Figure 2)",
+     "params": {"ep1_set_period": "description"}, "requires": "ep1_set_period",
+     "lines": "836-837, 2852-2857",
+     "reason": "ep1_set's pre-condition fails once shape matching has begun "
+               "(ep1_set_period=description), " + _PASS3},
+    {"name": "m2_orientation_push", "reading": "M2", "group": GROUP, "optional": True,
+     "seeds": 3, "label": "M2: push by the true radius", "commit": "158d47c",
+     "setting": "orientation_push", "thesis": "object",
+     "change": "Listing 11's push uses the true object's radius",
+     "params": {"orientation_push": "object"}, "requires": "orientation_push",
+     "lines": "1433-1451",
+     "reason": "orientation's push Wx + R - 13 takes the true radius, as Listing 11 binds it "
+               "(orientation_push=object), " + _PASS3},
+    {"name": "r1_ep3_start", "reading": "R1", "group": GROUP, "optional": True,
+     "seeds": 3, "label": "R1: ep3 starts at 0.20", "commit": "07ba2fe",
+     "setting": "ep3_start_rate", "thesis": "listing5",
+     "change": "ep3's sub-rating when shape matching starts is Listing 5's 0.20",
+     "params": {"ep3_start_rate": "listing5"}, "requires": "ep3_start_rate",
+     "lines": "2375, 1253",
+     "reason": "ep3 starts shape matching at Listing 5's 0.20 instead of the assumed 0.5 "
+               "(ep3_start_rate=listing5), " + _PASS3},
+    {"name": "r2_decrease_step", "reading": "R2", "group": GROUP, "optional": True,
+     "seeds": 3, "label": "R2: decrease as a step", "commit": "b3f3249",
+     "setting": "decrease_rule", "thesis": "step",
+     "change": "\"decrease\" subtracts 1 - factor, floored at 0",
+     "params": {"decrease_rule": "step"}, "requires": "decrease_rule",
+     "lines": "1124, 1160, (II-3) 4888-4890, 3502-3506",
+     "reason": "decrease(...) subtracts 1 - factor and floors at 0 instead of multiplying "
+               "(decrease_rule=step), " + _PASS3},
+)
+
 #: The sixth reading: nothing to revert.
 IDENTICAL = {"reading": 6, "commit": "0615f18", "setting": "table4_behind",
              "change": "Table 4's \"behind\" read as Table 5's",
@@ -69,6 +115,15 @@ IDENTICAL = {"reading": 6, "commit": "0615f18", "setting": "table4_behind",
 
 #: The calibration before issue 8 (2e97645's parent): wrist_step 0.85, grasp_wrist_step 2.6.
 PRE_CALIBRATION = {"wrist_step": 0.85, "grasp_wrist_step": 2.6}
+
+#: The third pass's readings together (every PASS3 setting at its other value).
+PASS3_ALL = {"name": "pass3_all", "label": "the third pass's readings together",
+             "optional": True, "seeds": 3,
+             "params": {k: v for ab in PASS3 for k, v in ab["params"].items()},
+             "requires": "decrease_rule",
+             "reason": "every reading of the third pass at its other value together "
+                       "(docs/fidelity.md, \"Named settings: the third pass\"); at the first 3 "
+                       "seeds, against the default at the same seeds."}
 
 #: Opt-in, not single reverts: the first pass whole (every reading reverted and the
 #: calibration before issue 8: the episodes of main at c1a8163, tests/test_readings.py),
@@ -91,6 +146,7 @@ EXTRA = (
      "reason": "the wrist moves forward when the grasp plane is behind the centre, as Table 4 "
                "prints it read with Table 5's \"behind\" (seed lines 1201-1202, 1495); not the "
                "first pass's reading (its motion is the default's); at seed 0."},
+    PASS3_ALL,
 )
 
 
@@ -107,11 +163,31 @@ def _moves(entry: dict, skip) -> list:
     return moved
 
 
-def section_readings(ctx) -> list:
-    """The report's section: for each of issue 8's six changes, which findings moved.
+def _every_finding(runs: dict, names: list, TITLES, skip, _md_table) -> list:
+    """The table of every finding: the default beside each of ``names`` (bold: moved)."""
+    first = runs[names[0]]
+    rows = []
+    for f in first.get("versus") or []:
+        if f.get("construction") or f["id"] in skip:
+            continue
+        row = [f["id"], TITLES.get(f["id"], ""), f["verdict"]]
+        for name in names:
+            other = {g["id"]: g["verdict"] for g in runs[name]["found"]}
+            v = other.get(f["id"], "no data")
+            row.append(f"**{v}**" if v not in ("no data", f["verdict"]) else v)
+        rows.append(row)
+    return (["Every finding (bold: moved):", ""]
+            + _md_table(["id", "finding", "default"] + [f"{runs[n]['label']}" for n in names],
+                        rows)
+            + [""])
 
-    ``ctx`` is :class:`eos_bridge.report.Context`; the section is empty unless the
-    reading ablations ran (``--ablations readings``).
+
+def section_readings(ctx) -> list:
+    """The report's section: for each reading, which findings moved with its other value.
+
+    Issue 8's six changes, each reverted alone, then the third pass's readings, each at
+    its other value alone and all together.  ``ctx`` is :class:`eos_bridge.report.Context`;
+    the section is empty unless the reading ablations ran (``--ablations readings``).
     """
     from .findings import TITLES
     from .findings import SEEDLESS_FINDINGS
@@ -120,45 +196,72 @@ def section_readings(ctx) -> list:
     runs = {a["name"]: a for a in ctx.ablations if a.get("group") == GROUP}
     if not runs:
         return []
-    seeds = sorted({s for a in runs.values() for s in a.get("seeds") or []})
-    lines = ["## Issue 8's readings, each reverted alone", "",
-             "Each change of issue 8 undone by its named setting (docs/fidelity.md, \"Named "
-             "settings\"), everything else at the default, beside the default at the same "
-             f"seed{'s' if len(seeds) > 1 else ''} ({', '.join(map(str, seeds))}). A finding "
-             "*moved* with a change when its verdict with the change reverted differs from "
-             "the default's. The jaw findings (no seed, not rerun) cannot move.", ""]
-    summary = []
-    for ab in READINGS:
-        entry = runs.get(ab["name"])
-        head = f"{ab['reading']}. {ab['change']} ({ab['commit']}; seed lines {ab['lines']})"
-        if entry is None:
-            continue
-        if not entry.get("found"):
-            summary.append([head, "not run: " + (entry.get("reason") or "")])
-            continue
-        moved = _moves(entry, SEEDLESS_FINDINGS)
-        summary.append([head, "; ".join(f"{fid} {TITLES.get(fid, '')}: {a} → {b}"
-                                        for fid, a, b in moved) or "none"])
-    summary.append([f"{IDENTICAL['reading']}. {IDENTICAL['change']} ({IDENTICAL['commit']}; "
-                    f"seed lines {IDENTICAL['lines']})", "none: " + IDENTICAL["why"]])
-    lines += _md_table(["change", "findings that move when it is reverted (default → reverted)"],
-                       summary)
-    lines.append("")
-    names = [ab["name"] for ab in READINGS if (runs.get(ab["name"]) or {}).get("found")]
-    if names:
-        first = runs[names[0]]
-        rows = []
-        for f in first.get("versus") or []:
-            if f.get("construction") or f["id"] in SEEDLESS_FINDINGS:
+    issue8 = {n: a for n, a in runs.items() if n in {ab["name"] for ab in READINGS}}
+    lines = []
+    if issue8:
+        seeds = sorted({s for a in issue8.values() for s in a.get("seeds") or []})
+        lines += ["## Issue 8's readings, each reverted alone", "",
+                  "Each change of issue 8 undone by its named setting (docs/fidelity.md, \"Named "
+                  "settings\"), everything else at the default, beside the default at the same "
+                  f"seed{'s' if len(seeds) > 1 else ''} ({', '.join(map(str, seeds))}). A "
+                  "finding *moved* with a change when its verdict with the change reverted "
+                  "differs from the default's. The jaw findings (no seed, not rerun) cannot "
+                  "move.", ""]
+        summary = []
+        for ab in READINGS:
+            entry = issue8.get(ab["name"])
+            head = f"{ab['reading']}. {ab['change']} ({ab['commit']}; seed lines {ab['lines']})"
+            if entry is None:
                 continue
-            row = [f["id"], TITLES.get(f["id"], ""), f["verdict"]]
-            for name in names:
-                other = {g["id"]: g["verdict"] for g in runs[name]["found"]}
-                v = other.get(f["id"], "no data")
-                row.append(f"**{v}**" if v not in ("no data", f["verdict"]) else v)
-            rows.append(row)
-        lines += ["Every finding (bold: moved):", ""]
-        lines += _md_table(["id", "finding", "default"]
-                           + [f"{runs[n]['label']}" for n in names], rows)
+            if not entry.get("found"):
+                summary.append([head, "not run: " + (entry.get("reason") or "")])
+                continue
+            moved = _moves(entry, SEEDLESS_FINDINGS)
+            summary.append([head, "; ".join(f"{fid} {TITLES.get(fid, '')}: {a} → {b}"
+                                            for fid, a, b in moved) or "none"])
+        summary.append([f"{IDENTICAL['reading']}. {IDENTICAL['change']} ({IDENTICAL['commit']}; "
+                        f"seed lines {IDENTICAL['lines']})", "none: " + IDENTICAL["why"]])
+        lines += _md_table(["change",
+                            "findings that move when it is reverted (default → reverted)"],
+                           summary)
         lines.append("")
+        names = [ab["name"] for ab in READINGS if (issue8.get(ab["name"]) or {}).get("found")]
+        if names:
+            lines += _every_finding(issue8, names, TITLES, SEEDLESS_FINDINGS, _md_table)
+    pass3 = {n: a for n, a in runs.items() if n in {ab["name"] for ab in PASS3}}
+    together = next((a for a in ctx.ablations if a["name"] == PASS3_ALL["name"]), None)
+    if together is not None:
+        pass3[PASS3_ALL["name"]] = together
+    if pass3:
+        seeds = sorted({s for a in pass3.values() for s in a.get("seeds") or []})
+        lines += ["## The third pass's readings, each at its other value", "",
+                  "Each reading of the third pass (docs/fidelity.md, \"Named settings: the third "
+                  "pass\") set to its other value by its named setting, everything else at the "
+                  "default, then all of them together, beside the default at the same "
+                  f"seed{'s' if len(seeds) > 1 else ''} ({', '.join(map(str, seeds))}). "
+                  "\"thesis\" is the value that is the thesis's reading.", ""]
+        summary = []
+        for ab in PASS3 + (PASS3_ALL,):
+            entry = pass3.get(ab["name"])
+            if entry is None:
+                continue
+            if "reading" in ab:
+                head = (f"{ab['reading']}. {ab['change']}: `{ab['setting']}` = "
+                        f"{entry['params'][ab['setting']]} (thesis: {ab['thesis']}; "
+                        f"{ab['commit']}; seed lines {ab['lines']})")
+            else:
+                head = "all together: " + ", ".join(f"`{k}` = {v}"
+                                                    for k, v in entry["params"].items())
+            if not entry.get("found"):
+                summary.append([head, "not run: " + (entry.get("reason") or "")])
+                continue
+            moved = _moves(entry, SEEDLESS_FINDINGS)
+            summary.append([head, "; ".join(f"{fid} {TITLES.get(fid, '')}: {a} → {b}"
+                                            for fid, a, b in moved) or "none"])
+        lines += _md_table(["reading", "findings that move (default → this value)"], summary)
+        lines.append("")
+        names = [ab["name"] for ab in PASS3 + (PASS3_ALL,)
+                 if (pass3.get(ab["name"]) or {}).get("found")]
+        if names:
+            lines += _every_finding(pass3, names, TITLES, SEEDLESS_FINDINGS, _md_table)
     return lines

@@ -46,7 +46,7 @@ from typing import Iterable, Optional
 from .findings import (  # noqa: F401 - re-exported: the thesis's numbers and the rules
     BASELINE, BY_CONSTRUCTION, DOUBLE_CONTACT, MAX_CYCLES, SPECIAL_3FG, THESIS_BASELINE,
     THESIS_GRASPED, THESIS_TABLE9, TITLES, _face_index, _position_index, findings)
-from .readings import EXTRA, GROUP, READINGS
+from .readings import EXTRA, GROUP, PASS3, READINGS
 from .report import describe, write_report  # noqa: F401
 
 __all__ = ["EXPERIMENTS", "ABLATIONS", "MAX_CYCLES", "plan", "record_key", "findings",
@@ -78,7 +78,7 @@ ABLATIONS = (
      "reason": "orientation centres the hand on the EP1 estimate (Section 2.3.1, seed lines "
                "985-987) instead of on the object (Listing 11, lines 1433-1444, the default); "
                "at the first 3 seeds, against the default at the same seeds."},
-) + READINGS + EXTRA  # opt-in (``optional``): eos reproduce --ablations readings
+) + READINGS + PASS3 + EXTRA  # opt-in (``optional``): eos reproduce --ablations readings
 
 #: Table 8's radii and Table 12's Wd, as the shipped specs give them.
 TABLE8_RADII = (10.0, 12.5, 15.0, 17.5, 20.0, 22.5, 25.0, 27.5, 30.0, 32.5, 35.0, 37.5, 40.0)

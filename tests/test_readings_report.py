@@ -8,6 +8,7 @@ findings made up for it; the run itself (the five reverts at seed 0) is
 from eos_bridge import readings
 from eos_bridge import reproduce as rp
 from eos_bridge.cli import main
+from eos_bridge.overrides import setting_values
 from eos_bridge.report import SECTIONS, Context, section_ablations
 
 
@@ -25,11 +26,19 @@ def _entry(name, found, versus):
 
 def test_the_readings_are_opt_in_ablations_one_per_changed_reading():
     group = [a for a in rp.ABLATIONS if a.get("group") == readings.GROUP]
-    assert [a["reading"] for a in group] == [1, 2, 3, 4, 5]
-    assert [list(a["params"]) for a in group] == [
+    assert [a["reading"] for a in group] == [1, 2, 3, 4, 5] + [
+        ab["reading"] for ab in readings.PASS3]
+    assert [list(a["params"]) for a in group[:5]] == [
         ["orientation_centre"], ["table6_turn"], ["idle_agents"], ["rating_clamp"],
         ["eq16_count"]]
-    assert all(a["optional"] and a["seeds"] == 1 for a in group)
+    assert all(a["optional"] and a["seeds"] == 1 for a in group[:5])
+    # the third pass's: one setting each at its other value, at 3 seeds
+    values = setting_values()
+    for ab in group[5:]:
+        (name, value), = ab["params"].items()
+        assert ab["seeds"] == 3 and value == values[name][1] and ab["thesis"] in values[name]
+    together = next(a for a in rp.ABLATIONS if a["name"] == "pass3_all")
+    assert together["params"] == {k: v for ab in group[5:] for k, v in ab["params"].items()}
     default = [a["name"] for a in rp.ABLATIONS if not a.get("optional")]
     assert default == ["ep1_noise_0", "centre_estimate"]
 
@@ -64,3 +73,19 @@ def test_bad_ablation_name_lists_readings(capsys):
     assert main(["reproduce", "--ablations", "readings,nosuch"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "readings, ep1_noise_0" in err
+
+
+def test_section_gives_the_third_pass_beside_the_default(tmp_path):
+    default = _found(F9="differs", F13="holds")
+    ablations = [
+        dict(_entry("r2_decrease_step", _found(F9="holds", F13="holds"), default), seeds=[0, 1, 2]),
+        dict(_entry("pass3_all", _found(F9="holds", F13="differs"), default), seeds=[0, 1, 2]),
+    ]
+    ctx = Context(out=tmp_path, records=[], cells=[], found=default, ablations=ablations)
+    text = "\n".join(readings.section_readings(ctx))
+    assert "Issue 8's readings" not in text
+    assert "## The third pass's readings, each at its other value" in text
+    assert "`decrease_rule` = step (thesis: step; b3f3249" in text
+    assert "F9 instability (23): differs → holds" in text
+    assert "all together: `ep1_set_period` = description" in text
+    assert "| F13 | sphere case III | holds | holds | **differs** |" in text
