@@ -29,6 +29,8 @@ Prolog                                                 Python (``eos_bridge.sim`
 -Reading)``
 ``next_contact(+Point, +Env, +Direction, +Step,        :func:`~eos_bridge.sim.next_contact`
 -Point)``                                              (fails off the object)
+``next_contact_first(+Point, +Env, +Direction, +Step,  :func:`~eos_bridge.sim.next_contact_first`
+-Point)``                                              (over every object; fails off all)
 ``grasp_epsilon(+Contacts, +Centre, +Radius, +Mu,      :func:`eos_bridge.acceptance.grasp_epsilon`
 +Axis, -Epsilon)``                                     (beyond the thesis, issue 12)
 ``grasp_holds(+Contacts, +Env, +Mu, -Held)``           :func:`eos_bridge.acceptance.grasp_holds`
@@ -117,6 +119,8 @@ PREDICATES = (
     ("wrist_touching", sim.wrist_touching, ("floats", "float", "data"), ("Contacts",), False),
     ("ep1_reading", _ep1_reading, ("floats", "data", "int", "float", "float"), ("Reading",), False),
     ("next_contact", sim.next_contact, ("floats", "data", "floats", "float"), ("Point",), True),
+    ("next_contact_first", sim.next_contact_first, ("floats", "data", "floats", "float"),
+     ("Point",), True),
     # beyond the thesis (issue 12): the stricter acceptances of prolog/acceptance.pl, trial.pl
     ("grasp_epsilon", _grasp_epsilon, ("term", "floats", "float", "float", "term"), ("Epsilon",), False),
     ("grasp_holds", _grasp_holds, ("term", "term", "float"), ("Held",), False),

@@ -103,6 +103,14 @@ PASS3 = (
      "lines": "1124, 1160, (II-3) 4888-4890, 3502-3506",
      "reason": "decrease(...) subtracts 1 - factor and floors at 0 instead of multiplying "
                "(decrease_rule=step), " + _PASS3},
+    {"name": "m3_ep1_slide", "reading": "M3", "group": GROUP, "optional": True,
+     "seeds": 3, "label": "M3: slide to the first surface", "commit": "sim.next_contact_first",
+     "setting": "ep1_slide", "thesis": "first_surface",
+     "change": "an EP1 slide meets the first surface along its way over all objects",
+     "params": {"ep1_slide": "first_surface"}, "requires": "ep1_slide",
+     "lines": "3209-3212",
+     "reason": "in a scene of several objects an EP1 slide touches the first surface met "
+               "along +x at the slid point (ep1_slide=first_surface), " + _PASS3},
 )
 
 #: The sixth reading: nothing to revert.
@@ -120,7 +128,7 @@ PRE_CALIBRATION = {"wrist_step": 0.85, "grasp_wrist_step": 2.6}
 PASS3_ALL = {"name": "pass3_all", "label": "the third pass's readings together",
              "optional": True, "seeds": 3,
              "params": {k: v for ab in PASS3 for k, v in ab["params"].items()},
-             "requires": "decrease_rule",
+             "requires": "ep1_slide",
              "reason": "every reading of the third pass at its other value together "
                        "(docs/fidelity.md, \"Named settings: the third pass\"); at the first 3 "
                        "seeds, against the default at the same seeds."}

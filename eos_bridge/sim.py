@@ -79,6 +79,7 @@ __all__ = [
     "tip_status",
     "ep1_reading",
     "next_contact",
+    "next_contact_first",
     "wrist_contact",
     "ep1_probe",
     "classify_curvature",
@@ -2028,6 +2029,52 @@ def next_contact(point, objects, direction, step, *, depth=0.05) -> Optional[lis
     d = _vector(direction, "direction")
     s_ = _scalar(step, "step", positive=True)
     return _next_contact_plain(p, _plain_env(objects), d, s_, depth)
+
+
+def next_contact_first(point, objects, direction, step, *, depth=0.05) -> Optional[list]:
+    """The next EP1 contact where the slide meets the first surface along its way.
+
+    The named setting ``ep1_slide`` = ``first_surface`` (docs/fidelity.md, M3): in a
+    scene of several objects the fingertip slid ``step`` along ``direction`` from
+    ``point`` touches the first surface met coming from the hand (along +x) at the
+    slid point's ``y`` and ``z``, over every object: the point is ``depth`` inside that
+    surface along +x.  :func:`next_contact` projects the slid point radially onto the
+    touched object only, so a probe on a small object creeps towards its silhouette and
+    never reaches an object behind it.  With one object it is :func:`next_contact`.
+
+    Returns
+    -------
+    list or None
+        The new point ``[X, Y, Z]``; ``None`` when the line misses every object.
+    """
+    p = _vector(point, "point")
+    d = _vector(direction, "direction")
+    s_ = _scalar(step, "step", positive=True)
+    shapes = _plain_env(objects)
+    if len(shapes) == 1:
+        return _next_contact_plain(p, shapes, d, s_, depth)
+    y, z = p[1] + s_ * d[1], p[2] + s_ * d[2]
+    nearest = None
+    for shape in shapes:
+        x = _front_x(shape, y, z)
+        if x is not None and (nearest is None or x < nearest):
+            nearest = x
+    return None if nearest is None else [nearest + depth, y, z]
+
+
+def _front_x(shape, y: float, z: float) -> Optional[float]:
+    """The smallest ``x`` where the line through ``(y, z)`` along x meets ``shape``'s
+    surface, or None (a cylinder along x: the line never crosses its lateral surface)."""
+    _, cx, cy, cz, radius, axis, lo, hi, _, _ = shape
+    if axis == 0:
+        return None
+    if axis < 0:
+        q = radius * radius - (y - cy) ** 2 - (z - cz) ** 2
+    elif axis == 1:
+        q = radius * radius - (z - cz) ** 2 if lo <= y <= hi else -1.0
+    else:
+        q = radius * radius - (y - cy) ** 2 if lo <= z <= hi else -1.0
+    return None if q < 0 else cx - math.sqrt(q)
 
 
 def _next_contact_plain(p, shapes, d, s_: float, depth: float) -> Optional[list]:

@@ -51,6 +51,9 @@ The modes, documented here for PlDoc; the definitions are Python's:
   - next_contact(+Point, +Env, +Direction, +Step, -NewPoint) is semidet:
     the fingertip slid Step along Direction over the object; fails off its
     front face.
+  - next_contact_first(+Point, +Env, +Direction, +Step, -NewPoint) is
+    semidet: the same slide meeting the first surface along its way over
+    every object (the named setting `ep1_slide` = `first_surface`).
   - grasp_epsilon(+Contacts, +Centre, +Radius, +Mu, +Axis, -Epsilon) is det:
     the Ferrari-Canny epsilon of three contacts on an estimated shape
     (beyond the thesis, issue 12; acceptance.pl).

@@ -167,6 +167,7 @@ setting_values(ep1_set_period, [info, description]).
 setting_values(orientation_push, [estimate, object]).
 setting_values(ep3_start_rate, [assumed, listing5]).
 setting_values(decrease_rule, [factor, step]).
+setting_values(ep1_slide, [touched, first_surface]).
 
 %!  setting_pairs(-Pairs) is det.
 %
@@ -334,6 +335,8 @@ constant(ep3_start_rate, assumed,
          "Listing 22, seed line 2375, leaves NewEP3OppRate, ep3's sub-rating when shape matching starts, without a value: 'listing5' takes the only value the thesis prints for ep3 coordinating the fingers, Listing 5's 0.20 (seed line 1253, ep3_stimulate); 'assumed' (the default, the behaviour before) takes ep3_start, a named setting").
 constant(decrease_rule, factor,
          "Listings 2-3, seed lines 1124, 1160, print decrease(FingerO, NewFingerO) without a rule, and the wrist's and tip's own decreases are not printed: 'step' subtracts what the factor (finger_decay, wrist_decay, tip_decay) takes from a full sub-rating, 1 - factor, floored at 0 (Equation II-3 bounds a sub-rating at 0), the mirror of increase's capped addition, so an opportunistic sub-rating can reach 0; 'factor' (the default, the behaviour before) multiplies, a named setting").
+constant(ep1_slide, touched,
+         "Section 5.2.2, seed lines 3209-3212: in sphere case V 'both shapes are discovered during the period of shape description', so with 'first_surface' an EP1 slide (Listing 9) meets the first surface along its way (from the hand, along +x) over all objects; 'touched' (the default, the behaviour before) projects it onto the touched object only, a named setting").
 
 % --- Shape estimation (Section 4.1.3, 4.2) ---------------------------------
 constant(confidence_contact, 0.25,

@@ -375,8 +375,14 @@ ep1_measure(Point, Index, Reading) :-
 %
 %   The fingertip slides Step along Direction over the object it touches
 %   at Point; NewPoint is where it touches then.  Fails if that leaves the
-%   object's front face.
+%   object's front face.  With the named setting `ep1_slide` =
+%   `first_surface` the slide meets the first surface along its way over
+%   every object (seed lines 3209-3212: in sphere case V "both shapes are
+%   discovered during the period of shape description").
 
 probe_slide(Point, Direction, Step, NewPoint) :-
     bb_get(env, Objects),
-    foreign:next_contact(Point, Objects, Direction, Step, NewPoint).
+    (   named_setting(ep1_slide, first_surface)
+    ->  foreign:next_contact_first(Point, Objects, Direction, Step, NewPoint)
+    ;   foreign:next_contact(Point, Objects, Direction, Step, NewPoint)
+    ).

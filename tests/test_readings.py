@@ -30,7 +30,7 @@ NAMES = ["orientation_centre", "table6_turn", "idle_agents", "rating_clamp", "eq
 #: The third pass's readings (docs/fidelity.md, "Named settings"): name -> (default, other).
 PASS3 = {"ep1_set_period": ("info", "description"), "orientation_push": ("estimate", "object"),
          "ep3_start_rate": ("assumed", "listing5"),
-         "decrease_rule": ("factor", "step")}
+         "decrease_rule": ("factor", "step"), "ep1_slide": ("touched", "first_surface")}
 
 
 def test_every_reading_has_a_setting_with_the_thesis_as_default():

@@ -52,7 +52,8 @@ centred_grasp :-
 test(defaults_are_the_first_values,
      Names == [orientation_centre, table6_turn, idle_agents, rating_clamp,
                eq16_count, table4_behind, ep1_set_period,
-               orientation_push, ep3_start_rate, decrease_rule]) :-
+               orientation_push, ep3_start_rate, decrease_rule,
+               ep1_slide]) :-
     set_overrides([]),
     findall(Name, ( setting_values(Name, [Default, _]),
                     param_default(Name, Default),
