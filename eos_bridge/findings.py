@@ -15,7 +15,8 @@ from __future__ import annotations
 
 from collections import Counter
 
-__all__ = ["findings", "TITLES", "BY_CONSTRUCTION", "judge_over_seeds"]
+__all__ = ["findings", "TITLES", "BY_CONSTRUCTION", "TRAINING", "finding_set",
+           "judge_over_seeds"]
 
 #: The cycle limit of every Chapter 5 run: far above any grasp seen (the thesis's
 #: largest total is about 930), so a run that reaches it is one that never ends.
@@ -826,6 +827,24 @@ BY_CONSTRUCTION = {
     "F24": "Table 14's sub-ratings were derived from the thesis's disc orders (docs/jaw.md)",
 }
 
+#: design.md §8's declared training set, with what each finding targets: the only
+#: findings a calibration may fit.  Every other finding is held out: never an
+#: objective, never a reason to pick a value (its agreement is the evidence).
+TRAINING = {
+    "F0": "the baseline's 471 info + 208 grasp cycles",
+    "F3": "Table 8's grasped ranges (spheres 17.5-37.5, cylinders 10-37.5, r 40 not)",
+    "F9": "Table 12's stability boundary (Equation 23)",
+    "F10": "Table 12's optimum at Wo 0.80",
+    "F11": "Table 12's 932 cycles at the lowest stable Wo",
+    "F12": "Table 12's fall to Wo 0.75",
+}
+
+
+def finding_set(fid: str) -> str:
+    """``"training"`` if finding ``fid`` is in design.md §8's training set, else ``"held out"``."""
+    return "training" if fid in TRAINING else "held out"
+
+
 #: At least this share of the seeds for "holds", at most 1 - this for "differs".
 HOLDS_SHARE = 0.8
 
@@ -880,7 +899,8 @@ def findings(records: list) -> list:
         ``"mixed"`` or ``"no data"``; ``seeds`` is ``{"holds": k, "of": n,
         "by_seed": {seed: verdict}}``; ``ours`` and ``evidence`` are the first
         seed's (prefixed, with several seeds, by "holds at k of n seeds");
-        ``construction`` says why the finding agrees by construction, or is None.
+        ``construction`` says why the finding agrees by construction, or is None;
+        ``set`` is ``"training"`` or ``"held out"`` (:data:`TRAINING`).
     """
     seeded = [r for r in records if r.get("experiment") not in SEEDLESS]
     shared = [r for r in records if r.get("experiment") in SEEDLESS]
@@ -899,5 +919,6 @@ def findings(records: list) -> list:
         found["verdict"] = verdict
         found["seeds"] = {"holds": k, "of": n, "by_seed": by_seed}
         found["construction"] = BY_CONSTRUCTION.get(first["id"])
+        found["set"] = finding_set(first["id"])
         out.append(found)
     return out

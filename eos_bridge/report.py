@@ -18,6 +18,7 @@ from typing import Optional
 from .findings import _fmt as _fmt1
 from .findings import (_EPS, SEEDLESS_FINDINGS, _SHAPES, DOUBLE_CONTACT, MAX_CYCLES, SPECIAL_3FG, THESIS_GRASPED,
                        THESIS_LOWEST_STABLE_TOTAL, THESIS_OPTIMUM_WO, THESIS_TABLE9, TITLES,
+                       TRAINING, finding_set,
                        _TABLE8_SEED, _by, _complex, _cyc, _jaw_runs, _ok, _position_index,
                        _positions, _runs, _stable_by_23, _table8, _weights_runs)
 
@@ -650,6 +651,11 @@ def _depends(ctx: Context) -> dict:
     return out
 
 
+def _set(f: dict) -> str:
+    """``training`` or ``held out`` (design.md §8), as findings.json has it."""
+    return f.get("set") or finding_set(f["id"])
+
+
 def _verdict_text(f: dict) -> str:
     seeds = f.get("seeds") or {}
     if seeds.get("of", 0) > 1:
@@ -664,6 +670,8 @@ def section_header(ctx: Context) -> list:
                  key=lambda e: (EXPERIMENT_ORDER.index(e) if e in EXPERIMENT_ORDER else 99, e))
     limited = sum(1 for r in ctx.records if (r["result"] or {}).get("outcome") == "cycle_limit")
     counted = Counter(f["verdict"] for f in _counted(ctx.found))
+    by_set = {part: Counter(f["verdict"] for f in _counted(ctx.found) if _set(f) == part)
+              for part in ("training", "held out")}
     seeds = ctx.seeds
     seed_text = (f"seed {seeds[0]}" if len(seeds) == 1 else
                  f"seeds {seeds[0]}-{seeds[-1]} ({len(seeds)} seeds)")
@@ -675,6 +683,11 @@ def section_header(ctx: Context) -> list:
         f"its experiment varies, with a cycle limit of {MAX_CYCLES} (a run that never ends shows "
         f"as `cycle_limit`; {limited} did). The model's constants are calibrated on the "
         "baseline's total only (design.md §8); every other number is as it came out. "
+        "Each finding is marked *training* or *held out*: a calibration may fit the declared "
+        "training set only (design.md §8: "
+        + ", ".join(f"{fid} {what}" for fid, what in TRAINING.items())
+        + "); a held-out finding is never an objective nor a reason to pick a value, so its "
+        "agreement is the evidence. "
         "Thesis numbers are from the seed `000_d9b90850dc172b64.txt` (line numbers given); a "
         "cell the scan lost is marked lost. Every record is in `results.json` (one per run, with "
         "its seed; the store holds the same rows), the verdicts in `findings.json`. "
@@ -690,10 +703,13 @@ def section_header(ctx: Context) -> list:
                         "it holds at 80% of the seeds or more, differs at 20% or fewer, and is "
                         "mixed in between. " if len(seeds) > 1 else "")
         + "Of the findings that do not agree by construction (next section): "
-        + (", ".join(f"{n} {v}" for v, n in sorted(counted.items())) or "none") + ".",
+        + (", ".join(f"{n} {v}" for v, n in sorted(counted.items())) or "none") + " ("
+        + "; ".join(f"{part}: " + (", ".join(f"{n} {v}" for v, n in sorted(c.items()))
+                                   or "none")
+                    for part, c in by_set.items()) + ").",
         "",
-    ] + _md_table(["id", "claim", "thesis", "ours", "verdict", "depends on"],
-                  [[f["id"], f["claim"], f["thesis"], f["ours"], _verdict_text(f),
+    ] + _md_table(["id", "set", "claim", "thesis", "ours", "verdict", "depends on"],
+                  [[f["id"], _set(f), f["claim"], f["thesis"], f["ours"], _verdict_text(f),
                     ", ".join(_depends(ctx)[f["id"]]) or
                     ("—" if any(a.get("found") for a in ctx.ablations) else "not tested")]
                    for f in _counted(ctx.found)]) + [""]
@@ -816,6 +832,9 @@ def section_details(ctx: Context) -> list:
         lines.append(f"**{f['id']} {TITLES.get(f['id'], '')}** — verdict: {f['verdict']}")
         lines.append("")
         lines.append(f"- claim: {f['claim']}")
+        lines.append("- set: " + (f"training ({TRAINING[f['id']]}; design.md §8)"
+                                  if _set(f) == "training" else
+                                  "held out (never an objective of a calibration)"))
         lines.append(f"- thesis: {f['thesis']}")
         lines.append(f"- ours: {f['ours']}")
         seeds = f.get("seeds") or {}

@@ -513,7 +513,7 @@ def table9_recs(cyl=None):
 def verdict(records, fid):
     (found,) = [f for f in rp.findings(records) if f["id"] == fid]
     assert set(found) == {"id", "claim", "thesis", "ours", "verdict", "evidence", "seeds",
-                          "construction"}
+                          "construction", "set"}
     json.dumps(found)  # JSON-ready
     return found["verdict"]
 
