@@ -48,7 +48,7 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install -q --upgrade pip
 	@# setuptools' editable install always adds a note ("Editable installation ...
 	@# folders with the same name as your package"): informational, so silenced here
-	PYTHONWARNINGS='ignore:Editable installation' $(PY) -m pip install -q -e '.[dev,physics,sweep]'
+	PYTHONWARNINGS='ignore:Editable installation' $(PY) -m pip install -q -e '.[dev,physics,sweep,calibration]'
 	@touch $@
 
 test: setup

@@ -108,6 +108,9 @@ def _parser() -> argparse.ArgumentParser:
     from .sweep import add_commands
 
     add_commands(commands)
+    from .calibration._morris import add_commands as add_calibration_commands
+
+    add_calibration_commands(commands)
     reproduce = commands.add_parser("reproduce", help="rerun every Chapter 5 experiment, "
                                                       "compared with the thesis")
     reproduce.add_argument("--out", metavar="DIR", default="out/reproduce",
@@ -570,6 +573,10 @@ def _main(argv: list[str] | None) -> int:
         from .sweep import main_results, main_sweep
 
         return main_sweep(args) if args.command == "sweep" else main_results(args)
+    if args.command == "sensitivity":
+        from .calibration import main_sensitivity
+
+        return main_sensitivity(args)
     if args.command == "learn":
         from .learning import main_learn
 

@@ -1,0 +1,279 @@
+"""``eos sensitivity SPEC.toml``: Morris screening of the open constants against every finding.
+
+Each point of SALib's Morris sample is a set of the open constants a spec names (each
+within the range its text allows, :data:`~eos_bridge.calibration.OPEN_CONSTANTS`); at
+each point the spec's experiments (the reproduction's shipped specs) run at its seeds
+into the results store, on the sweep's workers or a Dask cluster, a rerun resuming from
+the store.  A finding's score at a point is the share of the seeds at which it holds
+(:func:`eos_bridge.findings.findings`), and the elementary effects of each constant on
+each score give Morris's mu* (the mean absolute effect) and sigma.  Written into the
+output folder together: ``sensitivity.json`` (the sample, the scores, the indices),
+``sensitivity.md`` (the table, and for each finding the constant that decides it most)
+and ``sensitivity.png`` (mu* of every constant on every finding).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Optional
+
+from ..sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
+from ._open import OPEN_CONSTANTS, open_overrides
+from ._spec import SensitivitySpec, load_sensitivity_spec
+
+
+def _points(spec: SensitivitySpec):
+    """``(problem, X, [overrides per row])``: SALib's Morris sample of the spec."""
+    from SALib.sample import morris as morris_sample  # the optional dependency, here only
+
+    from ..overrides import param_defaults, validate_overrides
+
+    problem = {"num_vars": len(spec.constants), "names": list(spec.constants),
+               "bounds": [list(spec.ranges[c]) for c in spec.constants]}
+    x = morris_sample.sample(problem, N=spec.trajectories, num_levels=spec.levels,
+                             seed=spec.seed)
+    defaults = param_defaults()
+    fixed = validate_overrides(spec.params)
+    rows = [validate_overrides(dict(fixed, **open_overrides(dict(zip(spec.constants, row)),
+                                                            defaults)))
+            for row in x.tolist()]
+    return problem, x, rows
+
+
+def _tasks(spec: SensitivitySpec, overrides: dict, index: int) -> list:
+    """``[(experiment, tasks)]`` of one point (the reproduction's specs with ``overrides``)."""
+    from ..reproduce import experiment_spec
+
+    return [(name, spec_tasks(experiment_spec(name, spec.seeds, overrides,
+                                              suffix=f"+{spec.name}.{index}")))
+            for name in spec.experiments]
+
+
+def _baseline(records: list, stage: str) -> Optional[float]:
+    """The median over the seeds of the baseline's ``stage`` cycles (Table 9's sphere,
+    finger 3 at position 1, the baseline's episode) as run (a run at the cycle limit
+    counts its cycles), None if it was not run at every seed."""
+    import statistics
+
+    runs = [r["result"] for r in records if r["experiment"] == "table9"
+            and r["params"].get("shape", "sphere") == "sphere"
+            and int(r["params"].get("finger", 3)) == 3]
+    if not runs or any("cycles" not in (r or {}) for r in runs):
+        return None
+    return float(statistics.median(r["cycles"][stage] for r in runs))
+
+
+def _scores(found: list, records: list) -> dict:
+    """``{finding: share of the seeds at which it holds}`` (None without data), and the
+    baseline's info and grasp cycles, the training targets of F0 (design.md §8)."""
+    out = {}
+    for f in found:
+        seeds = f.get("seeds") or {}
+        out[f["id"]] = seeds["holds"] / seeds["of"] if seeds.get("of") else None
+    out["F0 info"] = _baseline(records, "info")
+    out["F0 grasp"] = _baseline(records, "grasp")
+    return out
+
+
+def run_sensitivity(spec: SensitivitySpec, out, *, store=None, jobs: Optional[int] = None,
+                    scheduler: Optional[str] = None, quiet: bool = True, note=None) -> dict:
+    """Run a Morris screening and write its table, figure and JSON into ``out``.
+
+    Returns
+    -------
+    dict
+        ``problem``, ``samples``, ``scores`` (one dict per point), ``indices``
+        (``{finding: {"mu_star", "sigma", "mu_star_conf"}}``, lists in the order of
+        ``problem["names"]``), ``flat`` (findings whose score never moved),
+        ``no_data`` (findings without a score at some point), ``runs``, ``wall_s``.
+    """
+    import numpy as np
+    from SALib.analyze import morris as morris_analyze
+
+    from ..findings import TITLES, finding_set, findings
+    from ..paths import Outputs
+    from ..reproduce import _records
+    from ..store import Store
+
+    start = time.perf_counter()
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    problem, x, rows = _points(spec)
+    points = [_tasks(spec, overrides, i) for i, overrides in enumerate(rows)]
+    tasks = [t for runs in points for _, ts in runs for t in ts]
+    store_path = Path(store) if store is not None else out / "store.sqlite"
+    with Store(store_path) as st:
+        summary = run_tasks(tasks, st, jobs=jobs, scheduler=scheduler, quiet=quiet,
+                            desc=spec.name, note=note)
+        scores = []
+        for runs in points:
+            records, _ = _records(st, runs)
+            for r in records:
+                r["experiment"] = r["experiment"].split("+")[0]
+            scores.append(_scores(findings(records), records))
+    ids = list(scores[0])
+    indices, flat, no_data = {}, [], []
+    for fid in ids:
+        ys = [s[fid] for s in scores]
+        if any(y is None for y in ys):
+            no_data.append(fid)
+            continue
+        if max(ys) == min(ys):
+            flat.append(fid)
+            continue
+        si = morris_analyze.analyze(problem, x, np.array(ys, dtype=float),
+                                    num_levels=spec.levels, seed=spec.seed)
+        indices[fid] = {k: [float(v) for v in si[k]] for k in ("mu_star", "sigma",
+                                                                "mu_star_conf")}
+    result = {"spec": {"name": spec.name, "constants": spec.constants,
+                       "ranges": {c: list(r) for c, r in spec.ranges.items()},
+                       "experiments": spec.experiments, "seeds": spec.seeds,
+                       "trajectories": spec.trajectories, "levels": spec.levels,
+                       "seed": spec.seed, "params": spec.params},
+              "problem": problem, "samples": x.tolist(), "scores": scores,
+              "indices": indices, "flat": flat, "no_data": no_data,
+              "runs": summary["total"], "ran": summary["ran"],
+              "wall_s": time.perf_counter() - start}
+    with Outputs() as staged:
+        staged.file(out / "sensitivity.json").write_text(json.dumps(result, indent=1) + "\n",
+                                                         encoding="utf-8")
+        staged.file(out / "sensitivity.md").write_text(
+            "\n".join(_table(result, TITLES, finding_set)) + "\n", encoding="utf-8")
+        _figure(result, TITLES, staged.file(out / "sensitivity.png"))
+    return result
+
+
+def _table(result: dict, titles: dict, finding_set) -> list:
+    spec, names = result["spec"], result["problem"]["names"]
+    fids = list(result["indices"])
+    lines = [f"# Sensitivity of the findings to the open constants: {spec['name']}", "",
+             f"Morris screening (SALib): {spec['trajectories']} trajectories on a grid of "
+             f"{spec['levels']} levels over {len(names)} open constants, "
+             f"{len(result['samples'])} points, each the experiments "
+             f"{', '.join(spec['experiments'])} at seeds "
+             f"{', '.join(map(str, spec['seeds']))} ({result['runs']} episodes). A finding's "
+             "score at a point is the share of the seeds at which it holds (F0 info and F0 "
+             "grasp: the baseline's cycles, the median over the seeds); a cell is mu*, "
+             "the mean absolute elementary effect of the constant on that score over its "
+             "range (sigma, the effects' spread, in sensitivity.json). Training findings "
+             "(design.md §8) may be fitted; a held-out finding is never an objective.", ""]
+    if fids:
+        header = ["constant", "range"] + [
+            f"{f} ({'T' if finding_set(f.split()[0]) == 'training' else 'H'})" for f in fids]
+        rows = []
+        for i, name in enumerate(names):
+            lo, hi = spec["ranges"][name]
+            rows.append([f"`{name}`", f"{lo:g}-{hi:g}"]
+                        + [f"{result['indices'][f]['mu_star'][i]:.3g}" for f in fids])
+        lines += ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+        lines += ["| " + " | ".join(r) + " |" for r in rows]
+        lines += ["", "T: training, H: held out.", "", "Which constant decides each finding "
+                  "most (largest mu*):", ""]
+        for f in fids:
+            mu = result["indices"][f]["mu_star"]
+            best = max(range(len(names)), key=lambda i: mu[i])
+            lines.append(f"- {f} {titles.get(f, '')} ({finding_set(f.split()[0])}): `{names[best]}` "
+                         f"(mu* {mu[best]:.2f})")
+    else:
+        lines.append("No finding's score moved over the points.")
+    if result["flat"]:
+        lines += ["", "Unmoved at every point (no effect measured): "
+                  + ", ".join(f"{f} {titles.get(f, '')}" for f in result["flat"]) + "."]
+    if result["no_data"]:
+        lines += ["", "Without data at some point (their experiments not in the spec): "
+                  + ", ".join(result["no_data"]) + "."]
+    return lines
+
+
+def _figure(result: dict, titles: dict, path: Path) -> None:
+    from ..report import _pyplot
+
+    plt = _pyplot()
+    names, fids = result["problem"]["names"], list(result["indices"])
+    fig, ax = plt.subplots(figsize=(max(4.0, 0.55 * len(fids) + 3), max(3.0, 0.32 * len(names)
+                                                                        + 1.5)))
+    if fids:
+        grid = [[result["indices"][f]["mu_star"][i] for f in fids] for i in range(len(names))]
+        image = ax.imshow(grid, aspect="auto", cmap="viridis", vmin=0.0)
+        fig.colorbar(image, ax=ax, label="mu* (share of seeds holding)")
+        ax.set_xticks(range(len(fids)), fids, rotation=90)
+    else:
+        ax.text(0.5, 0.5, "no finding moved", ha="center", va="center",
+                transform=ax.transAxes)
+        ax.set_xticks([])
+    ax.set_yticks(range(len(names)), names)
+    ax.set_title(f"Morris mu*: {result['spec']['name']}")
+    fig.tight_layout()
+    fig.savefig(path, format="png", dpi=110)
+    plt.close(fig)
+
+
+def add_commands(commands) -> None:
+    """Add ``eos sensitivity`` to the ``eos`` command's subparsers."""
+    sens = commands.add_parser("sensitivity", help="Morris screening of the open constants "
+                                                   "against every finding (a TOML spec)")
+    sens.add_argument("spec", metavar="SPEC", help="a sensitivity spec (TOML): constants, "
+                                                   "ranges, experiments, seeds, trajectories")
+    sens.add_argument("--out", metavar="DIR", default="out/sensitivity",
+                      help="where to write sensitivity.json, .md and .png "
+                           "(default out/sensitivity)")
+    sens.add_argument("--store", metavar="FILE", help="the results store (default "
+                                                      "DIR/store.sqlite); a rerun resumes")
+    sens.add_argument("--jobs", metavar="N", help="local worker processes (default: the cores)")
+    sens.add_argument("--scheduler", metavar="local:N|ADDRESS",
+                      help="run on a Dask cluster instead of local workers")
+    sens.add_argument("--quiet", action="store_true", help="no progress bar, no notes")
+
+
+def _error(message: str) -> int:
+    print(f"eos: error: {message}", file=sys.stderr)
+    return 2
+
+
+def main_sensitivity(args) -> int:
+    """``eos sensitivity``: check everything (exit 2 with one line if bad), then run."""
+    from ..limits import ArgumentError
+
+    jobs = None
+    if args.jobs is not None:
+        if args.scheduler is not None:
+            return _error("--jobs and --scheduler exclude each other")
+        text = str(args.jobs).strip()
+        jobs = int(text) if text.isdigit() else 0
+        if jobs < 1:
+            return _error(f"--jobs must be an integer >= 1, got {args.jobs[:40]!r}")
+    if args.scheduler is not None:
+        sched = args.scheduler.strip()
+        if sched.startswith("local:") and not (sched[6:].isdigit() and int(sched[6:]) >= 1):
+            return _error(f"--scheduler local:N needs N >= 1, got {args.scheduler[:40]!r}")
+        if not sched or " " in sched:
+            return _error("--scheduler must be local:N or a scheduler address")
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        return _error(f"--out {args.out} is a file, not a folder")
+    try:
+        spec = load_sensitivity_spec(args.spec)
+        _points(spec)  # the overrides checked before anything runs
+    except ImportError:
+        return _error("eos sensitivity needs SALib: pip install 'eos-bridge[calibration]'")
+    except (SpecError, ArgumentError) as error:
+        return _error(str(error))
+    try:
+        result = run_sensitivity(spec, out, store=args.store, jobs=jobs,
+                                 scheduler=args.scheduler, quiet=args.quiet,
+                                 note=None if args.quiet else
+                                 (lambda line: print(line, file=sys.stderr)))
+    except SweepInterrupted as stop:
+        print(f"eos: interrupted: {stop.done} of {stop.total} done (rerun to finish the rest)",
+              file=sys.stderr)
+        return 130
+    print(f"{spec.name}: {len(result['samples'])} points, {result['runs']} episodes "
+          f"({result['ran']} run now), {len(result['indices'])} findings moved; "
+          f"{result['wall_s']:.1f} s; {out / 'sensitivity.md'}")
+    return 0
+
+
+__all__ = ["run_sensitivity", "main_sensitivity", "add_commands", "OPEN_CONSTANTS"]
