@@ -13,8 +13,9 @@ can move (:data:`IDENTICAL`).  ``table4_printed`` (Table 4 as printed, read with
 
 The third pass's readings (:data:`PASS3`: M1, M2, R1, R2, M3 of docs/fidelity.md, "Named
 settings: the third pass") are ablations of the same group, each at 3 seeds: one setting
-at its other value, everything else at the default.  ``pass3_all`` (in :data:`EXTRA`) sets
-all of them together.  Which value is the thesis's reading is each entry's ``thesis``.
+reverted to the behaviour before the third pass, everything else at the default (the
+thesis's reading, each entry's ``thesis``).  ``pass3_all`` (in :data:`EXTRA`) reverts all
+of them together: the second pass's model.
 
 None of these is part of the default reproduction (each is ``optional``).
 """
@@ -65,52 +66,52 @@ READINGS = (
                + _FIRST},
 )
 
-_PASS3 = ("its other value, everything else at the default; at the first 3 seeds, against "
-          "the default at the same seeds.")
+_PASS3 = ("the behaviour before the third pass, everything else at the default; at the "
+          "first 3 seeds, against the default at the same seeds.")
 
-#: The third pass's readings, one ablation each: the setting at its other value.
-#: ``thesis`` is the value that is the thesis's reading.
+#: The third pass's readings, one ablation each: the setting reverted to the behaviour
+#: before the third pass.  ``thesis`` is the value that is the thesis's reading (the
+#: default).
 PASS3 = (
     {"name": "m1_ep1_set_period", "reading": "M1", "group": GROUP, "optional": True,
-     "seeds": 3, "label": "M1: ep1_set in shape description", "commit": "8e319ce",
+     "seeds": 3, "label": "M1 reverted: ep1_set in all of info", "commit": "8e319ce",
      "setting": "ep1_set_period", "thesis": "description",
      "change": "ep1_set acts in shape description only (Figure 2)",
-     "params": {"ep1_set_period": "description"}, "requires": "ep1_set_period",
+     "params": {"ep1_set_period": "info"}, "requires": "ep1_set_period",
      "lines": "836-837, 2852-2857",
-     "reason": "ep1_set's pre-condition fails once shape matching has begun "
-               "(ep1_set_period=description), " + _PASS3},
+     "reason": "ep1_set acts in the whole info stage, shape matching too "
+               "(ep1_set_period=info), " + _PASS3},
     {"name": "m2_orientation_push", "reading": "M2", "group": GROUP, "optional": True,
-     "seeds": 3, "label": "M2: push by the true radius", "commit": "158d47c",
+     "seeds": 3, "label": "M2 reverted: push by the estimate", "commit": "158d47c",
      "setting": "orientation_push", "thesis": "object",
      "change": "Listing 11's push uses the true object's radius",
-     "params": {"orientation_push": "object"}, "requires": "orientation_push",
+     "params": {"orientation_push": "estimate"}, "requires": "orientation_push",
      "lines": "1433-1451",
-     "reason": "orientation's push Wx + R - 13 takes the true radius, as Listing 11 binds it "
-               "(orientation_push=object), " + _PASS3},
+     "reason": "orientation's push Wx + R - 13 takes the estimated radius "
+               "(orientation_push=estimate), " + _PASS3},
     {"name": "r1_ep3_start", "reading": "R1", "group": GROUP, "optional": True,
-     "seeds": 3, "label": "R1: ep3 starts at 0.20", "commit": "07ba2fe",
+     "seeds": 3, "label": "R1 reverted: ep3 starts at 0.5", "commit": "07ba2fe",
      "setting": "ep3_start_rate", "thesis": "listing5",
      "change": "ep3's sub-rating when shape matching starts is Listing 5's 0.20",
-     "params": {"ep3_start_rate": "listing5"}, "requires": "ep3_start_rate",
+     "params": {"ep3_start_rate": "assumed"}, "requires": "ep3_start_rate",
      "lines": "2375, 1253",
-     "reason": "ep3 starts shape matching at Listing 5's 0.20 instead of the assumed 0.5 "
-               "(ep3_start_rate=listing5), " + _PASS3},
+     "reason": "ep3 starts shape matching at the assumed 0.5 (ep3_start_rate=assumed), "
+               + _PASS3},
     {"name": "r2_decrease_step", "reading": "R2", "group": GROUP, "optional": True,
-     "seeds": 3, "label": "R2: decrease as a step", "commit": "b3f3249",
+     "seeds": 3, "label": "R2 reverted: decrease as a factor", "commit": "b3f3249",
      "setting": "decrease_rule", "thesis": "step",
      "change": "\"decrease\" subtracts 1 - factor, floored at 0",
-     "params": {"decrease_rule": "step"}, "requires": "decrease_rule",
+     "params": {"decrease_rule": "factor"}, "requires": "decrease_rule",
      "lines": "1124, 1160, (II-3) 4888-4890, 3502-3506",
-     "reason": "decrease(...) subtracts 1 - factor and floors at 0 instead of multiplying "
-               "(decrease_rule=step), " + _PASS3},
+     "reason": "decrease(...) multiplies by the factor (decrease_rule=factor), " + _PASS3},
     {"name": "m3_ep1_slide", "reading": "M3", "group": GROUP, "optional": True,
-     "seeds": 3, "label": "M3: slide to the first surface", "commit": "sim.next_contact_first",
+     "seeds": 3, "label": "M3 reverted: slide on the touched object", "commit": "sim.next_contact_first",
      "setting": "ep1_slide", "thesis": "first_surface",
      "change": "an EP1 slide meets the first surface along its way over all objects",
-     "params": {"ep1_slide": "first_surface"}, "requires": "ep1_slide",
+     "params": {"ep1_slide": "touched"}, "requires": "ep1_slide",
      "lines": "3209-3212",
-     "reason": "in a scene of several objects an EP1 slide touches the first surface met "
-               "along +x at the slid point (ep1_slide=first_surface), " + _PASS3},
+     "reason": "an EP1 slide is projected onto the touched object only "
+               "(ep1_slide=touched), " + _PASS3},
 )
 
 #: The sixth reading: nothing to revert.
@@ -124,31 +125,34 @@ IDENTICAL = {"reading": 6, "commit": "0615f18", "setting": "table4_behind",
 #: The calibration before issue 8 (2e97645's parent): wrist_step 0.85, grasp_wrist_step 2.6.
 PRE_CALIBRATION = {"wrist_step": 0.85, "grasp_wrist_step": 2.6}
 
-#: The third pass's readings together (every PASS3 setting at its other value).
-PASS3_ALL = {"name": "pass3_all", "label": "the third pass's readings together",
+#: The third pass's readings reverted together: the second pass's model.
+PASS3_ALL = {"name": "pass3_all", "label": "all five reverted (the second pass)",
              "optional": True, "seeds": 3,
              "params": {k: v for ab in PASS3 for k, v in ab["params"].items()},
              "requires": "ep1_slide",
-             "reason": "every reading of the third pass at its other value together "
-                       "(docs/fidelity.md, \"Named settings: the third pass\"); at the first 3 "
-                       "seeds, against the default at the same seeds."}
+             "reason": "every reading of the third pass reverted together "
+                       "(docs/fidelity.md, \"Named settings: the third pass\"): the second "
+                       "pass's model; at the first 3 seeds, against the default at the same "
+                       "seeds."}
 
-#: Opt-in, not single reverts: the first pass whole (every reading reverted and the
-#: calibration before issue 8: the episodes of main at c1a8163, tests/test_readings.py),
+#: Opt-in, not single reverts: the first pass whole (every reading reverted, the third
+#: pass's too, and the calibration before issue 8: the episodes of main at c1a8163,
+#: tests/test_readings.py),
 #: the six readings before the recalibration, and Table 4 as printed.
 EXTRA = (
     {"name": "first_pass", "label": "the first pass", "optional": True, "seeds": 1,
-     "params": dict({k: v for ab in READINGS for k, v in ab["params"].items()},
+     "params": dict({k: v for ab in READINGS + PASS3 for k, v in ab["params"].items()},
                     **PRE_CALIBRATION),
      "requires": "eq16_count",
      "reason": "every reading reverted and the constants calibrated before issue 8 "
                "(wrist_step 0.85, grasp_wrist_step 2.6): the first pass's episodes exactly "
                "(main at c1a8163); at seed 0."},
     {"name": "uncalibrated", "label": "before the recalibration", "optional": True,
-     "seeds": 1, "params": dict(PRE_CALIBRATION), "requires": "wrist_step",
-     "reason": "the six readings with the constants calibrated before them (wrist_step 0.85, "
-               "grasp_wrist_step 2.6, 2e97645's parent): what the recalibration moved; at "
-               "seed 0."},
+     "seeds": 1, "params": dict(PASS3_ALL["params"], **PRE_CALIBRATION),
+     "requires": "wrist_step",
+     "reason": "issue 8's six readings (the third pass's reverted) with the constants "
+               "calibrated before them (wrist_step 0.85, grasp_wrist_step 2.6, 2e97645's "
+               "parent): what the recalibration moved; at seed 0."},
     {"name": "table4_printed", "label": "Table 4 as printed", "optional": True, "seeds": 1,
      "params": {"table4_behind": "printed"}, "requires": "table4_behind",
      "reason": "the wrist moves forward when the grasp plane is behind the centre, as Table 4 "
@@ -242,10 +246,10 @@ def section_readings(ctx) -> list:
         pass3[PASS3_ALL["name"]] = together
     if pass3:
         seeds = sorted({s for a in pass3.values() for s in a.get("seeds") or []})
-        lines += ["## The third pass's readings, each at its other value", "",
+        lines += ["## The third pass's readings, each reverted alone", "",
                   "Each reading of the third pass (docs/fidelity.md, \"Named settings: the third "
-                  "pass\") set to its other value by its named setting, everything else at the "
-                  "default, then all of them together, beside the default at the same "
+                  "pass\") set back by its named setting to the behaviour before, everything "
+                  "else at the default, then all of them together, beside the default at the same "
                   f"seed{'s' if len(seeds) > 1 else ''} ({', '.join(map(str, seeds))}). "
                   "\"thesis\" is the value that is the thesis's reading.", ""]
         summary = []
@@ -266,7 +270,8 @@ def section_readings(ctx) -> list:
             moved = _moves(entry, SEEDLESS_FINDINGS)
             summary.append([head, "; ".join(f"{fid} {TITLES.get(fid, '')}: {a} → {b}"
                                             for fid, a, b in moved) or "none"])
-        lines += _md_table(["reading", "findings that move (default → this value)"], summary)
+        lines += _md_table(["reading", "findings that move when it is reverted "
+                            "(default → reverted)"], summary)
         lines.append("")
         names = [ab["name"] for ab in PASS3 + (PASS3_ALL,)
                  if (pass3.get(ab["name"]) or {}).get("found")]

@@ -152,8 +152,10 @@ fix_readings :-
 %
 %   Name is a named setting: a constant below that chooses between readings
 %   of the thesis, Values its allowed values, the first the default (the
-%   thesis's reading, issue 8).  The other value of each restores the
-%   reading of the first pass, so that each change can be measured alone
+%   thesis's reading, issues 8 and 26).  The other value of each restores the
+%   reading before (the first pass's, or the second's for ep1_set_period,
+%   orientation_push, ep3_start_rate, decrease_rule and ep1_slide), so that
+%   each change can be measured alone
 %   (`eos reproduce --ablations readings`; docs/fidelity.md, "Named
 %   settings").
 
@@ -163,11 +165,11 @@ setting_values(idle_agents, [never, noop]).
 setting_values(rating_clamp, [clamp, none]).
 setting_values(eq16_count, [contacts, readings]).
 setting_values(table4_behind, [table5, printed]).
-setting_values(ep1_set_period, [info, description]).
-setting_values(orientation_push, [estimate, object]).
-setting_values(ep3_start_rate, [assumed, listing5]).
-setting_values(decrease_rule, [factor, step]).
-setting_values(ep1_slide, [touched, first_surface]).
+setting_values(ep1_set_period, [description, info]).
+setting_values(orientation_push, [object, estimate]).
+setting_values(ep3_start_rate, [listing5, assumed]).
+setting_values(decrease_rule, [step, factor]).
+setting_values(ep1_slide, [first_surface, touched]).
 
 %!  setting_pairs(-Pairs) is det.
 %
@@ -280,7 +282,7 @@ constant(ep1_decay, 0.90,
 constant(ep3_stimulate, [wrist-1.0, ep3-0.20, ep1_set-0.0],
          "Listing 5, seed lines 1250-1254").
 constant(ep3_start, 0.50,
-         "assumed: NewEP3OppRate of Listing 22 (seed line 2375), the sub-rating the controller gives ep3 when shape matching starts").
+         "assumed: NewEP3OppRate of Listing 22 (seed line 2375), the sub-rating the controller gives ep3 when shape matching starts, with ep3_start_rate=assumed (the behaviour before the third pass; the default takes Listing 5's 0.20)").
 constant(orientation_start, 1.0,
          "Listing 15, seed line 1707: the orientation sub-rating is set to maximum, 1.0").
 constant(end_trigger, 1.0,
@@ -326,17 +328,17 @@ constant(eq16_count, contacts,
 constant(table4_behind, table5,
          "Table 4 with Table 5's 'behind: Xmin > Xo' (seed lines 1201-1202, 1495): forward when the grasp plane is in front of the centre (x < Xo), backward when behind it; this is also the first pass's motion (issue 8 changed only its reading); 'printed' moves forward when the plane is behind (x > Xo) as Table 4 prints it with Table 5's convention, which pushes the plane further past the centre (the baseline then never grasps), a named setting to show it").
 
-% --- Readings of the third pass: the current behaviour first ---------------
-constant(ep1_set_period, info,
-         "Figure 2 (seed lines 836-837) and Section 5.1 (2852-2857: 'shape description is a regular alternation among three agents: ep1, post-shape and ep1-set') put ep1_set in shape description: 'description' fails its pre-condition once orientation has begun shape matching; 'info' (the default, the behaviour before) lets it act in the whole info stage, where post_shape's 1.00 after every reading lets it slide at the first link-3 contact of shape matching, a named setting").
-constant(orientation_push, estimate,
-         "Listing 11, seed lines 1433-1451: member([sphere,[Xo,Yo,Zo,Radius]],Objects) binds the Radius of both the Transition and the push eval(Wx + Radius - 13, NewWx), so with 'object' the push takes the true radius (the simulation writes it, as it computes the Transition; only with orientation_centre=object); 'estimate' (the default, the behaviour before) pushes by the estimated radius, a named setting").
-constant(ep3_start_rate, assumed,
-         "Listing 22, seed line 2375, leaves NewEP3OppRate, ep3's sub-rating when shape matching starts, without a value: 'listing5' takes the only value the thesis prints for ep3 coordinating the fingers, Listing 5's 0.20 (seed line 1253, ep3_stimulate); 'assumed' (the default, the behaviour before) takes ep3_start, a named setting").
-constant(decrease_rule, factor,
-         "Listings 2-3, seed lines 1124, 1160, print decrease(FingerO, NewFingerO) without a rule, and the wrist's and tip's own decreases are not printed: 'step' subtracts what the factor (finger_decay, wrist_decay, tip_decay) takes from a full sub-rating, 1 - factor, floored at 0 (Equation II-3 bounds a sub-rating at 0), the mirror of increase's capped addition, so an opportunistic sub-rating can reach 0; 'factor' (the default, the behaviour before) multiplies, a named setting").
-constant(ep1_slide, touched,
-         "Section 5.2.2, seed lines 3209-3212: in sphere case V 'both shapes are discovered during the period of shape description', so with 'first_surface' an EP1 slide (Listing 9) meets the first surface along its way (from the hand, along +x) over all objects; 'touched' (the default, the behaviour before) projects it onto the touched object only, a named setting").
+% --- Readings of the third pass: the thesis's first, the behaviour before second
+constant(ep1_set_period, description,
+         "Figure 2 (seed lines 836-837) and Section 5.1 (2852-2857: 'shape description is a regular alternation among three agents: ep1, post-shape and ep1-set') put ep1_set in shape description: 'description' (the default) fails its pre-condition once orientation has begun shape matching; 'info' (the behaviour before the third pass) lets it act in the whole info stage, where post_shape's 1.00 after every reading lets it slide at the first link-3 contact of shape matching, a named setting").
+constant(orientation_push, object,
+         "Listing 11, seed lines 1433-1451: member([sphere,[Xo,Yo,Zo,Radius]],Objects) binds the Radius of both the Transition and the push eval(Wx + Radius - 13, NewWx), so with 'object' (the default) the push takes the true radius (the simulation writes it, as it computes the Transition; only with orientation_centre=object); 'estimate' (the behaviour before the third pass) pushes by the estimated radius, a named setting").
+constant(ep3_start_rate, listing5,
+         "Listing 22, seed line 2375, leaves NewEP3OppRate, ep3's sub-rating when shape matching starts, without a value: 'listing5' (the default) takes the only value the thesis prints for ep3 coordinating the fingers, Listing 5's 0.20 (seed line 1253, ep3_stimulate); 'assumed' (the behaviour before the third pass) takes ep3_start, a named setting").
+constant(decrease_rule, step,
+         "Listings 2-3, seed lines 1124, 1160, print decrease(FingerO, NewFingerO) without a rule, and the wrist's and tip's own decreases are not printed: 'step' (the default) subtracts what the factor (finger_decay, wrist_decay, tip_decay) takes from a full sub-rating, 1 - factor, floored at 0 (Equation II-3 bounds a sub-rating at 0), the mirror of increase's capped addition, so an opportunistic sub-rating can reach 0; 'factor' (the behaviour before the third pass) multiplies, a named setting").
+constant(ep1_slide, first_surface,
+         "Section 5.2.2, seed lines 3209-3212: in sphere case V 'both shapes are discovered during the period of shape description', so with 'first_surface' (the default) an EP1 slide (Listing 9) meets the first surface along its way (from the hand, along +x) over all objects; 'touched' (the behaviour before the third pass) projects it onto the touched object only, a named setting").
 
 % --- Shape estimation (Section 4.1.3, 4.2) ---------------------------------
 constant(confidence_contact, 0.25,

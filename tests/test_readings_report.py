@@ -32,11 +32,11 @@ def test_the_readings_are_opt_in_ablations_one_per_changed_reading():
         ["orientation_centre"], ["table6_turn"], ["idle_agents"], ["rating_clamp"],
         ["eq16_count"]]
     assert all(a["optional"] and a["seeds"] == 1 for a in group[:5])
-    # the third pass's: one setting each at its other value, at 3 seeds
+    # the third pass's: one setting each reverted from the thesis's reading, at 3 seeds
     values = setting_values()
     for ab in group[5:]:
         (name, value), = ab["params"].items()
-        assert ab["seeds"] == 3 and value == values[name][1] and ab["thesis"] in values[name]
+        assert ab["seeds"] == 3 and value == values[name][1] and ab["thesis"] == values[name][0]
     together = next(a for a in rp.ABLATIONS if a["name"] == "pass3_all")
     assert together["params"] == {k: v for ab in group[5:] for k, v in ab["params"].items()}
     default = [a["name"] for a in rp.ABLATIONS if not a.get("optional")]
@@ -84,8 +84,8 @@ def test_section_gives_the_third_pass_beside_the_default(tmp_path):
     ctx = Context(out=tmp_path, records=[], cells=[], found=default, ablations=ablations)
     text = "\n".join(readings.section_readings(ctx))
     assert "Issue 8's readings" not in text
-    assert "## The third pass's readings, each at its other value" in text
-    assert "`decrease_rule` = step (thesis: step; b3f3249" in text
+    assert "## The third pass's readings, each reverted alone" in text
+    assert "`decrease_rule` = factor (thesis: step; b3f3249" in text
     assert "F9 instability (23): differs → holds" in text
-    assert "all together: `ep1_set_period` = description" in text
+    assert "all together: `ep1_set_period` = info" in text
     assert "| F13 | sphere case III | holds | holds | **differs** |" in text

@@ -47,10 +47,13 @@ def test_the_nearer_surface_wins_and_a_miss_fails():
 
 def test_sphere_case_v_finds_the_sphere_in_shape_description():
     """Seed lines 3209-3212: in case V both shapes are found during shape description.
-    The default reaches the grasp only after 888 info cycles at seed 0 (nothing touches
-    from the centring on the front cylinder onwards, for hundreds of cycles); with
-    ``first_surface`` case V is 475 + 229, beside case I's 475 + 188."""
-    ep = run_episode(seed=0, case="sphere-V", params={"ep1_slide": "first_surface"})
+    In the second pass's model (every third-pass reading reverted) the grasp comes only
+    after 888 info cycles at seed 0 (nothing touches from the centring on the front
+    cylinder onwards, for hundreds of cycles); with ``first_surface`` alone case V is
+    475 + 229, beside case I's 475 + 188 there."""
+    second = {"ep1_set_period": "info", "orientation_push": "estimate",
+              "ep3_start_rate": "assumed", "decrease_rule": "factor", "ep1_slide": "touched"}
+    ep = run_episode(seed=0, case="sphere-V", params=dict(second, ep1_slide="first_surface"))
     assert ep.outcome == "tip_grasp"
     assert (ep.cycles["info"], ep.cycles["grasp"]) == (475, 229)
-    assert run_episode(seed=0, case="sphere-V").cycles["info"] == 888
+    assert run_episode(seed=0, case="sphere-V", params=second).cycles["info"] == 888

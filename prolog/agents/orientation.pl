@@ -23,8 +23,8 @@ estimated shapes the same way.  Listing 11 for a sphere:
 fingertips (`centre_offset`, 120 units).  `[Xo, Yo, Zo, Radius]` is the
 true object's (in both the Transition and the push when the named setting
 `orientation_push` is `object`, as the listing binds them from one
-`member/2`; the push uses the estimated radius with `estimate`, the
-default) (the setting `orientation_centre` = `object`, the default):
+`member/2`, the default; the push uses the estimated radius with
+`estimate`) (the setting `orientation_centre` = `object`, the default):
 the agent cannot read `env`, so the simulation computes the Transition;
 `orientation_centre` = `estimate` centres on the estimated shape instead.  The orientation: a simple sphere
 gets a Front Grasp (no rotation); a simple cylinder a Front Side Grasp, the

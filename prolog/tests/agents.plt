@@ -108,7 +108,7 @@ test(body_decreases_own_sub_rating, [setup(hand_ib)]) :-
     finger1:body,
     bb_get(finger1:opportunistic, O),
     param(finger_decay, D),
-    close_to(O, 0.85 * D).
+    close_to(O, 0.85 - (1 - D)).                % decrease_rule = step (the default)
 
 % Listing 3, grasp stage.
 
@@ -373,10 +373,10 @@ test(centres_on_the_object_listing11, [setup(hand_ib)]) :-
     bb_put(est_shape, [[sphere, [150, 5, -40, 30], 0.8, [[120, 5, -40]]]]),
     orientation:body,
     bb_get(env_mod, [centre_on(sphere, [150, 5, -40]), [0, 0, 0], 0, x]),
-    param(wrist_push, Push),
-    bb_get(wrist_target, [Wx, 0, 0]),
-    close_to(Wx, 30 - Push),
     sim:apply_env_mod,
+    param(wrist_push, Push),                    % by the true radius (orientation_push)
+    bb_get(wrist_target, [Wx, 0, 0]),
+    close_to(Wx, 32 - Push),
     bb_get(env_mod, [[Dx, Dy, Dz], [160, 8, -35], 0, x]),
     close_to(Dx, 120 + 32 - 160), close_to(Dy, -8), close_to(Dz, 35),
     eos:bb_get(env, [[sphere, [Xs, Ys, Zs, 32]]]),
@@ -515,8 +515,8 @@ test(confidence_starts_shape_matching, [setup(hand_ib)]) :-        % Listings 15
     bb_put(est_shape, [[sphere, [150, 0, 0, 30], 0.8, []]]),
     controller:plan(info),
     bb_get(orientation:opportunistic, 1.0),
-    param(ep3_start, E),
-    bb_get(ep3:opportunistic, E).
+    bb_get(ep3:opportunistic, E),               % Listing 5's (ep3_start_rate)
+    E =:= 0.20.
 
 test(below_goal_no_intervention, [setup(hand_ib), fail]) :-
     bb_put(stage, info),

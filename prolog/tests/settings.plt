@@ -195,8 +195,8 @@ test(table4_printed_backward, [setup(with([table4_behind-printed])),
     wrist_agent:direction(grasp, D).
 
 %   M1. ep1_set in shape description only: with a link-3 contact it can
-%   slide from, it acts in shape matching at the default (`info`) and not
-%   with `description`, which still lets it act before shape matching.
+%   slide from, it acts in shape matching with `info` and not at the
+%   default, `description`, which still lets it act before shape matching.
 
 slidable :-
     bb_put(stage, info),
@@ -205,25 +205,24 @@ slidable :-
     finger_label(3, contact, L),
     bb_put(L, [true, [], [], [[sphere, [100, 0, 0]]]]).
 
-test(ep1_set_period_info, [setup(with([]))]) :-
+test(ep1_set_period_info, [setup(with([ep1_set_period-info])),
+                           cleanup(set_overrides([]))]) :-
     slidable,
     bb_put(shape_matching, true),
     ep1_set:pre.
 
-test(ep1_set_period_description, [setup(with([ep1_set_period-description])),
-                                  cleanup(set_overrides([])), fail]) :-
+test(ep1_set_period_description, [setup(with([])), fail]) :-
     slidable,
     bb_put(shape_matching, true),
     ep1_set:pre.
 
-test(ep1_set_period_description_before, [setup(with([ep1_set_period-description])),
-                                         cleanup(set_overrides([]))]) :-
+test(ep1_set_period_description_before, [setup(with([]))]) :-
     slidable,
     ep1_set:pre.
 
 %   M2. Listing 11's push: the true sphere is r 32, the estimate r 30.  The
-%   default pushes the wrist by the estimate (30 - 13); `object` by the true
-%   radius the simulation centres on (32 - 13).
+%   default, `object`, pushes the wrist by the true radius the simulation
+%   centres on (32 - 13); `estimate` by the estimate (30 - 13).
 
 centre_listing11(Wx) :-
     bb_put(stage, info),
@@ -235,17 +234,16 @@ centre_listing11(Wx) :-
     sim:apply_env_mod,
     bb_get(wrist_target, [Wx, 0, 0]).
 
-test(orientation_push_estimate, [setup(with([])), true(Wx =:= 30 - 13)]) :-
+test(orientation_push_estimate, [setup(with([orientation_push-estimate])),
+                                 cleanup(set_overrides([])), true(Wx =:= 30 - 13)]) :-
     centre_listing11(Wx).
 
-test(orientation_push_object, [setup(with([orientation_push-object])),
-                               cleanup(set_overrides([])),
-                               true(Wx =:= 32 - 13)]) :-
+test(orientation_push_object, [setup(with([])), true(Wx =:= 32 - 13)]) :-
     centre_listing11(Wx).
 
 %   R1. When the confidence starts shape matching (Listing 22) the
-%   controller gives ep3 `ep3_start` (0.5) by default, Listing 5's 0.20 with
-%   `listing5`.
+%   controller gives ep3 Listing 5's 0.20 by default (`listing5`),
+%   `ep3_start` (0.5) with `assumed`.
 
 start_matching(E) :-
     bb_put(stage, info),
@@ -255,23 +253,24 @@ start_matching(E) :-
     bb_get(orientation:opportunistic, 1.0),
     bb_get(ep3:opportunistic, E).
 
-test(ep3_start_assumed, [setup(with([])), true(E =:= 0.5)]) :-
+test(ep3_start_assumed, [setup(with([ep3_start_rate-assumed])),
+                         cleanup(set_overrides([])), true(E =:= 0.5)]) :-
     start_matching(E).
 
-test(ep3_start_listing5, [setup(with([ep3_start_rate-listing5])),
-                          cleanup(set_overrides([])), true(E =:= 0.20)]) :-
+test(ep3_start_listing5, [setup(with([])), true(E =:= 0.20)]) :-
     start_matching(E).
 
-%   R2. decrease(...): the wrist at 0.7 with its factor 0.5 falls to 0.35
-%   by default; by the step 1 - 0.5 to 0.2, then to 0, never below.
+%   R2. decrease(...): the wrist at 0.7 with its factor 0.5 falls by the
+%   step 1 - 0.5 to 0.2, then to 0, never below, by default (`step`); to
+%   0.35 with `factor`.
 
-test(decrease_factor, [setup(with([])), true(O =:= 0.7 * 0.5)]) :-
+test(decrease_factor, [setup(with([decrease_rule-factor])),
+                       cleanup(set_overrides([])), true(O =:= 0.7 * 0.5)]) :-
     bb_put(wrist:opportunistic, 0.7),
     decay_opportunistic(wrist, 0.5),
     bb_get(wrist:opportunistic, O).
 
-test(decrease_step, [setup(with([decrease_rule-step])),
-                     cleanup(set_overrides([])),
+test(decrease_step, [setup(with([])),
                      true((abs(O1 - 0.2) < 1.0e-12, O2 =:= 0.0))]) :-
     bb_put(wrist:opportunistic, 0.7),
     decay_opportunistic(wrist, 0.5),
