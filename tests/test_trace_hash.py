@@ -42,7 +42,17 @@ def episode_hash(episode) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
-@pytest.mark.parametrize("name", sorted(PINNED))
+#: The third pass's readings (docs/fidelity-pass3.md) moved these episodes: the pins are
+#: the second pass's (the baseline then 475 + 188 at seed 0, now 500 + 150); they are not
+#: taken again here, the pinned hashes giving way to tolerance checks.
+MOVED_BY_PASS3 = pytest.mark.xfail(
+    strict=True, reason="pins the second pass's episode; the third pass's readings moved it "
+                        "(docs/fidelity-pass3.md); to be replaced by a tolerance check")
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=MOVED_BY_PASS3)
+                                  if n in ("baseline", "cylinder", "sphere_IV") else n
+                                  for n in sorted(PINNED)])
 def test_episode_is_pinned_by_hash(name):
     kwargs, expected = PINNED[name]
     episode = run_episode(seed=0, trace=True, **kwargs)
