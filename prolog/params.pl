@@ -272,11 +272,11 @@ constant(initial_opportunistic,
 constant(finger_keep_going, 0.85,
          "Listing 4, seed lines 1234-1236: ep3 resets the finger agents' opportunistic sub-ratings to 0.85").
 constant(finger_decay, 0.90,
-         "assumed: decrease(FingerO) of Listings 2-3 is a factor, as ep1's Listing 21 decay of 0.90").
+         "assumed: decrease(FingerO) of Listings 2-3 is a factor, as ep1's Listing 21 decay of 0.90; with decrease_rule=step (the default) the decrease subtracts 1 - 0.90, floored at 0").
 constant(wrist_raise, 0.30,
          "assumed: increase(WristO) of Listings 2-3, added and capped at 1.0").
 constant(wrist_decay, 0.50,
-         "assumed: the wrist lowers its own opportunistic sub-rating by this factor after a move").
+         "assumed: the wrist lowers its own opportunistic sub-rating by this factor after a move (with decrease_rule=step, the default, by 1 - this, floored at 0)").
 constant(ep1_decay, 0.90,
          "Listing 21, seed line 2340: eval(Ep1RateO * 0.90, NewEp1RateO)").
 constant(ep3_stimulate, [wrist-1.0, ep3-0.20, ep1_set-0.0],
@@ -371,7 +371,7 @@ constant(closure_epsilon, 0.05,
 constant(closure_physics_checks, 25,
          "assumed (issue 12): the most physics trials in one episode with closure_acceptance = physics (one trial costs about 1 s); beyond it no grasp is accepted").
 constant(tip_decay, 0.90,
-         "assumed: tip lowers its own opportunistic sub-rating by this factor each time it acts, as ep1 does (Listing 21); without it a finger whose grasp-triangle angle is far from 60 degrees never acts (its rate of Listing 8 stays below tip's)").
+         "assumed: tip lowers its own opportunistic sub-rating by this factor each time it acts, as ep1 does (Listing 21; with decrease_rule=step, the default, by 1 - this, floored at 0); without it a finger whose grasp-triangle angle is far from 60 degrees never acts (its rate of Listing 8 stays below tip's)").
 constant(tip_start, 0.50,
          "assumed: the opportunistic sub-rating the controller gives tip when the grasp stage begins (Listing 22's stage change), so that tip takes part in Pattern B (Figure 29)").
 
