@@ -157,8 +157,10 @@ def _table(result: dict, titles: dict, finding_set) -> list:
              f"{', '.join(map(str, spec['seeds']))} ({result['runs']} episodes). A finding's "
              "score at a point is the share of the seeds at which it holds (F0 info and F0 "
              "grasp: the baseline's cycles, the median over the seeds); a cell is mu*, "
-             "the mean absolute elementary effect of the constant on that score over its "
-             "range (sigma, the effects' spread, in sensitivity.json). Training findings "
+             "the mean absolute elementary effect of the constant on that score, the range "
+             "scaled to 1 (a verdict that flips over one step of the grid, 2/3 of the range at "
+             "4 levels, reads 1.5; sigma, the effects' spread, in sensitivity.json). Training "
+             "findings "
              "(design.md §8) may be fitted; a held-out finding is never an objective.", ""]
     if fids:
         header = ["constant", "range"] + [
@@ -175,7 +177,8 @@ def _table(result: dict, titles: dict, finding_set) -> list:
         for f in fids:
             mu = result["indices"][f]["mu_star"]
             best = max(range(len(names)), key=lambda i: mu[i])
-            lines.append(f"- {f} {titles.get(f, '')} ({finding_set(f.split()[0])}): `{names[best]}` "
+            title = f"{f} {titles[f]}" if f in titles else f
+            lines.append(f"- {title} ({finding_set(f.split()[0])}): `{names[best]}` "
                          f"(mu* {mu[best]:.2f})")
     else:
         lines.append("No finding's score moved over the points.")
