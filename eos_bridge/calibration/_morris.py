@@ -21,15 +21,23 @@ from pathlib import Path
 from typing import Optional
 
 from ..sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
-from ._open import OPEN_CONSTANTS, open_overrides
+from ._open import open_overrides
 from ._spec import SensitivitySpec, load_sensitivity_spec
+
+
+def _salib():
+    """SALib's Morris sampler and analyser: the optional dependency, imported here only."""
+    from SALib.analyze import morris as morris_analyze
+    from SALib.sample import morris as morris_sample
+
+    return morris_sample, morris_analyze
 
 
 def _points(spec: SensitivitySpec):
     """``(problem, X, [overrides per row])``: SALib's Morris sample of the spec."""
-    from SALib.sample import morris as morris_sample  # the optional dependency, here only
-
     from ..overrides import param_defaults, validate_overrides
+
+    morris_sample, _ = _salib()
 
     problem = {"num_vars": len(spec.constants), "names": list(spec.constants),
                "bounds": [list(spec.ranges[c]) for c in spec.constants]}
@@ -91,13 +99,13 @@ def run_sensitivity(spec: SensitivitySpec, out, *, store=None, jobs: Optional[in
         ``no_data`` (findings without a score at some point), ``runs``, ``wall_s``.
     """
     import numpy as np
-    from SALib.analyze import morris as morris_analyze
 
     from ..findings import TITLES, finding_set, findings
     from ..paths import Outputs
     from ..reproduce import _records
     from ..store import Store
 
+    _, morris_analyze = _salib()
     start = time.perf_counter()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -279,4 +287,4 @@ def main_sensitivity(args) -> int:
     return 0
 
 
-__all__ = ["run_sensitivity", "main_sensitivity", "add_commands", "OPEN_CONSTANTS"]
+__all__ = ["run_sensitivity", "main_sensitivity", "add_commands"]
