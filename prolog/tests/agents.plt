@@ -102,7 +102,7 @@ test(open_finger_triggered, [setup(hand_ib)]) :-
     bb_put(stage, info),
     finger1:pre.
 
-test(body_decreases_own_sub_rating, [setup(hand_ib)]) :-
+test(body_decreases_own_sub_rating, [setup((hand_ib, set_overrides([])))]) :-
     bb_put(stage, info),
     bb_put(finger1:opportunistic, 0.85),
     finger1:body,
@@ -365,7 +365,7 @@ test(centres_on_the_estimate_named_setting,
 %   sphere, [160, 8, -35] r 32, by the simulation; the agent only asks.  The
 %   estimated shape moves by the same transition.
 
-test(centres_on_the_object_listing11, [setup(hand_ib)]) :-
+test(centres_on_the_object_listing11, [setup((hand_ib, set_overrides([])))]) :-
     bb_put(stage, info),
     bb_put(cycle, 7),
     eos:bb_put(env, [[sphere, [160, 8, -35, 32]]]),
@@ -510,7 +510,7 @@ test(triangle_rates_stay_in_0_1, [setup(hand_ib)]) :-
 
 :- begin_tests(plan, [cleanup(ib_reset)]).
 
-test(confidence_starts_shape_matching, [setup(hand_ib)]) :-        % Listings 15, 22
+test(confidence_starts_shape_matching, [setup((hand_ib, set_overrides([])))]) :-        % Listings 15, 22
     bb_put(stage, info),
     bb_put(est_shape, [[sphere, [150, 0, 0, 30], 0.8, []]]),
     controller:plan(info),
