@@ -109,6 +109,9 @@ def _parser() -> argparse.ArgumentParser:
     from .sweep import add_commands
 
     add_commands(commands)
+    from .calibration._morris import add_commands as add_calibration_commands
+
+    add_calibration_commands(commands)
     reproduce = commands.add_parser("reproduce", help="rerun every Chapter 5 experiment, "
                                                       "compared with the thesis")
     reproduce.add_argument("--out", metavar="DIR", default="out/reproduce",
@@ -125,7 +128,8 @@ def _parser() -> argparse.ArgumentParser:
                            "DIR/store.sqlite); a rerun resumes from it")
     reproduce.add_argument("--ablations", metavar="NAME,...|none", help="the ablations to run "
                            "(default all that this model has but the optional ones; "
-                           "'readings': issue 8's six readings, each reverted alone, at 1 seed)")
+                           "'readings': issue 8's readings, each reverted alone, at 1 seed, "
+                           "and the third pass's, each at its other value, at 3 seeds)")
     reproduce.add_argument("--physics", metavar="table8|all|none",
                            help="which grasped runs the MuJoCo check covers (default table8: "
                                 "Table 8's at every seed, the grip needed searched at the first; "
@@ -571,6 +575,10 @@ def _main(argv: list[str] | None) -> int:
         from .sweep import main_results, main_sweep
 
         return main_sweep(args) if args.command == "sweep" else main_results(args)
+    if args.command == "sensitivity":
+        from .calibration import main_sensitivity
+
+        return main_sensitivity(args)
     if args.command == "learn":
         from .learning import main_learn
 

@@ -1,5 +1,6 @@
 """The rare foreign calls on the lean bridge: ``ep1_reading``, ``grasp_triangle``,
-``next_contact``, ``active_closure``, ``wrist_touching`` and ``classify_curvature``.
+``next_contact``, ``next_contact_first``, ``active_closure``, ``wrist_touching`` and
+``classify_curvature``.
 
 Through the generic bridge (:func:`eos_bridge.foreign.register`) one of these calls
 cost 300-500 k instructions, almost all of it conversion (each argument read term by
@@ -266,6 +267,13 @@ def _next_contact(p, shapes, d, step):
     return 0 if new is None else new
 
 
+def _next_contact_first(p, shapes, d, step):
+    if not step > 0 or not shapes:
+        return None
+    new = sim._next_contact_first(p, shapes, d, step)
+    return 0 if new is None else new
+
+
 def _ep1_reading(p, shapes, seed, length, noise):
     if seed < 0 or not length > 0 or noise < 0 or not shapes:
         return None
@@ -356,6 +364,7 @@ def _of_t0(arity: int, in_spec: bytes, out_spec: bytes, body):
 RARE = (
     ("grasp_triangle", 4, b"ppp", b"[fff]", _grasp_triangle),
     ("next_contact", 5, b"pepf", b"[fff]", _next_contact),
+    ("next_contact_first", 5, b"pepf", b"[fff]", _next_contact_first),
     ("ep1_reading", 6, b"peiff", b"[ff[fff][fff][fff]]", _ep1_reading),
     ("active_closure", 6, b"Ppffa", b"c(ff[fff]aaa)", _active_closure),
     ("wrist_touching", 4, None, None, _wrist_touching),

@@ -88,6 +88,7 @@ __all__ = [
     "tip_status",
     "ep1_reading",
     "next_contact",
+    "next_contact_first",
     "wrist_contact",
     "ep1_probe",
     "classify_curvature",
@@ -1188,6 +1189,54 @@ def next_contact(point, objects, direction, step, *, depth=SLIDE_DEPTH) -> Optio
     step = _scalar(step, "step", positive=True)
     depth = _scalar(depth, "depth", nonneg=True)
     return _next_contact(p, _shapes(objects), d, step, depth)
+
+
+def _front_x(s: _Shape, y: float, z: float) -> Optional[float]:
+    """The smallest x at which the line through (y, z) along x meets the surface of
+    ``s``, or None (a cylinder along x: the line never crosses its lateral surface)."""
+    if s.axis == 0:
+        return None
+    if s.axis < 0:
+        q = s.radius * s.radius - (y - s.cy) ** 2 - (z - s.cz) ** 2
+    elif s.axis == 1:
+        q = s.radius * s.radius - (z - s.cz) ** 2 if s.lo <= y <= s.hi else -1.0
+    else:
+        q = s.radius * s.radius - (y - s.cy) ** 2 if s.lo <= z <= s.hi else -1.0
+    return None if q < 0.0 else s.cx - _sqrt(q)
+
+
+def _next_contact_first(p, shapes, d, step: float, depth: float = SLIDE_DEPTH) -> Optional[list]:
+    """The slid point on the first surface met along +x over every object, ``depth``
+    inside it; with one object :func:`_next_contact` (:func:`next_contact_first`)."""
+    if len(shapes) == 1:
+        return _next_contact(p, shapes, d, step, depth)
+    y, z = p[1] + step * d[1], p[2] + step * d[2]
+    fronts = [x for x in (_front_x(s, y, z) for s in shapes) if x is not None]
+    return [min(fronts) + depth, y, z] if fronts else None
+
+
+def next_contact_first(point, objects, direction, step, *, depth=SLIDE_DEPTH) -> Optional[list]:
+    """The next EP1 contact where the slide meets the first surface along its way.
+
+    The named setting ``ep1_slide`` = ``first_surface`` (docs/fidelity.md, M3): in a
+    scene of several objects the fingertip slid ``step`` along ``direction`` from
+    ``point`` touches the first surface met coming from the hand (along +x) at the
+    slid point's ``y`` and ``z``, over every object: the point is ``depth`` inside that
+    surface along +x.  :func:`next_contact` projects the slid point radially onto the
+    touched object only, so a probe on a small object creeps towards its silhouette and
+    never reaches an object behind it.  With one object it is :func:`next_contact`.
+
+    Returns
+    -------
+    list or None
+        The new point ``[X, Y, Z]``; ``None`` when the line misses every object (or,
+        with one object, when the slide leaves its front face).
+    """
+    p = _vector(point, "point")
+    d = _vector(direction, "direction")
+    step = _scalar(step, "step", positive=True)
+    depth = _scalar(depth, "depth", nonneg=True)
+    return _next_contact_first(p, _shapes(objects), d, step, depth)
 
 
 # ---------------------------------------------------------------------------
