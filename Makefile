@@ -56,7 +56,7 @@ $(HELPER): eos_bridge/csrc/eos_terms.c $(STAMP)
 	else echo "no C compiler: the lean bridge uses its pure-ctypes path"; fi
 
 # the project and its extras at the versions of constraints.txt (docs/install.md)
-EXTRAS := .[dev,physics,sweep,view]
+EXTRAS := .[dev,physics,sweep,calibration,view]
 $(STAMP): pyproject.toml constraints.txt
 	@[ -x $(PY) ] || python3 -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip

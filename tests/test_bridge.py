@@ -243,7 +243,7 @@ def test_ep1_constants_agree(eng):
 
 def test_every_constant_in_the_ledger(eng):
     ledger = (Path(__file__).parents[1] / "docs" / "fidelity.md").read_text()
-    section = ledger.split("## Constants (prolog/params.pl)")[1]
+    section = ledger.split("## Constants (prolog/params.pl)")[1].split("\n## ")[0]
     names = [row.split("|")[1].strip().strip("`") for row in section.splitlines() if row.startswith("| `")]
     name = Var()
     (_, _, constants) = eng.once("user", "findall", name, Compound(":", ("params", Compound("param", (name, Var())))), Var())
