@@ -27,8 +27,13 @@ CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 
 @pytest.fixture(scope="module")
 def baseline():
-    """The baseline episode with the viewer's detail (663 cycles)."""
+    """The baseline episode with the viewer's detail."""
     return run_episode(trace=True, detail=True)
+
+
+def _first_grasp(episode) -> int:
+    """The first cycle of the grasp stage."""
+    return next(e["cycle"] for e in episode.trace if e["stage"] == "grasp")
 
 
 @pytest.fixture(scope="module")
@@ -86,8 +91,9 @@ def test_a_trace_without_detail_has_ratings_and_no_sub_ratings():
 def test_the_document_draws_the_packages_kinematics(baseline):
     doc = hand_document(baseline.trace)
     frames, tables = doc["frames"], doc["tables"]
-    i = frames["cycle"].index(476)
-    entry = baseline.trace[475]
+    grasp = _first_grasp(baseline)
+    i = frames["cycle"].index(grasp)
+    entry = baseline.trace[grasp - 1]
     assert doc["stages"][frames["stage"][i]] == "grasp"
     assert doc["agents"][frames["agent"][i]] == entry["agent"]
     for f in (1, 2, 3):
@@ -97,14 +103,15 @@ def test_the_document_draws_the_packages_kinematics(baseline):
     angles = frames["triangle"][i]
     assert angles is not None and abs(sum(angles) - 180.0) < 0.2
     assert frames["triangle"][0] is None            # no triangle in the info stage
-    assert len(doc["profile"]["cycle"]) == len(frames["cycle"]) == 663
+    assert len(doc["profile"]["cycle"]) == len(frames["cycle"]) == len(baseline.trace)
 
 
 def test_sampling_keeps_the_profile_and_each_stages_first_cycle(baseline):
     doc = hand_document(baseline.trace, stride=10)
     cycles = doc["frames"]["cycle"]
-    assert cycles[0] == 1 and cycles[-1] == 663 and 476 in cycles  # 476: the grasp's first
-    assert len(cycles) < 80 and len(doc["profile"]["cycle"]) == 663
+    total = len(baseline.trace)
+    assert cycles[0] == 1 and cycles[-1] == total and _first_grasp(baseline) in cycles
+    assert len(cycles) < 80 and len(doc["profile"]["cycle"]) == total
 
 
 def test_a_cycle_without_an_agent_gets_a_row_of_its_own(baseline):
@@ -127,13 +134,14 @@ def test_a_bad_trace_is_named():
 # ---------------------------------------------------------------------------
 
 
-def test_the_baseline_page_is_one_file_under_5_mb(page):
+def test_the_baseline_page_is_one_file_under_5_mb(page, baseline):
     path, written = page
+    total = len(baseline.trace)
     text = path.read_text(encoding="utf-8")
     assert written == path and path.stat().st_size < 5_000_000
     assert "<script src" not in text and "http://" not in text.split("<script>")[0]
-    assert _document(path)["frames_shown"] == 663
-    assert "every one of its 663 cycles is a frame" in text
+    assert _document(path)["frames_shown"] == total
+    assert f"every one of its {total} cycles is a frame" in text
 
 
 def test_a_long_run_stays_under_the_limit_compressed(tmp_path):
@@ -150,8 +158,9 @@ def test_a_page_past_its_limit_samples_and_says_so(baseline, tmp_path):
     tight = write_view(baseline, tmp_path / "tight.html", max_bytes=limit)
     assert tight["stride"] > 1 and tight["bytes"] <= limit
     text = (tmp_path / "tight.html").read_text(encoding="utf-8")
-    assert f"{tight['frames']} of its 663 cycles are frames (every {tight['stride']}th" in text
-    assert len(_document(tmp_path / "tight.html")["profile"]["cycle"]) == 663
+    total = len(baseline.trace)
+    assert f"{tight['frames']} of its {total} cycles are frames (every {tight['stride']}th" in text
+    assert len(_document(tmp_path / "tight.html")["profile"]["cycle"]) == total
 
 
 def test_an_episode_without_trace_has_nothing_to_view(tmp_path):
@@ -329,22 +338,28 @@ def test_the_page_in_headless_chromium(chromium, page, baseline):
     path, _ = page
     view, problems, remote = _open(chromium, path)
     try:
-        assert view.inner_text("#cycle-label").startswith("1 of 663")
+        total = len(baseline.trace)
+        assert view.inner_text("#cycle-label").startswith(f"1 of {total}")
 
-        view.fill("#cycle", "476")
-        _at(view, 476)
-        executed = baseline.trace[475]["agent"]
+        # cycle 476: the first of the grasp stage when the issue was written (the baseline
+        # of the second pass); the stage and agent read back are the trace's
+        for cycle in (476, _first_grasp(baseline)):
+            view.fill("#cycle", str(cycle))
+            _at(view, cycle)
+            entry = baseline.trace[cycle - 1]
+            assert view.inner_text("#stage") == entry["stage"]
+            assert view.inner_text("#agent") == entry["agent"]
+            assert view.get_attribute("#ratings tr.winner", "data-agent") == entry["agent"]
+            failed = view.eval_on_selector_all("#ratings tr.failed",
+                                               "rows => rows.map(r => r.dataset.agent)")
+            assert set(failed) == set(baseline.executions) - set(entry["ratings"])
         assert view.inner_text("#stage") == "grasp"
-        assert view.inner_text("#agent") == executed
-        assert view.get_attribute("#ratings tr.winner", "data-agent") == executed
-        failed = view.eval_on_selector_all("#ratings tr.failed",
-                                           "rows => rows.map(r => r.dataset.agent)")
-        assert set(failed) == set(baseline.executions) - set(baseline.trace[475]["ratings"])
 
         view.keyboard.press("ArrowRight")
-        _at(view, 477)
+        _at(view, cycle + 1)
         view.click("#play")
-        view.wait_for_function("parseInt(document.getElementById('cycle-label').textContent) > 478")
+        view.wait_for_function(
+            f"parseInt(document.getElementById('cycle-label').textContent) > {cycle + 2}")
         view.click("#play")
         assert view.inner_text("#play") == "play"
         paused = view.inner_text("#cycle-label")
