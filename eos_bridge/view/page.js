@@ -265,7 +265,10 @@
     else if (ev.key === "End") { ev.preventDefault(); draw(n - 1); }
     else if (ev.key === " " && ev.target.tagName !== "BUTTON") { ev.preventDefault(); toggle(); }
   });
-  if (D.kind === "jaw") { el("stage-key").textContent = "action"; el("agent-key").textContent = "disc"; }
+  if (D.kind === "jaw") {                            // no IB counts in the jaw's trace
+    el("stage-key").textContent = "action"; el("agent-key").textContent = "disc";
+    el("changes").previousElementSibling.hidden = true; el("changes").hidden = true;
+  }
   await draw(0);
   document.body.dataset.readyMs = String(Math.round(performance.now()));  // since navigation
   document.body.dataset.ready = "true";
