@@ -2,7 +2,8 @@
 
 A row is keyed by :func:`episode_key`, a digest of what decides the episode (its
 kind, its parameters with ``eos run``'s option names, its seed) and of the model
-version (:func:`model_version`, a digest of the Prolog rules and the numeric core),
+version (:func:`model_version`, a digest of every source file of the package and of
+the versions of the libraries under it),
 so a rerun of the same sweep finds what is done and a changed model starts afresh.
 The same episode in two sweeps (the baseline is in several of the reproduction's
 experiments) is one row, written once.
@@ -32,7 +33,8 @@ import zlib
 from pathlib import Path
 from typing import Iterable, Iterator, Optional
 
-__all__ = ["Store", "StoreError", "episode_key", "model_version", "COLUMNS", "STATUSES"]
+__all__ = ["Store", "StoreError", "episode_key", "model_version", "model_digest", "COLUMNS",
+           "STATUSES"]
 
 #: The statuses of a row.
 STATUSES = ("done", "error")
@@ -71,9 +73,12 @@ CREATE TABLE IF NOT EXISTS meta (name TEXT PRIMARY KEY, value TEXT NOT NULL);
 
 _SCHEMA_VERSION = "1"
 
-#: Files whose text decides an episode: the Prolog rules and the Python they call.
-_MODEL_FILES = ("sim.py", "scene.py", "api.py", "foreign.py", "predicates.py", "engine.py",
-                "jaw.py", "overrides.py")
+#: The files of the package that can decide a result, by how their names end: the
+#: Python (the numeric core, the bridge and what an episode or its extras import),
+#: the Prolog rules, the shipped specs and the C helper's source.  Left out: the
+#: plunit files (``.plt``, loaded by the tests alone), the built helper (``.so``,
+#: made from ``csrc/*.c``, which is covered) and the byte code.
+_MODEL_SUFFIXES = (".py", ".pl", ".toml", ".c", ".h")
 
 _MODEL: list = []
 
@@ -82,25 +87,75 @@ class StoreError(Exception):
     """The store cannot be opened or is not a store (the message names the file)."""
 
 
-def model_version() -> str:
-    """``VERSION+DIGEST``: the package version and a digest of the model's source files.
+def _library_versions() -> dict:
+    """The versions of the libraries that compute a result: numpy, scipy, pyswip and the
+    SWI-Prolog that pyswip loads (asked of the library itself, without starting it)."""
+    import ctypes
+    from importlib import metadata
 
-    The digest covers every ``.pl`` file of the package's Prolog and the Python
-    modules that compute an episode (:data:`_MODEL_FILES`), so any change of the
-    rules or of the numeric core gives new keys.
+    import numpy
+    import scipy
+
+    versions = {"numpy": numpy.__version__, "scipy": scipy.__version__}
+    try:
+        versions["pyswip"] = metadata.version("pyswip")
+    except metadata.PackageNotFoundError:
+        versions["pyswip"] = "?"
+    from pyswip import core
+
+    query = core._lib.PL_query  # PL_QUERY_VERSION (10) needs no initialised engine
+    query.restype, query.argtypes = ctypes.c_int64, [ctypes.c_int]
+    versions["swipl"] = str(query(10))
+    return versions
+
+
+def model_digest(roots, versions: dict) -> str:
+    """A digest of every model file under ``roots`` and of ``versions``.
+
+    Parameters
+    ----------
+    roots : sequence of (str, Path)
+        ``(label, folder)``: every file below ``folder`` whose name ends in one of
+        :data:`_MODEL_SUFFIXES` (outside ``__pycache__``) is read, named by the
+        label and its path below the folder, so that a file added, removed,
+        renamed or edited gives another digest, whatever the package's layout.
+        A folder inside another root is walked under its own label only (the
+        Prolog folder is ``prolog`` whether installed inside the package or
+        beside it, as an editable install has it).
+    versions : dict
+        ``{library: version}``.
+    """
+    digest = hashlib.sha256()
+    roots = [(label, Path(root).resolve()) for label, root in roots]
+    for label, root in roots:
+        inner = [r for _, r in roots if root in r.parents]  # walked under their own label
+        files = sorted(p for p in root.rglob("*") if p.is_file()
+                       and p.name.endswith(_MODEL_SUFFIXES)
+                       and "__pycache__" not in p.relative_to(root).parts
+                       and not any(r in p.parents for r in inner))
+        for path in files:
+            name = f"{label}/{path.relative_to(root).as_posix()}"
+            data = path.read_bytes()
+            digest.update(f"{name}\0{len(data)}\0".encode() + data)
+    digest.update(_canonical(versions).encode())
+    return digest.hexdigest()[:12]
+
+
+def model_version() -> str:
+    """``VERSION+DIGEST``: the package version and :func:`model_digest` of its files.
+
+    The digest covers every Python, Prolog, spec and C source file of the package
+    (``eos_bridge`` and its Prolog folder, found by walking them, not from a list
+    of names) and the versions of numpy, scipy, pyswip and SWI-Prolog, so any
+    change of the rules, of the numeric core or of the libraries under them gives
+    new keys.
     """
     if not _MODEL:
         from . import __version__
         from .engine import prolog_dir
 
-        digest = hashlib.sha256()
-        root = prolog_dir()
-        here = Path(__file__).resolve().parent
-        files = [(p.relative_to(root).as_posix(), p) for p in sorted(root.rglob("*.pl"))]
-        files += [(name, here / name) for name in _MODEL_FILES]
-        for name, path in files:
-            digest.update(name.encode() + b"\0" + path.read_bytes() + b"\0")
-        _MODEL.append(f"{__version__}+{digest.hexdigest()[:12]}")
+        roots = [("eos_bridge", Path(__file__).resolve().parent), ("prolog", prolog_dir())]
+        _MODEL.append(f"{__version__}+{model_digest(roots, _library_versions())}")
     return _MODEL[0]
 
 
