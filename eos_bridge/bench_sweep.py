@@ -63,14 +63,14 @@ def bench_sweep(episodes: int = 16, max_cycles: int = 2000) -> dict:
                 out[f"local_{jobs}"] = time.perf_counter() - t0
         for workers in (1, 2):
             t0 = time.perf_counter()
-            client, cluster = _cluster(f"local:{workers}")
+            client, cluster = _cluster(f"local:{workers}")  # TLS: run_tasks gets the client
             try:
                 client.wait_for_workers(workers)
                 client.run(_warm)  # each worker's engine, started outside the timing
                 out[f"dask_{workers}_startup"] = time.perf_counter() - t0
                 with Store(Path(tmp) / f"dask{workers}.sqlite") as store:
                     t0 = time.perf_counter()
-                    run_tasks(spec_tasks(spec), store, scheduler=cluster.scheduler_address)
+                    run_tasks(spec_tasks(spec), store, scheduler=client)
                     out[f"dask_{workers}"] = time.perf_counter() - t0
             finally:
                 client.close()

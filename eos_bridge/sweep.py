@@ -32,8 +32,9 @@ row (outcome ``refused``) and the sweep goes on, as is a run that raises.
 
 The episodes run on local worker processes (:mod:`eos_bridge.worker`, one embedded
 engine each; ``--jobs``, default the cores) or on a Dask ``distributed`` cluster
-(``--scheduler ADDRESS``; ``local:N`` starts a ``LocalCluster`` of N one-thread
-worker processes on the loopback interface).  Either way the parent process is the
+(``--scheduler ADDRESS``; ``local:N`` starts a cluster of N one-thread worker
+processes on the loopback interface that admits no one else, :mod:`eos_bridge.cluster`).
+Local workers are capped at the episodes to run and at the cores.  Either way the parent process is the
 store's one writer and commits each episode as it finishes (:mod:`eos_bridge.store`).
 """
 
@@ -612,46 +613,40 @@ def dask_execute(task: dict) -> dict:
 
 
 def _cluster(scheduler: str):
-    """``(client, cluster or None)`` for ``--scheduler`` (``local:N`` or an address)."""
-    import logging
+    """``(client, cluster or None)`` for ``--scheduler`` (``local:N`` or an address).
 
-    from distributed import Client, LocalCluster
+    ``local:N`` starts :func:`eos_bridge.cluster.local_cluster` (TLS with a
+    certificate made for the run, no HTTP port); an address is reached by
+    :func:`eos_bridge.cluster.connect` (a :class:`~eos_bridge.cluster.ClusterError`
+    of one line if it is bad or does not answer within a few seconds).
+    """
+    from .cluster import connect, local_cluster
 
     if scheduler.startswith("local:"):
-        n = int(scheduler.split(":", 1)[1])
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                               host="127.0.0.1", dashboard_address=None,
-                               silence_logs=logging.ERROR)
-        return Client(cluster), cluster
-    return Client(scheduler, timeout=30), None
+        return local_cluster(int(scheduler.split(":", 1)[1]))
+    return connect(scheduler), None
 
 
-def _run_dask(tasks: list, scheduler: str, on_reply: Callable) -> None:
+def _run_dask(tasks: list, client, on_reply: Callable) -> None:
     from distributed import as_completed
 
-    client, cluster = _cluster(scheduler)
+    futures = client.map(dask_execute, tasks, key=[f"eos-{t['key']}" for t in tasks],
+                         pure=False)
+    by_key = {f.key: t for f, t in zip(futures, tasks)}
     try:
-        futures = client.map(dask_execute, tasks, key=[f"eos-{t['key']}" for t in tasks],
-                             pure=False)
-        by_key = {f.key: t for f, t in zip(futures, tasks)}
-        try:
-            for future in as_completed(futures):
-                try:
-                    reply = future.result()
-                except Exception as error:  # noqa: BLE001 - e.g. KilledWorker: an error row
-                    task = by_key[future.key]
-                    reply = {"key": task["key"], "status": "error", "result": None,
-                             "error": " ".join(f"{type(error).__name__}: {error}".split())[:2000],
-                             "wall_s": None, "host": None, "pid": None}
-                on_reply(reply)
-                future.release()
-        except BaseException:
-            client.cancel(futures)
-            raise
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        for future in as_completed(futures):
+            try:
+                reply = future.result()
+            except Exception as error:  # noqa: BLE001 - e.g. KilledWorker: an error row
+                task = by_key[future.key]
+                reply = {"key": task["key"], "status": "error", "result": None,
+                         "error": " ".join(f"{type(error).__name__}: {error}".split())[:2000],
+                         "wall_s": None, "host": None, "pid": None}
+            on_reply(reply)
+            future.release()
+    except BaseException:
+        client.cancel(futures)
+        raise
 
 
 # ---------------------------------------------------------------------------
@@ -679,9 +674,13 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         appears twice runs once).
     store : eos_bridge.store.Store
     jobs : int, optional
-        Local worker processes (default the cores), capped at the tasks to run.
-    scheduler : str, optional
-        ``local:N`` or a Dask scheduler's address: run there instead.
+        Local worker processes (default the cores), capped at the tasks to run and
+        at the cores (the note says so).
+    scheduler : str or distributed.Client, optional
+        ``local:N`` (N capped as ``jobs`` is) or a Dask scheduler's address: run
+        there instead; or a client of the caller's (left open).  The cluster is
+        reached before anything is written (``eos_bridge.cluster.ClusterError``
+        if it cannot be).
     force : bool
         Rerun what is done.
     quiet : bool
@@ -702,7 +701,8 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
     dict
         ``total`` (distinct episodes), ``skipped`` (done before), ``ran``,
         ``errors`` (error rows written now, refusals included), ``workers``,
-        ``capped`` (the ``--jobs`` asked, if more than the runs), ``followed``
+        ``capped`` (the ``--jobs`` or ``local:N`` asked, if more than the runs or
+        the cores), ``followed``
         (follow-ups run), ``wall_s``.
 
     Raises
@@ -740,15 +740,24 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
                   pid=reply.get("pid"), trace=reply.get("trace"))
         errors[0] += reply["status"] == "error"
 
-    for t in refused:
-        write(t, {"status": "error", "result": {"outcome": "refused", "reason": t["refused"]},
-                  "error": t["refused"], "host": socket.gethostname(), "pid": os.getpid(),
-                  "wall_s": 0.0})
-    n_jobs = jobs or os.cpu_count() or 1
-    workers = min(n_jobs, len(todo)) if scheduler is None else None
-    where = (f"on {workers} local worker process{'es' if workers != 1 else ''}"
-             + (f" (--jobs {n_jobs} capped at the {len(todo)} to run)" if n_jobs > len(todo)
-                and todo else "")) if scheduler is None else f"on the Dask cluster {scheduler}"
+    local = scheduler is None or (isinstance(scheduler, str) and scheduler.startswith("local:"))
+    asked = (jobs or os.cpu_count() or 1) if scheduler is None else \
+        int(scheduler[6:]) if local else None
+    workers, capped, where = None, None, None
+    if local:  # worker processes on this machine: no more than the runs and the cores
+        cores = os.cpu_count() or 1
+        workers = max(1, min(asked, len(todo), cores))
+        flag = f"--jobs {asked}" if scheduler is None else f"--scheduler local:{asked}"
+        if asked > workers and todo:
+            capped = asked
+            limit = f"the {len(todo)} to run" if workers == len(todo) else f"the {cores} cores"
+        plural = "es" if workers != 1 else ""
+        where = (f"on {workers} local worker process{plural}" if scheduler is None else
+                 f"on a local Dask cluster of {workers} worker process{plural}") + \
+            (f" ({flag} capped at {limit})" if capped else "")
+    else:
+        address = scheduler if isinstance(scheduler, str) else scheduler.scheduler.address
+        where = f"on the Dask cluster {address}"
     if note and not todo:
         note(f"nothing to run: the {len(unique)} episodes are in the store"
              + (f" ({len(refused)} refused)" if refused else ""))
@@ -756,6 +765,15 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         note(f"{len(todo)} of {len(unique)} episodes to run {where}"
              + (f"; {skipped} done before" if skipped else "")
              + (f"; {len(refused)} refused" if refused else ""))
+    client = cluster = None
+    if todo and isinstance(scheduler, str):  # reached before anything is written
+        client, cluster = _cluster(f"local:{workers}" if local else scheduler)
+    elif todo and scheduler is not None:  # a Client of the caller's
+        client = scheduler
+    for t in refused:
+        write(t, {"status": "error", "result": {"outcome": "refused", "reason": t["refused"]},
+                  "error": t["refused"], "host": socket.gethostname(), "pid": os.getpid(),
+                  "wall_s": 0.0})
     bar = _progress(len(todo), quiet, desc)
     ran = [0]
     waiting: dict = {}  # follow-ups sent and not answered yet: key -> done
@@ -780,19 +798,23 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         return more
 
     try:
-        if todo:
-            if scheduler is None:
-                _run_local(todo, n_jobs, on_reply)
-            else:
-                _run_dask(todo, scheduler, on_reply)
+        if todo and scheduler is None:
+            _run_local(todo, workers, on_reply)
+        elif todo:
+            _run_dask(todo, client, on_reply)
     except KeyboardInterrupt:
         bar.close()
         done = sum(1 for s in store.statuses(unique).values() if s[0] == "done")
         raise SweepInterrupted(done, len(unique)) from None
+    finally:
+        if client is not None and client is not scheduler:
+            client.close()
+        if cluster is not None:
+            cluster.close()
     bar.close()
     return {"total": len(unique), "skipped": skipped, "ran": ran[0], "errors": errors[0],
-            "workers": workers, "capped": n_jobs if scheduler is None and n_jobs > len(todo)
-            else None, "followed": followed[0], "wall_s": time.perf_counter() - start}
+            "workers": workers, "capped": capped, "followed": followed[0],
+            "wall_s": time.perf_counter() - start}
 
 
 def run_sweep(spec, store_path, **options) -> dict:
@@ -915,7 +937,7 @@ def main_sweep(args) -> int:
         return _error("sweep needs a SPEC file (or --list)")
     if args.jobs is not None and args.scheduler is not None:
         return _error("--jobs and --scheduler exclude each other")
-    jobs = None
+    jobs, scheduler = None, None
     if args.jobs is not None:
         try:
             jobs = int(str(args.jobs).strip())
@@ -929,9 +951,14 @@ def main_sweep(args) -> int:
             n = sched[6:]
             if not n.isdigit() or int(n) < 1:
                 return _error(f"--scheduler local:N needs N >= 1, got {_short(args.scheduler)}")
-        elif not sched or " " in sched:
-            return _error(f"--scheduler must be local:N or a scheduler address such as "
-                          f"tcp://host:8786, got {_short(args.scheduler)}")
+        else:
+            from .cluster import ClusterError, check_address
+
+            try:
+                sched = check_address(sched)
+            except ClusterError as error:
+                return _error(str(error))
+        scheduler = sched
     try:
         spec = _cli_spec(args)
         from .store import Store, StoreError
@@ -943,21 +970,35 @@ def main_sweep(args) -> int:
     except SpecError as error:
         return _error(str(error))
     store_path = Path(args.store)
+    from .cluster import ClusterError
+
+    client = None
+    if scheduler is not None and not scheduler.startswith("local:"):
+        try:  # a running cluster is reached before the store is opened or created
+            client = _cluster(scheduler)[0]
+        except ClusterError as error:
+            return _error(str(error))
     try:
         store = Store(store_path)
     except StoreError as error:
+        if client is not None:
+            client.close()
         return _error(f"--store {error}")
     try:
-        summary = run_tasks(tasks, store, jobs=jobs, scheduler=args.scheduler, force=args.force,
-                            quiet=args.quiet, desc=spec.name,
+        summary = run_tasks(tasks, store, jobs=jobs, scheduler=client or scheduler,
+                            force=args.force, quiet=args.quiet, desc=spec.name,
                             note=None if args.quiet else (lambda line: print(line,
                                                                               file=sys.stderr)))
     except SweepInterrupted as stop:
         print(f"eos: interrupted: {stop.done} of {stop.total} done (in {store_path}; rerun to "
               "finish the rest)", file=sys.stderr)
         return 130
+    except ClusterError as error:
+        return _error(str(error))
     finally:
         store.close()
+        if client is not None:
+            client.close()
     print(f"{spec.name}: {summary['total']} episodes, {summary['ran']} run now, "
           f"{summary['skipped']} done before, {summary['errors']} errors; "
           f"{summary['wall_s']:.1f} s; store {store_path}")

@@ -108,3 +108,123 @@ def test_the_model_version_names_the_libraries():
     assert versions["numpy"] == numpy.__version__ and versions["scipy"] == scipy.__version__
     assert versions["swipl"].isdigit() and int(versions["swipl"]) >= 90000
     assert versions["pyswip"].startswith("0.3")
+
+
+# ---------------------------------------------------------------------------
+# The local Dask cluster admits no one but the sweep
+# ---------------------------------------------------------------------------
+
+
+def _listening(pids) -> set:
+    import psutil
+
+    ports = set()
+    for pid in pids:
+        for conn in psutil.Process(pid).net_connections(kind="inet"):
+            if conn.status == psutil.CONN_LISTEN:
+                ports.add((conn.laddr.ip, conn.laddr.port))
+    return ports
+
+
+def _http_answers(port: int) -> bytes:
+    with socket.create_connection(("127.0.0.1", port), timeout=3) as s:
+        s.sendall(b"GET /info/main/workers.html HTTP/1.0\r\nHost: localhost\r\n\r\n")
+        try:
+            return s.recv(64)
+        except OSError:  # reset: a TLS server meeting plain text
+            return b""
+
+
+def _tls_with_own_certificate(port: int, cert_file: Path, key_file: Path) -> bytes:
+    """A TLS client with a certificate of its own (not the run's): what it reads."""
+    import ssl
+
+    context = ssl.SSLContext(ssl.PROTOCOL_TLS_CLIENT)
+    context.check_hostname = False
+    context.verify_mode = ssl.CERT_NONE
+    context.load_cert_chain(cert_file, key_file)
+    with socket.create_connection(("127.0.0.1", port), timeout=3) as raw:
+        try:
+            with context.wrap_socket(raw) as s:
+                s.sendall(b"\0" * 16)
+                return s.recv(64)
+        except (ssl.SSLError, OSError):
+            return b""
+
+
+def test_the_local_cluster_refuses_clients_without_the_run_s_certificate(tmp_path):
+    import psutil
+    from distributed import Client
+    from distributed.security import Security
+
+    from eos_bridge.sweep import _cluster
+
+    client, cluster = _cluster("local:2")
+    try:
+        client.wait_for_workers(2, timeout=60)
+        assert client.submit(sum, [1, 2]).result(timeout=60) == 3  # the sweep's own client
+        address = cluster.scheduler_address
+        assert address.startswith("tls://127.0.0.1:")
+        me = psutil.Process()
+        pids = [me.pid] + [p.pid for p in me.children(recursive=True)]
+        ports = _listening(pids)
+        # the scheduler, two nannies and two workers, each on the loopback only
+        assert len(ports) == 5 and {ip for ip, _ in ports} == {"127.0.0.1"}, ports
+        assert ("127.0.0.1", 8787) not in ports
+        mine = Security.temporary()  # an intruder's own certificate
+        cert, key = tmp_path / "cert.pem", tmp_path / "key.pem"
+        cert.write_text(mine.tls_client_cert)
+        key.write_text(mine.tls_client_key)
+        for _, port in ports:
+            assert not _http_answers(port).startswith(b"HTTP/"), port  # no HTTP port
+            assert _tls_with_own_certificate(port, cert, key) == b"", port
+        for kwargs in ({"address": address.replace("tls://", "tcp://")},
+                       {"address": address, "security": mine}):
+            with pytest.raises(OSError):  # distributed's CommClosedError is one
+                Client(timeout=5, **kwargs)
+    finally:
+        client.close()
+        cluster.close()
+
+
+def small_spec(path: Path, seeds=(0,), radii=(30.0,), max_cycles=20, extra="", params=""):
+    path.write_text(f'name = "small"\nseeds = {list(seeds)}\n{extra}\n[fixed]\nshape = "sphere"\n'
+                    f'finger = 3\nmax_cycles = {max_cycles}\n[axes]\nradius = {list(radii)}\n'
+                    + (f"[params]\n{params}\n" if params else ""))
+    return path
+
+
+@pytest.mark.parametrize("address,needle", [
+    ("tcp://127.0.0.1:1", "no Dask scheduler answered within 5 s"),
+    ("bogus://x", "unknown protocol 'bogus'"),
+    ("tls://127.0.0.1:1", "TLS settings"),
+    ("tcp://127.0.0.1:99999", "port from 1 to 65535"),
+    ("127.0.0.1", "HOST:PORT"),
+])
+def test_a_bad_or_silent_scheduler_is_one_line_and_nothing_written(tmp_path, address, needle):
+    import time
+
+    store = tmp_path / "s.sqlite"
+    start = time.monotonic()
+    done = eos("sweep", str(small_spec(tmp_path / "s.toml")), "--store", str(store),
+               "--scheduler", address, timeout=60)
+    one_line(done, needle)
+    assert time.monotonic() - start < 30  # Dask's own connect timeout was 30 s
+    assert list(tmp_path.iterdir()) == [tmp_path / "s.toml"]  # no store made
+
+
+def test_local_workers_are_capped_at_the_runs_and_the_cores(tmp_path):
+    cores = os.cpu_count() or 1
+    one = eos("sweep", str(small_spec(tmp_path / "one.toml")), "--store",
+              str(tmp_path / "one.sqlite"), "--scheduler", "local:1000", timeout=120)
+    assert one.returncode == 0, one.stderr
+    assert ("on a local Dask cluster of 1 worker process (--scheduler local:1000 capped at "
+            "the 1 to run)") in one.stderr
+    many = cores + 1
+    spec = small_spec(tmp_path / "many.toml", seeds=range(many), max_cycles=5)
+    jobs = eos("sweep", str(spec), "--store", str(tmp_path / "many.sqlite"), "--jobs", "1000",
+               timeout=120)
+    assert jobs.returncode == 0, jobs.stderr
+    plural = "es" if cores != 1 else ""
+    assert (f"on {cores} local worker process{plural} (--jobs 1000 capped at the {cores} "
+            f"cores)") in jobs.stderr

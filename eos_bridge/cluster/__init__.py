@@ -1,0 +1,18 @@
+"""The Dask side of ``eos sweep --scheduler``: whom a cluster admits, and how it is reached.
+
+A Dask cluster runs whatever code its clients send, so the local cluster of
+``--scheduler local:N`` (:func:`local_cluster`) admits no one but the sweep that
+started it: its scheduler, nannies and workers listen on 127.0.0.1 with Dask's TLS
+and a certificate made for the run (``Security.temporary()``, which requires the
+client's certificate too), and none of them opens an HTTP port (no dashboard, no
+``/info`` or metrics).  A running cluster given by its address (:func:`connect`)
+is checked first (:func:`check_address`: ``tcp://``, ``tls://`` with Dask's TLS
+settings, or ``HOST:PORT``) and reached within :data:`CONNECT_TIMEOUT` seconds; any
+failure is a :class:`ClusterError` of one line.  ``distributed`` is imported here
+alone, when a cluster is asked for.
+"""
+
+from ._connect import CONNECT_TIMEOUT, ClusterError, check_address, connect
+from ._local import local_cluster
+
+__all__ = ["CONNECT_TIMEOUT", "ClusterError", "check_address", "connect", "local_cluster"]
