@@ -44,8 +44,10 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-import pyswip  # noqa: F401  (initialises the embedded SWI-Prolog)
-from pyswip import core as _core
+from ._swipl import pyswip_module
+
+pyswip_module()  # starts the embedded SWI-Prolog, with its C-stack guard
+from pyswip import core as _core  # noqa: E402
 
 __all__ = [
     "Compound",

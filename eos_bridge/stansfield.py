@@ -22,6 +22,8 @@ import math
 from pathlib import Path
 from typing import Iterable, Optional
 
+from .limits import clip
+
 __all__ = [
     "episode_stansfield",
     "run_with_stansfield",
@@ -151,7 +153,7 @@ def file_grasp_set(path, support: Optional[str] = None, span: Optional[float] = 
     (_, _, result) = _engine().once("stansfield_files", "file_grasp_set_result",
                                     str(path), options, Var())
     if result.name == "error":
-        raise ValueError(f"{path}: {' '.join(str(result.args[0]).split())}")
+        raise ValueError(f"{path}: {clip(' '.join(str(result.args[0]).split()), 300)}")
     return json.loads(result.args[0])
 
 

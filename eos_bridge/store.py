@@ -101,7 +101,9 @@ def _library_versions() -> dict:
         versions["pyswip"] = metadata.version("pyswip")
     except metadata.PackageNotFoundError:
         versions["pyswip"] = "?"
-    from pyswip import core
+    from ._swipl import pyswip_module
+
+    core = pyswip_module().core
 
     query = core._lib.PL_query  # PL_QUERY_VERSION (10) needs no initialised engine
     query.restype, query.argtypes = ctypes.c_int64, [ctypes.c_int]

@@ -228,3 +228,40 @@ def test_local_workers_are_capped_at_the_runs_and_the_cores(tmp_path):
     plural = "es" if cores != 1 else ""
     assert (f"on {cores} local worker process{plural} (--jobs 1000 capped at the {cores} "
             f"cores)") in jobs.stderr
+
+
+# ---------------------------------------------------------------------------
+# A term nested 30,000 deep is an error, not a segfault
+# ---------------------------------------------------------------------------
+
+DEEP = "f(" * 30_000 + "a" + ")" * 30_000
+
+
+@pytest.fixture
+def deep_files(tmp_path):
+    (tmp_path / "deep.pl").write_text(f"deep :- X = {DEEP}, write(X), nl.\n")
+    (tmp_path / "term.pl").write_text(DEEP + ".\n")
+    (tmp_path / "learned.pl").write_text(f"learned(ep1, {DEEP}, 0.5).\n")
+    nested = "[" * 30_000 + "]" * 30_000
+    (tmp_path / "deep.json").write_text(
+        '{"object": {"enclosing_volume": ' + nested + ', "dimension": 3, "components": '
+        '["body"]}, "components": [], "views": [], "relations": []}')
+    return tmp_path
+
+
+def test_a_deep_term_in_a_prolog_script_is_swipl_s_c_stack_error(deep_files):
+    done = eos("prolog", str(deep_files / "deep.pl"), "-g", "deep")
+    assert done.returncode == 2, (done.returncode, done.stderr[-300:])
+    assert "C-stack limit" in done.stderr and done.stdout == ""
+
+
+@pytest.mark.parametrize("args", [
+    ["run", "--learned", "{d}/learned.pl", "--weights", "0.3,0.5,0.2", "--max-cycles", "5"],
+    ["stansfield", "{d}/term.pl"],
+    ["stansfield", "{d}/deep.json"],
+])
+def test_a_deep_term_in_an_input_file_is_one_line_exit_2(deep_files, args):
+    done = eos(*[a.format(d=deep_files) for a in args])
+    line = one_line(done, "")
+    assert len(line) < 500, line[:100]  # the term is not echoed whole
+    assert done.stdout == ""
