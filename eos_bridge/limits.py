@@ -23,6 +23,9 @@ center         each coordinate within +-10000          the hand's workspace arou
                                                        origin, where the wrist starts
 weights        each in [0, 1], summing to 1            Equation (2)
 finger         1, 2 or 3                               the three fingers
+sweep size     at most 100000 episodes (a spec's       a day of one core at about a
+               grid times its seeds, --seeds); more    second an episode; a grid is
+               with eos sweep --force                  counted before it is built
 closure        thesis, physics or epsilon:E with       epsilon (the Ferrari-Canny
                0 < E <= 1                              measure, sum of normal forces
                                                        <= 1) never exceeds 1; E = 0
@@ -42,6 +45,7 @@ __all__ = [
     "ArgumentError", "clip", "check_int", "check_real",
     "SEED_MAX", "MAX_CYCLES_MAX", "RADIUS_MIN", "RADIUS_MAX",
     "LENGTH_MIN", "LENGTH_MAX", "CENTER_MAX", "INT64_MIN", "INT64_MAX", "EPSILON_MAX",
+    "MAX_EPISODES",
 ]
 
 #: The largest seed (numpy's customary ``2**32 - 1``).
@@ -59,6 +63,9 @@ CENTER_MAX = 10000.0
 EPSILON_MAX = 1.0
 #: What a Prolog integer can be on its way through the bridge (C ``int64_t``).
 INT64_MIN, INT64_MAX = -2**63, 2**63 - 1
+
+#: The most episodes of one sweep (its grid times its seeds) without ``--force``.
+MAX_EPISODES = 100_000
 
 #: How much of a bad value a message echoes.
 CLIP = 60

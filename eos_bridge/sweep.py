@@ -25,8 +25,11 @@ spec asks for it).  An episode with extras is keyed apart from the same episode
 without them, so a store never answers one with the other.
 
 Every grid point is checked in the parent before anything runs (pure Python, no
-Prolog): a spec that names an unknown option or gives a value of the wrong kind is
-refused with one line naming it; a point whose scene does not fit (a contact
+Prolog): a spec that names an unknown option or gives a value of the wrong kind, gives
+an option twice (``max_cycles`` and ``max-cycles``; a constant both in ``[params]``
+and as an axis) or lists an axis value twice is refused with one line naming it, and
+so is a grid of more than :data:`~eos_bridge.limits.MAX_EPISODES` episodes (counted
+before it is built) unless ``--force``; a point whose scene does not fit (a contact
 position where the object would overlap another finger, say) is recorded as an error
 row (outcome ``refused``) and the sweep goes on, as is a run that raises.
 
@@ -52,6 +55,8 @@ from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 from typing import Callable, Optional
+
+from .limits import MAX_EPISODES, SEED_MAX
 
 __all__ = ["Spec", "SpecError", "EXTRAS", "load_spec", "shipped_specs", "spec_tasks", "execute",
            "run_tasks", "run_sweep", "SweepInterrupted", "main_sweep", "main_results"]
@@ -161,6 +166,36 @@ def _short(value) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
+def _no_twice(source: str, table: str, entries) -> None:
+    """Refuse one option given twice in a table under its two spellings (``max_cycles``
+    and ``max-cycles``), which TOML reads as two keys."""
+    if not isinstance(entries, dict):
+        return
+    seen: dict = {}
+    for key in entries:
+        other = seen.setdefault(_option(key), key)
+        if other != key:
+            raise SpecError(f"{source}: [{table}] gives {_option(key)} twice ({other} and {key})")
+
+
+def _same(value):
+    """A value as compared for repeats: numbers as floats (30 and 30.0 are one value)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, list)):
+        return json.dumps(value, sort_keys=True)
+    if isinstance(value, list):
+        return "[" + ",".join(_same(v) for v in value) + "]"
+    return repr(float(value))
+
+
+def _no_repeats(source: str, key: str, values: list) -> None:
+    seen = set()
+    for value in values:
+        same = _same(value)
+        if same in seen:
+            raise SpecError(f"{source}: [axes] {key} lists {_short(value)} twice")
+        seen.add(same)
+
+
 def parse_spec(data: dict, source: str = "<spec>") -> Spec:
     """Check a spec's table (as ``tomllib`` reads it) and return the :class:`Spec`.
 
@@ -183,9 +218,10 @@ def parse_spec(data: dict, source: str = "<spec>") -> Spec:
         raise SpecError(f"{source}: kind must be episode or jaw, got {_short(kind)}")
     seeds = data.get("seeds", [0])
     if not isinstance(seeds, list) or not seeds or not all(
-            isinstance(s, int) and not isinstance(s, bool) and 0 <= s < 2 ** 31 for s in seeds):
-        raise SpecError(f"{source}: seeds must be a non-empty list of integers in "
-                        f"[0, 2^31), got {_short(seeds)}")
+            isinstance(s, int) and not isinstance(s, bool) and 0 <= s <= SEED_MAX
+            for s in seeds):
+        raise SpecError(f"{source}: seeds must be a non-empty list of integers from 0 to "
+                        f"{SEED_MAX} (as eos run --seed), got {_short(seeds)}")
     if len(set(seeds)) != len(seeds):
         raise SpecError(f"{source}: seeds lists a seed twice: {_short(seeds)}")
     trace = data.get("trace", False)
@@ -213,6 +249,8 @@ def parse_spec(data: dict, source: str = "<spec>") -> Spec:
     for table in ("fixed", "axes", "params"):
         if not isinstance(data.get(table, {}), dict):
             raise SpecError(f"{source}: [{table}] must be a table")
+    for table in ("fixed", "axes"):
+        _no_twice(source, table, data.get(table, {}))
     for key, value in data.get("fixed", {}).items():
         name_ = _option(key)
         if name_ not in options:
@@ -222,18 +260,27 @@ def parse_spec(data: dict, source: str = "<spec>") -> Spec:
         fixed[name_] = value
     for key, value in data.get("params", {}).items():
         params[key] = value
+
+    def param_axis(pname, pvalues):
+        if not isinstance(pvalues, list) or not pvalues:
+            raise SpecError(f"{source}: [axes] params.{pname} must be a non-empty list")
+        if f"params.{pname}" in axes:
+            raise SpecError(f"{source}: [axes] gives params.{pname} twice")
+        if pname in params:
+            raise SpecError(f"{source}: {pname} is both in [params] and an axis")
+        _no_repeats(source, f"params.{pname}", pvalues)
+        axes[f"params.{pname}"] = pvalues
+
     for key, values in data.get("axes", {}).items():
         if key == "params" and isinstance(values, dict):  # [axes.params] NAME = [...]
             for pname, pvalues in values.items():
-                if not isinstance(pvalues, list) or not pvalues:
-                    raise SpecError(f"{source}: [axes] params.{pname} must be a non-empty list")
-                axes[f"params.{pname}"] = pvalues
+                param_axis(pname, pvalues)
             continue
         if not isinstance(values, list) or not values:
             raise SpecError(f"{source}: [axes] {key} must be a non-empty list of values, "
                             f"got {_short(values)}")
         if key.startswith("params."):
-            axes[key] = values
+            param_axis(key[len("params."):], values)
             continue
         name_ = _option(key)
         if name_ not in options:
@@ -243,6 +290,7 @@ def parse_spec(data: dict, source: str = "<spec>") -> Spec:
             raise SpecError(f"{source}: {key} is both fixed and an axis")
         for value in values:
             _check_value(source, f"[axes] {key}", options[name_], value)
+        _no_repeats(source, key, values)
         axes[name_] = values
     return Spec(name=name.strip(), kind=kind, seeds=list(seeds), fixed=fixed, axes=axes,
                 params=params, trace=trace, extras=list(extras), description=description,
@@ -849,7 +897,9 @@ def add_commands(commands) -> None:
     sweep.add_argument("--scheduler", metavar="local:N|ADDRESS",
                        help="run on a Dask cluster: local:N starts a LocalCluster of N "
                             "workers on 127.0.0.1; else a scheduler's address")
-    sweep.add_argument("--force", action="store_true", help="rerun episodes already done")
+    sweep.add_argument("--force", action="store_true",
+                       help="rerun episodes already done, and run a grid above "
+                            f"{MAX_EPISODES} episodes")
     sweep.add_argument("--quiet", action="store_true", help="no progress bar, no notes")
     sweep.add_argument("--seeds", metavar="LIST", help="replace the spec's seeds: 0,1,2 or 0-9")
     sweep.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
@@ -881,17 +931,31 @@ def _parse_value(text: str):
         return text.strip()
 
 
-def _seeds(text: str) -> list:
-    """``0,1,2`` or ``0-9`` (inclusive) or a mix."""
-    seeds = []
+def _seeds(text: str, force: bool = False) -> list:
+    """``0,1,2`` or ``0-9`` (inclusive) or a mix, counted before the list is built.
+
+    Raises
+    ------
+    ValueError
+        For a part that is not an integer or a range of two.
+    SpecError
+        For a seed out of 0..SEED_MAX, or more than :data:`MAX_EPISODES` seeds
+        without ``force``.
+    """
+    ranges = []
     for part in text.split(","):
         part = part.strip()
         lo, sep, hi = part.partition("-")
-        if sep:
-            seeds.extend(range(int(lo), int(hi) + 1))
-        else:
-            seeds.append(int(part))
-    return seeds
+        lo, hi = (int(lo), int(hi)) if sep else (int(part), int(part))
+        if not 0 <= lo <= hi <= SEED_MAX:
+            raise SpecError(f"--seeds must give seeds from 0 to {SEED_MAX}, low to high, "
+                            f"got {_short(part)}")
+        ranges.append((lo, hi))
+    count = sum(hi - lo + 1 for lo, hi in ranges)
+    if count > MAX_EPISODES and not force:
+        raise SpecError(f"--seeds {_short(text)} gives {count} seeds; a sweep runs at most "
+                        f"{MAX_EPISODES} episodes without --force")
+    return [seed for lo, hi in ranges for seed in range(lo, hi + 1)]
 
 
 def _cli_spec(args) -> Spec:
@@ -919,7 +983,9 @@ def _cli_spec(args) -> Spec:
         data.get("fixed", {}).pop(name, None)
     if args.seeds is not None:
         try:
-            data["seeds"] = _seeds(args.seeds)
+            data["seeds"] = _seeds(args.seeds, force=getattr(args, "force", False))
+        except SpecError:
+            raise
         except ValueError:
             raise SpecError(f"--seeds must be a list such as 0,1,2 or 0-9, got "
                             f"{_short(args.seeds)}") from None
@@ -963,12 +1029,17 @@ def main_sweep(args) -> int:
         spec = _cli_spec(args)
         from .store import Store, StoreError
 
+        if spec.size() > MAX_EPISODES and not args.force:  # counted before it is built
+            return _error(f"{spec.source}: the grid has {spec.size()} episodes; a sweep runs "
+                          f"at most {MAX_EPISODES} without --force")
         tasks = spec_tasks(spec)
         if all(t["refused"] for t in tasks):
             return _error(f"{spec.source}: every episode is refused; the first: "
                           f"{tasks[0]['refused']}")
     except SpecError as error:
         return _error(str(error))
+    except MemoryError:
+        return _error("the grid does not fit in memory; make it smaller")
     store_path = Path(args.store)
     from .cluster import ClusterError
 

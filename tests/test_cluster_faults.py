@@ -265,3 +265,61 @@ def test_a_deep_term_in_an_input_file_is_one_line_exit_2(deep_files, args):
     line = one_line(done, "")
     assert len(line) < 500, line[:100]  # the term is not echoed whole
     assert done.stdout == ""
+
+
+# ---------------------------------------------------------------------------
+# A spec: duplicates, sizes and seeds
+# ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("body,needle", [
+    ('[fixed]\nmax_cycles = 10\nmax-cycles = 20\n[axes]\nradius = [30.0]\n',
+     "gives max_cycles twice (max_cycles and max-cycles)"),
+    ('[axes]\nmax_cycles = [10]\nmax-cycles = [20]\n', "gives max_cycles twice"),
+    ('[params]\nep1_noise = 0\n[axes.params]\nep1_noise = [0, 0.001]\n',
+     "ep1_noise is both in [params] and an axis"),
+    ('[axes]\n"params.mu" = [0.5]\n[axes.params]\nmu = [0.6]\n', "params.mu twice"),
+    ('[axes]\nradius = [30, 30.0]\n', "radius lists 30.0 twice"),
+    ('[axes]\nweights = [[0.3, 0.7], [0.3, 0.7]]\n', "weights lists [0.3, 0.7] twice"),
+])
+def test_a_spec_that_gives_something_twice_is_refused_naming_it(tmp_path, body, needle):
+    spec = tmp_path / "twice.toml"
+    spec.write_text('name = "twice"\nseeds = [0]\n' + body)
+    done = eos("sweep", str(spec), "--store", str(tmp_path / "t.sqlite"))
+    one_line(done, needle)
+    assert not (tmp_path / "t.sqlite").exists()
+
+
+def test_a_huge_seed_range_and_a_huge_grid_are_counted_and_refused(tmp_path):
+    import resource
+    import time
+
+    spec = small_spec(tmp_path / "s.toml")
+
+    def limit_memory():  # the old code built the list first: 1.7 GB for the seeds
+        resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
+
+    start = time.monotonic()
+    done = subprocess.run([sys.executable, "-m", "eos_bridge.cli", "sweep", str(spec),
+                           "--store", str(tmp_path / "h.sqlite"), "--seeds", "0-200000000"],
+                          capture_output=True, text=True, timeout=60, preexec_fn=limit_memory)
+    one_line(done, "gives 200000001 seeds; a sweep runs at most 100000 episodes")
+    values = ", ".join(str(25 + i / 1000) for i in range(3200))
+    big = tmp_path / "big.toml"
+    big.write_text(f'name = "big"\nseeds = [0]\n[fixed]\nshape = "sphere"\n[axes]\n'
+                   f'radius = [{values}]\n"params.mu" = [{values}]\n')
+    done = eos("sweep", str(big), "--store", str(tmp_path / "h.sqlite"), timeout=60)
+    one_line(done, "the grid has 10240000 episodes; a sweep runs at most 100000")
+    assert time.monotonic() - start < 40
+    assert not (tmp_path / "h.sqlite").exists()
+
+
+def test_sweep_seeds_take_eos_run_s_range(tmp_path):
+    from eos_bridge.limits import SEED_MAX
+    from eos_bridge.sweep import parse_spec
+
+    spec = parse_spec({"name": "s", "seeds": [2**31, SEED_MAX]})
+    assert spec.seeds == [2**31, SEED_MAX]
+    done = eos("sweep", str(small_spec(tmp_path / "s.toml")), "--store",
+               str(tmp_path / "x.sqlite"), "--seeds", f"{SEED_MAX + 1}")
+    one_line(done, f"--seeds must give seeds from 0 to {SEED_MAX}")
