@@ -27,6 +27,69 @@ __all__ = ["param_defaults", "setting_values", "validate_overrides", "override_t
 _DEFAULTS: dict = {}
 _SETTINGS: dict = {}
 
+_UNIT = (0.0, 1.0, False)      # a rating, a weight, a factor, a confidence, a fraction
+_LENGTH = (0.0, 1000.0, True)  # a length of the hand, in units: above 0, 25 wrists at most
+_ANGLE = (0.0, 90.0, True)     # a joint step, in degrees
+
+#: The range of every number a constant of ``params.pl`` holds, ``(low, high, above)``
+#: (``above``: strictly above ``low``), checked on every override before anything runs
+#: (a list's or a dict's numbers each).  Every number-valued constant has a row (a test
+#: checks it); the defaults lie in their ranges.  The ranges are what keeps the model
+#: meaningful, not the thesis's values: a rating outside [0, 1] breaks Equation (2),
+#: a negative friction or noise makes no sense, a step of 0 never moves.
+RANGES = {
+    "wrist_radius": _LENGTH, "org_f1": (-1000.0, 1000.0, False),
+    "org_f2": (-1000.0, 1000.0, False), "org_f3": (-1000.0, 1000.0, False),
+    "f1_links": _LENGTH, "f2_links": _LENGTH, "f3_links": _LENGTH,
+    "weight": _UNIT, "learned_unseen": _UNIT, "probe_radius": _LENGTH, "ep1_roll": _LENGTH,
+    "ep1_noise": (0.0, 10.0, False), "r_max": (0.0, 1e6, True), "sphere_ratio": (1.0, 100.0, False),
+    "default_sub_rating": _UNIT, "initial_opportunistic": _UNIT, "finger_keep_going": _UNIT,
+    "finger_decay": _UNIT, "wrist_raise": _UNIT, "wrist_decay": _UNIT, "ep1_decay": _UNIT,
+    "ep3_stimulate": _UNIT, "ep3_start": _UNIT, "orientation_start": _UNIT,
+    "end_trigger": _UNIT, "joint_step": _ANGLE, "grasp_joint_step": _ANGLE,
+    "joint_back_step": _ANGLE, "joint_limit": (0.0, 180.0, True), "wrist_step": _LENGTH,
+    "grasp_wrist_step": _LENGTH, "much_more": (0.0, 360.0, False),
+    "centre_tolerance": (0.0, 1000.0, False), "ep1_step": _LENGTH,
+    "max_overlap": (0.0, 1000.0, False), "centre_offset": (0.0, 1000.0, False),
+    "wrist_push": (-1000.0, 1000.0, False), "confidence_contact": _UNIT,
+    "confidence_reading": _UNIT, "confidence_goal": _UNIT, "radius_match": _UNIT,
+    "foreign_tolerance": _UNIT, "mu": (0.0, 10.0, False), "max_opening": _LENGTH,
+    "graspable_margin": _UNIT, "closure_epsilon": (0.0, 1.0, True),
+    "closure_physics_checks": (0, 10_000, False), "tip_decay": _UNIT, "tip_start": _UNIT,
+    "jaw_pins": (0.0, 360.0, False), "jaw_default_sub_rating": _UNIT, "jaw_weight": _UNIT,
+    "jaw_opportunistic_sub_rating": _UNIT, "jaw_rstep": (0.0, 360.0, True),
+    "jaw_rotary_max": (0.0, 3600.0, True), "jaw_max_cycles": (1, 10_000_000, False),
+    "jaw_goal": (0, 100, False), "jaw_edge_band": (0.0, 10.0, True),
+    "jaw_vertical": (0.0, 10.0, True), "stansfield_span": (0.0, 10_000.0, True),
+    "stansfield_large_enough": (0.0, 10_000.0, True),
+    "stansfield_sense_angle": (0.0, 180.0, False),
+    "stansfield_part_elongation": (1.0, 1000.0, False),
+}
+
+
+def _numbers(value):
+    if isinstance(value, dict):
+        value = list(value.values())
+    if isinstance(value, (list, tuple)):
+        for item in value:
+            yield from _numbers(item)
+    elif isinstance(value, numbers.Real) and not isinstance(value, bool):
+        yield value
+
+
+def _in_range(name: str, value) -> None:
+    """ArgumentError unless every number of ``value`` lies in ``RANGES[name]``."""
+    low, high, above = RANGES.get(name, (None, None, False))
+    if low is None:
+        return
+    for x in _numbers(value):
+        if not (low < x <= high if above else low <= x <= high):
+            what = f"above {low:g} and at most {high:g}" if above else \
+                f"from {low:g} to {high:g}"
+            each = "" if isinstance(value, numbers.Real) else "each number of "
+            raise ArgumentError("params", f"{name}: {each}the value must be {what}, "
+                                          f"got {_show(value)}")
+
 
 def param_defaults() -> dict:
     """Every constant of ``params.pl`` as ``{name: value}`` (pairs as dicts); starts the engine."""
@@ -142,6 +205,7 @@ def validate_overrides(params: Mapping[str, Any] | None) -> dict:
             raise ArgumentError("params", f"has no constant {_show(name)} "
                                           "(see prolog/params.pl for the names)")
         checked[name] = _check(name, defaults[name], params[name], name)
+        _in_range(name, checked[name])
         allowed = setting_values().get(name)
         if allowed is not None and checked[name] not in allowed:
             raise ArgumentError("params", f"{name} must be one of {', '.join(allowed)}, "

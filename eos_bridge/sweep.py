@@ -992,6 +992,27 @@ def _cli_spec(args) -> Spec:
     return parse_spec(data, source)
 
 
+def _check_constants(spec: Spec) -> None:
+    """Check a spec's constants (``[params]`` and each value of a ``params.NAME`` axis)
+    as ``eos run --param`` does, names and ranges, before anything runs; SpecError.
+
+    This starts the engine in this process (to read the constants of ``params.pl``)
+    only for a spec that has constants."""
+    axes = [name for name in spec.axes if name.startswith("params.")]
+    if not spec.params and not axes:
+        return
+    from .limits import ArgumentError
+    from .overrides import validate_overrides
+
+    try:
+        validate_overrides(spec.params)
+        for name in axes:
+            for value in spec.axes[name]:
+                validate_overrides({name[len("params."):]: value})
+    except ArgumentError as error:
+        raise SpecError(f"{spec.source}: {error}") from None
+
+
 def main_sweep(args) -> int:
     """``eos sweep``: check everything (exit 2 with one line if bad), then run."""
     if args.list:
@@ -1032,6 +1053,7 @@ def main_sweep(args) -> int:
         if spec.size() > MAX_EPISODES and not args.force:  # counted before it is built
             return _error(f"{spec.source}: the grid has {spec.size()} episodes; a sweep runs "
                           f"at most {MAX_EPISODES} without --force")
+        _check_constants(spec)
         tasks = spec_tasks(spec)
         if all(t["refused"] for t in tasks):
             return _error(f"{spec.source}: every episode is refused; the first: "

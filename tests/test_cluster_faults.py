@@ -323,3 +323,46 @@ def test_sweep_seeds_take_eos_run_s_range(tmp_path):
     done = eos("sweep", str(small_spec(tmp_path / "s.toml")), "--store",
                str(tmp_path / "x.sqlite"), "--seeds", f"{SEED_MAX + 1}")
     one_line(done, f"--seeds must give seeds from 0 to {SEED_MAX}")
+
+
+# ---------------------------------------------------------------------------
+# Every constant has its range, checked before anything runs
+# ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("param,needle", [
+    ("mu=-1", "mu: the value must be from 0 to 10"),
+    ("ep1_noise=-1", "ep1_noise: the value must be from 0 to 10"),
+    ("weight=[0.5, 1.5]", "weight: each number of the value must be from 0 to 1"),
+    ("nosuch=1", "no constant nosuch"),
+])
+def test_eos_run_refuses_a_constant_out_of_its_range(tmp_path, param, needle):
+    done = eos("run", "--param", param, "--max-cycles", "5", cwd=tmp_path)
+    one_line(done, needle)
+    assert done.stdout == ""
+
+
+@pytest.mark.parametrize("params,needle", [
+    ("nosuch = 1", "no constant nosuch"),
+    ("mu = -1.0", "mu: the value must be from 0 to 10"),
+    ("mu = 18446744073709551617", "integer within 64 bits"),
+])
+def test_a_sweep_refuses_a_bad_constant_before_anything_runs(tmp_path, params, needle):
+    store = tmp_path / "c.sqlite"
+    spec = small_spec(tmp_path / "c.toml", params=params)
+    one_line(eos("sweep", str(spec), "--store", str(store)), needle)
+    axis = small_spec(tmp_path / "a.toml", extra="")
+    axis.write_text(axis.read_text() + f'"params.{params.split()[0]}" = [0.5, '
+                    f'{params.split("=")[1].strip()}]\n')
+    one_line(eos("sweep", str(axis), "--store", str(store)), needle)
+    assert not store.exists()
+
+
+def test_every_number_constant_has_a_range_that_holds_its_default():
+    from eos_bridge.overrides import RANGES, _in_range, _numbers, param_defaults
+
+    defaults = param_defaults()
+    with_numbers = {name for name, value in defaults.items() if list(_numbers(value))}
+    assert with_numbers == set(RANGES)
+    for name in RANGES:
+        _in_range(name, defaults[name])  # raises if a default lies outside
