@@ -366,3 +366,57 @@ def test_every_number_constant_has_a_range_that_holds_its_default():
     assert with_numbers == set(RANGES)
     for name in RANGES:
         _in_range(name, defaults[name])  # raises if a default lies outside
+
+
+# ---------------------------------------------------------------------------
+# eos verify: run's ranges on the result, contacts on the object
+# ---------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def baseline_result():
+    done = eos("run", "--json")
+    assert done.returncode == 0, done.stderr
+    return json.loads(done.stdout)
+
+
+def _edit(result, how):
+    out = json.loads(json.dumps(result))
+    how(out)
+    return out
+
+
+@pytest.mark.parametrize("how,needle", [
+    (lambda r: r["final"]["objects"][0][1].__setitem__(3, 1e7), "radius must be a number"),
+    (lambda r: r["final"]["contacts"].extend(r["final"]["contacts"] * 100),
+     "at most 9 contacts"),
+    (lambda r: r["final"]["contacts"][0]["point"].__setitem__(0, 1e6), "point x"),
+    (lambda r: r["final"]["objects"][0][1].__setitem__(0, 200.0), "units off"),
+    (lambda r: r["config"].__setitem__("mu", -1), "config.mu"),
+    (lambda r: r["final"].__setitem__("objects", [["cube", [0, 0, 0, 1]]]), "final.objects[0]"),
+])
+def test_verify_refuses_a_result_out_of_run_s_ranges_or_off_its_object(tmp_path,
+                                                                        baseline_result, how,
+                                                                        needle):
+    import time
+
+    path = tmp_path / "edited.json"
+    path.write_text(json.dumps(_edit(baseline_result, how)))
+    start = time.monotonic()
+    done = eos("verify", str(path), timeout=60)
+    one_line(done, needle)
+    assert done.stdout == "" and time.monotonic() - start < 30  # radius 1e7 hung > 60 s
+
+
+def test_verify_says_held_in_k_of_14_directions(tmp_path, baseline_result):
+    from eos_bridge.verify_cli import summary_line
+
+    common = {"grip_n": 5, "weight_n": 1.1, "worst_shift_mm": 9.0, "worst_turn_deg": 3.0,
+              "grip_needed_n": None, "wall_s": 1.0}
+    assert summary_line(dict(common, held=False, directions_held=0)).startswith(
+        "verify: DROPPED, held in 0 of 14 directions at 5 N")
+    path = tmp_path / "run.json"
+    path.write_text(json.dumps(baseline_result))
+    done = eos("verify", str(path), timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("verify: held in 14 of 14 directions at 5 N per finger")

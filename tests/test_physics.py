@@ -95,7 +95,7 @@ def test_eos_run_verify_json_and_eos_verify_agree(tmp_path):
     path.write_text(done.stdout)
     again = eos("verify", str(path))
     assert again.returncode == 0
-    assert again.stdout.startswith("verify: held in 14/14 directions")
+    assert again.stdout.startswith("verify: held in 14 of 14 directions")
     stdin = eos("verify", "--json", stdin=done.stdout)
     assert json.loads(stdin.stdout)["verify"]["directions_held"] == 14
 
