@@ -643,21 +643,13 @@ def _run_local(tasks: list, jobs: int, on_reply: Callable) -> None:
 # Running: a Dask cluster
 # ---------------------------------------------------------------------------
 
-_ENGINE_THREAD: list = []
-
-
 def dask_execute(task: dict) -> dict:
-    """:func:`execute` on a Dask worker, always on the same thread of the worker process.
+    """:func:`execute` on a Dask worker, always on the same thread of the worker process
+    (:func:`eos_bridge.cluster.on_engine_thread`: pyswip's engine belongs to the thread
+    that attached it)."""
+    from .cluster import on_engine_thread
 
-    pyswip's engine belongs to the thread that started it, and a Dask worker's
-    task thread is not guaranteed to be the same one run after run, so each
-    worker process keeps one thread of its own for the engine.
-    """
-    from concurrent.futures import ThreadPoolExecutor
-
-    if not _ENGINE_THREAD:
-        _ENGINE_THREAD.append(ThreadPoolExecutor(max_workers=1, thread_name_prefix="eos-engine"))
-    return _ENGINE_THREAD[0].submit(execute, task).result()
+    return on_engine_thread(execute, task)
 
 
 def _cluster(scheduler: str):
@@ -668,11 +660,14 @@ def _cluster(scheduler: str):
     :func:`eos_bridge.cluster.connect` (a :class:`~eos_bridge.cluster.ClusterError`
     of one line if it is bad or does not answer within a few seconds).
     """
-    from .cluster import connect, local_cluster
+    from .cluster import EngineTeardown, connect, local_cluster
 
     if scheduler.startswith("local:"):
-        return local_cluster(int(scheduler.split(":", 1)[1]))
-    return connect(scheduler), None
+        client, cluster = local_cluster(int(scheduler.split(":", 1)[1]))
+    else:
+        client, cluster = connect(scheduler), None
+    client.register_plugin(EngineTeardown())  # each worker's engine detached at its close
+    return client, cluster
 
 
 def _run_dask(tasks: list, client, on_reply: Callable) -> None:

@@ -220,6 +220,9 @@ def test_local_workers_are_capped_at_the_runs_and_the_cores(tmp_path):
     assert one.returncode == 0, one.stderr
     assert ("on a local Dask cluster of 1 worker process (--scheduler local:1000 capped at "
             "the 1 to run)") in one.stderr
+    # the worker's engine thread is detached when it closes: SWI-Prolog's cleanup at
+    # its exit no longer fails (it printed this at the end of every Dask sweep)
+    assert "Failed to stop Prolog threads" not in one.stderr
     many = cores + 1
     spec = small_spec(tmp_path / "many.toml", seeds=range(many), max_cycles=5)
     jobs = eos("sweep", str(spec), "--store", str(tmp_path / "many.sqlite"), "--jobs", "1000",

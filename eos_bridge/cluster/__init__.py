@@ -8,11 +8,15 @@ client's certificate too), and none of them opens an HTTP port (no dashboard, no
 ``/info`` or metrics).  A running cluster given by its address (:func:`connect`)
 is checked first (:func:`check_address`: ``tcp://``, ``tls://`` with Dask's TLS
 settings, or ``HOST:PORT``) and reached within :data:`CONNECT_TIMEOUT` seconds; any
-failure is a :class:`ClusterError` of one line.  ``distributed`` is imported here
-alone, when a cluster is asked for.
+failure is a :class:`ClusterError` of one line.  On each worker the engine runs on
+one thread of its own (:func:`on_engine_thread`), detached from Prolog when the
+worker closes (:class:`EngineTeardown`).  ``distributed`` is imported here alone,
+when a cluster is asked for.
 """
 
 from ._connect import CONNECT_TIMEOUT, ClusterError, check_address, connect
+from ._engine import EngineTeardown, on_engine_thread, stop_engine_thread
 from ._local import local_cluster
 
-__all__ = ["CONNECT_TIMEOUT", "ClusterError", "check_address", "connect", "local_cluster"]
+__all__ = ["CONNECT_TIMEOUT", "ClusterError", "EngineTeardown", "check_address", "connect",
+           "local_cluster", "on_engine_thread", "stop_engine_thread"]
