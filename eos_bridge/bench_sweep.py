@@ -115,5 +115,5 @@ def main_bench_sweep(as_json: bool) -> int:
     print(f"overhead per episode against the bare loop: store + local worker "
           f"{o['store_and_local_worker']} ms ({share['store_and_local_worker']:.1%}), Dask "
           f"{o['dask']} ms ({share['dask']:.1%}) (goal < 5%); LocalCluster start-up "
-          f"{r['dask_startup_s']['1']} s / {r['dask_startup_s']['2']} s")
+          f"{r['dask_startup_s'][1]} s / {r['dask_startup_s'][2]} s")
     return 0
