@@ -239,7 +239,7 @@ def parse_param(text: str) -> tuple:
     Raises
     ------
     ValueError
-        If ``text`` has no ``=`` or no name.
+        If ``text`` has no ``=`` or no name, or its JSON nests too deep to read.
     """
     name, sep, raw = text.partition("=")
     name = name.strip()
@@ -249,4 +249,6 @@ def parse_param(text: str) -> tuple:
         value = json.loads(raw)
     except json.JSONDecodeError:
         value = raw.strip()
+    except RecursionError:  # Python's decoder recurses once per level
+        raise ValueError(f"{name}: the value nests too deep") from None
     return name, value

@@ -317,6 +317,8 @@ def _load_data(path) -> tuple:
         raise SpecError(f"{source}: cannot be read ({error.strerror})") from None
     except tomllib.TOMLDecodeError as error:
         raise SpecError(f"{source}: not valid TOML: {error}") from None
+    except RecursionError:  # tomllib recurses once per level of nesting
+        raise SpecError(f"{source}: nests too deep to be a spec") from None
     except UnicodeDecodeError:
         raise SpecError(f"{source}: not a text file") from None
 
@@ -919,11 +921,13 @@ def _error(message: str) -> int:
     return 2
 
 
-def _parse_value(text: str):
+def _parse_value(text: str, flag: str = "a value"):
     try:
         return json.loads(text)
     except json.JSONDecodeError:
         return text.strip()
+    except RecursionError:  # Python's decoder recurses once per level
+        raise SpecError(f"{flag}: the value nests too deep") from None
 
 
 def _seeds(text: str, force: bool = False) -> list:
@@ -962,9 +966,9 @@ def _cli_spec(args) -> Spec:
             raise SpecError(f"--set must be NAME=VALUE, got {_short(item)}")
         name = name.strip()
         if name.startswith("params."):
-            data.setdefault("params", {})[name[7:]] = _parse_value(raw)
+            data.setdefault("params", {})[name[7:]] = _parse_value(raw, f"--set {name}")
         else:
-            data.setdefault("fixed", {})[name] = _parse_value(raw)
+            data.setdefault("fixed", {})[name] = _parse_value(raw, f"--set {name}")
             data.get("axes", {}).pop(name, None)
             data.get("axes", {}).pop(name.replace("_", "-"), None)
     for item in args.vary:
@@ -972,8 +976,8 @@ def _cli_spec(args) -> Spec:
         if not sep or not name.strip():
             raise SpecError(f"--vary must be NAME=V1,V2,..., got {_short(item)}")
         name = name.strip()
-        values = _parse_value(raw) if raw.strip().startswith("[") else \
-            [_parse_value(v) for v in raw.split(",")]
+        values = _parse_value(raw, f"--vary {name}") if raw.strip().startswith("[") else \
+            [_parse_value(v, f"--vary {name}") for v in raw.split(",")]
         data.setdefault("axes", {})[name] = values
         data.get("fixed", {}).pop(name, None)
     if args.seeds is not None:

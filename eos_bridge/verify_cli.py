@@ -175,6 +175,9 @@ def main_verify(args) -> int:
             result = json.loads(text)
         except json.JSONDecodeError as error:
             raise ValueError(f"{where} is not JSON: {error}") from None
+        except RecursionError:  # Python's decoder recurses once per level
+            raise ValueError(f"{where} nests too deep to be a result of eos run --json") \
+                from None
         if not isinstance(result, dict):
             raise ValueError(f"{where} is not a JSON object (the output of eos run --json)")
         verify = verify_result(result, grip, density)

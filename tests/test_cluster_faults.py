@@ -423,3 +423,24 @@ def test_verify_says_held_in_k_of_14_directions(tmp_path, baseline_result):
     done = eos("verify", str(path), timeout=120)
     assert done.returncode == 0, done.stderr
     assert done.stdout.startswith("verify: held in 14 of 14 directions at 5 N per finger")
+
+
+NESTED = "[" * 30_000 + "]" * 30_000
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["verify", "{d}/deep.json"], "nests too deep"),
+    (["run", "--param", f"weight={NESTED}"], "--param weight: the value nests too deep"),
+    (["sweep", "{d}/s.toml", "--store", "{d}/x.sqlite", "--set", f"weights={NESTED}"],
+     "--set weights: the value nests too deep"),
+    (["sweep", "{d}/s.toml", "--store", "{d}/x.sqlite", "--vary", f"weights={NESTED}"],
+     "--vary weights: the value nests too deep"),
+    (["sweep", "{d}/deep.toml", "--store", "{d}/x.sqlite"], "nests too deep to be a spec"),
+])
+def test_a_deep_value_read_in_python_is_one_line_exit_2(tmp_path, args, needle):
+    """Python's JSON and TOML readers recurse once per level: RecursionError tracebacks."""
+    (tmp_path / "deep.json").write_text(NESTED)
+    (tmp_path / "deep.toml").write_text(f'name = "d"\n[axes]\nradius = {NESTED}\n')
+    small_spec(tmp_path / "s.toml")
+    one_line(eos(*[a.replace("{d}", str(tmp_path)) for a in args]), needle)
+    assert not (tmp_path / "x.sqlite").exists()
