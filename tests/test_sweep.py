@@ -398,9 +398,17 @@ def test_two_sweeps_into_one_store_at_once(tmp_path):
     assert_sound(store, total=4)
 
 
+AGENTS = ["end", "finger1", "finger2", "finger3", "wrist", "ep3", "tip", "ep1_set", "ep1",
+          "post_shape", "orientation"]
+
+
 def test_a_run_that_raises_is_an_error_row_and_the_sweep_goes_on(tmp_path):
+    # a constant of the wrong kind or range is refused before anything runs
+    # (tests/test_cluster_faults.py); an agent that does not exist is found by the run
+    bad_agents = AGENTS[:-1] + ["nosuch"]
     spec = write_spec(tmp_path / "e.toml", name="errors", seeds=[0], radii=[30.0],
-                      extra='[axes.params]\nep1_noise = [0.001, "loud"]')
+                      extra=f'[axes.params]\nagents = [{json.dumps(AGENTS)}, '
+                            f'{json.dumps(bad_agents)}]')
     store = tmp_path / "e.sqlite"
     done = eos("sweep", str(spec), "--store", str(store), "--jobs", "2")
     assert done.returncode == 0, done.stderr
@@ -409,8 +417,8 @@ def test_a_run_that_raises_is_an_error_row_and_the_sweep_goes_on(tmp_path):
     with Store(store) as st:
         (bad,) = st.rows(where={"status": "error"})
         (good,) = st.rows(where={"status": "done"})
-    assert bad["params"]["params"] == {"ep1_noise": "loud"} and "ep1_noise" in bad["error"]
-    assert bad["result"] is None and good["result"]["config"]["overrides"] == {"ep1_noise": 0.001}
+    assert bad["params"]["params"] == {"agents": bad_agents} and "nosuch" in bad["error"]
+    assert bad["result"] is None and good["result"]["config"]["overrides"] == {"agents": AGENTS}
     # --force reruns everything; the error row stays an error row
     again = eos("sweep", str(spec), "--store", str(store), "--force")
     assert "2 run now" in again.stdout and "1 errors" in again.stdout
