@@ -54,21 +54,18 @@ def package_copy(tmp_path):
 VERSIONS = {"numpy": "1", "scipy": "1", "pyswip": "0.3", "swipl": "90004"}
 
 
-@pytest.mark.parametrize("relative", [
-    "eos_bridge/seeding.py",        # left out of the old list of names
-    "eos_bridge/physics.py",
-    "eos_bridge/specs/radius-demo.toml",
-    "eos_bridge/csrc/eos_terms.c",
-    "prolog/params.pl",
-    "prolog/agents/ep1.pl",
-])
-def test_the_model_key_moves_with_an_edit_of_each_kind_of_file(package_copy, relative):
+@pytest.mark.parametrize("suffix", [".py", ".pl", ".toml", ".c"])
+def test_the_model_key_moves_with_an_edit_of_any_file_of_each_kind(package_copy, suffix):
+    """Every file of the kind, found by walking the copy (no list of names: files move)."""
     before = store_mod.model_digest(package_copy, VERSIONS)
-    label, rest = relative.split("/", 1)
-    target = dict(package_copy)[label] / rest
-    assert target.is_file(), target
-    target.write_bytes(target.read_bytes() + b"\n")  # one byte more
-    assert store_mod.model_digest(package_copy, VERSIONS) != before
+    files = [p for _, root in package_copy for p in sorted(root.rglob(f"*{suffix}"))]
+    assert files, suffix
+    for path in files:
+        data = path.read_bytes()
+        path.write_bytes(data + b"\n")  # one byte more
+        assert store_mod.model_digest(package_copy, VERSIONS) != before, path
+        path.write_bytes(data)
+    assert store_mod.model_digest(package_copy, VERSIONS) == before
 
 
 def test_the_model_key_covers_a_new_file_and_a_rename(package_copy):
