@@ -47,7 +47,7 @@ def check_address(text: str) -> str:
         if missing:
             raise ClusterError(f"--scheduler {shown}: a tls:// scheduler needs Dask's TLS "
                                f"settings for the client ({', '.join(missing)} unset; see "
-                               "docs/cluster.md)")
+                               "docs/sweeps.md)")
     return f"{protocol}://{rest}"
 
 
