@@ -441,3 +441,37 @@ def test_a_deep_value_read_in_python_is_one_line_exit_2(tmp_path, args, needle):
     small_spec(tmp_path / "s.toml")
     one_line(eos(*[a.replace("{d}", str(tmp_path)) for a in args]), needle)
     assert not (tmp_path / "x.sqlite").exists()
+
+
+def test_a_running_eos_sweep_s_cluster_admits_no_other_client(tmp_path):
+    """The same through the command: while ``eos sweep --scheduler local:2`` runs."""
+    import signal
+    import time
+
+    import psutil
+    from distributed import Client
+
+    spec = small_spec(tmp_path / "long.toml", seeds=range(40), max_cycles=2000)  # stopped early
+    proc = subprocess.Popen([sys.executable, "-m", "eos_bridge.cli", "sweep", str(spec),
+                             "--store", str(tmp_path / "l.sqlite"), "--scheduler", "local:2",
+                             "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            start_new_session=True)
+    try:
+        ports, deadline = set(), time.monotonic() + 90
+        while len(ports) < 5 and time.monotonic() < deadline and proc.poll() is None:
+            time.sleep(0.5)
+            try:
+                me = psutil.Process(proc.pid)
+                ports = _listening([me.pid] + [p.pid for p in me.children(recursive=True)])
+            except psutil.Error:  # a process ended between the listing and the look
+                continue
+        assert len(ports) >= 5, (ports, proc.poll())
+        assert {ip for ip, _ in ports} == {"127.0.0.1"} and ("127.0.0.1", 8787) not in ports
+        for _, port in ports:
+            assert not _http_answers(port).startswith(b"HTTP/"), port
+            with pytest.raises(OSError):  # a plain client: no code runs on the workers
+                Client(f"tcp://127.0.0.1:{port}", timeout=3)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGINT)
+        proc.communicate(timeout=120)
