@@ -25,15 +25,19 @@ spec asks for it).  An episode with extras is keyed apart from the same episode
 without them, so a store never answers one with the other.
 
 Every grid point is checked in the parent before anything runs (pure Python, no
-Prolog): a spec that names an unknown option or gives a value of the wrong kind is
-refused with one line naming it; a point whose scene does not fit (a contact
+Prolog): a spec that names an unknown option or gives a value of the wrong kind, gives
+an option twice (``max_cycles`` and ``max-cycles``; a constant both in ``[params]``
+and as an axis) or lists an axis value twice is refused with one line naming it, and
+so is a grid of more than :data:`~eos_bridge.limits.MAX_EPISODES` episodes (counted
+before it is built) unless ``--force``; a point whose scene does not fit (a contact
 position where the object would overlap another finger, say) is recorded as an error
 row (outcome ``refused``) and the sweep goes on, as is a run that raises.
 
 The episodes run on local worker processes (:mod:`eos_bridge.worker`, one embedded
 engine each; ``--jobs``, default the cores) or on a Dask ``distributed`` cluster
-(``--scheduler ADDRESS``; ``local:N`` starts a ``LocalCluster`` of N one-thread
-worker processes on the loopback interface).  Either way the parent process is the
+(``--scheduler ADDRESS``; ``local:N`` starts a cluster of N one-thread worker
+processes on the loopback interface that admits no one else, :mod:`eos_bridge.cluster`).
+Local workers are capped at the episodes to run and at the cores.  Either way the parent process is the
 store's one writer and commits each episode as it finishes (:mod:`eos_bridge.store`).
 """
 
@@ -51,6 +55,8 @@ from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 from typing import Callable, Optional
+
+from .limits import MAX_EPISODES, SEED_MAX
 
 __all__ = ["Spec", "SpecError", "EXTRAS", "load_spec", "shipped_specs", "spec_tasks", "execute",
            "run_tasks", "run_sweep", "SweepInterrupted", "main_sweep", "main_results"]
@@ -160,6 +166,36 @@ def _short(value) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
+def _no_twice(source: str, table: str, entries) -> None:
+    """Refuse one option given twice in a table under its two spellings (``max_cycles``
+    and ``max-cycles``), which TOML reads as two keys."""
+    if not isinstance(entries, dict):
+        return
+    seen: dict = {}
+    for key in entries:
+        other = seen.setdefault(_option(key), key)
+        if other != key:
+            raise SpecError(f"{source}: [{table}] gives {_option(key)} twice ({other} and {key})")
+
+
+def _same(value):
+    """A value as compared for repeats: numbers as floats (30 and 30.0 are one value)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, list)):
+        return json.dumps(value, sort_keys=True)
+    if isinstance(value, list):
+        return "[" + ",".join(_same(v) for v in value) + "]"
+    return repr(float(value))
+
+
+def _no_repeats(source: str, key: str, values: list) -> None:
+    seen = set()
+    for value in values:
+        same = _same(value)
+        if same in seen:
+            raise SpecError(f"{source}: [axes] {key} lists {_short(value)} twice")
+        seen.add(same)
+
+
 def parse_spec(data: dict, source: str = "<spec>") -> Spec:
     """Check a spec's table (as ``tomllib`` reads it) and return the :class:`Spec`.
 
@@ -182,9 +218,10 @@ def parse_spec(data: dict, source: str = "<spec>") -> Spec:
         raise SpecError(f"{source}: kind must be episode or jaw, got {_short(kind)}")
     seeds = data.get("seeds", [0])
     if not isinstance(seeds, list) or not seeds or not all(
-            isinstance(s, int) and not isinstance(s, bool) and 0 <= s < 2 ** 31 for s in seeds):
-        raise SpecError(f"{source}: seeds must be a non-empty list of integers in "
-                        f"[0, 2^31), got {_short(seeds)}")
+            isinstance(s, int) and not isinstance(s, bool) and 0 <= s <= SEED_MAX
+            for s in seeds):
+        raise SpecError(f"{source}: seeds must be a non-empty list of integers from 0 to "
+                        f"{SEED_MAX} (as eos run --seed), got {_short(seeds)}")
     if len(set(seeds)) != len(seeds):
         raise SpecError(f"{source}: seeds lists a seed twice: {_short(seeds)}")
     trace = data.get("trace", False)
@@ -212,6 +249,8 @@ def parse_spec(data: dict, source: str = "<spec>") -> Spec:
     for table in ("fixed", "axes", "params"):
         if not isinstance(data.get(table, {}), dict):
             raise SpecError(f"{source}: [{table}] must be a table")
+    for table in ("fixed", "axes"):
+        _no_twice(source, table, data.get(table, {}))
     for key, value in data.get("fixed", {}).items():
         name_ = _option(key)
         if name_ not in options:
@@ -221,18 +260,27 @@ def parse_spec(data: dict, source: str = "<spec>") -> Spec:
         fixed[name_] = value
     for key, value in data.get("params", {}).items():
         params[key] = value
+
+    def param_axis(pname, pvalues):
+        if not isinstance(pvalues, list) or not pvalues:
+            raise SpecError(f"{source}: [axes] params.{pname} must be a non-empty list")
+        if f"params.{pname}" in axes:
+            raise SpecError(f"{source}: [axes] gives params.{pname} twice")
+        if pname in params:
+            raise SpecError(f"{source}: {pname} is both in [params] and an axis")
+        _no_repeats(source, f"params.{pname}", pvalues)
+        axes[f"params.{pname}"] = pvalues
+
     for key, values in data.get("axes", {}).items():
         if key == "params" and isinstance(values, dict):  # [axes.params] NAME = [...]
             for pname, pvalues in values.items():
-                if not isinstance(pvalues, list) or not pvalues:
-                    raise SpecError(f"{source}: [axes] params.{pname} must be a non-empty list")
-                axes[f"params.{pname}"] = pvalues
+                param_axis(pname, pvalues)
             continue
         if not isinstance(values, list) or not values:
             raise SpecError(f"{source}: [axes] {key} must be a non-empty list of values, "
                             f"got {_short(values)}")
         if key.startswith("params."):
-            axes[key] = values
+            param_axis(key[len("params."):], values)
             continue
         name_ = _option(key)
         if name_ not in options:
@@ -242,6 +290,7 @@ def parse_spec(data: dict, source: str = "<spec>") -> Spec:
             raise SpecError(f"{source}: {key} is both fixed and an axis")
         for value in values:
             _check_value(source, f"[axes] {key}", options[name_], value)
+        _no_repeats(source, key, values)
         axes[name_] = values
     return Spec(name=name.strip(), kind=kind, seeds=list(seeds), fixed=fixed, axes=axes,
                 params=params, trace=trace, extras=list(extras), description=description,
@@ -268,6 +317,8 @@ def _load_data(path) -> tuple:
         raise SpecError(f"{source}: cannot be read ({error.strerror})") from None
     except tomllib.TOMLDecodeError as error:
         raise SpecError(f"{source}: not valid TOML: {error}") from None
+    except RecursionError:  # tomllib recurses once per level of nesting
+        raise SpecError(f"{source}: nests too deep to be a spec") from None
     except UnicodeDecodeError:
         raise SpecError(f"{source}: not a text file") from None
 
@@ -610,64 +661,53 @@ def _run_local(tasks: list, jobs: int, on_reply: Callable,
 # Running: a Dask cluster
 # ---------------------------------------------------------------------------
 
-_ENGINE_THREAD: list = []
-
-
 def dask_execute(task: dict) -> dict:
-    """:func:`execute` on a Dask worker, always on the same thread of the worker process.
+    """:func:`execute` on a Dask worker, always on the same thread of the worker process
+    (:func:`eos_bridge.cluster.on_engine_thread`: pyswip's engine belongs to the thread
+    that attached it)."""
+    from .cluster import on_engine_thread
 
-    pyswip's engine belongs to the thread that started it, and a Dask worker's
-    task thread is not guaranteed to be the same one run after run, so each
-    worker process keeps one thread of its own for the engine.
-    """
-    from concurrent.futures import ThreadPoolExecutor
-
-    if not _ENGINE_THREAD:
-        _ENGINE_THREAD.append(ThreadPoolExecutor(max_workers=1, thread_name_prefix="eos-engine"))
-    return _ENGINE_THREAD[0].submit(execute, task).result()
+    return on_engine_thread(execute, task)
 
 
 def _cluster(scheduler: str):
-    """``(client, cluster or None)`` for ``--scheduler`` (``local:N`` or an address)."""
-    import logging
+    """``(client, cluster or None)`` for ``--scheduler`` (``local:N`` or an address).
 
-    from distributed import Client, LocalCluster
+    ``local:N`` starts :func:`eos_bridge.cluster.local_cluster` (TLS with a
+    certificate made for the run, no HTTP port); an address is reached by
+    :func:`eos_bridge.cluster.connect` (a :class:`~eos_bridge.cluster.ClusterError`
+    of one line if it is bad or does not answer within a few seconds).
+    """
+    from .cluster import EngineTeardown, connect, local_cluster
 
     if scheduler.startswith("local:"):
-        n = int(scheduler.split(":", 1)[1])
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                               host="127.0.0.1", dashboard_address=None,
-                               silence_logs=logging.ERROR)
-        return Client(cluster), cluster
-    return Client(scheduler, timeout=30), None
+        client, cluster = local_cluster(int(scheduler.split(":", 1)[1]))
+    else:
+        client, cluster = connect(scheduler), None
+    client.register_plugin(EngineTeardown())  # each worker's engine detached at its close
+    return client, cluster
 
 
-def _run_dask(tasks: list, scheduler: str, on_reply: Callable) -> None:
+def _run_dask(tasks: list, client, on_reply: Callable) -> None:
     from distributed import as_completed
 
-    client, cluster = _cluster(scheduler)
+    futures = client.map(dask_execute, tasks, key=[f"eos-{t['key']}" for t in tasks],
+                         pure=False)
+    by_key = {f.key: t for f, t in zip(futures, tasks)}
     try:
-        futures = client.map(dask_execute, tasks, key=[f"eos-{t['key']}" for t in tasks],
-                             pure=False)
-        by_key = {f.key: t for f, t in zip(futures, tasks)}
-        try:
-            for future in as_completed(futures):
-                try:
-                    reply = future.result()
-                except Exception as error:  # noqa: BLE001 - e.g. KilledWorker: an error row
-                    task = by_key[future.key]
-                    reply = {"key": task["key"], "status": "error", "result": None,
-                             "error": " ".join(f"{type(error).__name__}: {error}".split())[:2000],
-                             "wall_s": None, "host": None, "pid": None}
-                on_reply(reply)
-                future.release()
-        except BaseException:
-            client.cancel(futures)
-            raise
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        for future in as_completed(futures):
+            try:
+                reply = future.result()
+            except Exception as error:  # noqa: BLE001 - e.g. KilledWorker: an error row
+                task = by_key[future.key]
+                reply = {"key": task["key"], "status": "error", "result": None,
+                         "error": " ".join(f"{type(error).__name__}: {error}".split())[:2000],
+                         "wall_s": None, "host": None, "pid": None}
+            on_reply(reply)
+            future.release()
+    except BaseException:
+        client.cancel(futures)
+        raise
 
 
 # ---------------------------------------------------------------------------
@@ -695,9 +735,13 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         appears twice runs once).
     store : eos_bridge.store.Store
     jobs : int, optional
-        Local worker processes (default the cores), capped at the tasks to run.
-    scheduler : str, optional
-        ``local:N`` or a Dask scheduler's address: run there instead.
+        Local worker processes (default the cores), capped at the tasks to run and
+        at the cores (the note says so).
+    scheduler : str or distributed.Client, optional
+        ``local:N`` (N capped as ``jobs`` is) or a Dask scheduler's address: run
+        there instead; or a client of the caller's (left open).  The cluster is
+        reached before anything is written (``eos_bridge.cluster.ClusterError``
+        if it cannot be).
     force : bool
         Rerun what is done.
     quiet : bool
@@ -718,7 +762,8 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
     dict
         ``total`` (distinct episodes), ``skipped`` (done before), ``ran``,
         ``errors`` (error rows written now, refusals included), ``workers``,
-        ``capped`` (the ``--jobs`` asked, if more than the runs), ``followed``
+        ``capped`` (the ``--jobs`` or ``local:N`` asked, if more than the runs or
+        the cores), ``followed``
         (follow-ups run), ``wall_s``.
         And ``elsewhere``: the episodes another sweep into the same store claimed or
         finished while this one ran (each episode is claimed in the store just before
@@ -801,15 +846,24 @@ def _run_unique(unique: dict, store, *, jobs, scheduler, force, quiet, desc, not
                   pid=reply.get("pid"), trace=reply.get("trace"))
         errors[0] += reply["status"] == "error"
 
-    for t in refused:
-        write(t, {"status": "error", "result": {"outcome": "refused", "reason": t["refused"]},
-                  "error": t["refused"], "host": socket.gethostname(), "pid": os.getpid(),
-                  "wall_s": 0.0})
-    n_jobs = jobs or os.cpu_count() or 1
-    workers = min(n_jobs, len(todo)) if scheduler is None else None
-    where = (f"on {workers} local worker process{'es' if workers != 1 else ''}"
-             + (f" (--jobs {n_jobs} capped at the {len(todo)} to run)" if n_jobs > len(todo)
-                and todo else "")) if scheduler is None else f"on the Dask cluster {scheduler}"
+    local = scheduler is None or (isinstance(scheduler, str) and scheduler.startswith("local:"))
+    asked = (jobs or os.cpu_count() or 1) if scheduler is None else \
+        int(scheduler[6:]) if local else None
+    workers, capped, where = None, None, None
+    if local:  # worker processes on this machine: no more than the runs and the cores
+        cores = os.cpu_count() or 1
+        workers = max(1, min(asked, len(todo), cores))
+        flag = f"--jobs {asked}" if scheduler is None else f"--scheduler local:{asked}"
+        if asked > workers and todo:
+            capped = asked
+            limit = f"the {len(todo)} to run" if workers == len(todo) else f"the {cores} cores"
+        plural = "es" if workers != 1 else ""
+        where = (f"on {workers} local worker process{plural}" if scheduler is None else
+                 f"on a local Dask cluster of {workers} worker process{plural}") + \
+            (f" ({flag} capped at {limit})" if capped else "")
+    else:
+        address = scheduler if isinstance(scheduler, str) else scheduler.scheduler.address
+        where = f"on the Dask cluster {address}"
     if note and not todo:
         note(f"nothing to run: the {len(unique)} episodes are in the store"
              + (f" ({len(refused)} refused)" if refused else ""))
@@ -817,6 +871,15 @@ def _run_unique(unique: dict, store, *, jobs, scheduler, force, quiet, desc, not
         note(f"{len(todo)} of {len(unique)} episodes to run {where}"
              + (f"; {skipped} done before" if skipped else "")
              + (f"; {len(refused)} refused" if refused else ""))
+    client = cluster = None
+    if todo and isinstance(scheduler, str):  # reached before anything is written
+        client, cluster = _cluster(f"local:{workers}" if local else scheduler)
+    elif todo and scheduler is not None:  # a Client of the caller's
+        client = scheduler
+    for t in refused:
+        write(t, {"status": "error", "result": {"outcome": "refused", "reason": t["refused"]},
+                  "error": t["refused"], "host": socket.gethostname(), "pid": os.getpid(),
+                  "wall_s": 0.0})
     bar = _progress(len(todo), quiet, desc)
     ran = [0]
     waiting: dict = {}  # follow-ups sent and not answered yet: key -> done
@@ -841,25 +904,28 @@ def _run_unique(unique: dict, store, *, jobs, scheduler, force, quiet, desc, not
         return more
 
     try:
-        if todo:
-            if scheduler is None:
-                _run_local(todo, n_jobs, on_reply, take)
-            else:  # a cluster gets every task at once: claim them all first
-                claimed = [t for t in todo if take(t)]
-                if claimed:
-                    _run_dask(claimed, scheduler, on_reply)
+        if todo and scheduler is None:
+            _run_local(todo, workers, on_reply, take)
+        elif todo:  # a cluster gets every task at once: claim them all first
+            claimed = [t for t in todo if take(t)]
+            if claimed:
+                _run_dask(claimed, client, on_reply)
     except KeyboardInterrupt:
         done = sum(1 for s in store.statuses(unique).values() if s[0] == "done")
         raise SweepInterrupted(done, len(unique)) from None
     finally:
+        if client is not None and client is not scheduler:
+            client.close()
+        if cluster is not None:
+            cluster.close()
         bar.close()
     if note and elsewhere:
         holders = sorted(set(elsewhere.values()))
         note(f"{len(elsewhere)} of the episodes were left to another sweep into the same "
              f"store ({', '.join(holders[:3])}{', ...' if len(holders) > 3 else ''})")
     return {"total": len(unique), "skipped": skipped, "ran": ran[0], "errors": errors[0],
-            "workers": workers, "capped": n_jobs if scheduler is None and n_jobs > len(todo)
-            else None, "followed": followed[0], "elsewhere": len(elsewhere),
+            "workers": workers, "capped": capped, "followed": followed[0],
+            "elsewhere": len(elsewhere),
             "wall_s": time.perf_counter() - start}
 
 
@@ -895,7 +961,9 @@ def add_commands(commands) -> None:
     sweep.add_argument("--scheduler", metavar="local:N|ADDRESS",
                        help="run on a Dask cluster: local:N starts a LocalCluster of N "
                             "workers on 127.0.0.1; else a scheduler's address")
-    sweep.add_argument("--force", action="store_true", help="rerun episodes already done")
+    sweep.add_argument("--force", action="store_true",
+                       help="rerun episodes already done, and run a grid above "
+                            f"{MAX_EPISODES} episodes")
     sweep.add_argument("--quiet", action="store_true", help="no progress bar, no notes")
     sweep.add_argument("--seeds", metavar="LIST", help="replace the spec's seeds: 0,1,2 or 0-9")
     sweep.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
@@ -922,24 +990,40 @@ def _error(message: str, status: int = 2) -> int:
     return status
 
 
-def _parse_value(text: str):
+def _parse_value(text: str, flag: str = "a value"):
     try:
         return json.loads(text)
     except json.JSONDecodeError:
         return text.strip()
+    except RecursionError:  # Python's decoder recurses once per level
+        raise SpecError(f"{flag}: the value nests too deep") from None
 
 
-def _seeds(text: str) -> list:
-    """``0,1,2`` or ``0-9`` (inclusive) or a mix."""
-    seeds = []
+def _seeds(text: str, force: bool = False) -> list:
+    """``0,1,2`` or ``0-9`` (inclusive) or a mix, counted before the list is built.
+
+    Raises
+    ------
+    ValueError
+        For a part that is not an integer or a range of two.
+    SpecError
+        For a seed out of 0..SEED_MAX, or more than :data:`MAX_EPISODES` seeds
+        without ``force``.
+    """
+    ranges = []
     for part in text.split(","):
         part = part.strip()
         lo, sep, hi = part.partition("-")
-        if sep:
-            seeds.extend(range(int(lo), int(hi) + 1))
-        else:
-            seeds.append(int(part))
-    return seeds
+        lo, hi = (int(lo), int(hi)) if sep else (int(part), int(part))
+        if not 0 <= lo <= hi <= SEED_MAX:
+            raise SpecError(f"--seeds must give seeds from 0 to {SEED_MAX}, low to high, "
+                            f"got {_short(part)}")
+        ranges.append((lo, hi))
+    count = sum(hi - lo + 1 for lo, hi in ranges)
+    if count > MAX_EPISODES and not force:
+        raise SpecError(f"--seeds {_short(text)} gives {count} seeds; a sweep runs at most "
+                        f"{MAX_EPISODES} episodes without --force")
+    return [seed for lo, hi in ranges for seed in range(lo, hi + 1)]
 
 
 def _cli_spec(args) -> Spec:
@@ -951,9 +1035,9 @@ def _cli_spec(args) -> Spec:
             raise SpecError(f"--set must be NAME=VALUE, got {_short(item)}")
         name = name.strip()
         if name.startswith("params."):
-            data.setdefault("params", {})[name[7:]] = _parse_value(raw)
+            data.setdefault("params", {})[name[7:]] = _parse_value(raw, f"--set {name}")
         else:
-            data.setdefault("fixed", {})[name] = _parse_value(raw)
+            data.setdefault("fixed", {})[name] = _parse_value(raw, f"--set {name}")
             data.get("axes", {}).pop(name, None)
             data.get("axes", {}).pop(name.replace("_", "-"), None)
     for item in args.vary:
@@ -961,17 +1045,40 @@ def _cli_spec(args) -> Spec:
         if not sep or not name.strip():
             raise SpecError(f"--vary must be NAME=V1,V2,..., got {_short(item)}")
         name = name.strip()
-        values = _parse_value(raw) if raw.strip().startswith("[") else \
-            [_parse_value(v) for v in raw.split(",")]
+        values = _parse_value(raw, f"--vary {name}") if raw.strip().startswith("[") else \
+            [_parse_value(v, f"--vary {name}") for v in raw.split(",")]
         data.setdefault("axes", {})[name] = values
         data.get("fixed", {}).pop(name, None)
     if args.seeds is not None:
         try:
-            data["seeds"] = _seeds(args.seeds)
+            data["seeds"] = _seeds(args.seeds, force=getattr(args, "force", False))
+        except SpecError:
+            raise
         except ValueError:
             raise SpecError(f"--seeds must be a list such as 0,1,2 or 0-9, got "
                             f"{_short(args.seeds)}") from None
     return parse_spec(data, source)
+
+
+def _check_constants(spec: Spec) -> None:
+    """Check a spec's constants (``[params]`` and each value of a ``params.NAME`` axis)
+    as ``eos run --param`` does, names and ranges, before anything runs; SpecError.
+
+    This starts the engine in this process (to read the constants of ``params.pl``)
+    only for a spec that has constants."""
+    axes = [name for name in spec.axes if name.startswith("params.")]
+    if not spec.params and not axes:
+        return
+    from .limits import ArgumentError
+    from .overrides import validate_overrides
+
+    try:
+        validate_overrides(spec.params)
+        for name in axes:
+            for value in spec.axes[name]:
+                validate_overrides({name[len("params."):]: value})
+    except ArgumentError as error:
+        raise SpecError(f"{spec.source}: {error}") from None
 
 
 def main_sweep(args) -> int:
@@ -985,7 +1092,7 @@ def main_sweep(args) -> int:
         return _error("sweep needs a SPEC file (or --list)")
     if args.jobs is not None and args.scheduler is not None:
         return _error("--jobs and --scheduler exclude each other")
-    jobs = None
+    jobs, scheduler = None, None
     if args.jobs is not None:
         try:
             jobs = int(str(args.jobs).strip())
@@ -999,29 +1106,50 @@ def main_sweep(args) -> int:
             n = sched[6:]
             if not n.isdigit() or int(n) < 1:
                 return _error(f"--scheduler local:N needs N >= 1, got {_short(args.scheduler)}")
-        elif not sched or " " in sched:
-            return _error(f"--scheduler must be local:N or a scheduler address such as "
-                          f"tcp://host:8786, got {_short(args.scheduler)}")
+        else:
+            from .cluster import ClusterError, check_address
+
+            try:
+                sched = check_address(sched)
+            except ClusterError as error:
+                return _error(str(error))
+        scheduler = sched
     try:
         spec = _cli_spec(args)
         from .store import Store, StoreError, StoreFull
 
+        if spec.size() > MAX_EPISODES and not args.force:  # counted before it is built
+            return _error(f"{spec.source}: the grid has {spec.size()} episodes; a sweep runs "
+                          f"at most {MAX_EPISODES} without --force")
+        _check_constants(spec)
         tasks = spec_tasks(spec)
         if all(t["refused"] for t in tasks):
             return _error(f"{spec.source}: every episode is refused; the first: "
                           f"{tasks[0]['refused']}")
     except SpecError as error:
         return _error(str(error))
+    except MemoryError:
+        return _error("the grid does not fit in memory; make it smaller")
     store_path = Path(args.store)
+    from .cluster import ClusterError
+
+    client = None
+    if scheduler is not None and not scheduler.startswith("local:"):
+        try:  # a running cluster is reached before the store is opened or created
+            client = _cluster(scheduler)[0]
+        except ClusterError as error:
+            return _error(str(error))
     try:
         store = Store(store_path)
     except StoreFull as full:
         return _error(f"--store {store_path}: {full}; nothing was run", 1)
     except StoreError as error:
+        if client is not None:
+            client.close()
         return _error(f"--store {error}")
     try:
-        summary = run_tasks(tasks, store, jobs=jobs, scheduler=args.scheduler, force=args.force,
-                            quiet=args.quiet, desc=spec.name,
+        summary = run_tasks(tasks, store, jobs=jobs, scheduler=client or scheduler,
+                            force=args.force, quiet=args.quiet, desc=spec.name,
                             note=None if args.quiet else (lambda line: print(line,
                                                                               file=sys.stderr)))
     except StoreFull as full:  # a fault, not bad input: exit 1 as eos run's write failures
@@ -1030,8 +1158,12 @@ def main_sweep(args) -> int:
         print(f"eos: interrupted: {stop.done} of {stop.total} done (in {store_path}; rerun to "
               "finish the rest)", file=sys.stderr)
         return 130
+    except ClusterError as error:
+        return _error(str(error))
     finally:
         store.close()
+        if client is not None:
+            client.close()
     print(f"{spec.name}: {summary['total']} episodes, {summary['ran']} run now, "
           f"{summary['skipped']} done before, {summary['errors']} errors"
           + (f", {summary['elsewhere']} left to another sweep" if summary["elsewhere"] else "")
