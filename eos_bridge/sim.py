@@ -1191,9 +1191,10 @@ def next_contact(point, objects, direction, step, *, depth=SLIDE_DEPTH) -> Optio
     return _next_contact(p, _shapes(objects), d, step, depth)
 
 
-def _front_x(s: _Shape, y: float, z: float) -> Optional[float]:
-    """The smallest x at which the line through (y, z) along x meets the surface of
-    ``s``, or None (a cylinder along x: the line never crosses its lateral surface)."""
+def _line_crossing(s: _Shape, y: float, z: float) -> Optional[tuple]:
+    """(x_in, x_out): where the line through (y, z) along +x enters and leaves the
+    solid ``s``, or None (a miss; a cylinder along x: the line never crosses its
+    lateral surface)."""
     if s.axis == 0:
         return None
     if s.axis < 0:
@@ -1202,16 +1203,24 @@ def _front_x(s: _Shape, y: float, z: float) -> Optional[float]:
         q = s.radius * s.radius - (z - s.cz) ** 2 if s.lo <= y <= s.hi else -1.0
     else:
         q = s.radius * s.radius - (y - s.cy) ** 2 if s.lo <= z <= s.hi else -1.0
-    return None if q < 0.0 else s.cx - _sqrt(q)
+    if q < 0.0:
+        return None
+    half = _sqrt(q)
+    return s.cx - half, s.cx + half
 
 
 def _next_contact_first(p, shapes, d, step: float, depth: float = SLIDE_DEPTH) -> Optional[list]:
-    """The slid point on the first surface met along +x over every object, ``depth``
-    inside it; with one object :func:`_next_contact` (:func:`next_contact_first`)."""
+    """The slid point on the first surface met along +x over every object that is not
+    wholly behind the fingertip, ``depth`` inside it; with one object
+    :func:`_next_contact` (:func:`next_contact_first`)."""
     if len(shapes) == 1:
         return _next_contact(p, shapes, d, step, depth)
     y, z = p[1] + step * d[1], p[2] + step * d[2]
-    fronts = [x for x in (_front_x(s, y, z) for s in shapes) if x is not None]
+    fronts = []
+    for s in shapes:
+        crossing = _line_crossing(s, y, z)
+        if crossing is not None and crossing[1] >= p[0]:
+            fronts.append(crossing[0])
     return [min(fronts) + depth, y, z] if fronts else None
 
 
@@ -1221,8 +1230,10 @@ def next_contact_first(point, objects, direction, step, *, depth=SLIDE_DEPTH) ->
     The named setting ``ep1_slide`` = ``first_surface`` (docs/fidelity.md, M3): in a
     scene of several objects the fingertip slid ``step`` along ``direction`` from
     ``point`` touches the first surface met coming from the hand (along +x) at the
-    slid point's ``y`` and ``z``, over every object: the point is ``depth`` inside that
-    surface along +x.  :func:`next_contact` projects the slid point radially onto the
+    slid point's ``y`` and ``z``, over every object that is not wholly behind the
+    fingertip (its far side along the line short of ``point``'s x: an object behind
+    the hand is never met): the point is ``depth`` inside that surface along +x.
+    :func:`next_contact` projects the slid point radially onto the
     touched object only, so a probe on a small object creeps towards its silhouette and
     never reaches an object behind it.  With one object it is :func:`next_contact`.
 

@@ -156,3 +156,19 @@ def test_next_contact_slides_on_the_touched_surface_and_stops_at_its_edges(obj):
         assert slid > 100 and stopped > 0
     # a target at the centre (on the axis) has no normal: the slide stops
     assert sim.next_contact(list(s.centre), [obj], [0.0, 0.0, 0.0], 1.0) is None
+
+
+def test_the_first_surface_slide_meets_the_nearest_object_ahead_not_one_behind_the_hand():
+    """next_contact_first (the setting ep1_slide = first_surface): of the objects on the
+    slid point's line along +x, the first surface ahead of the fingertip; an object wholly
+    behind it (behind the hand) is never met."""
+    touched = ["sphere", [150.0, 0.0, -40.0, 30.0]]
+    behind = ["sphere", [-300.0, 0.0, -40.0, 10.0]]          # on the same line, behind the wrist
+    ahead = ["cyl", [200.0, 0.0, 0.0, 40.0, -60.0, -20.0], "z"]   # behind the touched sphere
+    p = [120.05, 0.0, -40.0]
+    new = sim.next_contact_first(p, [touched, behind], [0.0, 1.0, 0.0], 2.0)
+    assert new == pytest.approx([150.0 - math.sqrt(900.0 - 4.0) + 0.05, 2.0, -40.0])
+    # slid past the sphere's silhouette, the line meets the cylinder behind it
+    far = sim.next_contact_first(p, [touched, behind, ahead], [0.0, 1.0, 0.0], 31.0)
+    assert far == pytest.approx([200.0 - math.sqrt(1600.0 - 961.0) + 0.05, 31.0, -40.0])
+    assert sim.next_contact_first(p, [touched, behind], [0.0, 1.0, 0.0], 31.0) is None

@@ -151,7 +151,7 @@ def test_every_only_value_writes_its_report(full, only):
     assert done.returncode == 0, done.stderr
     assert "Traceback" not in done.stderr
     assert "0 run now" in done.stdout  # the store had every run
-    assert "(--jobs 1000 capped at the runs to do)" in done.stdout
+    assert "1000 worker" not in done.stdout   # --jobs is capped: nothing to run, no pool
     records = json.loads((out / "results.json").read_text())
     assert {r["experiment"] for r in records} == set(only.split(","))
     report = (out / "report.md").read_text()

@@ -274,8 +274,8 @@ def test_run_stansfield_failure_writes_nothing(tmp_path):
     ("stansfield_support=floor", "stansfield_support must be table or none, got floor"),
     ("stansfield_views=some", "stansfield_views must be sensed or all"),
     ("stansfield_extent=part", "stansfield_extent must be component or object"),
-    ("stansfield_span=-3", "stansfield_span must be a finite number > 0, got -3"),
-    ("stansfield_large_enough=0", "stansfield_large_enough must be a finite number > 0"),
+    ("stansfield_span=-3", "stansfield_span: the value must be above 0 and at most 10000, got -3"),
+    ("stansfield_large_enough=0", "stansfield_large_enough: the value must be above 0"),
 ])
 def test_run_bad_stansfield_setting(param, message):
     proc = eos("run", "--stansfield", "--param", param)
