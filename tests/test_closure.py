@@ -7,6 +7,7 @@ the real ``eos`` command.
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -191,10 +192,19 @@ def test_physics_verdicts_are_kept_by_the_grasp_and_read_back(tmp_path):
     first = [record(0.5)]
     verify_results(first, 1, cache, find_grip=False)
     assert first[0]["result"]["verify"]["held"]
+    # mark the stored verdict: a read-back returns the mark, a check run again (a worker
+    # process, a simulation) would return MuJoCo's verdict without it and overwrite the row
+    with sqlite3.connect(cache) as db:
+        (stored,) = db.execute("SELECT verify FROM physics").fetchone()
+        marked = dict(json.loads(stored), read_back_mark=True)
+        db.execute("UPDATE physics SET verify = ?", (json.dumps(marked),))
+    db.close()
     again = [record(0.5)]
-    seconds = verify_results(again, 1, cache, find_grip=False)
-    assert again[0]["result"]["verify"] == first[0]["result"]["verify"]
-    assert seconds < 1.0  # read back: no worker process, no simulation
+    verify_results(again, 1, cache, find_grip=False)
+    assert again[0]["result"]["verify"] == dict(first[0]["result"]["verify"], read_back_mark=True)
+    with sqlite3.connect(cache) as db:
+        assert [json.loads(v) for (v,) in db.execute("SELECT verify FROM physics")] == [marked]
+    db.close()
     other = [record(0.05)]  # another mu is another grasp
     verify_results(other, 1, cache, find_grip=False)
     with sqlite3.connect(cache) as db:
