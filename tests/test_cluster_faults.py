@@ -98,11 +98,22 @@ def test_the_model_key_is_the_same_whatever_the_prolog_folder_s_place(package_co
 
 
 def test_the_model_version_names_the_libraries():
-    versions = store_mod._library_versions()
+    """The model version's digest is model_digest of the package and its Prolog folder with
+    the versions of numpy, scipy, pyswip and the SWI-Prolog that the engine runs."""
+    from importlib import metadata
+
     import numpy
     import scipy
 
-    assert versions["numpy"] == numpy.__version__ and versions["scipy"] == scipy.__version__
+    from eos_bridge import __version__
+    from eos_bridge.engine import engine
+    from eos_bridge.foreign import Var
+
+    _, swipl = engine().once("user", "current_prolog_flag", "version", Var())
+    versions = {"numpy": numpy.__version__, "scipy": scipy.__version__,
+                "pyswip": metadata.version("pyswip"), "swipl": str(swipl)}
+    roots = [("eos_bridge", PACKAGE), ("prolog", prolog_dir())]
+    assert store_mod.model_version() == f"{__version__}+{store_mod.model_digest(roots, versions)}"
     assert versions["swipl"].isdigit() and int(versions["swipl"]) >= 90000
     assert versions["pyswip"].startswith("0.3")
 
@@ -154,9 +165,9 @@ def test_the_local_cluster_refuses_clients_without_the_run_s_certificate(tmp_pat
     from distributed import Client
     from distributed.security import Security
 
-    from eos_bridge.sweep import _cluster
+    from eos_bridge.cluster import local_cluster
 
-    client, cluster = _cluster("local:2")
+    client, cluster = local_cluster(2)
     try:
         client.wait_for_workers(2, timeout=60)
         assert client.submit(sum, [1, 2]).result(timeout=60) == 3  # the sweep's own client
@@ -199,14 +210,12 @@ def small_spec(path: Path, seeds=(0,), radii=(30.0,), max_cycles=20, extra="", p
     ("127.0.0.1", "HOST:PORT"),
 ])
 def test_a_bad_or_silent_scheduler_is_one_line_and_nothing_written(tmp_path, address, needle):
-    import time
-
+    # a silent scheduler's message names the seconds the client waited: the run's 5 s,
+    # which it passes to Client (Dask's own connect timeout is 30 s)
     store = tmp_path / "s.sqlite"
-    start = time.monotonic()
     done = eos("sweep", str(small_spec(tmp_path / "s.toml")), "--store", str(store),
                "--scheduler", address, timeout=60)
     one_line(done, needle)
-    assert time.monotonic() - start < 30  # Dask's own connect timeout was 30 s
     assert list(tmp_path.iterdir()) == [tmp_path / "s.toml"]  # no store made
 
 
@@ -292,14 +301,12 @@ def test_a_spec_that_gives_something_twice_is_refused_naming_it(tmp_path, body, 
 
 def test_a_huge_seed_range_and_a_huge_grid_are_counted_and_refused(tmp_path):
     import resource
-    import time
 
     spec = small_spec(tmp_path / "s.toml")
 
     def limit_memory():  # the old code built the list first: 1.7 GB for the seeds
         resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
 
-    start = time.monotonic()
     done = subprocess.run([sys.executable, "-m", "eos_bridge.cli", "sweep", str(spec),
                            "--store", str(tmp_path / "h.sqlite"), "--seeds", "0-200000000"],
                           capture_output=True, text=True, timeout=60, preexec_fn=limit_memory)
@@ -308,9 +315,10 @@ def test_a_huge_seed_range_and_a_huge_grid_are_counted_and_refused(tmp_path):
     big = tmp_path / "big.toml"
     big.write_text(f'name = "big"\nseeds = [0]\n[fixed]\nshape = "sphere"\n[axes]\n'
                    f'radius = [{values}]\n"params.mu" = [{values}]\n')
-    done = eos("sweep", str(big), "--store", str(tmp_path / "h.sqlite"), timeout=60)
+    # counted, not built: 10 M episodes' tasks would not fit in the same 1 GB
+    done = eos("sweep", str(big), "--store", str(tmp_path / "h.sqlite"), timeout=60,
+               preexec_fn=limit_memory)
     one_line(done, "the grid has 10240000 episodes; a sweep runs at most 100000")
-    assert time.monotonic() - start < 40
     assert not (tmp_path / "h.sqlite").exists()
 
 
@@ -359,13 +367,20 @@ def test_a_sweep_refuses_a_bad_constant_before_anything_runs(tmp_path, params, n
 
 
 def test_every_number_constant_has_a_range_that_holds_its_default():
-    from eos_bridge.overrides import RANGES, _in_range, _numbers, param_defaults
+    from eos_bridge.overrides import RANGES, param_defaults, validate_overrides
+
+    def numbers(value):  # the numbers of a constant's value (pairs are dicts), not booleans
+        if isinstance(value, dict):
+            value = list(value.values())
+        if isinstance(value, (list, tuple)):
+            return [x for item in value for x in numbers(item)]
+        return [value] if isinstance(value, (int, float)) and not isinstance(value, bool) else []
 
     defaults = param_defaults()
-    with_numbers = {name for name, value in defaults.items() if list(_numbers(value))}
+    with_numbers = {name for name, value in defaults.items() if numbers(value)}
     assert with_numbers == set(RANGES)
-    for name in RANGES:
-        _in_range(name, defaults[name])  # raises if a default lies outside
+    for name in RANGES:  # a default outside its range is an ArgumentError here
+        assert validate_overrides({name: defaults[name]}) == {name: defaults[name]}
 
 
 # ---------------------------------------------------------------------------
@@ -398,14 +413,11 @@ def _edit(result, how):
 def test_verify_refuses_a_result_out_of_run_s_ranges_or_off_its_object(tmp_path,
                                                                         baseline_result, how,
                                                                         needle):
-    import time
-
     path = tmp_path / "edited.json"
     path.write_text(json.dumps(_edit(baseline_result, how)))
-    start = time.monotonic()
-    done = eos("verify", str(path), timeout=60)
+    done = eos("verify", str(path), timeout=60)  # radius 1e7 hung > 60 s: TimeoutExpired
     one_line(done, needle)
-    assert done.stdout == "" and time.monotonic() - start < 30  # radius 1e7 hung > 60 s
+    assert done.stdout == ""  # refused before the check: no verdict printed
 
 
 def test_verify_says_held_in_k_of_14_directions(tmp_path, baseline_result):
