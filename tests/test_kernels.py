@@ -6,6 +6,7 @@ keep to the surface they read."""
 
 import math
 import random
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -16,6 +17,20 @@ SPHERE = ["sphere", [150.0, 0.0, -40.0, 30.0]]
 CYLINDERS = [["cyl", [150.0, 40.0, 0.0, 10.0, -20.0, 20.0]],
              ["cyl", [0.0, 40.0, -30.0, 10.0, 100.0, 200.0]],
              ["cyl", [140.0, 0.0, -30.0, 12.0, -30.0, 30.0]]]
+
+
+def frame(obj):
+    """A Section 3.2 object term read as ``centre``, ``radius``, ``axis`` (a cylinder's
+    zero marker; -1 for a sphere) and ``lo``, ``hi`` along it, checked against
+    ``sim.object_bounds`` (the box spans lo..hi along the axis, centre +- radius across)."""
+    p = [float(v) for v in obj[1]]
+    axis = p[:3].index(0.0) if obj[0] == "cyl" else -1
+    lo, hi = (p[4], p[5]) if axis >= 0 else (-math.inf, math.inf)
+    box = np.array([[c - p[3] for c in p[:3]], [c + p[3] for c in p[:3]]])
+    if axis >= 0:
+        box[:, axis] = lo, hi
+    np.testing.assert_array_equal(sim.object_bounds(obj), box)
+    return SimpleNamespace(centre=tuple(p[:3]), radius=p[3], axis=axis, lo=lo, hi=hi)
 
 
 def random_objects(rng):
@@ -109,7 +124,7 @@ def test_ep1_reads_at_the_radially_nearest_surface_point(obj):
     """A contact inside (or just outside) the object is read where its radial meets the
     surface: ep1_reading is ep1_probe there, with that point's normal and frame."""
     rng = random.Random(len(str(obj)))
-    s = sim._shape(obj)
+    s = frame(obj)
     for k in range(200):
         radial = [rng.uniform(-1, 1) for _ in range(3)]
         if s.axis >= 0:
@@ -128,7 +143,7 @@ def test_ep1_reads_at_the_radially_nearest_surface_point(obj):
 @pytest.mark.parametrize("obj", [SPHERE] + CYLINDERS)
 def test_next_contact_slides_on_the_touched_surface_and_stops_at_its_edges(obj):
     rng = random.Random(len(str(obj)) + 1)
-    s = sim._shape(obj)
+    s = frame(obj)
     slid = stopped = 0
     for _ in range(400):
         radial = [-1.0, rng.uniform(-1, 1), rng.uniform(-1, 1)]
