@@ -375,19 +375,31 @@ def test_two_sweeps_at_once_share_the_work(tmp_path):
 
 
 def test_a_claim_of_a_live_process_holds_and_of_a_dead_one_is_taken_over(tmp_path):
-    from eos_bridge.store import _start_token
-
     dead = subprocess.Popen([sys.executable, "-c", "pass"])
     dead.wait()  # reaped: its pid names no process now
-    with Store(tmp_path / "c.sqlite") as st:
-        host = st._me[0]
-        st.db.execute("INSERT INTO claims VALUES ('live', ?, 1, ?, 0)", (host, _start_token(1)))
-        st.db.execute("INSERT INTO claims VALUES ('gone', ?, ?, '12345', 0)", (host, dead.pid))
-        st.db.execute("INSERT INTO claims VALUES ('reused', ?, 1, 'another start', 0)", (host,))
-        assert st.claim("live") == f"pid 1 on {host}"
-        assert st.claim("gone") is None and st.claim("reused") is None
-        assert st.claim("new") is None and st.claim("new") is None  # one's own claim: again
-        st.put("new", sweep="s", kind="episode", params={}, seed=0, model="m", status="done",
-               result={"outcome": "x"})
-        st.release()
-        assert st.db.execute("SELECT key FROM claims").fetchall() == [("live",)]
+    path = tmp_path / "c.sqlite"
+    # another live process claims 'live' through its own Store and holds it until told
+    holder = subprocess.Popen(
+        [sys.executable, "-c", "import sys\nfrom eos_bridge.store import Store\n"
+         f"with Store({str(path)!r}) as st:\n"
+         "    assert st.claim('live') is None\n    print('held', flush=True)\n"
+         "    sys.stdin.read()\n"],
+        stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline() == "held\n"
+        with Store(path) as st:
+            (host,) = st.db.execute("SELECT host FROM claims WHERE key = 'live'").fetchone()
+            st.db.execute("INSERT INTO claims VALUES ('gone', ?, ?, '12345', 0)",
+                          (host, dead.pid))
+            st.db.execute("INSERT INTO claims VALUES ('reused', ?, ?, 'another start', 0)",
+                          (host, holder.pid))  # a live pid, but not the start that claimed
+            assert st.claim("live") == f"pid {holder.pid} on {host}"
+            assert st.claim("gone") is None and st.claim("reused") is None
+            assert st.claim("new") is None and st.claim("new") is None  # one's own: again
+            st.put("new", sweep="s", kind="episode", params={}, seed=0, model="m",
+                   status="done", result={"outcome": "x"})
+            st.release()
+            assert st.db.execute("SELECT key FROM claims").fetchall() == [("live",)]
+    finally:
+        holder.communicate(timeout=60)
+    assert holder.returncode == 0

@@ -11,6 +11,7 @@ import json
 import os
 import re
 import shutil
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -408,9 +409,7 @@ def test_the_jaw_page_in_headless_chromium(chromium, tmp_path):
 
 
 def test_without_plotly_view_is_refused_before_the_run(tmp_path, capsys, monkeypatch):
-    from eos_bridge.view import _command
-
-    monkeypatch.setattr(_command, "available", lambda: False)
+    monkeypatch.setitem(sys.modules, "plotly", None)  # not importable: as if not installed
     assert main(["run", "--view", str(tmp_path / "v.html")]) == 2
     assert "--view needs plotly: pip install 'eos-bridge[view]'" in _one_error(capsys)
     assert list(tmp_path.iterdir()) == []
