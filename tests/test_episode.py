@@ -22,18 +22,28 @@ def baseline():
     return run_episode(trace=True)
 
 
-def test_baseline_reaches_a_tip_grasp_near_the_thesis_counts(baseline):
+def test_baseline_reaches_a_tip_grasp_counted_by_stage(baseline):
     assert baseline.outcome == "tip_grasp" and baseline.success
     c = baseline.cycles
     assert c["info"] + c["grasp"] == c["total"] == len(baseline.trace)
-    assert abs(c["info"] - 471) <= 0.15 * 471   # seed lines 2717-2720
 
 
-@pytest.mark.xfail(strict=True, reason="a known difference: with the third pass's readings "
-                   "the grasp stage is 150 cycles against the thesis's 208 (-28%; "
-                   "docs/fidelity-pass3.md); the constants were not refitted")
-def test_baseline_grasp_stage_near_the_thesis_count(baseline):
-    assert abs(baseline.cycles["grasp"] - 208) <= 0.15 * 208   # seed lines 2717-2720
+def test_calibration_guard_baseline_info_stage_within_15_percent_of_its_target(baseline):
+    """A calibration guard, not a finding: the baseline's 471 info cycles (seed lines
+    2717-2720) are a training target the constants were fitted to (the mean over seeds
+    0-7; docs/architecture.md section 8), so agreement here is by fitting and says nothing
+    about the rules. It sees a change that moves seed 0's baseline off the target."""
+    assert abs(baseline.cycles["info"] - 471) <= 0.15 * 471
+
+
+@pytest.mark.xfail(strict=True, reason="the calibration has drifted off a target: with the "
+                   "third pass's readings the grasp stage is 150 cycles against the "
+                   "thesis's 208 (-28%; docs/fidelity-pass3.md); the constants were not "
+                   "refitted")
+def test_calibration_guard_baseline_grasp_stage_within_15_percent_of_its_target(baseline):
+    """A calibration guard, not a finding: the baseline's 208 grasp cycles (seed lines
+    2717-2720) are a training target (docs/architecture.md section 8)."""
+    assert abs(baseline.cycles["grasp"] - 208) <= 0.15 * 208
 
 
 def test_baseline_every_agent_executes(baseline):
