@@ -22,46 +22,46 @@ def _sq_contact(shape, point):
             p = piece.at(u)[0]
             d = math.dist(p, point)
             if best is None or d < best[0]:
-                best = (d, core.Contact(j, u))
+                best = (d, haptic.Contact(j, u))
     return best[1]
 
 
 # --- μ0: worked values
 
 def test_mu0_of_two_antipodal_contacts_is_zero():
-    assert core.mu0([(35, 0), (-35, 0)], [(1, 0), (-1, 0)]) == pytest.approx(0.0, abs=TOL)
+    assert haptic.mu0([(35, 0), (-35, 0)], [(1, 0), (-1, 0)]) == pytest.approx(0.0, abs=TOL)
 
 
 def test_mu0_of_two_adjacent_square_faces_at_their_midpoints_is_one():
     # the segment between (31, 0) and (0, 31) makes 45 degrees with both inward normals
-    assert core.mu0([(31, 0), (0, 31)], [(1, 0), (0, 1)]) == pytest.approx(1.0, rel=1e-9)
+    assert haptic.mu0([(31, 0), (0, 31)], [(1, 0), (0, 1)]) == pytest.approx(1.0, rel=1e-9)
 
 
 def test_mu0_of_two_contacts_on_one_face_is_infinite():
-    assert core.mu0([(10, 31), (-10, 31)], [(0, 1), (0, 1)]) == math.inf
+    assert haptic.mu0([(10, 31), (-10, 31)], [(0, 1), (0, 1)]) == math.inf
 
 
 def test_three_contacts_at_120_degrees_on_a_circle_need_almost_no_friction():
     pts = [(35 * math.cos(a), 35 * math.sin(a)) for a in (0, 2 * math.pi / 3, 4 * math.pi / 3)]
     normals = [(p[0] / 35, p[1] / 35) for p in pts]
-    assert core.mu0(pts, normals, 30.0) < 1e-3
-    assert not core.force_closure(pts, normals, 0.0, 30.0)   # frictionless: no closure
+    assert haptic.mu0(pts, normals, 30.0) < 1e-3
+    assert not haptic.force_closure(pts, normals, 0.0, 30.0)   # frictionless: no closure
 
 
 def test_three_contacts_on_one_face_never_close_and_two_faces_need_mu_one():
-    assert core.mu0([(31, -10), (31, 0), (31, 10)], [(1, 0)] * 3, 30.0) == math.inf
+    assert haptic.mu0([(31, -10), (31, 0), (31, 10)], [(1, 0)] * 3, 30.0) == math.inf
     # two on the right face, one on the top: the cones' edges meet at mu = 1
-    mu = core.mu0([(31, -10), (31, 10), (0, 31)], [(1, 0), (1, 0), (0, 1)], 30.0)
+    mu = haptic.mu0([(31, -10), (31, 10), (0, 31)], [(1, 0), (1, 0), (0, 1)], 30.0)
     assert mu == pytest.approx(1.0, abs=1e-3)
 
 
 def test_force_closure_is_monotone_in_mu_at_mu0():
     pts = [(31, 5), (-31, -5), (0, 31)]
     normals = [(1, 0), (-1, 0), (0, 1)]
-    mu = core.mu0(pts, normals, 30.0)
+    mu = haptic.mu0(pts, normals, 30.0)
     assert 0 < mu < math.inf
-    assert core.force_closure(pts, normals, mu * 1.01, 30.0)
-    assert not core.force_closure(pts, normals, mu * 0.95, 30.0)
+    assert haptic.force_closure(pts, normals, mu * 1.01, 30.0)
+    assert not haptic.force_closure(pts, normals, mu * 0.95, 30.0)
 
 
 # --- the shapes and the wrench residual
@@ -89,10 +89,10 @@ def test_the_vertices_are_the_polygons_corners_only():
 
 def test_a_contact_stops_at_a_vertex_and_crosses_a_smooth_junction():
     sq = haptic.shape("square")
-    c = core.move(sq, core.Contact(0, 60.0), 10.0)
+    c = core.move(sq, haptic.Contact(0, 60.0), 10.0)
     assert c.piece == 0 and c.u == pytest.approx(sq.pieces[0].length)
     rt = haptic.shape("rounded-triangle")
-    c = core.move(rt, core.Contact(1, rt.pieces[1].length - 1.0), 3.0)
+    c = core.move(rt, haptic.Contact(1, rt.pieces[1].length - 1.0), 3.0)
     assert c.piece == 2 and c.u == pytest.approx(2.0)
 
 
@@ -101,7 +101,7 @@ def test_a_contact_stops_at_a_vertex_and_crosses_a_smooth_junction():
 def test_the_gradient_is_the_derivative_where_the_local_model_holds(name, u):
     # noiseless, away from vertices and junctions: d eps/du by central differences
     s = haptic.shape(name)
-    contacts = [core._at_length(s, x) for x in u]
+    contacts = [core.move(s, haptic.Contact(0, 0.0), x, across_vertices=True) for x in u]
     grads = core.gradient(core.sense(s, contacts, None), 30.0)
     h = 1e-5
     for i in range(3):
