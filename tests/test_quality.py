@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import assume, given, settings, strategies as st
 
 from eos_bridge import quality as q
 
@@ -124,8 +124,7 @@ def test_epsilon_positive_exactly_when_lp_resists_every_unit_wrench(dirs, mu, ed
     normals = q.contact_normals(pts, SPHERE)
     w = q.edge_wrenches(pts, normals, np.zeros(3), R, mu, edges)
     eps = q.ferrari_canny(w)
-    if 0 < eps < 1e-7:  # within qhull's tolerance of the boundary: undecidable
-        return
+    assume(not 0 < eps < 1e-7)  # within qhull's tolerance of the boundary: undecidable
     assert (eps > 0) == q.lp_closure(w)
 
 
