@@ -124,15 +124,16 @@ def test_ablation_verdicts_are_findings_of_its_runs(table9, full):
     assert all(r["result"]["config"]["ep1_noise"] == 0 for r in rows)
 
 
-def test_the_centring_ablation_waits_for_its_constant(table9):
+def test_the_centring_ablation_runs_on_its_constant(table9):
+    from eos_bridge.overrides import param_defaults
+
     out, _ = table9
     report = (out / "report.md").read_text()
     centre = [a for a in rp.ABLATIONS if a["name"] == "centre_estimate"][0]
-    if rp._constant_exists("orientation_centre"):
-        assert "**centring on the estimate**" in report
-    else:  # until #8's constant lands, the report says why it did not run
-        assert "no constant orientation_centre yet" in report
     assert centre["params"] == {"orientation_centre": "estimate"}
+    assert param_defaults()["orientation_centre"] == "object"  # the constant it needs
+    assert "**centring on the estimate**" in report
+    assert "no constant orientation_centre yet" not in report
 
 
 def test_notes_go_to_stderr_and_no_bar_off_a_terminal(table9):
@@ -194,7 +195,7 @@ def test_physics_on_the_episode_workers_loses_and_reorders_nothing(full):
     (quality_report.PhysicsFollowUps): results.json is still one record per run in plan
     order, and a check's verdict is the one computed here from the record (the search
     for the grip too), but for its seconds."""
-    from eos_bridge.quality_report import _verify_task
+    from eos_bridge.physics import verify_final
 
     out, done = full
     records = json.loads((out / "results.json").read_text())
@@ -203,9 +204,9 @@ def test_physics_on_the_episode_workers_loses_and_reorders_nothing(full):
     searched = [r for r in checked if r["result"]["verify"]["grip_searched"]]
     assert searched and len(searched) == len(checked)  # one seed: each with the search
     for r in sorted(searched, key=lambda r: r["result"]["verify"]["wall_s"])[:2]:
-        _, again = _verify_task((0, r["result"]["final"], r["result"]["config"]["mu"], {}))
+        again = verify_final(r["result"]["final"], r["result"]["config"]["mu"])
         stored = dict(r["result"]["verify"])
-        for key in ("wall_s", "check_s"):
+        for key in ("wall_s", "check_s"):  # the seconds differ
             stored.pop(key), again.pop(key)
         assert stored == json.loads(json.dumps(again))
     text = (out / "report.md").read_text()
