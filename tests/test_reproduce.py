@@ -678,8 +678,8 @@ def test_jaw_findings_are_judged_once_whatever_the_seeds():
     assert f23["seeds"]["of"] == 1 and f23["construction"]
 
 
-def test_collapse_gives_medians_and_the_spread():
-    from eos_bridge.report import _fmt, collapse
+def test_collapse_gives_medians_and_the_spread(tmp_path):
+    from eos_bridge.report import collapse, section_table9, write_report
 
     runs = [rec("table9", ok(400 + 10 * s, 200), seed=s) for s in range(3)] + \
         [rec("table9", fail(), seed=3)]
@@ -687,5 +687,7 @@ def test_collapse_gives_medians_and_the_spread():
     assert cell["result"]["outcome"] == "tip_grasp"
     assert cell["result"]["cycles"] == {"info": 410, "grasp": 200, "total": 610}
     assert cell["result"]["spread"]["grasped"] == 3 and cell["result"]["spread"]["n"] == 4
-    assert _fmt(cell["result"]) == "410/200/610 (median; 3/4 grasped, total 600-620)"
+    report = write_report(tmp_path / "r", runs, [], sections=[section_table9]).read_text()
+    assert "| finger 3 | 471/208/679 | 410/200/610 (median; 3/4 grasped, total 600-620) |" \
+        in report  # the report's cell (BASELINE's sphere, finger 3) gives the spread
     assert collapse(runs[:1]) == runs[:1]  # one seed: the record itself
