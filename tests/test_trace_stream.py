@@ -5,7 +5,7 @@ import pytest
 
 from eos_bridge import run_episode
 from eos_bridge.api import read_trace
-from eos_bridge.foreign import Var
+from eos_bridge.foreign import PrologError, Var
 
 SHORT = dict(max_cycles=60)
 
@@ -43,22 +43,30 @@ def test_streamed_file_holds_the_trace(tmp_path, kept):
     assert both.trace == kept.trace
 
 
-def test_a_failed_run_leaves_the_old_file(tmp_path, monkeypatch):
-    from eos_bridge import api
+#: An agent from outside (docs/usage.md, agents_dir) that first wins at cycle 4, once
+#: EP1's rating has decayed (tests/test_extensions.py), and whose body then fails: the
+#: run stops with a PrologError after three cycles of the trace were streamed.
+FAILING_AGENT = """\
+:- module(failbody_agent, []).
+:- use_module(eos(ib)).
+:- use_module(eos(agents)).
+agents:extra_agent(failbody, 0.50, 1.00).
+failbody:pre :- bb_get(stage, info).
+failbody:rating(R) :- agent_rating(failbody, R).
+failbody:body :- fail.
+"""
 
+
+def test_a_failed_run_leaves_the_old_file(tmp_path):
+    agents = tmp_path / "agents"
+    agents.mkdir()
+    (agents / "failbody.pl").write_text(FAILING_AGENT)
     path = tmp_path / "t.jsonl"
     path.write_text("old\n")
-    real_run = api._run
-
-    def run_then_fail(eng, setup):
-        real_run(eng, setup)                   # the temporary file is written ...
-        raise KeyboardInterrupt                # ... and the run is interrupted
-
-    monkeypatch.setattr(api, "_run", run_then_fail)
-    with pytest.raises(KeyboardInterrupt):
-        run_episode(trace_file=path, **SHORT)
+    with pytest.raises(PrologError, match="the body of agent failbody failed"):
+        run_episode(trace_file=path, agents_dir=agents, **SHORT)
     assert path.read_text() == "old\n"
-    assert [p.name for p in tmp_path.iterdir()] == ["t.jsonl"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["agents", "t.jsonl"]  # no temporary
 
 
 def test_cli_trace_streams_and_plot_still_gets_the_trace(tmp_path, kept):
