@@ -11,7 +11,7 @@ from eos_bridge.foreign import PrologError, Var
 
 @pytest.fixture(params=["c", "ctypes"])
 def entry(request, eng):
-    if request.param == "c" and lean._load_helper() is None:
+    if request.param == "c" and lean.use_entry("c") != "c":  # "ctypes" when not built
         pytest.skip("the C helper is not built (make setup builds it when cc is present)")
     assert lean.use_entry(request.param) == request.param
     yield request.param
