@@ -66,6 +66,17 @@ def _start(core) -> None:
     initialise.argtypes, initialise.restype = [ctypes.c_int, ctypes.c_void_p], ctypes.c_int
     if not initialise(len(args), argv):
         return  # pyswip's own start says why
+    # With its signals on, SWI-Prolog collects atoms and clauses in a thread of its own
+    # ('gc'), at times of that thread's choosing; pyswip's --nosignals start had the
+    # thread that found the garbage collect it.  Keep that: a run's whole work is then
+    # done in its own thread, and callgrind's counts of it repeat (eos bench).
+    new_term, to_term, call = lib.PL_new_term_ref, lib.PL_chars_to_term, lib.PL_call
+    new_term.argtypes, new_term.restype = [], ctypes.c_size_t
+    to_term.argtypes, to_term.restype = [ctypes.c_char_p, ctypes.c_size_t], ctypes.c_int
+    call.argtypes, call.restype = [ctypes.c_size_t, ctypes.c_void_p], ctypes.c_int
+    goal = new_term()
+    if to_term(b"set_prolog_gc_thread(false)", goal):
+        call(goal, None)
     for number, handler in handlers.items():
         if number in _KEEP or handler is None:  # None: not Python's to restore
             continue
