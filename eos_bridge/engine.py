@@ -1,8 +1,10 @@
 """The embedded SWI-Prolog: one per process, loaded once, reset between runs.
 
 :func:`engine` returns the process's :class:`Engine`; the first call starts SWI-Prolog
-(through pyswip), registers the foreign predicates and loads ``prolog/load.pl`` from
-the installed package.  Every later call returns the same engine.
+(through pyswip), registers the foreign predicates and loads ``prolog/load.pl`` (the
+whole EOS) and ``prolog/script.pl`` (the script runner, with its guard that a halt
+called from a goal does not end the Python process) from the installed package.  Every
+later call returns the same engine.
 """
 
 from __future__ import annotations
@@ -34,6 +36,8 @@ class Engine:
         predicates.register_all()
         self.prolog_dir = prolog_dir()
         foreign.consult(str(self.prolog_dir / "load.pl"))
+        foreign.consult(str(self.prolog_dir / "script.pl"))
+        self.once("eos_script", "set_engine_mode", "api")
 
     def consult(self, path: Path | str) -> None:
         """Load a Prolog file into module ``user``."""

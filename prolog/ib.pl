@@ -414,20 +414,24 @@ sequence_items(Owner, Name, Skip, Length, Items) :-
 %   label) once the label's key is found and its access allowed (see the
 %   module's documentation).  Agent:Name with the agent unbound checks the
 %   owner inline and looks up likewise, or takes owner_get/4's checks.
+%   The cross-referencer (flag xref) sees the calls as written.
 
 :- multifile system:goal_expansion/2.
 :- dynamic system:goal_expansion/2.
 
 system:goal_expansion(bb_get(Label, Value), ( ib:Clause -> true )) :-
+    \+ current_prolog_flag(xref, true),
     compiled_label(bb_get, access, Label, Owner, Name),
     compiled_clause(Name, Owner, Value, Clause).
 system:goal_expansion(bb_put(Label, Value), Put) :-
+    \+ current_prolog_flag(xref, true),
     compiled_label(bb_put, modify, Label, Owner, Name),
     (   versioned(Owner, Name)
     ->  Put = ib:fast_put(Owner, Name, Value)
     ;   lookup_put(Name, Owner, Value, Put)
     ).
 system:goal_expansion(bb_version(Label, Version), ib:fast_version(Owner, Name, Version)) :-
+    \+ current_prolog_flag(xref, true),
     compiled_label(bb_version, access, Label, Owner, Name).
 system:goal_expansion(bb_get(Owner:Name, Value),
                       (   atom(Owner),
@@ -437,6 +441,7 @@ system:goal_expansion(bb_get(Owner:Name, Value),
                           )
                       ;   ib:owner_get(Owner, Name, Value, Module)
                       )) :-
+    \+ current_prolog_flag(xref, true),
     compiled_owner_label(bb_get, Owner, Name, Module),
     not_actual(Owner, Name, NotActual),
     compiled_clause(Name, Owner, Value, Clause).
@@ -446,6 +451,7 @@ system:goal_expansion(bb_put(Owner:Name, Value),
                       ->  Put
                       ;   ib:owner_put(Owner, Name, Value, Module)
                       )) :-
+    \+ current_prolog_flag(xref, true),
     compiled_owner_label(bb_put, Owner, Name, Module),
     not_actual(Owner, Name, NotActual),
     lookup_put(Name, Owner, Value, Put).    % only a global label is versioned

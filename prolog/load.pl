@@ -1,12 +1,26 @@
-/*  Load the whole EOS: the information board, the constants, the agent
-    registry and the agents of the three-fingered hand, the simulation
-    modules, the controller, the foreign predicates' module and the
-    experiment driver.  The engine loads this file once per process;
-    `eos prolog` loads it into an interactive top level.
+/** <module> The whole EOS
+
+Load the whole EOS: the information board, the constants, the agent
+registry and the agents of the three-fingered hand, the simulation
+modules, the controller, the foreign predicates' module and the
+experiment driver, the jaw's EOS and Stansfield's rules.  The engine loads
+this file once per process (and then the script runner, script.pl);
+`eos prolog` loads both into an interactive top level.
+
+Loading this file changes nothing else: the `eos` file search path below
+is a clause of this file (gone when the file is unloaded, one clause
+however often it is reloaded), and the flag `optimise` is scoped to the
+files loaded from here, as SWI-Prolog scopes it to the file that sets it.
 */
 
+%   eos(ib), eos(agents/tip) etc.: the files under this folder, for the
+%   files in its sub-folders, the tests and the user's own agents.
+
+:- multifile user:file_search_path/2.
+:- dynamic user:file_search_path/2.
+
 :- prolog_load_context(directory, Dir),
-   asserta(user:file_search_path(eos, Dir)).   % eos(ib) etc. for files outside
+   compile_aux_clauses([user:file_search_path(eos, Dir)]).
 
 %   Compiled with optimise: arithmetic becomes virtual-machine code instead of
 %   calls of is/2 and the comparisons (bit for bit the same results; the
@@ -25,7 +39,6 @@
 :- use_module(trial).
 :- use_module(foreign).
 :- use_module(eos).
-:- use_module(script).
 :- use_module(extensions).
 
 :- prolog_load_context(directory, Dir),

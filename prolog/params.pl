@@ -51,9 +51,11 @@ fix_in_force :-
 :- dynamic system:goal_expansion/2.
 
 system:goal_expansion(param(Name, Value), params:in_force(Name, Value)) :-
+    \+ current_prolog_flag(xref, true),
     compiled_name(param, Name),
     constant(Name, _, _).
 system:goal_expansion(named_setting(Name, Value), params:reading_value(Name, Value)) :-
+    \+ current_prolog_flag(xref, true),
     compiled_name(named_setting, Name),
     setting_values(Name, _).
 

@@ -39,7 +39,9 @@ process with status N, after the at_halt hook below has flushed the
 output.  Outside scripts (the Python API, mode `api`), a halt called from a
 goal is cancelled with a warning, so that it never takes the Python process
 down; the call to halt then fails.  In the interactive top level (mode
-`interactive`) halt is SWI-Prolog's own.
+`interactive`) halt is SWI-Prolog's own, as it is before any mode is set:
+loading this file into a plain swipl changes nothing (load.pl does not
+load it; the embedded engine does, and sets mode `api`).
 */
 
 :- use_module(library(lists)).
@@ -49,13 +51,13 @@ down; the call to halt then fails.  In the interactive top level (mode
     mode/1,                             % api, script or interactive
     halt_status/1.
 
-mode(api).
-
 %!  set_engine_mode(+Mode) is det.
 %
-%   Mode is `api` (the default: a halt called from a goal is cancelled),
-%   `script` (run_script/4 sets it while a script runs) or `interactive`
-%   (the top level of `eos prolog`: halt ends the process).
+%   Mode is `api` (a halt called from a goal is cancelled; the embedded
+%   engine sets it once it has loaded this file), `script` (run_script/4
+%   sets it while a script runs) or `interactive` (the top level of `eos
+%   prolog`: halt ends the process).  Before a mode is set, as in a plain
+%   swipl that loaded this file, halt is SWI-Prolog's own.
 
 set_engine_mode(Mode) :-
     must_be(oneof([api, script, interactive]), Mode),
@@ -220,8 +222,10 @@ flush_all :-
 :- dynamic user:goal_expansion/2.
 
 user:goal_expansion(halt, eos_script:script_halt) :-
+    \+ current_prolog_flag(xref, true),
     mode(script).
 user:goal_expansion(halt(Status), eos_script:script_halt(Status)) :-
+    \+ current_prolog_flag(xref, true),
     mode(script).
 
 %   The unwinding of a script's halt is not an error: say nothing of it.

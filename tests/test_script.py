@@ -4,6 +4,7 @@ Every test runs the real command in a subprocess (design.md section 11), since w
 tested is the process's exit status and what reaches its pipes.
 """
 
+import shutil
 import subprocess
 import sys
 import textwrap
@@ -127,3 +128,22 @@ def test_a_scripts_halt_called_later_under_the_api_is_cancelled(tmp_path):
     assert done.returncode == 0, done.stderr
     assert done.stdout.splitlines() == ["0", "None", "alive"]
     assert "halt(9) called inside the embedded engine was cancelled" in done.stderr
+
+
+@pytest.mark.parametrize("name", ["load.pl", "script.pl"])
+def test_loading_into_a_plain_swipl_changes_nothing(name):
+    """Outside the engine, halt stays SWI-Prolog's own and a reload adds no clause."""
+    from eos_bridge.engine import prolog_dir
+
+    swipl = shutil.which("swipl")
+    if swipl is None:
+        pytest.skip("no swipl on PATH")
+    path = str(prolog_dir() / name)
+    count = ("aggregate_all(count, user:file_search_path(eos, _), N), "
+             "format('eos paths ~w~n', [N])")
+    done = subprocess.run([swipl, "-q", "-g", f"consult('{path}'), consult('{path}')",
+                           "-g", count, "-g", "halt(3)"],
+                          capture_output=True, text=True, timeout=90)
+    assert done.returncode == 3, done.stderr
+    assert "cancelled" not in done.stderr
+    assert f"eos paths {1 if name == 'load.pl' else 0}" in done.stdout

@@ -32,11 +32,11 @@ ep1 acts in the shape description period and, after ep3 has verified the
 shape, on the foreign points.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
-:- use_module('../hand').
-:- use_module('../sim').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(agents)).
+:- use_module(eos(hand)).
+:- use_module(eos(sim)).
 
 ep1:pre :-
     bb_get(stage, info),

@@ -18,11 +18,11 @@ finger touches there at the end of the cycle.  The agent keeps going in the
 same direction along each axis until the object ends, then turns back.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
-:- use_module('../hand').
-:- use_module('../sim').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(agents)).
+:- use_module(eos(hand)).
+:- use_module(eos(sim)).
 
 %   ep1_set acts when there is a next point to find: a finger touches with
 %   link 3 and its fingertip can slide to a new contact along one of the

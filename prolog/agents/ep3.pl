@@ -17,10 +17,10 @@ The skeleton of Listing 7:
     else <keep finger agents going>             (Listing 4)
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
-:- use_module('../hand').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(agents)).
+:- use_module(eos(hand)).
 
 %   ep3 acts in shape matching until the shape is verified, unless all it
 %   would do is keep the fingers going when their sub-ratings are at

@@ -16,10 +16,10 @@ A finger acts in either stage; in the shape description period its
 sub-rating is too low to win (Figure 27).
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
-:- use_module('../hand').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(agents)).
+:- use_module(eos(hand)).
 
 finger1:pre :- fingers:finger_pre(1).
 finger1:rating(Rating) :- agent_rating(finger1, Rating).

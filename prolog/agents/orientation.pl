@@ -35,11 +35,11 @@ features the location classes of Table 5 pick a grasp of Table 6.  Ends the
 shape description period: `shape_matching` becomes true.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
-:- use_module('../hand').
-:- use_module('../geometry').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(agents)).
+:- use_module(eos(hand)).
+:- use_module(eos(geometry)).
 
 orientation:pre :-
     bb_get(stage, info),

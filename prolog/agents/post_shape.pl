@@ -28,9 +28,9 @@ post_shape reads each ep1 reading once: `post_shape:read` counts the
 entries of `pshape` already translated.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(agents)).
 
 %   post_shape acts when there is EP1 data it has not translated (Listing
 %   10's "there is no EP1 data" is its do-nothing branch, so it is not

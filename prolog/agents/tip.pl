@@ -16,10 +16,10 @@ kept at 0 for an angle above 120 degrees (Equation (II-3): 0 =< P =< 1).
 The triangle's corners are the three fingertips (Figure 7).
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
-:- use_module('../hand').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(agents)).
+:- use_module(eos(hand)).
 
 %   tip acts when one of its tasks would change something: the grasp plane
 %   found to pass through the centre or not, the wrist to wake, a finger's

@@ -43,10 +43,10 @@ past the centre (the baseline then never grasps; docs/fidelity.md, Table 4).
 After a move the wrist lowers its own opportunistic sub-rating.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
-:- use_module('../hand').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(agents)).
+:- use_module(eos(hand)).
 
 %   The wrist acts in the shape matching period of the info stage and in
 %   the grasp stage (Section 2.3.2: "in either stage"; Listing 12 prints

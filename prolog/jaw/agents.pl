@@ -25,9 +25,9 @@ Listing 30 also reads `object:shape`, which its body does not use; the
 rating reads it here instead.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(agents)).
 :- use_module(sim).
 
 configA:rating(Rating) :- agent_rating(configA, Rating).

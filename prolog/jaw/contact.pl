@@ -34,7 +34,7 @@ Two readings differ from the print (docs/fidelity.md, Listings 27, 28):
     edge.
 */
 
-:- use_module('../params').
+:- use_module(eos(params)).
 
 %!  on_line(+Edge, +Pin, -Status) is det.
 %

@@ -34,10 +34,10 @@ hand's controller's rate_agents/2 and choose_agent/2.  The trace is this
 controller's record, read with jaw_trace_entries/1.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
-:- use_module('../controller', [rate_agents/2, choose_agent/2]).
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(agents)).
+:- use_module(eos(controller), [rate_agents/2, choose_agent/2]).
 
 :- dynamic jaw_trace_entry/1.
 

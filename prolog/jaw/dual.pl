@@ -35,8 +35,8 @@ and read what its pins touch then.
 :- use_module(library(http/json)).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
-:- use_module('../ib').
-:- use_module('../params').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
 :- use_module(sim).
 :- use_module(controller).
 

@@ -33,15 +33,15 @@ IB labels of a run: `object:face` (actual), `object:shape`, `disc_side`,
 :- use_module(library(http/json)).
 :- use_module(library(apply)).
 :- use_module(library(lists)).
-:- use_module('../ib').
-:- use_module('../params').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
 :- use_module(contact).
 :- use_module(faces).
 :- use_module(sim).
 :- use_module(agents).
 :- use_module(controller).
 :- use_module(dual).
-:- use_module('../controller', [rate_agents/2]).
+:- use_module(eos(controller), [rate_agents/2]).
 
 %!  jaw_reset is det.
 %

@@ -26,7 +26,7 @@ This module and the driver (`jaw`) are the jaw's readers of actual state
 (ib:actual_reader/1); `object:face` is actual (ib:actual_label/1).
 */
 
-:- use_module('../ib').
+:- use_module(eos(ib)).
 :- use_module(contact).
 
 :- multifile

@@ -52,10 +52,10 @@ the final `est_shape`.
 :- use_module(library(lists)).
 :- use_module(library(option)).
 :- use_module(library(http/json)).
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../controller').
-:- use_module('../agents/orientation').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(controller)).
+:- use_module(eos(agents/orientation)).
 :- use_module(stansfield).
 
 %!  aspects_from_eos(+EstShapes, +Contacts, -AspectPolyhedron) is det.

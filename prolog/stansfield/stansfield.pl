@@ -60,7 +60,7 @@ to admit top/bottom oppositions) is the named setting of the table support.
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 :- use_module(library(option)).
-:- use_module('../params').
+:- use_module(eos(params)).
 
 %!  stansfield_rule(?Name, ?Status) is nondet.
 %

@@ -5,14 +5,14 @@
     post_shape and ep1 call foreign predicates.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../hand').
-:- use_module('../agents').
-:- use_module('../geometry').
-:- use_module('../agents/ep3').
-:- use_module('../agents/post_shape').
-:- use_module('../agents/orientation').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(hand)).
+:- use_module(eos(agents)).
+:- use_module(eos(geometry)).
+:- use_module(eos(agents/ep3)).
+:- use_module(eos(agents/post_shape)).
+:- use_module(eos(agents/orientation)).
 
 close_to(X, Y) :- abs(X - Y) < 1.0e-9.
 

@@ -8,9 +8,9 @@
     the others' sub-ratings here are assumed, chosen below 0.65.
 */
 
-:- use_module('../ib').
-:- use_module('../agents').
-:- use_module('../controller').
+:- use_module(eos(ib)).
+:- use_module(eos(agents)).
+:- use_module(eos(controller)).
 
 %   toy_agent(+Name, +Default, +Opportunistic, +Body)
 %   An agent whose pre-condition holds while Name:active is true and whose

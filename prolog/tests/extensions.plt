@@ -4,9 +4,9 @@
     defined here, as a file outside the package defines its agent.
 */
 
-:- use_module('../ib').
-:- use_module('../agents').
-:- use_module('../extensions').
+:- use_module(eos(ib)).
+:- use_module(eos(agents)).
+:- use_module(eos(extensions)).
 
 agents:extra_agent(plt_good, 0.40, 0.50).
 agents:extra_agent(plt_high, 0.40, 0.50).

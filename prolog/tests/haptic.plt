@@ -7,8 +7,8 @@
     tests/test_plunit.py.
 */
 
-:- use_module('../haptic/params').
-:- use_module('../haptic/supervisor').
+:- use_module(eos(haptic/params)).
+:- use_module(eos(haptic/supervisor)).
 
 :- begin_tests(haptic_supervisor).
 

@@ -3,7 +3,7 @@
     swipl -g "consult('prolog/load.pl'), load_test_files([]), run_tests" -t halt
 */
 
-:- use_module('../ib').
+:- use_module(eos(ib)).
 
 :- begin_tests(ib, [setup(ib_reset), cleanup(ib_reset)]).
 

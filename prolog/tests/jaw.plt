@@ -4,14 +4,14 @@
     tests/test_plunit.py.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../jaw/jaw').
-:- use_module('../jaw/contact').
-:- use_module('../jaw/faces').
-:- use_module('../jaw/agents').
-:- use_module('../jaw/controller').
-:- use_module('../jaw/dual').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(jaw/jaw)).
+:- use_module(eos(jaw/contact)).
+:- use_module(eos(jaw/faces)).
+:- use_module(eos(jaw/agents)).
+:- use_module(eos(jaw/controller)).
+:- use_module(eos(jaw/dual)).
 
 jaw_close(X, Y) :- abs(X - Y) < 1.0e-9.
 

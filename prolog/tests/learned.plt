@@ -7,9 +7,9 @@
     the reader's errors, which name the line.
 */
 
-:- use_module('../ib').
-:- use_module('../agents').
-:- use_module('../learned').
+:- use_module(eos(ib)).
+:- use_module(eos(agents)).
+:- use_module(eos(learned)).
 
 l_close(X, Y) :-
     abs(X - Y) < 1.0e-12.

@@ -6,13 +6,13 @@
     default does.  Run inside the embedded engine (tests/test_plunit.py).
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../hand').
-:- use_module('../agents').
-:- use_module('../geometry').
-:- use_module('../agents/ep3').
-:- use_module('../agents/orientation').
+:- use_module(eos(ib)).
+:- use_module(eos(params)).
+:- use_module(eos(hand)).
+:- use_module(eos(agents)).
+:- use_module(eos(geometry)).
+:- use_module(eos(agents/ep3)).
+:- use_module(eos(agents/orientation)).
 
 settings_ib :-
     ib_reset,

@@ -5,9 +5,9 @@
 
 :- use_module(library(apply)).
 :- use_module(library(lists)).
-:- use_module('../params').
-:- use_module('../stansfield/stansfield').
-:- use_module('../stansfield/cases').
+:- use_module(eos(params)).
+:- use_module(eos(stansfield/stansfield)).
+:- use_module(eos(stansfield/cases)).
 
 %   The six printed cases: the grasp set equals the printed one as a set
 %   (the printed order varies).
@@ -523,7 +523,7 @@ next(X, Y, Cycle) :-
 
 %   The aspect polyhedron from what the EOS perceived (eos_aspects.pl).
 
-:- use_module('../stansfield/eos_aspects').
+:- use_module(eos(stansfield/eos_aspects)).
 
 :- begin_tests(stansfield_eos).
 
