@@ -1,7 +1,9 @@
-"""Run every plunit unit of prolog/tests/*.plt inside the embedded engine.
+"""Run every plunit unit of the ``.plt`` files inside the embedded engine.
 
-Each unit is one pytest test, so a failing plunit test fails pytest, and the plunit
-report (SWI-Prolog prints it on standard error) is shown with the failure.
+Each ``.plt`` sits beside the ``.pl`` it tests (``prolog/ib.plt`` beside
+``prolog/ib.pl``), so plunit's ``load_test_files/1`` finds it once the engine has loaded
+that file.  Each unit is one pytest test, so a failing plunit test fails pytest, and the
+plunit report (SWI-Prolog prints it on standard error) is shown with the failure.
 """
 
 import re
@@ -11,7 +13,7 @@ import pytest
 
 from eos_bridge.engine import prolog_dir
 
-PLT_FILES = sorted((prolog_dir() / "tests").glob("*.plt"))
+PLT_FILES = sorted(prolog_dir().rglob("*.plt"))
 UNITS = [
     (path, unit)
     for path in PLT_FILES
@@ -20,15 +22,26 @@ UNITS = [
 
 
 def test_units_found():
-    assert len(PLT_FILES) >= 2, PLT_FILES
-    assert {"ib", "rating", "controller"} <= {unit for _, unit in UNITS}
+    assert len(PLT_FILES) >= 9, PLT_FILES
+    assert {"ib", "rating", "controller", "haptic_supervisor"} <= {unit for _, unit in UNITS}
+
+
+def test_every_plt_sits_beside_the_file_it_tests():
+    assert [p for p in PLT_FILES if not p.with_suffix(".pl").is_file()] == []
 
 
 @pytest.fixture(scope="module")
 def loaded(eng):
-    for path in PLT_FILES:
-        eng.consult(path)
+    # The haptic supervisor is not part of load.pl's EOS: load it, then let plunit find
+    # the test file of every loaded file, as the .plt headers' command does.
+    eng.consult(prolog_dir() / "haptic" / "supervisor.pl")
+    eng.once("plunit", "load_test_files", [])
     return eng
+
+
+def test_load_test_files_finds_every_plt(loaded):
+    missing = [p for p in PLT_FILES if loaded.call("user", "source_file", str(p)) is None]
+    assert missing == []
 
 
 @pytest.mark.parametrize("path,unit", UNITS, ids=[f"{p.stem}:{u}" for p, u in UNITS])

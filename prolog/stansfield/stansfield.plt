@@ -1,6 +1,8 @@
 /*  Tests of Stansfield's preshape rules (prolog/stansfield/), seed 001.
     Run inside the embedded engine by tests/test_plunit.py, or by hand:
-    swipl -g "consult('prolog/load.pl'), load_test_files([]), run_tests" -t halt
+    eos prolog prolog/load.pl -g "load_test_files([]), run_tests"
+    (every .plt beside a loaded file; `eos prolog FILE.plt -g run_tests`
+    runs one file's units)
 */
 
 :- use_module(library(apply)).
@@ -8,6 +10,13 @@
 :- use_module(eos(params)).
 :- use_module(eos(stansfield/stansfield)).
 :- use_module(eos(stansfield/cases)).
+
+%   helper_module(-Module): the module of this file's helpers, the mutated
+%   rules below: `user` when the file is consulted, `plunit` when
+%   load_test_files/1 loads it.
+
+helper_module(Module) :-
+    context_module(Module).
 
 %   The six printed cases: the grasp set equals the printed one as a set
 %   (the printed order varies).
@@ -164,10 +173,11 @@ test(chosen_values_inside, [S, T] == [185, 60]) :-
 %   Fig 11 read as Rim OR (Planar AND fits): Fig 16's rim would get a grip
 %   from the top opposed left/right, which Fig 17 does not print.
 test(fig11_other_precedence_breaks_fig16, Extra == [Lr]) :-
+    helper_module(M),
     printed_case(fig16, AP, Printed0),
     msort(Printed0, Printed),
     findall(R, stansfield_rule(R, _), Rules0),
-    once(select(grip_top_body_lr, Rules0, user:and_binds_first_grip_top_lr, Rules)),
+    once(select(grip_top_body_lr, Rules0, M:and_binds_first_grip_top_lr, Rules)),
     grasp_set_with(Rules, AP, [], Grasps),
     subtract(Grasps, Printed, Extra),
     Lr = grasp(grip, body, top, center_of(contour),
@@ -224,19 +234,21 @@ test(dropping_any_rule_breaks_a_case, Survivors == []) :-
             Survivors).
 
 test(altering_any_preshape_breaks_a_case, Survivors == []) :-
+    helper_module(M),
     all_rules(Rules),
     findall(R,
             ( member(R, Rules),
-              select(R, Rules, user:altered(preshape, R), Mutant),
+              select(R, Rules, M:altered(preshape, R), Mutant),
               failed_checks(Mutant, [])
             ),
             Survivors).
 
 test(altering_any_approach_breaks_a_case, Survivors == []) :-
+    helper_module(M),
     all_rules(Rules),
     findall(R,
             ( member(R, Rules),
-              select(R, Rules, user:altered(approach, R), Mutant),
+              select(R, Rules, M:altered(approach, R), Mutant),
               failed_checks(Mutant, [])
             ),
             Survivors).
@@ -244,6 +256,7 @@ test(altering_any_approach_breaks_a_case, Survivors == []) :-
 %   Deleting one condition (a conjunct of a rule's body) is not always
 %   caught: the measure docs/fidelity.md reports (36 of 71 survive).
 test(condition_deletions, [Conditions, Survivors] == [71, 36]) :-
+    helper_module(M),
     all_rules(Rules),
     findall(R-I,
             ( member(R, Rules),
@@ -254,7 +267,7 @@ test(condition_deletions, [Conditions, Survivors] == [71, 36]) :-
     length(All, Conditions),
     findall(R-I,
             ( member(R-I, All),
-              select(R, Rules, user:condition_deleted(R, I), Mutant),
+              select(R, Rules, M:condition_deleted(R, I), Mutant),
               catch(failed_checks(Mutant, []), _, fail)
             ),
             Found),

@@ -1,6 +1,8 @@
 /*  Tests of the information board (prolog/ib.pl), design.md section 3.
     Run inside the embedded engine by tests/test_plunit.py, or by hand:
-    swipl -g "consult('prolog/load.pl'), load_test_files([]), run_tests" -t halt
+    eos prolog prolog/load.pl -g "load_test_files([]), run_tests"
+    (every .plt beside a loaded file; `eos prolog FILE.plt -g run_tests`
+    runs one file's units)
 */
 
 :- use_module(eos(ib)).
