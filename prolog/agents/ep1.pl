@@ -58,7 +58,7 @@ ep1:body :-
         bb_put(shape_verify, true),
         bb_put(foreign_pts, [])
     ),
-    ep1_agent:do_ep1(Contacts, [], PshapeList),
+    do_ep1(Contacts, [], PshapeList),
     bb_append(pshape, PshapeList),      % bb_get, append/3, bb_put in O(1)
     bb_put(post_shape:opportunistic, 1.0),
     bb_get(ep1:opportunistic, Ep1RateO),

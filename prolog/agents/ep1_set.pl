@@ -35,22 +35,22 @@ same direction along each axis until the object ends, then turns back.
 
 ep1_set:pre :-
     bb_get(stage, info),
-    ep1_set_agent:in_period,
+    in_period,
     (   params:named_setting(idle_agents, noop)  % the first pass: the stage alone
     ->  true
-    ;   ep1_set_agent:plan(_)
+    ;   plan(_)
     ).
 
 ep1_set:rating(Rating) :-
     agent_rating(ep1_set, Rating).
 
 ep1_set:body :-
-    (   ep1_set_agent:plan(slide(Axis, Sign, Contact, NewPoint))
-    ->  ep1_set_agent:direction_label(Axis, Label),
+    (   plan(slide(Axis, Sign, Contact, NewPoint))
+    ->  direction_label(Axis, Label),
         bb_put(Label, Sign),
-        ep1_set_agent:follow(Contact, NewPoint)
+        follow(Contact, NewPoint)
     ;   params:named_setting(idle_agents, noop)  % the first pass: nothing to
-    ->  ep1_set_agent:turn_back                 % slide on, yet it turned back
+    ->  turn_back                 % slide on, yet it turned back
     ;   true                                    % nothing to slide on
     ),
     bb_put(ep1_set:opportunistic, 0.0).

@@ -47,10 +47,10 @@ ep3:body :-
     increment(ep3:iterations),
     (   forall(member(N, [1, 2, 3]), finger_contact(N, [true|_]))
     ->  (   wrap_grasp
-        ->  ep3_agent:verify_shape
-        ;   ep3_agent:stimulate
+        ->  verify_shape
+        ;   stimulate
         )
-    ;   ep3_agent:keep_going
+    ;   keep_going
     ).
 
 %   Every finger touches with link 2 and link 3 (Figure 19).

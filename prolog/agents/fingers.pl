@@ -21,17 +21,17 @@ sub-rating is too low to win (Figure 27).
 :- use_module(eos(agents)).
 :- use_module(eos(hand)).
 
-finger1:pre :- fingers:finger_pre(1).
+finger1:pre :- finger_pre(1).
 finger1:rating(Rating) :- agent_rating(finger1, Rating).
-finger1:body :- fingers:finger_body(1).
+finger1:body :- finger_body(1).
 
-finger2:pre :- fingers:finger_pre(2).
+finger2:pre :- finger_pre(2).
 finger2:rating(Rating) :- agent_rating(finger2, Rating).
-finger2:body :- fingers:finger_body(2).
+finger2:body :- finger_body(2).
 
-finger3:pre :- fingers:finger_pre(3).
+finger3:pre :- finger_pre(3).
 finger3:rating(Rating) :- agent_rating(finger3, Rating).
-finger3:body :- fingers:finger_body(3).
+finger3:body :- finger_body(3).
 
 %   A finger acts in either stage (Section 2.3.2) when Listing 2 or 3 gives
 %   it something to do (Listing 1's triggering condition): not when its

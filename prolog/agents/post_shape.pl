@@ -40,7 +40,7 @@ post_shape:pre :-
     bb_get(stage, info),
     (   params:named_setting(idle_agents, noop)  % the first pass: the stage alone
     ->  true
-    ;   post_shape_agent:new_data
+    ;   new_data
     ).
 
 new_data :-
@@ -64,7 +64,7 @@ post_shape:body :-
     ->  true
     ;   bb_items(pshape, Read, New),            % the entries after the Read first
         bb_get(est_shape, EstimatedShapes),
-        foldl(post_shape_agent:translate, New, EstimatedShapes, NewEstimated),
+        foldl(translate, New, EstimatedShapes, NewEstimated),
         bb_put(est_shape, NewEstimated),
         bb_put(post_shape:read, Length),
         bb_put(ep1_set:opportunistic, 1.00)

@@ -29,7 +29,7 @@ tip:pre :-
     bb_get(stage, grasp),
     (   params:named_setting(idle_agents, noop)  % the first pass: the stage alone
     ->  true
-    ;   tip_agent:tip_triggered
+    ;   tip_triggered
     ).
 
 tip_triggered :-
@@ -44,7 +44,7 @@ tip:rating(Rating) :-
     agent_rating(tip, Rating).
 
 tip:body :-
-    tip_agent:updates(Updates),
+    updates(Updates),
     forall(member(Label-Value, Updates), bb_put(Label, Value)),
     param(tip_decay, Decay),
     decay_opportunistic(tip, Decay).

@@ -65,7 +65,7 @@ wrist:pre :-
     ),
     (   params:named_setting(idle_agents, noop)  % the first pass: a no-op move
     ->  true
-    ;   wrist_agent:direction(S, Direction),
+    ;   direction(S, Direction),
         Direction \== none
     ).
 
@@ -74,8 +74,8 @@ wrist:rating(Rating) :-
 
 wrist:body :-
     bb_get(stage, Stage),
-    wrist_agent:direction(Stage, Direction),
-    wrist_agent:move(Stage, Direction),
+    direction(Stage, Direction),
+    move(Stage, Direction),
     param(wrist_decay, Decay),
     decay_opportunistic(wrist, Decay).
 

@@ -31,16 +31,16 @@ rating reads it here instead.
 :- use_module(sim).
 
 configA:rating(Rating) :- agent_rating(configA, Rating).
-configA:body :- jaw_agents:config_body(configA).
+configA:body :- config_body(configA).
 
 configB:rating(Rating) :- agent_rating(configB, Rating).
-configB:body :- jaw_agents:config_body(configB).
+configB:body :- config_body(configB).
 
 configC:rating(Rating) :- agent_rating(configC, Rating).
-configC:body :- jaw_agents:config_body(configC).
+configC:body :- config_body(configC).
 
 configD:rating(Rating) :- agent_rating(configD, Rating).
-configD:body :- jaw_agents:config_body(configD).
+configD:body :- config_body(configD).
 
 %   Listing 30, for any of the four agents.
 
