@@ -45,6 +45,7 @@ executions of each agent (stage_count/2, executed_count/2): the result of a
 run needs no more than that.
 */
 
+:- use_module(library(lists), [max_member/3]).
 :- use_module(ib).
 :- use_module(agents).
 :- use_module(params).
@@ -300,19 +301,15 @@ rate_agents([Agent|Agents], [Pair|Rating]) :-
 %   ExecuteAgent is the highest rated agent of Rating, the first in list
 %   order on a tie (Listing 13).  Fails on an empty list.
 
-choose_agent([[Agent, Rate]|Rating], ExecuteAgent) :-
-    highest(Rating, Agent, Rate, ExecuteAgent).
+choose_agent(Rating, ExecuteAgent) :-
+    max_member(rate_at_most, [ExecuteAgent, _], Rating).
 
-%   highest(+Rating, +Best0, +Rate0, -Best): one pass; a later agent wins
-%   only with a strictly higher rate, so the first of a tie stays (as
-%   max_list/2 and the first member/2 of that rate would choose).
+%   rate_at_most(+Pair, +Best): Pair's rate is at most Best's.  max_member/3
+%   keeps the maximum so far when this holds, so a later agent wins only
+%   with a strictly higher rate and the first of a tie stays (Listing 13).
 
-highest([], Best, _, Best).
-highest([[Agent, Rate]|Rating], Best0, Rate0, Best) :-
-    (   Rate > Rate0
-    ->  highest(Rating, Agent, Rate, Best)
-    ;   highest(Rating, Best0, Rate0, Best)
-    ).
+rate_at_most([_, Rate], [_, Best]) :-
+    Rate =< Best.
 
 simulate :-
     (   bb_get(simulation, Goals)
