@@ -24,8 +24,9 @@ runs again only when those change (the contacts, the estimate): while the
 fingers rest, a cycle reads the kept verdict.
 */
 
-:- use_module(ib).
-:- use_module(params).
+:- autoload(library(error), [domain_error/2]).
+:- use_module(ib, [bb_get/2, bb_put/2]).
+:- use_module(params, [param/2]).
 
 %!  grasp_accepted(+Contacts, +Centre, +Radius, +Mu, +Axis) is semidet.
 %

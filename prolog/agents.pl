@@ -31,7 +31,10 @@ group) under `prolog/agents/`; load_agents/1 loads them all, so a new agent
 slots in as a new file without a change here.
 */
 
-:- use_module(ib).
+:- autoload(library(apply), [maplist/2]).
+:- autoload(library(error), [existence_error/2, must_be/2, type_error/2]).
+:- autoload(library(filesex), [directory_file_path/3]).
+:- use_module(ib, [bb_get/2]).
 :- use_module(learned, [learned_sub_rating/2]).
 
 %!  agent_rating(+Agent, -Rating) is det.

@@ -45,11 +45,13 @@ executions of each agent (stage_count/2, executed_count/2): the result of a
 run needs no more than that.
 */
 
-:- use_module(library(lists), [max_member/3]).
-:- use_module(ib).
-:- use_module(agents).
-:- use_module(params).
-:- use_module(hand).
+:- use_module(library(lists), [max_member/3, member/2]).
+:- autoload(library(apply), [maplist/2]).
+:- autoload(library(error), [domain_error/2, must_be/2]).
+:- use_module(ib, [bb_get/2, bb_length/2, bb_put/2, ib_changes/1]).
+:- use_module(agents, [agent_body/1, agent_pre/1, agent_rate/2]).
+:- use_module(params, [named_setting/2, param/2]).
+:- use_module(hand, [best_confidence/1, best_shape/1, finger_contact/2]).
 
 :- dynamic trace_entry/1.
 :- dynamic trace_mode/1.

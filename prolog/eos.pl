@@ -21,16 +21,20 @@ its end; result_json/1 and trace_json/1 then read the run back as JSON
 the actual state (`env`) to report it.
 */
 
-:- use_module(library(http/json)).
-:- use_module(library(apply)).
-:- use_module(library(pairs)).
-:- use_module(ib).
-:- use_module(params).
-:- use_module(hand).
-:- use_module(controller).
-:- use_module(sim).
-:- use_module(learned).
-:- use_module(extensions).
+:- use_module(library(http/json), [json_write_dict/3]).
+:- use_module(library(apply), [foldl/4, maplist/3]).
+:- autoload(library(error), [existence_error/2, must_be/2]).
+:- autoload(library(lists), [append/3, member/2, nth1/3]).
+:- use_module(ib, [bb_get/2, bb_put/2, ib_reset/0]).
+:- use_module(params, [in_config/1, overrides/1, param/2, set_overrides/1]).
+:- use_module(hand, [best_shape/1, finger_label/3]).
+:- use_module(controller, [executed_count/2, run/2, set_progress/1,
+                           set_trace_mode/1, stage_count/2,
+                           start_subratings/0, trace_entries/1,
+                           trace_reset/0]).
+:- use_module(sim, [simulate/0]).
+:- use_module(learned, [load_table/2, observe/0, set_table/1]).
+:- use_module(extensions, [setup_agents/1]).
 
 :- meta_predicate pycall(0, -).
 

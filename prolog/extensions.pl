@@ -38,9 +38,13 @@ silent skip:
   - a body that fails: `eos_error(body_failed(Agent))` (agents:agent_body/1).
 */
 
-:- use_module(ib).
-:- use_module(agents).
-:- use_module(params).
+:- autoload(library(apply), [foldl/4, maplist/2, maplist/3]).
+:- autoload(library(error), [existence_error/2, must_be/2]).
+:- autoload(library(filesex), [directory_file_path/3]).
+:- autoload(library(lists), [append/3, list_to_set/2, member/2]).
+:- use_module(ib, [bb_get/2, bb_put/2]).
+:- use_module(agents, []).
+:- use_module(params, []).
 
 :- multifile agents:extra_agent/3.
 :- dynamic agents:extra_agent/3.

@@ -14,6 +14,9 @@ simulation module to move the objects (Listing 11's env_mod) and to move
 the estimated shapes the same way (move_shape/6).
 */
 
+:- autoload(library(apply), [maplist/3]).
+:- autoload(library(error), [domain_error/2]).
+
 %!  add(+P, +D, -P1) is det.
 %
 %   P1 = P + D.

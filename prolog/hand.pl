@@ -29,8 +29,9 @@ elbow-down finger 3 `Theta = Actuation` (Appendix I).  "Increase" a joint
 (Listings 2 and 3) means actuate it more.
 */
 
-:- use_module(ib).
-:- use_module(params).
+:- autoload(library(lists), [member/2]).
+:- use_module(ib, [bb_get/2, bb_put/2]).
+:- use_module(params, [named_setting/2, param/2]).
 
 %!  finger_agent(?N, ?Agent) is nondet.
 

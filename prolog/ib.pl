@@ -57,6 +57,12 @@ actual_reader/1 clause added after a clause was compiled does not change
 that clause.)
 */
 
+:- autoload(library(apply), [foldl/4]).
+:- autoload(library(error), [instantiation_error/1, must_be/2,
+                              permission_error/3, type_error/2]).
+:- autoload(library(lists), [append/3, member/2]).
+:- autoload(library(pairs), [pairs_keys/2]).
+
 :- dynamic label_functor/2.             % label_functor(Name, Functor)
 :- dynamic item/4.                      % item(Index, Name, Owner, Item)
 

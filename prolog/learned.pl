@@ -52,11 +52,11 @@ term, beside the stage it ran in, so that the context a rating used and the
 context the trace shows are one term by construction.
 */
 
-:- use_module(library(apply)).
-:- use_module(library(lists)).
-:- use_module(ib).
-:- use_module(params).
-:- use_module(hand).
+:- use_module(library(lists), [member/2]).
+:- autoload(library(error), [must_be/2]).
+:- use_module(ib, [bb_get/2, bb_put/2]).
+:- use_module(params, [param/2]).
+:- use_module(hand, [best_shape/1, finger_contact/2]).
 
 :- dynamic entry/6.                     % entry(Agent, Stage, Shape, Contacts, Verified, Value)
 

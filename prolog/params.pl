@@ -22,6 +22,10 @@ Lengths are in the thesis's units (the fingers' links are 20, 50 and 50
 units long), angles in degrees.
 */
 
+:- autoload(library(error), [existence_error/2, must_be/2,
+                              type_error/2]).
+:- autoload(library(lists), [member/2]).
+
 %!  param(?Name, ?Value) is nondet.
 %
 %   Value is the value of the constant Name in this run: the override set

@@ -44,8 +44,9 @@ loading this file into a plain swipl changes nothing (load.pl does not
 load it; the embedded engine does, and sets mode `api`).
 */
 
-:- use_module(library(lists)).
+:- use_module(library(lists), [last/2]).
 :- use_module(library(occurs), [sub_term/2]).
+:- autoload(library(error), [must_be/2]).
 
 :- dynamic
     mode/1,                             % api, script or interactive

@@ -39,10 +39,13 @@ IB labels written here (N = 1, 2, 3):
   - `wrist_coord`, `wrist_contact`: `[fail, []]` or `[true, Contacts]`
 */
 
-:- use_module(ib).
-:- use_module(params).
-:- use_module(hand).
-:- use_module(geometry).
+:- autoload(library(apply), [maplist/3]).
+:- autoload(library(lists), [append/3, member/2]).
+:- use_module(ib, [bb_get/2, bb_put/2, bb_version/2]).
+:- use_module(params, [named_setting/2, param/2]).
+:- use_module(hand, []).
+:- use_module(geometry, [add/3, axis_put/4, axis_value/3, move_shape/6,
+                         rotate/5, rotate_axis/4]).
 
 %!  simulate is det.
 %

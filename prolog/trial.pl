@@ -18,8 +18,8 @@ them); beyond that no grasp is accepted, so the run goes on to its cycle
 limit and says so by its outcome.
 */
 
-:- use_module(ib).
-:- use_module(params).
+:- use_module(ib, [bb_get/2, bb_put/2]).
+:- use_module(params, [param/2]).
 
 :- multifile ib:actual_reader/1.
 

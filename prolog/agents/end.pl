@@ -8,8 +8,8 @@ sub-rating to 1.00.  Its body stops the run; the outcome is the IB's `goal`
 if the goal was reached, else `ended`.
 */
 
-:- use_module(eos(ib)).
-:- use_module(eos(agents)).
+:- use_module(eos(ib), [bb_put/2]).
+:- use_module(eos(agents), [agent_rating/2]).
 
 end:pre.
 

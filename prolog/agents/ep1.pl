@@ -32,11 +32,12 @@ ep1 acts in the shape description period and, after ep3 has verified the
 shape, on the foreign points.
 */
 
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(eos(agents)).
-:- use_module(eos(hand)).
-:- use_module(eos(sim)).
+:- autoload(library(lists), [reverse/2]).
+:- use_module(eos(ib), [bb_append/2, bb_get/2, bb_put/2]).
+:- use_module(eos(params), [param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
+:- use_module(eos(hand), [contact_point/1, contact_points/1, increment/1]).
+:- use_module(eos(sim), [ep1_measure/3]).
 
 ep1:pre :-
     bb_get(stage, info),

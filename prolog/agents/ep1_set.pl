@@ -18,11 +18,12 @@ finger touches there at the end of the cycle.  The agent keeps going in the
 same direction along each axis until the object ends, then turns back.
 */
 
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(eos(agents)).
-:- use_module(eos(hand)).
-:- use_module(eos(sim)).
+:- autoload(library(lists), [member/2]).
+:- use_module(eos(ib), [bb_get/2, bb_put/2]).
+:- use_module(eos(params), [param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
+:- use_module(eos(hand), [finger_contact/2]).
+:- use_module(eos(sim), [probe_slide/4]).
 
 %   ep1_set acts when there is a next point to find: a finger touches with
 %   link 3 and its fingertip can slide to a new contact along one of the

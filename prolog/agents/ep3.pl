@@ -17,10 +17,14 @@ The skeleton of Listing 7:
     else <keep finger agents going>             (Listing 4)
 */
 
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(eos(agents)).
-:- use_module(eos(hand)).
+:- autoload(library(apply), [partition/4]).
+:- autoload(library(lists), [member/2, reverse/2]).
+:- autoload(library(yall), [(>>)/3]).
+:- use_module(eos(ib), [bb_get/2, bb_put/2]).
+:- use_module(eos(params), [named_setting/2, param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
+:- use_module(eos(hand), [contact_points/1, finger_contact/2, increment/1,
+                          reset_finger/1, set_opportunistic/2]).
 
 %   ep3 acts in shape matching until the shape is verified, unless all it
 %   would do is keep the fingers going when their sub-ratings are at

@@ -16,10 +16,13 @@ A finger acts in either stage; in the shape description period its
 sub-rating is too low to win (Figure 27).
 */
 
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(eos(agents)).
-:- use_module(eos(hand)).
+:- use_module(eos(ib), [bb_get/2]).
+:- use_module(eos(params), [named_setting/2, param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
+:- use_module(eos(hand), [actuation/2, decay_opportunistic/2,
+                          finger_agent/2, finger_angles/2, finger_contact/2,
+                          open_angles/2, raise_opportunistic/2,
+                          reset_finger/1, set_actuation/3, tip_status/2]).
 
 finger1:pre :- finger_pre(1).
 finger1:rating(Rating) :- agent_rating(finger1, Rating).

@@ -35,11 +35,15 @@ features the location classes of Table 5 pick a grasp of Table 6.  Ends the
 shape description period: `shape_matching` becomes true.
 */
 
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(eos(agents)).
-:- use_module(eos(hand)).
-:- use_module(eos(geometry)).
+:- autoload(library(apply), [exclude/3, maplist/3]).
+:- autoload(library(error), [must_be/2]).
+:- autoload(library(lists), [max_list/2, min_list/2]).
+:- use_module(eos(ib), [bb_get/2, bb_put/2]).
+:- use_module(eos(params), [named_setting/2, param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
+:- use_module(eos(hand), [best_shape/1, finger_agent/2, reset_finger/1]).
+:- use_module(eos(geometry), [add/3, axis_put/4, axis_value/3,
+                              move_shape/6]).
 
 orientation:pre :-
     bb_get(stage, info),

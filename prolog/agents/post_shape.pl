@@ -28,9 +28,11 @@ post_shape reads each ep1 reading once: `post_shape:read` counts the
 entries of `pshape` already translated.
 */
 
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(eos(agents)).
+:- autoload(library(apply), [foldl/4]).
+:- autoload(library(lists), [append/3, nth0/3, nth0/4]).
+:- use_module(eos(ib), [bb_get/2, bb_items/3, bb_length/2, bb_put/2]).
+:- use_module(eos(params), [param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
 
 %   post_shape acts when there is EP1 data it has not translated (Listing
 %   10's "there is no EP1 data" is its do-nothing branch, so it is not

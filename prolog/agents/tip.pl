@@ -16,10 +16,11 @@ kept at 0 for an angle above 120 degrees (Equation (II-3): 0 =< P =< 1).
 The triangle's corners are the three fingertips (Figure 7).
 */
 
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(eos(agents)).
-:- use_module(eos(hand)).
+:- autoload(library(lists), [append/3, member/2]).
+:- use_module(eos(ib), [bb_get/2, bb_put/2]).
+:- use_module(eos(params), [named_setting/2, param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
+:- use_module(eos(hand), [best_shape/1, decay_opportunistic/2]).
 
 %   tip acts when one of its tasks would change something: the grasp plane
 %   found to pass through the centre or not, the wrist to wake, a finger's

@@ -43,10 +43,11 @@ past the centre (the baseline then never grasps; docs/fidelity.md, Table 4).
 After a move the wrist lowers its own opportunistic sub-rating.
 */
 
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(eos(agents)).
-:- use_module(eos(hand)).
+:- use_module(eos(ib), [bb_get/2, bb_put/2]).
+:- use_module(eos(params), [named_setting/2, param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
+:- use_module(eos(hand), [actuation/2, best_shape/1, decay_opportunistic/2,
+                          finger_contact/2]).
 
 %   The wrist acts in the shape matching period of the info stage and in
 %   the grasp stage (Section 2.3.2: "in either stage"; Listing 12 prints

@@ -49,7 +49,7 @@ event(T, What) for every change of the candidates and every action other
 than a plain Φ1 step.
 */
 
-:- use_module(library(lists), [member/2, max_member/2]).
+:- use_module(library(lists), [max_member/2, member/2]).
 :- use_module(library(option), [option/3]).
 :- use_module(library(error), [must_be/2]).
 :- use_module(params, [haptic_param/2]).

@@ -25,10 +25,12 @@ Listing 30 also reads `object:shape`, which its body does not use; the
 rating reads it here instead.
 */
 
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(eos(agents)).
-:- use_module(sim).
+:- autoload(library(error), [existence_error/2]).
+:- autoload(library(lists), [member/2]).
+:- use_module(eos(ib), [bb_get/2, bb_put/2]).
+:- use_module(eos(params), [param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
+:- use_module(sim, [pin_contacts/4]).
 
 configA:rating(Rating) :- agent_rating(configA, Rating).
 configA:body :- config_body(configA).

@@ -34,7 +34,9 @@ Two readings differ from the print (docs/fidelity.md, Listings 27, 28):
     edge.
 */
 
-:- use_module(eos(params)).
+:- autoload(library(apply), [maplist/3]).
+:- autoload(library(lists), [append/3, member/2, nth1/3]).
+:- use_module(eos(params), [param/2]).
 
 %!  on_line(+Edge, +Pin, -Status) is det.
 %

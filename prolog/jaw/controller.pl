@@ -34,10 +34,12 @@ hand's controller's rate_agents/2 and choose_agent/2.  The trace is this
 controller's record, read with jaw_trace_entries/1.
 */
 
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(eos(agents)).
-:- use_module(eos(controller), [rate_agents/2, choose_agent/2]).
+:- autoload(library(error), [must_be/2]).
+:- autoload(library(lists), [selectchk/3]).
+:- use_module(eos(ib), [bb_get/2, bb_put/2]).
+:- use_module(eos(params), [param/2]).
+:- use_module(eos(agents), [agent_body/1]).
+:- use_module(eos(controller), [choose_agent/2, rate_agents/2]).
 
 :- dynamic jaw_trace_entry/1.
 

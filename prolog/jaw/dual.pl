@@ -32,13 +32,13 @@ For comparison it also records what the single EOS would have done
 and read what its pins touch then.
 */
 
-:- use_module(library(http/json)).
-:- use_module(library(apply)).
-:- use_module(library(lists)).
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(sim).
-:- use_module(controller).
+:- use_module(library(http/json), [json_write_dict/3]).
+:- use_module(library(lists), [member/2]).
+:- autoload(library(error), [must_be/2]).
+:- use_module(eos(ib), [bb_get/2, bb_put/2]).
+:- use_module(eos(params), [param/2]).
+:- use_module(sim, [pin_contacts/4]).
+:- use_module(controller, [jaw_run/2, jaw_trace_entries/1]).
 
 %!  dual_episode(+Setup, -Outcome) is det.
 %

@@ -30,17 +30,20 @@ IB labels of a run: `object:face` (actual), `object:shape`, `disc_side`,
 `face_contacts`, `iter`, `rating`, `goal`, `outcome`, `face_name`.
 */
 
-:- use_module(library(http/json)).
-:- use_module(library(apply)).
-:- use_module(library(lists)).
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(contact).
-:- use_module(faces).
-:- use_module(sim).
-:- use_module(agents).
-:- use_module(controller).
-:- use_module(dual).
+:- use_module(library(http/json), [json_write_dict/3]).
+:- use_module(library(apply), [maplist/3]).
+:- use_module(library(lists), [list_to_set/2, member/2, reverse/2]).
+:- autoload(library(error), [existence_error/2, must_be/2]).
+:- use_module(eos(ib), [bb_del/1, bb_get/2, bb_put/2, ib_labels/1,
+                        ib_reset/0]).
+:- use_module(eos(params), [param/2]).
+:- use_module(contact, []).
+:- use_module(faces, [face/3]).
+:- use_module(sim, []).
+:- use_module(agents, [jaw_agents_setup/0]).
+:- use_module(controller, [jaw_run/2, jaw_trace_entries/1,
+                           jaw_trace_reset/0]).
+:- use_module(dual, []).
 :- use_module(eos(controller), [rate_agents/2]).
 
 %!  jaw_reset is det.

@@ -26,8 +26,9 @@ This module and the driver (`jaw`) are the jaw's readers of actual state
 (ib:actual_reader/1); `object:face` is actual (ib:actual_label/1).
 */
 
-:- use_module(eos(ib)).
-:- use_module(contact).
+:- autoload(library(apply), [maplist/3]).
+:- use_module(eos(ib), [bb_get/2]).
+:- use_module(contact, [contact/6, global_pins/3]).
 
 :- multifile
     ib:actual_label/1,

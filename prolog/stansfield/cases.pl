@@ -26,8 +26,10 @@ object reflected left to right or turned about the vertical: the symmetry
 properties the inferred rules must keep.
 */
 
-:- use_module(library(apply)).
-:- use_module(library(lists)).
+:- use_module(library(apply), [exclude/3, maplist/3]).
+:- use_module(library(lists), [member/2]).
+:- autoload(library(error), [domain_error/2, must_be/2, type_error/2]).
+:- autoload(library(yall), [(>>)/3]).
 
 %!  printed_case(?Name, ?AspectPolyhedron, ?PrintedGrasps) is nondet.
 %

@@ -48,15 +48,19 @@ moved by orientation before that cycle, so every point is in the frame of
 the final `est_shape`.
 */
 
-:- use_module(library(apply)).
-:- use_module(library(lists)).
-:- use_module(library(option)).
-:- use_module(library(http/json)).
-:- use_module(eos(ib)).
-:- use_module(eos(params)).
-:- use_module(eos(controller)).
-:- use_module(eos(agents/orientation)).
-:- use_module(stansfield).
+:- use_module(library(apply), [exclude/3, foldl/4, include/3, maplist/3,
+                               maplist/4]).
+:- use_module(library(lists), [append/3, last/2, max_list/2, member/2,
+                               min_list/2, nth1/3, nth1/4]).
+:- use_module(library(option), [option/3]).
+:- use_module(library(http/json), [json_write_dict/3]).
+:- autoload(library(error), [domain_error/2, must_be/2]).
+:- autoload(library(yall), [(>>)/4, (>>)/5]).
+:- use_module(eos(ib), [bb_get/2]).
+:- use_module(eos(params), [param/2]).
+:- use_module(eos(controller), [trace_entries/1]).
+:- use_module(eos(agents/orientation), [secondary_location/3]).
+:- use_module(stansfield, [aspect_polyhedron/1, grasp_dict/2, grasp_set/3]).
 
 %!  aspects_from_eos(+EstShapes, +Contacts, -AspectPolyhedron) is det.
 %

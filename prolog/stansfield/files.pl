@@ -14,10 +14,10 @@ with read_term/3, term by term, up to the first `aspect_polyhedron/4` term
 `examples/stansfield_fig9.pl`).  Nothing is pasted into a query.
 */
 
-:- use_module(library(apply)).
-:- use_module(library(lists)).
-:- use_module(library(http/json)).
-:- use_module(stansfield).
+:- use_module(library(apply), [maplist/3]).
+:- use_module(library(http/json), [json_read_dict/3, json_write_dict/3]).
+:- autoload(library(error), [existence_error/2, must_be/2, type_error/2]).
+:- use_module(stansfield, [aspect_polyhedron/1, grasp_dict/2, grasp_set/3]).
 
 %!  read_polyhedron(+File, -AspectPolyhedron) is det.
 %

@@ -57,10 +57,11 @@ them: 139 =< S < 232, 43 < T =< 77); `stansfield_support` (`table`, or `none`
 to admit top/bottom oppositions) is the named setting of the table support.
 */
 
-:- use_module(library(apply)).
-:- use_module(library(lists)).
-:- use_module(library(option)).
-:- use_module(eos(params)).
+:- use_module(library(apply), [maplist/2]).
+:- use_module(library(lists), [member/2, min_list/2, nth1/3]).
+:- use_module(library(option), [option/3]).
+:- autoload(library(error), [domain_error/2, must_be/2, type_error/2]).
+:- use_module(eos(params), [param/2]).
 
 %!  stansfield_rule(?Name, ?Status) is nondet.
 %
