@@ -60,15 +60,15 @@ rating_of(Agent, Rating) :-
     rate_agents(Agents, Ratings),
     memberchk([Agent, Rating], Ratings).
 
-close_to(X, Y) :-
+rating_close(X, Y) :-
     abs(X - Y) < 1.0e-9.
 
 :- begin_tests(rating, [cleanup(clean)]).
 
-test(equation3_finger1, [setup(table7), true(close_to(R, 0.40))]) :-
+test(equation3_finger1, [setup(table7), true(rating_close(R, 0.40))]) :-
     agent_rating(toy_finger1, R).
 
-test(wrist_is_highest, [setup(table7), true(close_to(R, 0.65))]) :-
+test(wrist_is_highest, [setup(table7), true(rating_close(R, 0.65))]) :-
     rating_of(toy_wrist, R).
 
 test(wrist_executes, [setup(table7), A == toy_wrist]) :-
@@ -76,7 +76,7 @@ test(wrist_executes, [setup(table7), A == toy_wrist]) :-
     rate_agents(Agents, Rating),
     choose_agent(Rating, A).
 
-test(case_i_rating, [setup(table7), true(close_to(R, 0.80))]) :-
+test(case_i_rating, [setup(table7), true(rating_close(R, 0.80))]) :-
     bb_put(toy_finger1:opportunistic, 1.00),
     agent_rating(toy_finger1, R).
 
@@ -86,7 +86,7 @@ test(case_i_finger1_runs_next, [setup(table7), A == toy_finger1]) :-
     rate_agents(Agents, Rating),
     choose_agent(Rating, A).
 
-test(case_ii_rating, [setup(table7), true(close_to(R, 0.60))]) :-
+test(case_ii_rating, [setup(table7), true(rating_close(R, 0.60))]) :-
     bb_put(toy_finger1:opportunistic, 0.60),
     agent_rating(toy_finger1, R).
 
@@ -100,9 +100,9 @@ test(weights_are_shared, [setup(table7)]) :-
     % "the weighting factors are not" agent specific (Section 2.4)
     bb_put(weight, [0.30, 0.70]),
     agent_rating(toy_finger1, R1),
-    close_to(R1, 0.60*0.30 + 0.20*0.70),
+    rating_close(R1, 0.60*0.30 + 0.20*0.70),
     agent_rating(toy_wrist, R2),
-    close_to(R2, 0.70*0.30 + 0.60*0.70).
+    rating_close(R2, 0.70*0.30 + 0.60*0.70).
 
 test(missing_sub_rating,
      [setup(table7), error(existence_error(ib_label, toy_finger1:opportunistic))]) :-
@@ -140,7 +140,7 @@ test(one_cycle_trace, [setup(table7)]) :-
     trace_entries([trace(1, toy, toy_wrist, Rating, [[changes, _]])]),
     length(Rating, 5),                  % every agent that passed its pre
     memberchk([toy_finger1, R1], Rating),
-    close_to(R1, 0.40),
+    rating_close(R1, 0.40),
     bb_get(agents_pre, Pre),
     Pre == [toy_end, toy_finger1, toy_finger2, toy_finger3, toy_wrist].
 
