@@ -50,8 +50,8 @@ the final `est_shape`.
 
 :- use_module(library(apply), [exclude/3, foldl/4, include/3, maplist/3,
                                maplist/4]).
-:- use_module(library(lists), [append/3, last/2, max_list/2, member/2,
-                               min_list/2, nth1/3, nth1/4]).
+:- use_module(library(lists), [append/3, last/2, max_list/2, max_member/3,
+                               member/2, min_list/2, nth1/3, nth1/4]).
 :- use_module(library(option), [option/3]).
 :- use_module(library(http/json), [json_write_dict/3]).
 :- autoload(library(error), [domain_error/2, must_be/2]).
@@ -117,18 +117,14 @@ aspects_from_eos(EstShapes, Contacts, Options, AspectPolyhedron) :-
 solid([sphere|_]).
 solid([cylinder|_]).
 
-%   The first shape of highest confidence, as hand:best_shape/1.
+%   The first shape of highest confidence, as hand:best_shape/1: max_member/3
+%   keeps the best so far unless a later confidence is strictly higher.
 
-best_of([Shape|Shapes], Best) :-
-    foldl(better, Shapes, Shape, Best).
+best_of(Shapes, Best) :-
+    max_member(confidence_at_most, Best, Shapes).
 
-better(Shape, Best0, Best) :-
-    Shape = [_, _, C, _],
-    Best0 = [_, _, C0, _],
-    (   C > C0
-    ->  Best = Shape
-    ;   Best = Best0
-    ).
+confidence_at_most([_, _, C, _], [_, _, C0, _]) :-
+    C =< C0.
 
 part_names([], _, []).
 part_names([Shape|Shapes], N, [Name-Shape|Named]) :-
