@@ -14,7 +14,9 @@ files loaded from here, as SWI-Prolog scopes it to the file that sets it.
 */
 
 %   eos(ib), eos(agents/tip) etc.: the files under this folder, for the
-%   files in its sub-folders, the tests and the user's own agents.
+%   files in its sub-folders, the tests and the user's own agents.  To load
+%   one of those files without this one, give the path on the command
+%   line: `swipl -p eos=prolog prolog/jaw/jaw.pl`.
 
 :- multifile user:file_search_path/2.
 :- dynamic user:file_search_path/2.
