@@ -22,6 +22,10 @@ Lengths are in the thesis's units (the fingers' links are 20, 50 and 50
 units long), angles in degrees.
 */
 
+:- autoload(library(error), [existence_error/2, must_be/2,
+                              type_error/2]).
+:- autoload(library(lists), [member/2]).
+
 %!  param(?Name, ?Value) is nondet.
 %
 %   Value is the value of the constant Name in this run: the override set
@@ -51,9 +55,11 @@ fix_in_force :-
 :- dynamic system:goal_expansion/2.
 
 system:goal_expansion(param(Name, Value), params:in_force(Name, Value)) :-
+    \+ current_prolog_flag(xref, true),
     compiled_name(param, Name),
     constant(Name, _, _).
 system:goal_expansion(named_setting(Name, Value), params:reading_value(Name, Value)) :-
+    \+ current_prolog_flag(xref, true),
     compiled_name(named_setting, Name),
     setting_values(Name, _).
 

@@ -32,11 +32,12 @@ ep1 acts in the shape description period and, after ep3 has verified the
 shape, on the foreign points.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
-:- use_module('../hand').
-:- use_module('../sim').
+:- autoload(library(lists), [reverse/2]).
+:- use_module(eos(ib), [bb_append/2, bb_get/2, bb_put/2]).
+:- use_module(eos(params), [param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
+:- use_module(eos(hand), [contact_point/1, contact_points/1, increment/1]).
+:- use_module(eos(sim), [ep1_measure/3]).
 
 ep1:pre :-
     bb_get(stage, info),
@@ -58,7 +59,7 @@ ep1:body :-
         bb_put(shape_verify, true),
         bb_put(foreign_pts, [])
     ),
-    ep1_agent:do_ep1(Contacts, [], PshapeList),
+    do_ep1(Contacts, [], PshapeList),
     bb_append(pshape, PshapeList),      % bb_get, append/3, bb_put in O(1)
     bb_put(post_shape:opportunistic, 1.0),
     bb_get(ep1:opportunistic, Ep1RateO),

@@ -35,11 +35,15 @@ features the location classes of Table 5 pick a grasp of Table 6.  Ends the
 shape description period: `shape_matching` becomes true.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
-:- use_module('../hand').
-:- use_module('../geometry').
+:- autoload(library(apply), [exclude/3, maplist/3]).
+:- autoload(library(error), [must_be/2]).
+:- autoload(library(lists), [max_list/2, min_list/2]).
+:- use_module(eos(ib), [bb_get/2, bb_put/2]).
+:- use_module(eos(params), [named_setting/2, param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
+:- use_module(eos(hand), [best_shape/1, finger_agent/2, reset_finger/1]).
+:- use_module(eos(geometry), [add/3, axis_put/4, axis_value/3,
+                              move_shape/6]).
 
 orientation:pre :-
     bb_get(stage, info),
@@ -54,12 +58,12 @@ orientation:body :-
     Primary = [Class, [Xo, Yo, Zo, Radius|_], _, _],
     bb_get(est_shape, Shapes),
     exclude(==(Primary), Shapes, Secondaries),
-    maplist(orientation_agent:secondary_location([Xo, Yo, Zo]), Secondaries, Locations),
-    orientation_agent:grasp_choice(Primary, Locations, grasp(Grasp, RotAngle, RotAxis)),
+    maplist(secondary_location([Xo, Yo, Zo]), Secondaries, Locations),
+    grasp_choice(Primary, Locations, grasp(Grasp, RotAngle, RotAxis)),
     bb_get(wrist_coord, [Wx, Wy, Wz]),
     param(orientation_centre, Centre),
     must_be(oneof([object, estimate]), Centre),
-    orientation_agent:centre(Centre, Primary, [Wx, Wy, Wz], RotAngle, RotAxis),
+    centre(Centre, Primary, [Wx, Wy, Wz], RotAngle, RotAxis),
     bb_put(env_mod_pending, true),
     (   Centre == object,
         named_setting(orientation_push, object)

@@ -28,9 +28,11 @@ post_shape reads each ep1 reading once: `post_shape:read` counts the
 entries of `pshape` already translated.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
+:- autoload(library(apply), [foldl/4]).
+:- autoload(library(lists), [append/3, nth0/3, nth0/4]).
+:- use_module(eos(ib), [bb_get/2, bb_items/3, bb_length/2, bb_put/2]).
+:- use_module(eos(params), [param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
 
 %   post_shape acts when there is EP1 data it has not translated (Listing
 %   10's "there is no EP1 data" is its do-nothing branch, so it is not
@@ -40,7 +42,7 @@ post_shape:pre :-
     bb_get(stage, info),
     (   params:named_setting(idle_agents, noop)  % the first pass: the stage alone
     ->  true
-    ;   post_shape_agent:new_data
+    ;   new_data
     ).
 
 new_data :-
@@ -64,7 +66,7 @@ post_shape:body :-
     ->  true
     ;   bb_items(pshape, Read, New),            % the entries after the Read first
         bb_get(est_shape, EstimatedShapes),
-        foldl(post_shape_agent:translate, New, EstimatedShapes, NewEstimated),
+        foldl(translate, New, EstimatedShapes, NewEstimated),
         bb_put(est_shape, NewEstimated),
         bb_put(post_shape:read, Length),
         bb_put(ep1_set:opportunistic, 1.00)

@@ -25,22 +25,24 @@ Listing 30 also reads `object:shape`, which its body does not use; the
 rating reads it here instead.
 */
 
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../agents').
-:- use_module(sim).
+:- autoload(library(error), [existence_error/2]).
+:- autoload(library(lists), [member/2]).
+:- use_module(eos(ib), [bb_get/2, bb_put/2]).
+:- use_module(eos(params), [param/2]).
+:- use_module(eos(agents), [agent_rating/2]).
+:- use_module(sim, [pin_contacts/4]).
 
 configA:rating(Rating) :- agent_rating(configA, Rating).
-configA:body :- jaw_agents:config_body(configA).
+configA:body :- config_body(configA).
 
 configB:rating(Rating) :- agent_rating(configB, Rating).
-configB:body :- jaw_agents:config_body(configB).
+configB:body :- config_body(configB).
 
 configC:rating(Rating) :- agent_rating(configC, Rating).
-configC:body :- jaw_agents:config_body(configC).
+configC:body :- config_body(configC).
 
 configD:rating(Rating) :- agent_rating(configD, Rating).
-configD:body :- jaw_agents:config_body(configD).
+configD:body :- config_body(configD).
 
 %   Listing 30, for any of the four agents.
 

@@ -48,15 +48,19 @@ moved by orientation before that cycle, so every point is in the frame of
 the final `est_shape`.
 */
 
-:- use_module(library(apply)).
-:- use_module(library(lists)).
-:- use_module(library(option)).
-:- use_module(library(http/json)).
-:- use_module('../ib').
-:- use_module('../params').
-:- use_module('../controller').
-:- use_module('../agents/orientation').
-:- use_module(stansfield).
+:- use_module(library(apply), [exclude/3, foldl/4, include/3, maplist/3,
+                               maplist/4]).
+:- use_module(library(lists), [append/3, last/2, max_list/2, max_member/3,
+                               member/2, min_list/2, nth1/3, nth1/4]).
+:- use_module(library(option), [option/3]).
+:- use_module(library(http/json), [json_write_dict/3]).
+:- autoload(library(error), [domain_error/2, must_be/2]).
+:- autoload(library(yall), [(>>)/4, (>>)/5]).
+:- use_module(eos(ib), [bb_get/2]).
+:- use_module(eos(params), [param/2]).
+:- use_module(eos(controller), [trace_entries/1]).
+:- use_module(eos(agents/orientation), [secondary_location/3]).
+:- use_module(stansfield, [aspect_polyhedron/1, grasp_dict/2, grasp_set/3]).
 
 %!  aspects_from_eos(+EstShapes, +Contacts, -AspectPolyhedron) is det.
 %
@@ -113,18 +117,14 @@ aspects_from_eos(EstShapes, Contacts, Options, AspectPolyhedron) :-
 solid([sphere|_]).
 solid([cylinder|_]).
 
-%   The first shape of highest confidence, as hand:best_shape/1.
+%   The first shape of highest confidence, as hand:best_shape/1: max_member/3
+%   keeps the best so far unless a later confidence is strictly higher.
 
-best_of([Shape|Shapes], Best) :-
-    foldl(better, Shapes, Shape, Best).
+best_of(Shapes, Best) :-
+    max_member(confidence_at_most, Best, Shapes).
 
-better(Shape, Best0, Best) :-
-    Shape = [_, _, C, _],
-    Best0 = [_, _, C0, _],
-    (   C > C0
-    ->  Best = Shape
-    ;   Best = Best0
-    ).
+confidence_at_most([_, _, C, _], [_, _, C0, _]) :-
+    C =< C0.
 
 part_names([], _, []).
 part_names([Shape|Shapes], N, [Name-Shape|Named]) :-
