@@ -1,7 +1,7 @@
 """The jaw gripper's EOS (Chapter 6): Tables 15-17, the ratings' order, the dual EOS,
 ``eos jaw``, and the ledger rows of issue 5.
 
-The plunit units of prolog/tests/jaw.plt (on_line of Listing 28 on hand-worked pins,
+The plunit units of prolog/jaw/jaw.plt (on_line of Listing 28 on hand-worked pins,
 Listing 27, the agents, the controller) run from tests/test_plunit.py.
 """
 

@@ -1,6 +1,6 @@
 """Stansfield's rules from Python and the command line (issue 15).
 
-The rules and the six printed cases are plunit tests (prolog/tests/stansfield.plt);
+The rules and the six printed cases are plunit tests (prolog/stansfield/stansfield.plt);
 here: ``eos stansfield FILE`` on a Prolog term and on JSON, its bad input, the grasp
 set in ``eos prolog``'s engine, ``eos run --stansfield`` on the baseline and the
 reproduction's section.
