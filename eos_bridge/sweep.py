@@ -46,9 +46,7 @@ from __future__ import annotations
 import itertools
 import json
 import os
-import selectors
 import socket
-import subprocess
 import sys
 import time
 from dataclasses import dataclass, field
@@ -56,6 +54,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Callable, Optional
 
+from ._executor import local_pool, stream
 from .limits import MAX_EPISODES, SEED_MAX
 
 __all__ = ["Spec", "SpecError", "EXTRAS", "load_spec", "shipped_specs", "spec_tasks", "execute",
@@ -518,143 +517,36 @@ def execute(task: dict) -> dict:
 # ---------------------------------------------------------------------------
 
 
-class _Worker:
-    def __init__(self):
-        env = dict(os.environ, EOS_PARENT_PID=str(os.getpid()))
-        self.proc = subprocess.Popen([sys.executable, "-m", "eos_bridge.worker"],
-                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                     env=env, bufsize=0, start_new_session=True)
-        # its own session: a Ctrl-C at the terminal reaches the parent alone, even while
-        # the worker is still starting (before it could ignore SIGINT itself)
-        self.reader = self.proc.stdout
-        self.buffer = b""
-        self.tasks: list = []               # in flight, in order: the first is running
-
-    def send(self, task: dict) -> None:
-        self.tasks.append(task)
-        try:
-            self.proc.stdin.write((json.dumps(task, separators=(",", ":")) + "\n").encode())
-            self.proc.stdin.flush()
-        except OSError:  # it died since its last reply: its EOF comes next, and then
-            pass         # the tasks it holds, this one too, go back in the queue
-
-    def lines(self):
-        """The complete lines read so far (reads what is there; None at EOF)."""
-        chunk = os.read(self.reader.fileno(), 1 << 20)
-        if not chunk:
-            return None
-        self.buffer += chunk
-        *lines, self.buffer = self.buffer.split(b"\n")
-        return lines
-
-    def stop(self) -> None:
-        if self.proc.poll() is None:
-            self.proc.kill()
-        self.proc.wait()
-        for stream in (self.proc.stdin, self.proc.stdout):
-            try:
-                stream.close()
-            except OSError:
-                pass
-
-
-#: Tasks held by each local worker at a time (the one running and the next).
+#: Tasks in flight per local worker (the one running and the next, so that a worker
+#: starts its next task while this process stores the last reply).
 PREFETCH = 2
 
 
-def _run_local(tasks: list, jobs: int, on_reply: Callable,
-               take: Optional[Callable] = None) -> None:
-    """Run ``tasks`` on ``min(jobs, len(tasks))`` worker processes; ``on_reply`` each reply.
+def _failed(task: dict, message: str, host: Optional[str] = None) -> dict:
+    """The error reply of a task whose run raised in the pool (not in :func:`execute`)."""
+    return {"key": task["key"], "status": "error", "result": None, "error": message,
+            "wall_s": None, "host": host, "pid": None}
 
-    ``on_reply`` may return a list of further tasks: they run on the same workers before
-    the tasks still queued (and their replies come to ``on_reply`` too).
 
-    Each worker holds :data:`PREFETCH` tasks: it starts the next as soon as it has
-    written a reply, while this process stores that reply (a worker that waited for
-    its next task idled for that turnaround after every run).  A worker that dies
-    takes only the task it was running: that task goes back in the queue once, on a
-    new worker (if that one dies too, it is an error reply); the tasks it held but
-    had not begun go back as they were.
+def _run_local(tasks: list, jobs: int, on_reply: Callable, take: Optional[Callable] = None,
+               pool=None) -> None:
+    """Run ``tasks`` on a local pool of ``min(jobs, len(tasks))`` workers
+    (:func:`eos_bridge._executor.local_pool`, or ``pool``, the caller's, left open);
+    ``on_reply`` each reply, as :func:`eos_bridge._executor.stream` says.
 
-    ``take(task)``, if given, is asked just before a task is sent: a task it
-    refuses (another sweep has claimed it) is dropped without a reply.
+    Each worker holds :data:`PREFETCH` tasks.  A worker that dies takes only the task
+    it was running: the pool is renewed, the tasks in flight run again one at a time,
+    and one whose worker dies again is an error reply; ``take(task)``, if given, is
+    asked just before a task is sent (a task it refuses is dropped without a reply).
     """
-    queue = list(reversed(tasks))
-    attempts: dict = {}
-    selector = selectors.DefaultSelector()
-    workers = []
-    pending = len(tasks)
-
-    def next_task() -> Optional[dict]:
-        nonlocal pending
-        while queue:
-            task = queue.pop()
-            if take is None or take(task):
-                return task
-            pending -= 1
-        return None
-
-    def feed(w: _Worker, upto: int = PREFETCH) -> None:
-        while len(w.tasks) < upto:
-            task = next_task()
-            if task is None:
-                return
-            w.send(task)
-
-    try:
-        for _ in range(min(jobs, len(tasks))):
-            w = _Worker()
-            workers.append(w)
-            selector.register(w.reader, selectors.EVENT_READ, w)
-        for depth in range(1, PREFETCH + 1):
-            for w in workers:
-                feed(w, depth)
-        while pending:
-            for event, _ in selector.select(timeout=5.0):
-                w = event.data
-                lines = w.lines()
-                if lines is None:  # the worker died
-                    selector.unregister(w.reader)
-                    w.stop()
-                    workers.remove(w)
-                    held = w.tasks[1:]               # not begun: back as they were
-                    queue.extend(reversed(held))
-                    task = w.tasks[0] if w.tasks else None
-                    if task is not None:
-                        attempts[task["key"]] = attempts.get(task["key"], 0) + 1
-                        if attempts[task["key"]] >= 2:
-                            pending -= 1
-                            more = on_reply({"key": task["key"], "status": "error",
-                                             "result": None,
-                                             "error": f"the worker died (exit "
-                                                      f"{w.proc.returncode}) twice running it",
-                                             "wall_s": None, "host": socket.gethostname(),
-                                             "pid": w.proc.pid}) or ()
-                            queue.extend(reversed(more))
-                            pending += len(more)
-                        else:
-                            queue.append(task)
-                    if queue:
-                        nw = _Worker()
-                        workers.append(nw)
-                        selector.register(nw.reader, selectors.EVENT_READ, nw)
-                        feed(nw)
-                    continue
-                for line in lines:
-                    reply = json.loads(line)
-                    w.tasks.pop(0)
-                    pending -= 1
-                    more = on_reply(reply) or ()
-                    queue.extend(reversed(more))  # follow-ups first, in their order
-                    pending += len(more)
-                    feed(w, len(w.tasks) + 1)
-                if queue:  # a follow-up may find another worker idle
-                    for other in workers:
-                        feed(other)
-    finally:
-        for w in workers:
-            w.stop()
-        selector.close()
+    workers = max(1, min(jobs, len(tasks)))
+    first = pool if pool is not None else local_pool(workers)
+    host = socket.gethostname()
+    last = stream(first, execute, tasks, on_reply, take=take, window=PREFETCH * workers,
+                  fail=lambda task, message: _failed(task, message, host),
+                  renew=lambda: local_pool(workers))
+    if last is not pool:
+        last.shutdown(wait=True)
 
 
 # ---------------------------------------------------------------------------
@@ -688,26 +580,13 @@ def _cluster(scheduler: str):
     return client, cluster
 
 
-def _run_dask(tasks: list, client, on_reply: Callable) -> None:
-    from distributed import as_completed
-
-    futures = client.map(dask_execute, tasks, key=[f"eos-{t['key']}" for t in tasks],
-                         pure=False)
-    by_key = {f.key: t for f, t in zip(futures, tasks)}
-    try:
-        for future in as_completed(futures):
-            try:
-                reply = future.result()
-            except Exception as error:  # noqa: BLE001 - e.g. KilledWorker: an error row
-                task = by_key[future.key]
-                reply = {"key": task["key"], "status": "error", "result": None,
-                         "error": " ".join(f"{type(error).__name__}: {error}".split())[:2000],
-                         "wall_s": None, "host": None, "pid": None}
-            on_reply(reply)
-            future.release()
-    except BaseException:
-        client.cancel(futures)
-        raise
+def _run_dask(tasks: list, client, on_reply: Callable, take: Optional[Callable] = None) -> None:
+    """Run ``tasks`` on a Dask cluster through its client's executor
+    (``Client.get_executor``): every task at once, each claimed (``take``) just before
+    it is sent; a task that raises there (``KilledWorker``) is an error reply."""
+    executor = client.get_executor(pure=False)
+    stream(executor, dask_execute, tasks, on_reply, take=take, fail=_failed)
+    executor.shutdown(wait=True)
 
 
 # ---------------------------------------------------------------------------
@@ -725,7 +604,8 @@ def _progress(total: int, quiet: bool, desc: str):
 
 def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Optional[str] = None,
               force: bool = False, quiet: bool = True, desc: str = "episodes",
-              note: Optional[Callable] = None, follow: Optional[Callable] = None) -> dict:
+              note: Optional[Callable] = None, follow: Optional[Callable] = None,
+              pool=None) -> dict:
     """Run the tasks not yet done into ``store``, committing each as it finishes.
 
     Parameters
@@ -756,6 +636,10 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         still queued, each key once; ``done(reply)`` gets its reply (an error reply
         too).  Nothing of it is stored here.  On a Dask cluster no follow-up runs (the caller does what
         is left afterwards).
+    pool : concurrent.futures.ProcessPoolExecutor, optional
+        A local pool of the caller's (:func:`eos_bridge._executor.local_pool`, its
+        workers perhaps started already) to run on instead of one of its own (with
+        ``jobs`` its size); left open.
 
     Returns
     -------
@@ -789,7 +673,8 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
             unique[t["key"]] = dict(first, trace=True)
     try:
         return _run_unique(unique, store, jobs=jobs, scheduler=scheduler, force=force,
-                           quiet=quiet, desc=desc, note=note, follow=follow, start=start)
+                           quiet=quiet, desc=desc, note=note, follow=follow, start=start,
+                           pool=pool)
     except StoreFull as full:  # rolled back: the store is sound; say what is in it
         try:
             full.stored, full.total = len(store.statuses(unique)), len(unique)
@@ -804,7 +689,7 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
 
 
 def _run_unique(unique: dict, store, *, jobs, scheduler, force, quiet, desc, note, follow,
-                start) -> dict:
+                start, pool) -> dict:
     """:func:`run_tasks` on tasks with distinct keys."""
     store.join((key, t["sweep"]) for key, t in unique.items())
     have = store.statuses(unique)
@@ -905,11 +790,9 @@ def _run_unique(unique: dict, store, *, jobs, scheduler, force, quiet, desc, not
 
     try:
         if todo and scheduler is None:
-            _run_local(todo, workers, on_reply, take)
-        elif todo:  # a cluster gets every task at once: claim them all first
-            claimed = [t for t in todo if take(t)]
-            if claimed:
-                _run_dask(claimed, client, on_reply)
+            _run_local(todo, workers, on_reply, take, pool=pool)
+        elif todo:  # a cluster gets every task at once, each claimed as it is sent
+            _run_dask(todo, client, on_reply, take)
     except KeyboardInterrupt:
         done = sum(1 for s in store.statuses(unique).values() if s[0] == "done")
         raise SweepInterrupted(done, len(unique)) from None

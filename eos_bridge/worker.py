@@ -1,72 +1,63 @@
-"""One local worker process of ``eos sweep`` / ``eos reproduce`` (``python -m eos_bridge.worker``).
+"""A local worker process of eos (``python -m eos_bridge.worker``), one of a
+:func:`eos_bridge._executor.local_pool`.
 
-It reads one task per line (JSON) on standard input, runs it in its own embedded
-engine (:func:`eos_bridge.sweep.execute`) and writes one JSON line per result on its
-standard output, which it keeps for the results alone: anything else printed
-(Prolog's warnings, say) goes to standard error.
+multiprocessing spawns it (a fresh interpreter) and hands it over to
+``multiprocessing.spawn``; :func:`start`, the pool's initializer, then readies it:
 
-It dies with its parent: ``PR_SET_PDEATHSIG`` (SIGKILL) on Linux, and a check of
-the parent's pid (the ``EOS_PARENT_PID`` environment variable) before each task and
-while idle, so a SIGKILL of the parent leaves no worker behind.  It ignores SIGINT:
-a Ctrl-C reaches the whole process group, and the parent alone decides what to do
-(it stops the workers and says how far it got); so no worker prints a traceback.
+* it dies with its parent: ``PR_SET_PDEATHSIG`` (SIGKILL) on Linux, and a check of
+  the parent's pid right after, so a SIGKILL of the parent leaves no worker behind;
+* it ignores SIGINT (from its very first line here): a Ctrl-C reaches the whole
+  process group, and the parent alone decides what to do (it stops the workers and
+  says how far it got), so no worker prints a traceback;
+* anything printed to its standard output (Prolog's warnings, say) goes to standard
+  error, never into the parent's output;
+* its embedded engine is started before its first task (unless the pool's work
+  needs none).
 """
 
 from __future__ import annotations
 
-import json
-import os
-import select
 import signal
-import sys
 
-__all__ = ["die_with_parent", "main"]
+if __name__ == "__main__":  # first: a Ctrl-C while the worker starts is the parent's
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+import os  # noqa: E402
+import sys  # noqa: E402
+
+__all__ = ["die_with_parent", "start"]
 
 _PR_SET_PDEATHSIG = 1
 
 
 def die_with_parent(parent_pid: int | None) -> None:
-    """Have the kernel SIGKILL this process when its parent dies (Linux), and check now.
-
-    Elsewhere the pid check in :func:`main` is the watchdog.
-    """
+    """Have the kernel SIGKILL this process when its parent dies (Linux), and check now."""
     if sys.platform.startswith("linux"):
         import ctypes
 
         try:
             libc = ctypes.CDLL(None, use_errno=True)
             libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
-        except (OSError, AttributeError):  # pragma: no cover - no prctl: the watchdog remains
+        except (OSError, AttributeError):  # pragma: no cover - no prctl
             pass
     if parent_pid is not None and os.getppid() != parent_pid:
         os._exit(1)  # the parent died before prctl took effect
 
 
-def main() -> int:
+def start(parent_pid: int, engine: bool = True) -> None:
+    """The pool's initializer: ready this worker (see the module docstring)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    parent = os.environ.get("EOS_PARENT_PID")
-    parent_pid = int(parent) if parent and parent.isdigit() else None
     die_with_parent(parent_pid)
-    out = os.fdopen(os.dup(1), "w", encoding="utf-8")
-    os.dup2(2, 1)  # stray prints go to stderr, never into the results
+    os.dup2(2, 1)  # stray prints go to stderr
     sys.stdout = sys.stderr
-    from .sweep import execute
+    if engine:
+        from .engine import engine as start_engine
 
-    fd, pending = sys.stdin.fileno(), b""
-    while True:
-        while b"\n" not in pending:
-            ready, _, _ = select.select([fd], [], [], 2.0)
-            if parent_pid is not None and os.getppid() != parent_pid:
-                return 1
-            if ready:
-                chunk = os.read(fd, 1 << 16)
-                if not chunk:
-                    return 0
-                pending += chunk
-        line, pending = pending.split(b"\n", 1)
-        reply = execute(json.loads(line))
-        out.write(json.dumps(reply, separators=(",", ":")) + "\n")
-        out.flush()
+        start_engine()
+
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from multiprocessing import spawn
+
+    spawn.freeze_support()  # runs the worker's multiprocessing side, then exits
+    sys.exit("eos_bridge.worker is started by eos's local pool, not by hand")
