@@ -25,8 +25,8 @@ from __future__ import annotations
 import collections
 import concurrent.futures as cf
 import io
-import multiprocessing
 import os
+import signal
 from multiprocessing import popen_spawn_posix, reduction, spawn, util
 from multiprocessing.context import SpawnContext, SpawnProcess, set_spawning_popen
 from typing import Callable, Optional
@@ -66,7 +66,14 @@ class _Popen(popen_spawn_posix.Popen):
                    "--multiprocessing-fork", f"tracker_fd={tracker_fd}",
                    f"pipe_handle={child_r}"]
             self._fds.extend([child_r, child_w])
-            self.pid = util.spawnv_passfds(exe, cmd, self._fds)
+            # the worker starts with SIGINT blocked (the mask survives exec) until it
+            # ignores it: a Ctrl-C to the process group while it starts is the parent's
+            # alone (a traceback from a half-started interpreter otherwise)
+            mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+            try:
+                self.pid = util.spawnv_passfds(exe, cmd, self._fds)
+            finally:
+                signal.pthread_sigmask(signal.SIG_SETMASK, mask)
             self.sentinel = parent_r
             with open(parent_w, "wb", closefd=False) as f:
                 f.write(fp.getbuffer())

@@ -20,7 +20,8 @@ from __future__ import annotations
 import signal
 
 if __name__ == "__main__":  # first: a Ctrl-C while the worker starts is the parent's
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # (it was blocked since the spawn)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
 
 import os  # noqa: E402
 import sys  # noqa: E402
