@@ -33,10 +33,14 @@ from typing import Callable, Optional
 
 from .worker import start as _start_worker
 
-__all__ = ["local_pool", "kill_pool", "stream", "WORKER_MODULE"]
+__all__ = ["PREFETCH", "WORKER_MODULE", "kill_pool", "local_pool", "run_local", "stream"]
 
 #: The module a local worker runs as (its command line names it).
 WORKER_MODULE = "eos_bridge.worker"
+
+#: Tasks in flight per local worker (the one running and the next, so that a worker
+#: starts its next task while this process handles the last reply).
+PREFETCH = 2
 
 
 class _Popen(popen_spawn_posix.Popen):
@@ -154,7 +158,7 @@ def stream(pool: cf.Executor, call: Callable, tasks: list, on_reply: Callable, *
     """
     queue = collections.deque(tasks)
     suspects: collections.deque = collections.deque()  # in flight when a pool broke
-    attempts: dict = collections.Counter()
+    attempts: dict = collections.Counter()  # by id(task): pool breaks while in flight
     inflight: dict = {}  # future -> (task, alone)
 
     def send(task, alone: bool) -> bool:
@@ -215,8 +219,8 @@ def stream(pool: cf.Executor, call: Callable, tasks: list, on_reply: Callable, *
                     if handle(task, future) is not None:
                         lost.append((task, alone))
                 for task, alone in lost:
-                    attempts[task["key"]] += 1
-                    if alone and attempts[task["key"]] >= 2:
+                    attempts[id(task)] += 1
+                    if alone and attempts[id(task)] >= 2:
                         reply = fail(task, "the worker died twice running it")
                         queue.extendleft(reversed(on_reply(reply) or ()))
                     else:
@@ -228,6 +232,19 @@ def stream(pool: cf.Executor, call: Callable, tasks: list, on_reply: Callable, *
         kill_pool(pool)
         raise
     return pool
+
+
+def run_local(call: Callable, tasks: list, jobs: int, on_reply: Callable, *, fail: Callable,
+              take: Optional[Callable] = None, engine: bool = True, pool=None) -> None:
+    """:func:`stream` on a local pool of ``min(jobs, len(tasks))`` workers
+    (:func:`local_pool`, renewed if a worker dies; or ``pool``, the caller's, left
+    open), :data:`PREFETCH` tasks in flight per worker; the pool is shut at the end."""
+    workers = max(1, min(jobs, len(tasks)))
+    first = pool if pool is not None else local_pool(workers, engine)
+    last = stream(first, call, tasks, on_reply, fail=fail, take=take,
+                  window=PREFETCH * workers, renew=lambda: local_pool(workers, engine))
+    if last is not pool:
+        last.shutdown(wait=True)
 
 
 def _message(error: BaseException) -> str:

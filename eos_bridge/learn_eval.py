@@ -39,6 +39,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
+from ._executor import run_local
 from .learn_store import check_source
 from .learning import EpisodeRecord, LearnError, learn_table, open_episodes, write_episodes
 from .limits import ArgumentError
@@ -216,8 +217,13 @@ def _task(task: dict) -> dict:
     return out
 
 
+def _raise(task: dict, message: str):
+    raise RuntimeError(f"episode {task['id']} failed in its worker: {message}")
+
+
 def run_tasks(tasks: list, jobs: int, label: str = "episodes") -> list:
-    """Run ``tasks`` (dicts with ``id``, ``kwargs``, ``context``) on ``jobs`` processes.
+    """Run ``tasks`` (dicts with ``id``, ``kwargs``, ``context``) on ``jobs`` processes
+    (:func:`eos_bridge._executor.run_local`).
 
     Returns the replies in the order of ``tasks``.  ``jobs = 1`` runs them here.
     """
@@ -229,22 +235,12 @@ def run_tasks(tasks: list, jobs: int, label: str = "episodes") -> list:
             if k % 10 == 0 or k == len(tasks):
                 stream.write(f"[{k}/{len(tasks)}] {label}\n")
     else:
-        import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor, as_completed
+        def on_reply(reply: dict) -> None:
+            replies[reply["id"]] = reply
+            if len(replies) % 10 == 0 or len(replies) == len(tasks):
+                stream.write(f"[{len(replies)}/{len(tasks)}] {label}\n")
 
-        context = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=min(jobs, len(tasks)), mp_context=context) as pool:
-            futures = [pool.submit(_task, task) for task in tasks]
-            try:
-                for k, future in enumerate(as_completed(futures), 1):
-                    reply = future.result()
-                    replies[reply["id"]] = reply
-                    if k % 10 == 0 or k == len(tasks):
-                        stream.write(f"[{k}/{len(tasks)}] {label}\n")
-            except BaseException:
-                for future in futures:
-                    future.cancel()
-                raise
+        run_local(_task, tasks, jobs, on_reply, fail=_raise)
     stream.flush()
     return [replies[task["id"]] for task in tasks]
 

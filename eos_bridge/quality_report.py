@@ -16,6 +16,8 @@ import time
 from pathlib import Path
 from typing import Optional
 
+from ._executor import run_local
+
 __all__ = ["PHYSICS_SCOPES", "grasped", "physics_todo", "verify_results", "verify_records",
            "PhysicsFollowUps", "physics_task", "quality_section"]
 
@@ -37,6 +39,10 @@ def _verify_task(task: tuple) -> tuple:
     if out is not None:
         out["wall_s"] = time.perf_counter() - start
     return index, out
+
+
+def _raise(task: tuple, message: str):
+    raise RuntimeError(f"the physics check of record {task[0]} failed in its worker: {message}")
 
 
 def _cache_key(final: dict, mu, kwargs: dict) -> Optional[str]:
@@ -94,10 +100,8 @@ def verify_results(todo: list, jobs: int = 1, cache=None, **kwargs) -> float:
 
 def _verify_each(todo: list, jobs: int, cache) -> float:
     """:func:`verify_results` of ``[(record, kwargs)]``, each record with its own options,
-    all in one pool of worker processes."""
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
+    all in one pool of worker processes (:func:`eos_bridge._executor.run_local`, no
+    engine started in them: the checks are MuJoCo's alone)."""
     try:
         from . import physics
 
@@ -117,14 +121,14 @@ def _verify_each(todo: list, jobs: int, cache) -> float:
                 continue
             keys[i] = key
             tasks.append((i, final, mu, kwargs))
+        def on_reply(reply: tuple) -> None:
+            i, out = reply
+            todo[i][0]["result"]["verify"] = out
+            if store is not None and keys.get(i) is not None and out is not None:
+                store.put(keys[i], out)
+
         if tasks:
-            context = multiprocessing.get_context("spawn")
-            with ProcessPoolExecutor(max_workers=max(1, min(jobs, len(tasks))),
-                                     mp_context=context) as pool:
-                for i, out in pool.map(_verify_task, tasks):
-                    todo[i][0]["result"]["verify"] = out
-                    if store is not None and keys.get(i) is not None and out is not None:
-                        store.put(keys[i], out)
+            run_local(_verify_task, tasks, jobs, on_reply, fail=_raise, engine=False)
     finally:
         if store is not None:
             store.close()

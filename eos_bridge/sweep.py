@@ -54,7 +54,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Callable, Optional
 
-from ._executor import local_pool, stream
+from ._executor import PREFETCH, run_local, stream  # noqa: F401 - PREFETCH: said here
 from .limits import MAX_EPISODES, SEED_MAX
 
 __all__ = ["Spec", "SpecError", "EXTRAS", "load_spec", "shipped_specs", "spec_tasks", "execute",
@@ -517,11 +517,6 @@ def execute(task: dict) -> dict:
 # ---------------------------------------------------------------------------
 
 
-#: Tasks in flight per local worker (the one running and the next, so that a worker
-#: starts its next task while this process stores the last reply).
-PREFETCH = 2
-
-
 def _failed(task: dict, message: str, host: Optional[str] = None) -> dict:
     """The error reply of a task whose run raised in the pool (not in :func:`execute`)."""
     return {"key": task["key"], "status": "error", "result": None, "error": message,
@@ -531,22 +526,17 @@ def _failed(task: dict, message: str, host: Optional[str] = None) -> dict:
 def _run_local(tasks: list, jobs: int, on_reply: Callable, take: Optional[Callable] = None,
                pool=None) -> None:
     """Run ``tasks`` on a local pool of ``min(jobs, len(tasks))`` workers
-    (:func:`eos_bridge._executor.local_pool`, or ``pool``, the caller's, left open);
+    (:func:`eos_bridge._executor.run_local`; or ``pool``, the caller's, left open);
     ``on_reply`` each reply, as :func:`eos_bridge._executor.stream` says.
 
-    Each worker holds :data:`PREFETCH` tasks.  A worker that dies takes only the task
-    it was running: the pool is renewed, the tasks in flight run again one at a time,
-    and one whose worker dies again is an error reply; ``take(task)``, if given, is
+    Each worker holds :data:`PREFETCH` tasks.  A worker that dies breaks the pool: it
+    is renewed and the tasks that were in flight run again one at a time, so that only
+    one whose worker dies again, alone, is an error reply; ``take(task)``, if given, is
     asked just before a task is sent (a task it refuses is dropped without a reply).
     """
-    workers = max(1, min(jobs, len(tasks)))
-    first = pool if pool is not None else local_pool(workers)
     host = socket.gethostname()
-    last = stream(first, execute, tasks, on_reply, take=take, window=PREFETCH * workers,
-                  fail=lambda task, message: _failed(task, message, host),
-                  renew=lambda: local_pool(workers))
-    if last is not pool:
-        last.shutdown(wait=True)
+    run_local(execute, tasks, jobs, on_reply, take=take, pool=pool,
+              fail=lambda task, message: _failed(task, message, host))
 
 
 # ---------------------------------------------------------------------------
