@@ -513,6 +513,33 @@ def test_local_worker_killed_holding_a_prefetched_task(tmp_path):
     assert not _worker_pids()  # none left behind
 
 
+def _kills_its_worker_if_bad(task):
+    """A pool task (run in a worker): SIGKILLs its own worker for the key ``bad``."""
+    if task["key"] == "bad":
+        os.kill(os.getpid(), signal.SIGKILL)
+    time.sleep(0.05)
+    return {"key": task["key"], "status": "done", "pid": os.getpid()}
+
+
+def test_only_the_task_that_kills_its_worker_is_an_error(tmp_path):
+    """A task that kills its worker each time breaks the pool, and every task in flight
+    with it: they run again one at a time on a renewed pool, and only the one whose
+    worker dies again, alone, gets the error reply; each task replies exactly once."""
+    from eos_bridge import _executor
+
+    tasks = [{"key": k} for k in ("a", "b", "bad", "c", "d", "e")]
+    replies = []
+    _executor.run_local(_kills_its_worker_if_bad, tasks, 2, replies.append, engine=False,
+                        fail=lambda t, message: {"key": t["key"], "status": "error",
+                                                 "error": message})
+    assert sorted(r["key"] for r in replies) == sorted(t["key"] for t in tasks)
+    assert {r["key"]: r["status"] for r in replies} == {
+        "a": "done", "b": "done", "bad": "error", "c": "done", "d": "done", "e": "done"}
+    (bad,) = [r for r in replies if r["status"] == "error"]
+    assert bad["error"] == "the worker died twice running it"
+    assert not _worker_pids()
+
+
 # ---------------------------------------------------------------------------
 # Follow-ups: more work on the same workers (the reproduction's physics checks)
 # ---------------------------------------------------------------------------
