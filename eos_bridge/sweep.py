@@ -33,10 +33,12 @@ before it is built) unless ``--force``; a point whose scene does not fit (a cont
 position where the object would overlap another finger, say) is recorded as an error
 row (outcome ``refused``) and the sweep goes on, as is a run that raises.
 
-The episodes run on local worker processes (:mod:`eos_bridge.worker`, one embedded
-engine each; ``--jobs``, default the cores) or on a Dask ``distributed`` cluster
-(``--scheduler ADDRESS``; ``local:N`` starts a cluster of N one-thread worker
-processes on the loopback interface that admits no one else, :mod:`eos_bridge.cluster`).
+The episodes run on one executor seam (:mod:`eos_bridge._executor`): a local pool of
+worker processes (a ``ProcessPoolExecutor`` of :mod:`eos_bridge.worker` processes, one
+embedded engine each; ``--jobs``, default the cores) or a Dask ``distributed`` cluster
+through its client's executor (``--scheduler ADDRESS``; ``local:N`` starts a cluster of
+N one-thread worker processes on the loopback interface that admits no one else,
+:mod:`eos_bridge.cluster`).
 Local workers are capped at the episodes to run and at the cores.  Either way the parent process is the
 store's one writer and commits each episode as it finishes (:mod:`eos_bridge.store`).
 """
