@@ -45,25 +45,26 @@ def test_streamed_file_holds_the_trace(tmp_path, kept):
 
 #: An agent from outside (docs/usage.md, agents_dir) that first wins at cycle 4, once
 #: EP1's rating has decayed (tests/test_extensions.py), and whose body then fails: the
-#: run stops with a PrologError after three cycles of the trace were streamed.
+#: run stops with a PrologError after three cycles of the trace were streamed.  Its
+#: module name is its own: test_extensions.py loads a failbody agent into the same engine.
 FAILING_AGENT = """\
-:- module(failbody_agent, []).
+:- module(streamfail_agent, []).
 :- use_module(eos(ib)).
 :- use_module(eos(agents)).
-agents:extra_agent(failbody, 0.50, 1.00).
-failbody:pre :- bb_get(stage, info).
-failbody:rating(R) :- agent_rating(failbody, R).
-failbody:body :- fail.
+agents:extra_agent(streamfail, 0.50, 1.00).
+streamfail:pre :- bb_get(stage, info).
+streamfail:rating(R) :- agent_rating(streamfail, R).
+streamfail:body :- fail.
 """
 
 
 def test_a_failed_run_leaves_the_old_file(tmp_path):
     agents = tmp_path / "agents"
     agents.mkdir()
-    (agents / "failbody.pl").write_text(FAILING_AGENT)
+    (agents / "streamfail.pl").write_text(FAILING_AGENT)
     path = tmp_path / "t.jsonl"
     path.write_text("old\n")
-    with pytest.raises(PrologError, match="the body of agent failbody failed"):
+    with pytest.raises(PrologError, match="the body of agent streamfail failed"):
         run_episode(trace_file=path, agents_dir=agents, **SHORT)
     assert path.read_text() == "old\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["agents", "t.jsonl"]  # no temporary
