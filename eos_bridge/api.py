@@ -408,7 +408,7 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
                 finger=None, position="1", weights=(0.30, 0.70), seed=0, max_cycles=2000,
                 *, allow_other_contacts=False, params=None, trace=False,
                 trace_file=None, learned=None, context=False, agents_dir=None,
-                closure=None, detail=False) -> Episode:
+                closure=None, detail=False, calibration=None) -> Episode:
     """Run one EOS episode in the embedded Prolog.
 
     Parameters
@@ -490,6 +490,11 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
         estimated shapes at the end of the cycle.  It changes no decision,
         and implies nothing about keeping the trace (give ``trace`` or
         ``trace_file``).
+    calibration : str or path, optional
+        A named calibration or a calibration file (``eos calibrate``,
+        :mod:`eos_bridge.calibration`): its overrides of ``params.pl`` apply
+        beneath ``params`` (an explicit override wins).  Default None: the
+        uncalibrated model of ``prolog/params.pl``.
 
     A run on a terminal that takes over 5 s shows a progress line on standard error.
 
@@ -512,6 +517,10 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
 
     from .acceptance import merge
 
+    if calibration is not None:
+        from .calibration import with_calibration
+
+        params = with_calibration(calibration, params)
     run_params["overrides"] = validate_overrides(merge(params, closure))
     table = _learned_table(learned, run_params["weights"])
     if table is not None:

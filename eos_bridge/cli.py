@@ -76,6 +76,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
                      help="change a constant of prolog/params.pl for this run (VALUE as JSON, "
                           "or a word); repeatable, e.g. --param ep1_noise=0")
+    run.add_argument("--calibration", metavar="NAME|FILE",
+                     help="apply a calibration's overrides of params.pl (eos calibrate; "
+                          "--param wins); default none, the uncalibrated model")
     run.add_argument("--closure", metavar="thesis|epsilon:E|physics",
                      help="beyond the thesis: what the grasp stage asks besides the thesis's "
                           "active-closure test (default thesis; epsilon:E, 0 < E <= 1: the "
@@ -111,7 +114,7 @@ def _parser() -> argparse.ArgumentParser:
     from .sweep import add_commands
 
     add_commands(commands)
-    from .calibration._morris import add_commands as add_calibration_commands
+    from .calibration import add_commands as add_calibration_commands
 
     add_calibration_commands(commands)
     reproduce = commands.add_parser("reproduce", help="rerun every Chapter 5 experiment, "
@@ -136,6 +139,9 @@ def _parser() -> argparse.ArgumentParser:
                            help="which grasped runs the MuJoCo check covers (default table8: "
                                 "Table 8's at every seed, the grip needed searched at the first; "
                                 "all: every grasped run, hours of CPU at 10 seeds)")
+    reproduce.add_argument("--calibration", metavar="NAME|FILE",
+                           help="run every experiment under a calibration's overrides "
+                                "(eos calibrate); default none, the uncalibrated model")
     reproduce.add_argument("--quiet", action="store_true", help="no progress bar")
     learn = commands.add_parser("learn", help="learn the third sub-rating of Equation (24) "
                                               "from finished episodes; --evaluate tests it")
@@ -322,6 +328,7 @@ def _run_arguments(args) -> dict:
         "context": True if args.context else None,
         "agents_dir": args.agents_dir or None,
         "closure": _closure(args.closure, args.param),
+        "calibration": args.calibration,
     }
     return {k: v for k, v in kwargs.items() if v is not None}
 
@@ -395,6 +402,12 @@ def _check_run(args) -> dict:
     from .paths import check_writable_dir, check_writable_file
 
     kwargs = _run_arguments(args)
+    if "calibration" in kwargs:  # its overrides beneath --param's, checked with them
+        from .calibration import with_calibration
+
+        merged = with_calibration(kwargs.pop("calibration"), kwargs.get("params"))
+        if merged:
+            kwargs["params"] = merged
     scene, run_params = validate_run(**{k: v for k, v in kwargs.items()
                                         if k not in ("params", "learned", "context",
                                                      "agents_dir", "closure")})
@@ -598,7 +611,7 @@ def _main(argv: list[str] | None) -> int:
             return bad
         return main_reproduce(args.out, args.only, args.jobs, seeds=args.seeds,
                               store=args.store, ablations=args.ablations, quiet=args.quiet,
-                              physics=args.physics)
+                              physics=args.physics, calibration=args.calibration)
     if args.command in ("sweep", "results"):
         from .sweep import main_results, main_sweep
 
@@ -607,6 +620,10 @@ def _main(argv: list[str] | None) -> int:
         from .calibration import main_sensitivity
 
         return main_sensitivity(args)
+    if args.command == "calibrate":
+        from .calibration import main_calibrate
+
+        return main_calibrate(args)
     if args.command == "learn":
         from .learning import main_learn
 

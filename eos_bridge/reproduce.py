@@ -236,7 +236,8 @@ def _preload_pyplot():
 
 
 def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
-              ablations=None, quiet: bool = True, note=None, physics: str = "table8") -> dict:
+              ablations=None, quiet: bool = True, note=None, physics: str = "table8",
+              calibration=None) -> dict:
     """Run the experiments into the store and write ``results.json``, ``findings.json``
     and ``report.md``.
 
@@ -260,6 +261,10 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
     physics : str
         Which grasped runs the MuJoCo check covers
         (:data:`eos_bridge.quality_report.PHYSICS_SCOPES`; default ``table8``).
+    calibration : str, path or dict, optional
+        A named calibration, a calibration file or its overrides
+        (:func:`eos_bridge.calibration.load_calibration`): beneath every spec's and
+        ablation's own constants.  Default None: the uncalibrated model.
 
     Returns
     -------
@@ -276,15 +281,24 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
     names = [n for n in EXPERIMENTS + OPTIONAL_EXPERIMENTS
              if (n in EXPERIMENTS if only is None else n in set(only))]
     seed_list = list(range(seeds))
-    main = [(name, spec_tasks(experiment_spec(name, seed_list))) for name in names]
+    from .calibration import apply_to_spec, load_calibration
+
+    calibrated = load_calibration(calibration)
+
+    def shipped(name, seed_list, params=None, suffix=""):
+        spec = experiment_spec(name, seed_list, params, suffix=suffix)
+        apply_to_spec(spec, calibrated or None)
+        return spec
+
+    main = [(name, spec_tasks(shipped(name, seed_list))) for name in names]
     chosen = [a for a in ABLATIONS if (a["name"] in set(ablations) if ablations is not None
                                        else not a.get("optional"))]
     ablation_runs = []
     for ab in chosen:
         available = _constant_exists(ab["requires"])
         ab_seeds = seed_list[:ab["seeds"]]
-        tasks = ([(name, spec_tasks(experiment_spec(name, ab_seeds, ab["params"],
-                                                   suffix="+" + ab["name"])))
+        tasks = ([(name, spec_tasks(shipped(name, ab_seeds, ab["params"],
+                                            suffix="+" + ab["name"])))
                  for name in names if name not in ("jaw", "behaviour") + OPTIONAL_EXPERIMENTS]
                 if available else [])
         ablation_runs.append((ab, available, ab_seeds, tasks))
@@ -376,7 +390,7 @@ def _error(message: str) -> int:
 def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
                    seeds: Optional[str] = None, store: Optional[str] = None,
                    ablations: Optional[str] = None, quiet: bool = False,
-                   physics: Optional[str] = None) -> int:
+                   physics: Optional[str] = None, calibration: Optional[str] = None) -> int:
     """``eos reproduce``: check the options (one line and exit 2 if bad), then run."""
     names = None
     if only is not None:
@@ -419,6 +433,14 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
     if scope not in PHYSICS_SCOPES:
         return _error(f"--physics must be one of {', '.join(PHYSICS_SCOPES)}, "
                       f"got {physics[:80]}")
+    if calibration is not None:
+        from .calibration import load_calibration
+        from .limits import ArgumentError
+
+        try:
+            calibration = load_calibration(calibration) or None
+        except ArgumentError as error:
+            return _error(f"--calibration {error.reason}")
     target = Path(out or "out/reproduce")
     if target.exists() and not target.is_dir():
         return _error(f"--out must name a directory, got the file {target}")
@@ -431,7 +453,8 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
 
     try:
         done = reproduce(target, names, n_jobs, seeds=n_seeds, store=store, ablations=chosen,
-                         quiet=quiet, physics=scope, note=None if quiet else
+                         quiet=quiet, physics=scope, calibration=calibration,
+                         note=None if quiet else
                          (lambda line: print(line, file=sys.stderr)))
     except SweepInterrupted as stop:
         print(f"eos: interrupted: {stop.done} of {stop.total} done (in the store; rerun to "

@@ -971,6 +971,9 @@ def add_commands(commands) -> None:
                             "constant); repeatable")
     sweep.add_argument("--vary", metavar="NAME=V1,V2,...", action="append", default=[],
                        help="make an option an axis; repeatable")
+    sweep.add_argument("--calibration", metavar="NAME|FILE",
+                       help="every episode under a calibration's overrides (eos calibrate); "
+                            "the spec's [params] and --set params.NAME win")
     results = commands.add_parser("results", help="read a results store back")
     results.add_argument("store", metavar="STORE", help="the SQLite results store")
     results.add_argument("--where", metavar="NAME=VALUE", action="append", default=[],
@@ -1057,7 +1060,16 @@ def _cli_spec(args) -> Spec:
         except ValueError:
             raise SpecError(f"--seeds must be a list such as 0,1,2 or 0-9, got "
                             f"{_short(args.seeds)}") from None
-    return parse_spec(data, source)
+    spec = parse_spec(data, source)
+    if getattr(args, "calibration", None) is not None:  # beneath the spec's own constants
+        from .calibration import apply_to_spec
+        from .limits import ArgumentError
+
+        try:
+            apply_to_spec(spec, args.calibration)
+        except ArgumentError as error:
+            raise SpecError(f"--calibration {error.reason}") from None
+    return spec
 
 
 def _check_constants(spec: Spec) -> None:

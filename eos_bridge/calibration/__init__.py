@@ -10,13 +10,33 @@ default sub-ratings among them.  This room holds what measures and fits them:
   seeds at which it holds), the episodes run on the sweep store and its workers (or a
   Dask cluster), written as a table and a figure.
 
-A fit (``eos calibrate``, Optuna) belongs here too; it fits the training findings
-(:data:`eos_bridge.findings.TRAINING`) only, never a held-out one.
+* ``eos calibrate SPEC.toml`` (:func:`run_calibration`): an Optuna fit of the open
+  constants a spec names to the training findings (:data:`eos_bridge.findings.TRAINING`)
+  only, never a held-out one, its study on SQLite (an interrupted fit resumes), its
+  episodes on the sweep store and its workers; it writes a named calibration;
+* named calibrations (:func:`load_calibration`): a params file of overrides, selected
+  by ``--calibration NAME|FILE`` in ``eos run``, ``eos sweep`` and ``eos reproduce``.
 """
 
 from ._open import OPEN_CONSTANTS, open_overrides
 from ._spec import SensitivitySpec, load_sensitivity_spec
-from ._morris import add_commands, main_sensitivity, run_sensitivity
+from ._morris import main_sensitivity, run_sensitivity
+from ._calibrate import (TRAINING_EXPERIMENTS, CalibrationSpec, load_calibration_spec,
+                         main_calibrate, objective, parse_calibration_spec, run_calibration,
+                         training_scores)
+from ._named import (apply_to_spec, load_calibration, named_calibrations,
+                     with_calibration)
 
 __all__ = ["OPEN_CONSTANTS", "open_overrides", "SensitivitySpec", "load_sensitivity_spec",
-           "run_sensitivity", "main_sensitivity", "add_commands"]
+           "run_sensitivity", "main_sensitivity", "add_commands", "load_calibration",
+           "with_calibration", "apply_to_spec", "named_calibrations", "CalibrationSpec",
+           "TRAINING_EXPERIMENTS", "load_calibration_spec", "parse_calibration_spec",
+           "training_scores", "objective", "run_calibration", "main_calibrate"]
+
+
+def add_commands(commands) -> None:
+    """Add ``eos sensitivity`` and ``eos calibrate`` to the ``eos`` command's subparsers."""
+    from . import _calibrate, _morris
+
+    _morris.add_commands(commands)
+    _calibrate.add_commands(commands)

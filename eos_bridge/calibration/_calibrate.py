@@ -1,0 +1,555 @@
+"""``eos calibrate SPEC.toml``: fit the open constants to the training findings (Optuna).
+
+A calibration spec names some open constants (each within the range its text allows,
+:data:`~eos_bridge.calibration.OPEN_CONSTANTS`), the training experiments it runs
+(``table8``, ``table9``, ``table12``: the ones design.md §8's training findings read),
+at least 3 seeds and a number of trials.  Each trial is a point Optuna's TPE sampler
+draws; its episodes (the experiments at the seeds, with the trial's constants as
+overrides) run on the sweep's workers into the results store, so an episode already
+run (by an earlier trial, a rerun, a sweep) is read back, not run again.  The study
+lives on SQLite (``optuna.create_study(storage="sqlite:///...", load_if_exists=True)``):
+an interrupted fit resumes, its interrupted trials finished first.
+
+The objective sees the training findings only, by construction: :func:`training_scores`
+keeps the findings whose ``set`` is ``"training"`` (:data:`eos_bridge.findings.TRAINING`)
+and the baseline's cycles, and :func:`objective` refuses any other name.  Written into
+the output folder together: ``NAME.toml`` (the named calibration: the best trial's
+overrides, for ``--calibration FILE``), ``calibration.json`` (every trial, the spread of
+the best), ``calibration.md`` (the table) and ``history.png`` (the trials' history).
+"""
+
+from __future__ import annotations
+
+import json
+import statistics
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Optional
+
+from ..sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
+from ._morris import _baseline
+from ._named import calibration_text
+from ._open import OPEN_CONSTANTS, open_overrides
+from ._spec import parse_sensitivity_spec
+
+#: The experiments the training findings read (design.md §8): Table 8 (F3), Table 9's
+#: baseline episode (F0's 471 + 208) and Table 12 (F9-F12).  The complex objects and
+#: the position map feed held-out findings only, so a fit never runs them.
+TRAINING_EXPERIMENTS = ("table8", "table9", "table12")
+
+#: The baseline's cycles the fit aims at (Section 5.1, seed lines 2714-2728).
+BASELINE_TARGET = {"info": 471, "grasp": 208}
+
+#: At least this many seeds: a fit judged on one draw fits that draw.
+MIN_SEEDS = 3
+
+_OWN = ("trials", "batch", "top")
+
+
+@dataclass
+class CalibrationSpec:
+    """A fit: ``constants`` over ``ranges``, each trial the ``experiments`` at ``seeds``
+    with ``params`` fixed; ``trials`` in all, ``batch`` asked at once (their episodes
+    run together), the sampler's ``seed``; the spread is over the best ``top`` share."""
+
+    name: str
+    constants: list
+    ranges: dict
+    experiments: list
+    seeds: list
+    trials: int = 20
+    batch: int = 2
+    seed: int = 0
+    top: float = 0.2
+    params: dict = None
+    description: str = ""
+
+    def fingerprint(self) -> dict:
+        """What makes two specs the same fit (a study resumes only under its own)."""
+        return {"constants": list(self.constants),
+                "ranges": {c: list(r) for c, r in self.ranges.items()},
+                "experiments": list(self.experiments), "seeds": list(self.seeds),
+                "params": self.params or {}}
+
+
+def parse_calibration_spec(data: dict, source: str = "<spec>") -> CalibrationSpec:
+    """Check a calibration spec (SpecError naming the first bad key or value).
+
+    Its keys are a sensitivity spec's (``name``, ``description``, ``constants``,
+    ``ranges``, ``experiments``, ``seeds``, ``seed``, ``params``; the same checks) without
+    Morris's ``trajectories`` and ``levels``, with ``trials``, ``batch`` and ``top``.
+    """
+    for key in ("trajectories", "levels"):
+        if key in data:
+            raise SpecError(f"{source}: {key!r} is a sensitivity spec's key, not a "
+                            f"calibration's (trials, batch, top)")
+    base = parse_sensitivity_spec({k: v for k, v in data.items() if k not in _OWN}, source)
+    experiments = data.get("experiments", list(TRAINING_EXPERIMENTS))
+    if any(e not in TRAINING_EXPERIMENTS for e in experiments):
+        raise SpecError(f"{source}: experiments must be some of {', '.join(TRAINING_EXPERIMENTS)}"
+                        f" (the training findings' experiments), got {experiments!r}")
+    if len(base.seeds) < MIN_SEEDS:
+        raise SpecError(f"{source}: seeds must name at least {MIN_SEEDS} seeds, got "
+                        f"{base.seeds!r}")
+    values = {}
+    for key, low, default in (("trials", 1, 20), ("batch", 1, 2)):
+        value = data.get(key, default)
+        if isinstance(value, bool) or not isinstance(value, int) or value < low:
+            raise SpecError(f"{source}: {key} must be an integer >= {low}, got {value!r}")
+        values[key] = value
+    top = data.get("top", 0.2)
+    if isinstance(top, bool) or not isinstance(top, (int, float)) or not 0 < top <= 1:
+        raise SpecError(f"{source}: top must be a share in (0, 1], got {top!r}")
+    return CalibrationSpec(name=base.name, constants=base.constants, ranges=base.ranges,
+                           experiments=list(experiments), seeds=base.seeds,
+                           trials=values["trials"], batch=values["batch"], seed=base.seed,
+                           top=float(top), params=base.params, description=base.description)
+
+
+def load_calibration_spec(path) -> CalibrationSpec:
+    """Read and check a calibration spec: a TOML file, or the name of a shipped one
+    (``eos_bridge/calibration/specs/NAME.toml``)."""
+    import tomllib
+
+    p = Path(path)
+    shipped = Path(__file__).resolve().parent / "specs" / f"{path}.toml"
+    if not p.exists() and "/" not in str(path) and shipped.is_file():
+        p = shipped
+    try:
+        data = tomllib.loads(p.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise SpecError(f"{path}: no such file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SpecError(f"{path}: cannot be read ({exc})") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise SpecError(f"{path}: not TOML ({exc})") from None
+    return parse_calibration_spec(data, str(path))
+
+
+# ---------------------------------------------------------------------------
+# The objective: the training findings only
+# ---------------------------------------------------------------------------
+
+
+def training_scores(found: list, records: list) -> dict:
+    """The scores the fit may see: ``{training finding: share of the seeds holding}``
+    (those with data), ``F0 info`` and ``F0 grasp`` (the baseline's cycles, the median
+    over the seeds) and ``F11 gap`` (the median over the seeds of the relative gap
+    between the total at the lowest stable Wo and 932).  A held-out finding is dropped
+    here, before the objective is computed."""
+    from ..findings import finding_set, findings
+
+    out = {}
+    for f in found:
+        if finding_set(f["id"]) != "training" or f["id"] == "F0":
+            continue   # F0 reads the behaviour run: the baseline's cycles stand for it
+        seeds = f.get("seeds") or {}
+        if seeds.get("of"):
+            out[f["id"]] = seeds["holds"] / seeds["of"]
+    for stage in ("info", "grasp"):
+        value = _baseline(records, stage)
+        if value is not None:
+            out[f"F0 {stage}"] = value
+    if any(r["experiment"] == "table12" for r in records):
+        gaps = []
+        for seed in sorted({int(r["params"].get("seed") or 0) for r in records}):
+            one = [r for r in records if r["experiment"] == "table12"
+                   and int(r["params"].get("seed") or 0) == seed]
+            f11 = next(f for f in findings(one) if f["id"] == "F11")
+            gap = (f11.get("evidence") or {}).get("relative_difference")
+            gaps.append(1.0 if gap is None else min(1.0, abs(gap)))  # none stable: the worst
+        out["F11 gap"] = statistics.median(gaps)
+    return out
+
+
+def objective(scores: dict) -> float:
+    """The loss of a trial (lower is better) from :func:`training_scores` alone.
+
+    The sum of ``1 - share`` over the training findings, ``|cycles / target - 1|`` of the
+    baseline's info (471) and grasp (208) stages and the F11 gap: a finding that holds at
+    every seed costs 0, the thesis's baseline split costs 0.
+
+    Raises
+    ------
+    ValueError
+        For a score that is not a training target (a held-out finding never enters).
+    """
+    from ..findings import TRAINING
+
+    loss = 0.0
+    for name, value in scores.items():
+        fid = name.split()[0]
+        if fid not in TRAINING:
+            raise ValueError(f"{name} is not a training target (design.md §8)")
+        if name in ("F0 info", "F0 grasp"):
+            target = BASELINE_TARGET[name.split()[1]]
+            loss += abs(value / target - 1.0)
+        elif name == "F11 gap":
+            loss += value
+        else:
+            loss += 1.0 - value
+    return loss
+
+
+# ---------------------------------------------------------------------------
+# The fit
+# ---------------------------------------------------------------------------
+
+
+def _optuna():
+    """Optuna, the optional dependency, imported here only (its INFO lines silenced)."""
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    return optuna
+
+
+def _overrides(spec: CalibrationSpec, values: dict) -> dict:
+    from ..overrides import param_defaults, validate_overrides
+
+    fixed = validate_overrides(spec.params or {})
+    return validate_overrides(dict(fixed, **open_overrides(values, param_defaults())))
+
+
+def _tasks(spec: CalibrationSpec, overrides: dict, number: int) -> list:
+    from ..reproduce import experiment_spec
+
+    return [(name, spec_tasks(experiment_spec(name, spec.seeds, overrides,
+                                              suffix=f"+{spec.name}.t{number}")))
+            for name in spec.experiments]
+
+
+def _evaluate(store, runs: list) -> tuple:
+    """``(loss, scores)`` of one trial's runs, read back from the store."""
+    from ..findings import findings
+    from ..reproduce import _records
+
+    records, _ = _records(store, runs)
+    for r in records:
+        r["experiment"] = r["experiment"].split("+")[0]
+    scores = training_scores(findings(records), records)
+    return objective(scores), scores
+
+
+class StudyMismatch(SpecError):
+    """The study storage holds a fit of another spec."""
+
+
+def check_study(spec: CalibrationSpec, study_path: Path) -> int:
+    """How many trials the study of ``spec`` already holds in ``study_path`` (0 if none);
+    StudyMismatch if the study there was made by another spec."""
+    if not Path(study_path).is_file():
+        return 0
+    optuna = _optuna()
+    try:
+        existing = optuna.load_study(study_name=spec.name, storage=f"sqlite:///{study_path}")
+    except KeyError:
+        return 0
+    except Exception as exc:  # noqa: BLE001 - SQLAlchemy's and Optuna's errors alike
+        raise StudyMismatch(f"--study {study_path}: not an Optuna study ({exc})") from None
+    stored = existing.user_attrs.get("spec")
+    if stored is not None and stored != spec.fingerprint():
+        raise StudyMismatch(f"--study {study_path}: its study {spec.name!r} was made by "
+                            "another spec (constants, ranges, experiments, seeds or "
+                            "params differ); use another --study or name")
+    return len(existing.trials)
+
+
+def _study(spec: CalibrationSpec, study_path: Path):
+    optuna = _optuna()
+    storage = f"sqlite:///{study_path}"
+    done = check_study(spec, study_path)
+    # the sampler's seed moves on with the trials already made, so a resumed fit does
+    # not draw its first trials' startup points again
+    sampler = optuna.samplers.TPESampler(seed=spec.seed + done, n_startup_trials=5)
+    study = optuna.create_study(study_name=spec.name, storage=storage, direction="minimize",
+                                sampler=sampler, load_if_exists=True)
+    if not study.trials:  # trial 0 is today's model: the fit's starting point, measured
+        from ..overrides import param_defaults
+
+        defaults = param_defaults()
+        values = {c: (defaults[c.partition(".")[0]][c.partition(".")[2]] if "." in c
+                      else defaults[c]) for c in spec.constants}
+        if all(spec.ranges[c][0] <= v <= spec.ranges[c][1] for c, v in values.items()):
+            study.enqueue_trial({c: float(v) for c, v in values.items()})
+    study.set_user_attr("spec", spec.fingerprint())
+    return optuna, study
+
+
+def run_calibration(spec: CalibrationSpec, out, *, store=None, study=None,
+                    trials: Optional[int] = None, jobs: Optional[int] = None,
+                    scheduler: Optional[str] = None, quiet: bool = True, note=None) -> dict:
+    """Fit ``spec``'s constants until the study holds ``trials`` finished trials (default
+    the spec's), then write the calibration, its table, JSON and history figure in ``out``.
+
+    Returns
+    -------
+    dict
+        ``best`` (``number``, ``loss``, ``values``, ``scores``, ``params``), ``trials``
+        (one dict per finished trial), ``spread`` (per constant), ``ran_now`` (trials
+        evaluated by this call), ``episodes`` and ``episodes_run`` (by this call),
+        ``wall_s``, ``paths``.
+    """
+    from ..store import Store
+
+    start = time.perf_counter()
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    store_path = Path(store) if store is not None else out / "store.sqlite"
+    study_path = Path(study) if study is not None else out / "study.sqlite"
+    target = spec.trials if trials is None else trials
+    optuna, st_study = _study(spec, study_path)
+    TrialState = optuna.trial.TrialState
+    ran_now, episodes_run, episodes = 0, 0, 0
+    with Store(store_path) as store_:
+        # trials an interrupted fit asked but never told: finished first (their
+        # episodes mostly in the store already), or failed if their point is incomplete
+        pending = []
+        for t in st_study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
+            if set(t.params) == set(spec.constants):
+                pending.append((t.number, dict(t.params)))
+            else:
+                st_study.tell(t.number, state=TrialState.FAIL)
+        while True:
+            finished = len(st_study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)))
+            want = target - finished - len(pending)
+            batch = list(pending)
+            pending = []
+            for _ in range(max(0, min(spec.batch - len(batch), want))):
+                trial = st_study.ask()
+                values = {c: trial.suggest_float(c, *spec.ranges[c]) for c in spec.constants}
+                batch.append((trial.number, values))
+            if not batch:
+                break
+            points = [(number, values, _tasks(spec, _overrides(spec, values), number))
+                      for number, values in batch]
+            tasks = [t for _, _, runs in points for _, ts in runs for t in ts]
+            summary = run_tasks(tasks, store_, jobs=jobs, scheduler=scheduler, quiet=quiet,
+                                desc=f"{spec.name} trials {batch[0][0]}-{batch[-1][0]}",
+                                note=note)
+            episodes_run += summary["ran"]
+            episodes += summary["total"]
+            for number, values, runs in points:
+                loss, scores = _evaluate(store_, runs)
+                st_study.tell(number, loss)
+                st_study.set_user_attr(f"scores.{number}", scores)
+                ran_now += 1
+                if note is not None:
+                    note(f"trial {number}: loss {loss:.3f} "
+                         + ", ".join(f"{k} {v:.3g}" for k, v in scores.items()))
+    result = _result(spec, st_study, TrialState)
+    result.update(ran_now=ran_now, episodes=episodes, episodes_run=episodes_run,
+                  wall_s=time.perf_counter() - start, store=str(store_path),
+                  study=str(study_path))
+    result["paths"] = _write(spec, result, out)
+    return result
+
+
+def _spread(spec: CalibrationSpec, best: list) -> dict:
+    """Per constant, over the best trials: low, high, and their span as a share of the
+    range fitted (small: the targets pin the constant down; near 1: they leave it loose)."""
+    out = {}
+    for c in spec.constants:
+        lo, hi = spec.ranges[c]
+        xs = [t["values"][c] for t in best]
+        out[c] = {"low": min(xs), "high": max(xs), "median": statistics.median(xs),
+                  "share_of_range": (max(xs) - min(xs)) / (hi - lo)}
+    return out
+
+
+def _result(spec: CalibrationSpec, study, TrialState) -> dict:
+    attrs = study.user_attrs
+    done = sorted((t for t in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))),
+                  key=lambda t: t.number)
+    trials = [{"number": t.number, "loss": t.value, "values": dict(t.params),
+               "scores": attrs.get(f"scores.{t.number}", {})} for t in done]
+    if not trials:
+        return {"trials": [], "best": None, "spread": {}, "top": []}
+    ranked = sorted(trials, key=lambda t: (t["loss"], t["number"]))
+    k = max(3, round(spec.top * len(ranked))) if len(ranked) >= 3 else len(ranked)
+    top = ranked[:k]
+    best = dict(ranked[0], params=_overrides(spec, ranked[0]["values"]))
+    return {"trials": trials, "best": best, "top": [t["number"] for t in top],
+            "spread": _spread(spec, top)}
+
+
+def _write(spec: CalibrationSpec, result: dict, out: Path) -> dict:
+    from ..paths import Outputs
+
+    paths = {"json": out / "calibration.json", "table": out / "calibration.md",
+             "figure": out / "history.png"}
+    if result["best"] is not None:
+        paths["calibration"] = out / f"{spec.name}.toml"
+    with Outputs() as staged:
+        staged.file(paths["json"]).write_text(json.dumps(
+            {"spec": dict(spec.fingerprint(), name=spec.name, trials=spec.trials),
+             **{k: v for k, v in result.items() if k != "paths"}}, indent=1) + "\n",
+            encoding="utf-8")
+        staged.file(paths["table"]).write_text("\n".join(_table(spec, result)) + "\n",
+                                               encoding="utf-8")
+        _figure(spec, result, staged.file(paths["figure"]))
+        if "calibration" in paths:
+            best = result["best"]
+            header = [f"A calibration written by eos calibrate: spec {spec.name!r}, the best of "
+                      f"{len(result['trials'])} trials (trial {best['number']}, loss "
+                      f"{best['loss']:.4f}),",
+                      f"fitted to the training findings only (design.md §8) at seeds "
+                      f"{', '.join(map(str, spec.seeds))} on {', '.join(spec.experiments)}.",
+                      "Use: eos run|sweep|reproduce --calibration THIS_FILE (--param wins)."]
+            meta = {"description": spec.description or f"eos calibrate {spec.name}",
+                    "seeds": list(spec.seeds), "trial": best["number"],
+                    "loss": round(best["loss"], 6), "fitted": best["values"]}
+            staged.file(paths["calibration"]).write_text(
+                calibration_text(spec.name, best["params"], header, meta), encoding="utf-8")
+    return {k: str(v) for k, v in paths.items()}
+
+
+def _table(spec: CalibrationSpec, result: dict) -> list:
+    from ..findings import TITLES
+
+    lines = [f"# Calibration {spec.name}", "",
+             f"Optuna (TPE) over {len(spec.constants)} open constants, "
+             f"{len(result['trials'])} trials, each the experiments "
+             f"{', '.join(spec.experiments)} at seeds {', '.join(map(str, spec.seeds))}; "
+             "the objective is the training findings' only (design.md §8): the sum of "
+             "1 - share of the seeds holding over F3, F9, F10, F11, F12 (those with data), "
+             "|cycles / target - 1| of the baseline's info (471) and grasp (208) stages, "
+             "and the gap of the total at the lowest stable Wo to 932.", ""]
+    best = result["best"]
+    if best is None:
+        return lines + ["No trial finished."]
+    lines += [f"Best: trial {best['number']}, loss {best['loss']:.4f}.", "",
+              f"| constant | range | best | best {len(result['top'])} trials: low-high | "
+              "share of range | pinned? |", "|---|---|---|---|---|---|"]
+    for c in spec.constants:
+        lo, hi = spec.ranges[c]
+        s = result["spread"][c]
+        pinned = ("too few trials" if len(result["top"]) < 3
+                  else "yes" if s["share_of_range"] <= 0.25 else "no")
+        lines.append(f"| `{c}` | {lo:g}-{hi:g} | {best['values'][c]:.4g} | {s['low']:.4g}-"
+                     f"{s['high']:.4g} | {s['share_of_range']:.2f} | {pinned} |")
+    lines += ["", "Pinned: the best trials' span is at most a quarter of the range fitted.",
+              "", "The best trial's training scores:", ""]
+    for name, value in best["scores"].items():
+        fid = name.split()[0]
+        title = TITLES.get(fid, "") if name == fid else ""
+        lines.append(f"- {name}{' ' + title if title else ''}: {value:.4g}")
+    return lines
+
+
+def _figure(spec: CalibrationSpec, result: dict, path: Path) -> None:
+    from ..report import _pyplot
+
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6.0, 3.6))
+    trials = result["trials"]
+    if trials:
+        xs = [t["number"] for t in trials]
+        ys = [t["loss"] for t in trials]
+        best, running = float("inf"), []
+        for y in ys:
+            best = min(best, y)
+            running.append(best)
+        ax.plot(xs, ys, "o", ms=4, label="trial")
+        ax.step(xs, running, where="post", label="best so far")
+        ax.legend()
+    ax.set_xlabel("trial")
+    ax.set_ylabel("loss (training targets)")
+    ax.set_title(f"eos calibrate {spec.name}: the trials' history")
+    fig.tight_layout()
+    fig.savefig(path, format="png", dpi=110)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------------------
+# The command
+# ---------------------------------------------------------------------------
+
+
+def add_commands(commands) -> None:
+    """Add ``eos calibrate`` to the ``eos`` command's subparsers."""
+    cal = commands.add_parser("calibrate", help="fit the open constants to the training "
+                                                "findings (Optuna; a TOML spec)")
+    cal.add_argument("spec", metavar="SPEC", help="a calibration spec (TOML) or a shipped "
+                                                  "one's name (demo)")
+    cal.add_argument("--store", metavar="FILE", help="the results store (default "
+                                                     "DIR/store.sqlite)")
+    cal.add_argument("--trials", metavar="N", help="finish the fit at N trials in all "
+                                                   "(default the spec's); a rerun resumes")
+    cal.add_argument("--out", metavar="DIR", default="out/calibrate",
+                     help="where to write NAME.toml, calibration.json, .md and history.png "
+                          "(default out/calibrate)")
+    cal.add_argument("--study", metavar="FILE", help="Optuna's SQLite storage (default "
+                                                     "DIR/study.sqlite)")
+    cal.add_argument("--jobs", metavar="N", help="local worker processes (default: the cores)")
+    cal.add_argument("--scheduler", metavar="local:N|ADDRESS",
+                     help="run on a Dask cluster instead of local workers")
+    cal.add_argument("--quiet", action="store_true", help="no progress bar, no notes")
+
+
+def _error(message: str) -> int:
+    print(f"eos: error: {message}", file=sys.stderr)
+    return 2
+
+
+def main_calibrate(args) -> int:
+    """``eos calibrate``: check everything (exit 2 with one line if bad), then fit."""
+    from ..limits import ArgumentError
+
+    jobs = None
+    if args.jobs is not None:
+        if args.scheduler is not None:
+            return _error("--jobs and --scheduler exclude each other")
+        text = str(args.jobs).strip()
+        jobs = int(text) if text.isdigit() else 0
+        if jobs < 1:
+            return _error(f"--jobs must be an integer >= 1, got {args.jobs[:40]!r}")
+    if args.scheduler is not None:
+        sched = args.scheduler.strip()
+        if sched.startswith("local:") and not (sched[6:].isdigit() and int(sched[6:]) >= 1):
+            return _error(f"--scheduler local:N needs N >= 1, got {args.scheduler[:40]!r}")
+        if not sched or " " in sched:
+            return _error("--scheduler must be local:N or a scheduler address")
+    trials = None
+    if args.trials is not None:
+        text = str(args.trials).strip()
+        trials = int(text) if text.isdigit() else 0
+        if trials < 1:
+            return _error(f"--trials must be an integer >= 1, got {args.trials[:40]!r}")
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        return _error(f"--out {args.out} is a file, not a folder")
+    for flag, value in (("--store", args.store), ("--study", args.study)):
+        if value is not None and (Path(value).is_dir() or not Path(value).parent.is_dir()):
+            return _error(f"{flag} must name a file in an existing folder, got {value[:80]}")
+    try:
+        spec = load_calibration_spec(args.spec)
+        _overrides(spec, {c: spec.ranges[c][0] for c in spec.constants})  # checked now
+        _optuna()
+        check_study(spec, Path(args.study) if args.study else out / "study.sqlite")
+    except ImportError:
+        return _error("eos calibrate needs Optuna: pip install 'eos-bridge[calibration]'")
+    except (SpecError, ArgumentError) as error:
+        return _error(str(error))
+    try:
+        result = run_calibration(spec, out, store=args.store, study=args.study, trials=trials,
+                                 jobs=jobs, scheduler=args.scheduler, quiet=args.quiet,
+                                 note=None if args.quiet else
+                                 (lambda line: print(line, file=sys.stderr)))
+    except SweepInterrupted as stop:
+        print(f"eos: interrupted: {stop.done} of {stop.total} episodes of the trials done "
+              "(rerun to resume the fit)", file=sys.stderr)
+        return 130
+    best = result["best"]
+    print(f"{spec.name}: {len(result['trials'])} trials ({result['ran_now']} now), "
+          f"{result['episodes']} episodes ({result['episodes_run']} run now), "
+          f"{result['wall_s']:.1f} s; best trial {best['number']} loss {best['loss']:.4f}; "
+          f"{result['paths']['calibration']}")
+    return 0
+
+
+__all__ = ["CalibrationSpec", "parse_calibration_spec", "load_calibration_spec",
+           "training_scores", "objective", "run_calibration", "main_calibrate",
+           "add_commands", "TRAINING_EXPERIMENTS"]
