@@ -430,12 +430,19 @@ def _table(spec: CalibrationSpec, result: dict) -> list:
                   else "yes" if s["share_of_range"] <= 0.25 else "no")
         lines.append(f"| `{c}` | {lo:g}-{hi:g} | {best['values'][c]:.4g} | {s['low']:.4g}-"
                      f"{s['high']:.4g} | {s['share_of_range']:.2f} | {pinned} |")
+    start = next((t for t in result["trials"] if t["number"] == 0), None)
     lines += ["", "Pinned: the best trials' span is at most a quarter of the range fitted.",
-              "", "The best trial's training scores:", ""]
+              "", "The training scores (a finding's: the share of the seeds at which it "
+              "holds), the best trial's beside trial 0's (today's model, where it lies in "
+              "the ranges):", "", "| target | best | trial 0 |", "|---|---|---|"]
     for name, value in best["scores"].items():
         fid = name.split()[0]
         title = TITLES.get(fid, "") if name == fid else ""
-        lines.append(f"- {name}{' ' + title if title else ''}: {value:.4g}")
+        before = (start or {}).get("scores", {}).get(name)
+        lines.append(f"| {name}{' ' + title if title else ''} | {value:.4g} | "
+                     f"{'-' if before is None else f'{before:.4g}'} |")
+    if start is not None:
+        lines += ["", f"Loss: best {best['loss']:.4f}, trial 0 {start['loss']:.4f}."]
     return lines
 
 
