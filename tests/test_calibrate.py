@@ -234,3 +234,14 @@ def test_the_shipped_calibration_is_its_fit_over_todays_defaults():
     assert load_calibration("demo-3seeds") == open_overrides(data["fitted"], param_defaults())
     ep = run_episode(calibration="demo-3seeds", max_cycles=5)
     assert ep.config["default_sub_rating"]["wrist"] == data["fitted"]["default_sub_rating.wrist"]
+
+
+def test_eos_reproduce_runs_under_a_calibration(tmp_path):
+    cal = _file(tmp_path, "mine.toml", CAL)
+    out = tmp_path / "r"
+    assert main(["reproduce", "--out", str(out), "--only", "table9", "--seeds", "1",
+                 "--ablations", "none", "--physics", "none", "--quiet",
+                 "--calibration", str(cal)]) == 0
+    records = json.loads((out / "results.json").read_text())
+    assert len(records) == 6
+    assert all(r["params"]["params"] == {"ep1_noise": 0.0, "wrist_step": 1.2} for r in records)
