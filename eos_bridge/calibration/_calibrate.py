@@ -31,7 +31,7 @@ from typing import Optional
 from ..sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
 from ._morris import _baseline
 from ._named import calibration_text
-from ._open import OPEN_CONSTANTS, open_overrides
+from ._open import open_overrides
 from ._spec import parse_sensitivity_spec
 
 #: The experiments the training findings read (design.md §8): Table 8 (F3), Table 9's

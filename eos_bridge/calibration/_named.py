@@ -83,7 +83,7 @@ def load_calibration(calibration) -> dict:
 
 def with_calibration(calibration, params: Optional[dict]) -> Optional[dict]:
     """``params`` over the calibration's overrides (``params`` wins); None if both empty."""
-    merged = dict(load_calibration(calibration), **(params or {}))
+    merged = {**load_calibration(calibration), **(params or {})}
     return merged or None
 
 
