@@ -28,7 +28,7 @@ from typing import Iterator
 
 from .limits import ArgumentError, clip
 
-__all__ = ["check_writable_file", "check_writable_dir", "atomic_write", "atomic_open",
+__all__ = ["check_writable_file", "file_kind", "check_writable_dir", "atomic_write", "atomic_open",
            "Outputs", "NotReplaceable"]
 
 
@@ -75,10 +75,12 @@ def _text(flag: str, path, what: str) -> str:
 
 
 def _kind(path: Path) -> str:
-    return _kind_of(path.stat().st_mode)
+    return file_kind(path.stat().st_mode)
 
 
-def _kind_of(mode: int) -> str:
+def file_kind(mode: int) -> str:
+    """What a file of ``os.stat`` mode ``mode`` is, when it is not a regular file, in
+    the words of an error message: ``"a device"``, ``"a pipe"``, ..."""
     if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
         return "a device"
     if stat.S_ISFIFO(mode):
@@ -329,7 +331,7 @@ def _replaceable(target: Path, kind: str) -> None:
                                      f"({error.strerror or error})") from None
     if kind == "file" and not stat.S_ISREG(mode):
         what = "a directory" if stat.S_ISDIR(mode) else (
-            "a link" if stat.S_ISLNK(mode) else _kind_of(mode))
+            "a link" if stat.S_ISLNK(mode) else file_kind(mode))
         raise NotReplaceable("path", f"{clip(target)} exists and is {what}, not a regular "
                                      "file; it is left as it is")
     if kind == "dir" and not stat.S_ISDIR(mode):

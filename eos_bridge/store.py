@@ -52,6 +52,8 @@ import zlib
 from pathlib import Path
 from typing import Iterable, Iterator, Optional
 
+from .paths import file_kind
+
 __all__ = ["Store", "StoreError", "StoreDamaged", "StoreFull", "episode_key", "model_version",
            "model_digest", "parse_where", "select", "COLUMNS", "STATUSES"]
 
@@ -268,16 +270,6 @@ def _opening_error(path: Path, error: sqlite3.Error) -> StoreError:
     return StoreError(f"{path} is not an eos results store ({error})")
 
 
-def _kind_of(mode: int) -> str:
-    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
-        return "a device"
-    if stat.S_ISFIFO(mode):
-        return "a pipe"
-    if stat.S_ISSOCK(mode):
-        return "a socket"
-    return "not a regular file"
-
-
 def _check_file(path: Path, readonly: bool) -> None:
     """Refuse, before SQLite opens it, a path that is not (or cannot become) a store file.
 
@@ -298,7 +290,7 @@ def _check_file(path: Path, readonly: bool) -> None:
     if stat.S_ISDIR(info.st_mode):
         raise StoreError(f"{path} is a directory, not a store")
     if not stat.S_ISREG(info.st_mode):
-        raise StoreError(f"{path} is {_kind_of(info.st_mode)}, not a store file; it is "
+        raise StoreError(f"{path} is {file_kind(info.st_mode)}, not a store file; it is "
                          "left as it is")
     if info.st_size:
         try:

@@ -105,3 +105,21 @@ constants = ["wrist_step"]
     assert json.loads((out / "sensitivity.json").read_text())["scores"] == result["scores"]
     again = run_sensitivity(spec, out, jobs=2)
     assert again["ran"] == 0 and again["indices"] == result["indices"]
+
+
+@pytest.mark.parametrize("command", ["sensitivity", "calibrate"])
+@pytest.mark.parametrize("flags, message", [
+    (["--scheduler", "bogus://x"], "--scheduler: unknown protocol 'bogus'"),
+    (["--scheduler", "tcp://127.0.0.1:99999"], "--scheduler must be local:N or tcp://HOST:PORT"),
+    (["--scheduler", "local:0"], "--scheduler local:N needs N >= 1"),
+    (["--jobs", "2", "--scheduler", "local:1"], "--jobs and --scheduler exclude each other"),
+])
+def test_the_worker_flags_are_checked_as_eos_sweep_checks_them(tmp_path, capsys, command,
+                                                                flags, message):
+    """eos sensitivity and eos calibrate check --jobs and --scheduler before anything
+    runs, with eos sweep's address check: one line, exit 2, nothing written."""
+    out = tmp_path / "out"
+    assert main([command, "demo", "--out", str(out), *flags]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"eos: error: {message}") and err.count("\n") == 1
+    assert not out.exists()

@@ -32,7 +32,7 @@ from ..sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
 from ._morris import _baseline
 from ._named import calibration_text
 from ._open import open_overrides
-from ._spec import parse_sensitivity_spec
+from ._spec import check_workers, parse_sensitivity_spec, read_spec_file
 
 #: The experiments the training findings read (design.md §8): Table 8 (F3), Table 9's
 #: baseline episode (F0's 471 + 208) and Table 12 (F9-F12).  The complex objects and
@@ -111,21 +111,11 @@ def parse_calibration_spec(data: dict, source: str = "<spec>") -> CalibrationSpe
 def load_calibration_spec(path) -> CalibrationSpec:
     """Read and check a calibration spec: a TOML file, or the name of a shipped one
     (``eos_bridge/calibration/specs/NAME.toml``)."""
-    import tomllib
-
     p = Path(path)
     shipped = Path(__file__).resolve().parent / "specs" / f"{path}.toml"
     if not p.exists() and "/" not in str(path) and shipped.is_file():
         p = shipped
-    try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise SpecError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SpecError(f"{path}: cannot be read ({exc})") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise SpecError(f"{path}: not TOML ({exc})") from None
-    return parse_calibration_spec(data, str(path))
+    return parse_calibration_spec(read_spec_file(p, path), str(path))
 
 
 # ---------------------------------------------------------------------------
@@ -505,20 +495,10 @@ def main_calibrate(args) -> int:
     """``eos calibrate``: check everything (exit 2 with one line if bad), then fit."""
     from ..limits import ArgumentError
 
-    jobs = None
-    if args.jobs is not None:
-        if args.scheduler is not None:
-            return _error("--jobs and --scheduler exclude each other")
-        text = str(args.jobs).strip()
-        jobs = int(text) if text.isdigit() else 0
-        if jobs < 1:
-            return _error(f"--jobs must be an integer >= 1, got {args.jobs[:40]!r}")
-    if args.scheduler is not None:
-        sched = args.scheduler.strip()
-        if sched.startswith("local:") and not (sched[6:].isdigit() and int(sched[6:]) >= 1):
-            return _error(f"--scheduler local:N needs N >= 1, got {args.scheduler[:40]!r}")
-        if not sched or " " in sched:
-            return _error("--scheduler must be local:N or a scheduler address")
+    try:
+        jobs, scheduler = check_workers(args.jobs, args.scheduler)
+    except SpecError as error:
+        return _error(str(error))
     trials = None
     if args.trials is not None:
         text = str(args.trials).strip()
@@ -542,7 +522,7 @@ def main_calibrate(args) -> int:
         return _error(str(error))
     try:
         result = run_calibration(spec, out, store=args.store, study=args.study, trials=trials,
-                                 jobs=jobs, scheduler=args.scheduler, quiet=args.quiet,
+                                 jobs=jobs, scheduler=scheduler, quiet=args.quiet,
                                  note=None if args.quiet else
                                  (lambda line: print(line, file=sys.stderr)))
     except SweepInterrupted as stop:

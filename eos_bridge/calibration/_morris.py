@@ -22,7 +22,7 @@ from typing import Optional
 
 from ..sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
 from ._open import open_overrides
-from ._spec import SensitivitySpec, load_sensitivity_spec
+from ._spec import SensitivitySpec, check_workers, load_sensitivity_spec
 
 
 def _salib():
@@ -248,20 +248,10 @@ def main_sensitivity(args) -> int:
     """``eos sensitivity``: check everything (exit 2 with one line if bad), then run."""
     from ..limits import ArgumentError
 
-    jobs = None
-    if args.jobs is not None:
-        if args.scheduler is not None:
-            return _error("--jobs and --scheduler exclude each other")
-        text = str(args.jobs).strip()
-        jobs = int(text) if text.isdigit() else 0
-        if jobs < 1:
-            return _error(f"--jobs must be an integer >= 1, got {args.jobs[:40]!r}")
-    if args.scheduler is not None:
-        sched = args.scheduler.strip()
-        if sched.startswith("local:") and not (sched[6:].isdigit() and int(sched[6:]) >= 1):
-            return _error(f"--scheduler local:N needs N >= 1, got {args.scheduler[:40]!r}")
-        if not sched or " " in sched:
-            return _error("--scheduler must be local:N or a scheduler address")
+    try:
+        jobs, scheduler = check_workers(args.jobs, args.scheduler)
+    except SpecError as error:
+        return _error(str(error))
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         return _error(f"--out {args.out} is a file, not a folder")
@@ -274,7 +264,7 @@ def main_sensitivity(args) -> int:
         return _error(str(error))
     try:
         result = run_sensitivity(spec, out, store=args.store, jobs=jobs,
-                                 scheduler=args.scheduler, quiet=args.quiet,
+                                 scheduler=scheduler, quiet=args.quiet,
                                  note=None if args.quiet else
                                  (lambda line: print(line, file=sys.stderr)))
     except SweepInterrupted as stop:

@@ -122,17 +122,48 @@ def parse_sensitivity_spec(data: dict, source: str = "<spec>") -> SensitivitySpe
                            params=dict(params), description=description)
 
 
-def load_sensitivity_spec(path) -> SensitivitySpec:
-    """Read and check a sensitivity spec file (TOML)."""
+def read_spec_file(path, shown) -> dict:
+    """The TOML table of the spec file ``path``; a :class:`SpecError` names ``shown``."""
     import tomllib
 
-    p = Path(path)
     try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
+        return tomllib.loads(Path(path).read_text(encoding="utf-8"))
     except FileNotFoundError:
-        raise SpecError(f"{path}: no such file") from None
+        raise SpecError(f"{shown}: no such file") from None
     except (OSError, UnicodeDecodeError) as exc:
-        raise SpecError(f"{path}: cannot be read ({exc})") from None
+        raise SpecError(f"{shown}: cannot be read ({exc})") from None
     except tomllib.TOMLDecodeError as exc:
-        raise SpecError(f"{path}: not TOML ({exc})") from None
-    return parse_sensitivity_spec(data, str(path))
+        raise SpecError(f"{shown}: not TOML ({exc})") from None
+
+
+def load_sensitivity_spec(path) -> SensitivitySpec:
+    """Read and check a sensitivity spec file (TOML)."""
+    return parse_sensitivity_spec(read_spec_file(path, path), str(path))
+
+
+def check_workers(jobs, scheduler) -> tuple:
+    """``--jobs`` and ``--scheduler`` of ``eos sensitivity`` and ``eos calibrate``,
+    checked as ``eos sweep`` checks them: ``(jobs, scheduler)``, each None if not given
+    (a scheduler address as :func:`eos_bridge.cluster.check_address` writes it); a
+    :class:`SpecError` names the flag."""
+    if jobs is not None and scheduler is not None:
+        raise SpecError("--jobs and --scheduler exclude each other")
+    if jobs is not None:
+        text = str(jobs).strip()
+        jobs = int(text) if text.isdigit() else 0
+        if jobs < 1:
+            raise SpecError(f"--jobs must be an integer >= 1, got {text[:40]!r}")
+    if scheduler is not None:
+        sched = scheduler.strip()
+        if sched.startswith("local:"):
+            if not (sched[6:].isdigit() and int(sched[6:]) >= 1):
+                raise SpecError(f"--scheduler local:N needs N >= 1, got {sched[:40]!r}")
+        else:
+            from ..cluster import ClusterError, check_address
+
+            try:
+                sched = check_address(sched)
+            except ClusterError as error:
+                raise SpecError(str(error)) from None
+        scheduler = sched
+    return jobs, scheduler
