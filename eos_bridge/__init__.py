@@ -5,15 +5,15 @@ information board (``prolog/``); the numbers (kinematics, contact, EP1, active
 closure) are Python (:mod:`eos_bridge.sim`), reached from Prolog through foreign
 predicates (:mod:`eos_bridge.foreign`, :mod:`eos_bridge.predicates`).
 :func:`eos_bridge.engine.engine` starts the embedded Prolog; :func:`run_episode`
-runs one episode (:mod:`eos_bridge.api`) from the initial condition of
-:func:`initial_scene` (:mod:`eos_bridge.scene`).
+runs one episode (:mod:`eos_bridge.episode.api`) from the initial condition of
+:func:`initial_scene` (:mod:`eos_bridge.episode.scene`).
 """
 
 __version__ = "0.1.0"
 
 __all__ = ["__version__", "run_episode", "Episode", "initial_scene", "Scene"]
 
-_LAZY = {"run_episode": "api", "Episode": "api", "initial_scene": "scene", "Scene": "scene"}
+_LAZY = {"run_episode": "episode", "Episode": "episode", "initial_scene": "episode", "Scene": "episode"}
 
 
 def __getattr__(name: str):

@@ -20,7 +20,7 @@ signal.signal(signal.SIGINT, _early_interrupt)
 
 def main() -> int:
     """Import the command with the early handler in force, then run it with Python's own."""
-    from .cli import main as cli_main
+    from .cli._main import main as cli_main
 
     signal.signal(signal.SIGINT, signal.default_int_handler)
     return cli_main()

@@ -31,9 +31,9 @@ Prolog                                                 Python (``eos_bridge.sim`
 -Point)``                                              (fails off the object)
 ``next_contact_first(+Point, +Env, +Direction, +Step,  :func:`~eos_bridge.sim.next_contact_first`
 -Point)``                                              (over every object; fails off all)
-``grasp_epsilon(+Contacts, +Centre, +Radius, +Mu,      :func:`eos_bridge.acceptance.grasp_epsilon`
+``grasp_epsilon(+Contacts, +Centre, +Radius, +Mu,      :func:`eos_bridge.quality.acceptance.grasp_epsilon`
 +Axis, -Epsilon)``                                     (beyond the thesis, issue 12)
-``grasp_holds(+Contacts, +Env, +Mu, -Held)``           :func:`eos_bridge.acceptance.grasp_holds`
+``grasp_holds(+Contacts, +Env, +Mu, -Held)``           :func:`eos_bridge.quality.acceptance.grasp_holds`
                                                        (``true``/``false``; MuJoCo)
 =====================================================  ==================================
 
@@ -94,13 +94,13 @@ def _ep1_reading(point, env, seed, roll, noise):
 
 
 def _grasp_epsilon(contacts, centre, radius, mu, axis):
-    from .acceptance import grasp_epsilon
+    from .quality.acceptance import grasp_epsilon
 
     return grasp_epsilon(contacts, centre, radius, mu, axis)
 
 
 def _grasp_holds(contacts, env, mu):
-    from .acceptance import grasp_holds
+    from .quality.acceptance import grasp_holds
 
     return "true" if grasp_holds(contacts, env, mu) else "false"
 

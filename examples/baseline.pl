@@ -28,7 +28,7 @@
 :- use_module(library(apply)).
 :- use_module(library(lists)).
 
-%   The initial condition of Section 5.1 as eos_bridge.scene builds it: the
+%   The initial condition of Section 5.1 as eos_bridge.episode.scene builds it: the
 %   wrist at the origin, fingers 1 and 2 straight (0, 360, 360), finger 3
 %   straight (0, 0, 0), the sphere placed to touch finger 3's tip.
 

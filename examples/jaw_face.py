@@ -5,9 +5,9 @@
 What it shows: adding a face to the jaw gripper (Chapter 6) from outside the package.
 The face is a kite, the semi-regular shape of Listing 25 and Figure 54, with
 sizes of our own: corners (0, -2.8), (2.2, 0), (0, 1.5), (-2.2, 0), counter-clockwise
-round the disc's centre.  :func:`eos_bridge.faces.face_from_vertices` makes Listing 25's
+round the disc's centre.  :func:`eos_bridge.jaw.faces.face_from_vertices` makes Listing 25's
 edge list and ``object:shape`` of it (Section 6.2.1: semi-regular, as it is symmetric
-with sides of two lengths; 4 sides, even), and :func:`eos_bridge.jaw.run_jaw` runs the
+with sides of two lengths; 4 sides, even), and :func:`eos_bridge.jaw.gripper.run_jaw` runs the
 EOS of Section 6.2 on it: the discs' agents rate themselves by Tables 13 and 14 and
 turn until the goal of 2 edge and 1 face contacts.  A vertex list that goes round
 clockwise is refused with a message naming ``vertices``.  The figure, like Figures
@@ -31,8 +31,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from eos_bridge.faces import face_from_vertices
-from eos_bridge.jaw import run_jaw
+from eos_bridge.jaw.faces import face_from_vertices
+from eos_bridge.jaw.gripper import run_jaw
 
 KITE = [[0.0, -2.8], [2.2, 0.0], [0.0, 1.5], [-2.2, 0.0]]
 

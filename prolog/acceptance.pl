@@ -12,7 +12,7 @@ on the estimated shape (Section 4.4, controller:plan(grasp)).  The constant
   - `epsilon`: the Ferrari-Canny epsilon of the three contacts on the
     *estimated* shape (the one the thesis's test used: the controller judges
     by what the hand perceives, never by `env`) must reach
-    `closure_epsilon` (foreign:grasp_epsilon/6, eos_bridge.quality).
+    `closure_epsilon` (foreign:grasp_epsilon/6, eos_bridge.quality.measures).
   - `physics`: the grasp must hold in the MuJoCo check of `eos verify`, on
     the true object: a trial of the grasp in the simulated world, which only
     a simulation module may read (trial:grasp_holds/2).

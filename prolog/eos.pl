@@ -263,7 +263,7 @@ result_json(Json) :-
 %   which are the same for every run under the same overrides.  Their text
 %   is written once per overrides (and version of params:constant/3) and
 %   kept, for writing it is most of result_json/1's cost.  Python merges the two
-%   (eos_bridge.api: the keys in standard order, as json_write_dict/3 writes
+%   (eos_bridge.episode.api: the keys in standard order, as json_write_dict/3 writes
 %   a dict's); a test checks that this gives result_json/1's object, its key
 %   order included.
 

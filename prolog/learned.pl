@@ -36,7 +36,7 @@ The learned sub-rating is a function of the agent and a small discrete
     `unverified`.
 
 The values come from a table of facts `learned(Agent, Context, Value)`,
-Value in [0, 1], written by `eos learn` (eos_bridge/learning.py,
+Value in [0, 1], written by `eos learn` (eos_bridge/learning/credit.py,
 docs/learning.md) and read here as data (read_term/3, never consulted): a
 context the table does not hold gets the constant `learned_unseen`.
 

@@ -104,7 +104,7 @@ param_defaults(Pairs) :-
 %   next call, param(Name, Value) gives Value.  `set_overrides([])` restores
 %   every constant.  The driver calls it at the start of each episode
 %   (Setup key `params`), so that an override lasts one run.  Types are
-%   checked by the caller (eos_bridge.api), which knows what each constant
+%   checked by the caller (eos_bridge.episode.api), which knows what each constant
 %   means; here only the names are.
 %
 %   @error existence_error(param, Name) if Name is not a constant; then

@@ -6,7 +6,7 @@
 
 With `closure_acceptance` = `physics` (acceptance:grasp_accepted/5), a grasp
 that the thesis's test accepts is tried in the simulated world before the
-goal is reached: the MuJoCo check of `eos verify` (eos_bridge.physics, 5 N
+goal is reached: the MuJoCo check of `eos verify` (eos_bridge.quality.physics, 5 N
 per finger, the object's weight in water in 14 directions) on the *true*
 object, which only a simulation module may read (Section 2.3.1): this module
 is one, as `sim` is, and reads `env` for the trial alone.

@@ -1,4 +1,4 @@
-"""eos_bridge.api: argument checks and the assembly of an Episode from the Prolog side.
+"""eos_bridge.episode.api: argument checks and the assembly of an Episode from the Prolog side.
 
 The Prolog goal eos:episode/2 is replaced by a fake engine that answers with canned
 JSON, so these tests check the Python half of the contract only: what is sent
@@ -10,8 +10,8 @@ import json
 
 import pytest
 
-from eos_bridge import api
-from eos_bridge.api import AGENTS, JSON_KEYS, run_episode
+from eos_bridge.episode import api
+from eos_bridge.episode.api import AGENTS, JSON_KEYS, run_episode
 from eos_bridge.foreign import Compound, PlString, Var
 
 

@@ -24,7 +24,7 @@ import numpy as np
 import pytest
 
 from eos_bridge import cli
-from eos_bridge.limits import MAX_CYCLES_MAX, SEED_MAX, ArgumentError
+from eos_bridge.checks.limits import MAX_CYCLES_MAX, SEED_MAX, ArgumentError
 
 ROOT = Path(__file__).resolve().parents[1]
 LONG = "x" * 100_000  # a 100 kB value: echoed cut, never whole
@@ -145,16 +145,16 @@ def _snapshot(folder: Path) -> dict:
 @pytest.fixture
 def no_runs(monkeypatch):
     """Make starting any episode fail the test: bad input must fail before that."""
-    import eos_bridge.api
-    import eos_bridge.jaw
-    import eos_bridge.reproduce
+    import eos_bridge.episode.api
+    import eos_bridge.jaw.gripper
+    import eos_bridge.experiments.reproduce
 
     def trap(*args, **kwargs):
         raise AssertionError("a bad input started a run")
 
-    monkeypatch.setattr(eos_bridge.api, "run_episode", trap)
-    monkeypatch.setattr(eos_bridge.jaw, "run_jaw", trap)
-    monkeypatch.setattr(eos_bridge.reproduce, "reproduce", trap)
+    monkeypatch.setattr(eos_bridge.episode.api, "run_episode", trap)
+    monkeypatch.setattr(eos_bridge.jaw.gripper, "run_jaw", trap)
+    monkeypatch.setattr(eos_bridge.experiments.reproduce, "reproduce", trap)
 
 
 def _main(argv) -> int:
@@ -281,7 +281,7 @@ def test_api_raises_value_error_naming_the_argument(kwargs, argument):
 
 
 def test_jaw_max_cycles_is_bounded():
-    from eos_bridge.jaw import run_jaw
+    from eos_bridge.jaw.gripper import run_jaw
 
     with pytest.raises(ArgumentError, match="^max_cycles must be an integer from 1 to"):
         run_jaw("square1", max_cycles=2**64)
@@ -325,9 +325,9 @@ def test_int64_bounds_cross_exactly(eng, value):
 
 def test_overflow_reaches_the_caller_not_a_wrapped_run(eng):
     """Past validation (setup built by hand), the conversion still refuses a wrap."""
-    from eos_bridge.api import setup_terms
+    from eos_bridge.episode.api import setup_terms
     from eos_bridge.foreign import Var
-    from eos_bridge.scene import initial_scene
+    from eos_bridge.episode.scene import initial_scene
 
     setup = setup_terms(initial_scene(), (0.3, 0.7), 0, 2**64)  # would have run 0 cycles
     eng.reset()

@@ -13,14 +13,14 @@ import json
 import optuna
 import pytest
 
-from eos_bridge.api import run_episode
+from eos_bridge.episode.api import run_episode
 from eos_bridge.calibration import (apply_to_spec, load_calibration, load_calibration_spec,
                                     objective, run_calibration, training_scores)
 from eos_bridge.cli import main
-from eos_bridge.findings import TRAINING
-from eos_bridge.overrides import param_defaults
-from eos_bridge.store import Store
-from eos_bridge.sweep import load_spec, spec_tasks
+from eos_bridge.experiments.findings import TRAINING
+from eos_bridge.episode.overrides import param_defaults
+from eos_bridge.experiments.store import Store
+from eos_bridge.experiments.sweep import load_spec, spec_tasks
 
 TINY = """
 name = "tiny"

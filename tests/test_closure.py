@@ -13,8 +13,11 @@ import math
 import numpy as np
 import pytest
 
-from eos_bridge import acceptance, cli, quality, run_episode
-from eos_bridge.limits import ArgumentError
+from eos_bridge.quality import acceptance
+from eos_bridge import cli
+from eos_bridge.quality import measures as quality
+from eos_bridge import run_episode
+from eos_bridge.checks.limits import ArgumentError
 
 R = 30.0
 
@@ -54,7 +57,7 @@ def test_bad_closure_values_name_closure(value):
     (["reproduce", "--only", "closures"], "--only must be a comma-separated list"),
 ])
 def test_bad_closure_on_the_command_line_is_one_line_exit_2(args, message, capsys, monkeypatch):
-    import eos_bridge.api as api
+    import eos_bridge.episode.api as api
 
     monkeypatch.setattr(api, "run_episode", lambda *a, **k: pytest.fail("an episode ran"))
     assert cli.main(args) == 2
@@ -128,7 +131,7 @@ def test_physics_without_trials_never_accepts():
 
 
 def test_physics_accepts_the_baseline_grasp_that_holds(thesis):
-    from eos_bridge import physics
+    from eos_bridge.quality import physics
 
     run = run_episode(seed=0, closure="physics")
     assert run.outcome == "tip_grasp" and run.cycles == thesis.cycles
@@ -139,7 +142,7 @@ def test_physics_accepts_the_baseline_grasp_that_holds(thesis):
 
 
 def test_closure_in_a_spec_is_an_override_and_thesis_keeps_the_plain_key():
-    from eos_bridge.sweep import parse_spec, spec_tasks
+    from eos_bridge.experiments.sweep import parse_spec, spec_tasks
 
     spec = parse_spec({"name": "c", "axes": {"closure": ["thesis", "epsilon:0.1", "bad"]},
                        "fixed": {"radius": 25.0}})
@@ -153,7 +156,7 @@ def test_closure_in_a_spec_is_an_override_and_thesis_keeps_the_plain_key():
 
 
 def test_the_closure_section_counts_lost_grasps():
-    from eos_bridge.closure_report import closure_section
+    from eos_bridge.quality.closure import closure_section
 
     def rec(label, outcome, held, grasp):
         params = {"shape": "sphere", "radius": 30.0, "seed": 0}
@@ -177,7 +180,7 @@ def test_the_closure_section_counts_lost_grasps():
 def test_physics_verdicts_are_kept_by_the_grasp_and_read_back(tmp_path):
     import sqlite3
 
-    from eos_bridge.quality_report import verify_results
+    from eos_bridge.quality.report import verify_results
 
     a = np.radians([0.0, 120.0, 240.0])
     final = {"contacts": [{"finger": i + 1, "link": 3, "tip": True,

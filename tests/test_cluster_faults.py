@@ -15,10 +15,10 @@ from pathlib import Path
 
 import pytest
 
-from eos_bridge import store as store_mod
+from eos_bridge.experiments import store as store_mod
 from eos_bridge.engine import prolog_dir
 
-PACKAGE = Path(store_mod.__file__).resolve().parent
+PACKAGE = Path(store_mod.__file__).resolve().parents[1]   # eos_bridge/
 
 
 def eos(*args, timeout=120, **kw):
@@ -323,8 +323,8 @@ def test_a_huge_seed_range_and_a_huge_grid_are_counted_and_refused(tmp_path):
 
 
 def test_sweep_seeds_take_eos_run_s_range(tmp_path):
-    from eos_bridge.limits import SEED_MAX
-    from eos_bridge.sweep import parse_spec
+    from eos_bridge.checks.limits import SEED_MAX
+    from eos_bridge.experiments.sweep import parse_spec
 
     spec = parse_spec({"name": "s", "seeds": [2**31, SEED_MAX]})
     assert spec.seeds == [2**31, SEED_MAX]
@@ -367,7 +367,7 @@ def test_a_sweep_refuses_a_bad_constant_before_anything_runs(tmp_path, params, n
 
 
 def test_every_number_constant_has_a_range_that_holds_its_default():
-    from eos_bridge.overrides import RANGES, param_defaults, validate_overrides
+    from eos_bridge.episode.overrides import RANGES, param_defaults, validate_overrides
 
     def numbers(value):  # the numbers of a constant's value (pairs are dicts), not booleans
         if isinstance(value, dict):
@@ -421,7 +421,7 @@ def test_verify_refuses_a_result_out_of_run_s_ranges_or_off_its_object(tmp_path,
 
 
 def test_verify_says_held_in_k_of_14_directions(tmp_path, baseline_result):
-    from eos_bridge.verify_cli import summary_line
+    from eos_bridge.cli.verify import summary_line
 
     common = {"grip_n": 5, "weight_n": 1.1, "worst_shift_mm": 9.0, "worst_turn_deg": 3.0,
               "grip_needed_n": None, "wall_s": 1.0}

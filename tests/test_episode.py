@@ -12,8 +12,8 @@ import sys
 import pytest
 
 from eos_bridge import run_episode
-from eos_bridge.api import AGENTS, JSON_KEYS
-from eos_bridge.plot import SHAPE_DESCRIPTION_AGENTS
+from eos_bridge.episode.api import AGENTS, JSON_KEYS
+from eos_bridge.plot.episode import SHAPE_DESCRIPTION_AGENTS
 
 
 @pytest.fixture(scope="module")
@@ -115,10 +115,10 @@ def test_cli_run_json_trace_and_plot(tmp_path):
 
 def test_episode_is_deterministic_in_prolog():
     """eos:episode/2 is det: it leaves no choice point (the top level would ask for more)."""
-    from eos_bridge.api import setup_terms
+    from eos_bridge.episode.api import setup_terms
     from eos_bridge.engine import engine
     from eos_bridge.foreign import Compound, Var
-    from eos_bridge.scene import initial_scene
+    from eos_bridge.episode.scene import initial_scene
 
     eng = engine()
     det = Var()
@@ -159,7 +159,7 @@ def test_result_with_its_constants_apart_is_the_whole_result(kwargs):
     """run_episode reads eos:result_json/2 (the constants written once per overrides)
     and merges them back: the same object as eos:result_json/1, key order included,
     and the second run under the same overrides reads the kept text."""
-    from eos_bridge.api import _with_constants  # the merge alone: to_json() adds keys of its own
+    from eos_bridge.episode.api import _with_constants  # the merge alone: to_json() adds keys of its own
     from eos_bridge.engine import engine
     from eos_bridge.foreign import Var
 

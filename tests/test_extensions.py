@@ -16,7 +16,7 @@ import pytest
 
 from eos_bridge import run_episode
 from eos_bridge.foreign import PrologError
-from eos_bridge.scene import ArgumentError
+from eos_bridge.episode.scene import ArgumentError
 
 ROOT = Path(__file__).resolve().parents[1]
 PALM = ROOT / "examples" / "new_agent"
@@ -136,7 +136,7 @@ def test_eos_run_agents_dir_and_param_from_another_directory(tmp_path):
 
 
 def test_the_profile_has_a_row_for_an_agent_from_outside(tmp_path, eng):
-    from eos_bridge import plot
+    from eos_bridge.plot import episode as plot
 
     palm = run_episode(agents_dir=PALM, trace=True)
     marks = plot.profile_marks(palm.trace, "grasp", extra_agents=["palm"])

@@ -1,11 +1,11 @@
-"""Jaw faces of the user's own (eos_bridge.faces, run_jaw(vertices=...))."""
+"""Jaw faces of the user's own (eos_bridge.jaw.faces, run_jaw(vertices=...))."""
 
 import pytest
 
-from eos_bridge.faces import face_from_vertices, face_shape
+from eos_bridge.jaw.faces import face_from_vertices, face_shape
 from eos_bridge.foreign import Var
-from eos_bridge.jaw import ALL_FACES, run_jaw
-from eos_bridge.scene import ArgumentError
+from eos_bridge.jaw.gripper import ALL_FACES, run_jaw
+from eos_bridge.episode.scene import ArgumentError
 
 
 def thesis_face(eng, name):

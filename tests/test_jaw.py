@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from eos_bridge import cli
-from eos_bridge.jaw import (ALL_FACES, FACES, JSON_KEYS, THESIS, jaw_tables, run_jaw,
+from eos_bridge.jaw.gripper import (ALL_FACES, FACES, JSON_KEYS, THESIS, jaw_tables, run_jaw,
                             tables_markdown)
 
 LEDGER = Path(__file__).parents[1] / "docs" / "fidelity.md"

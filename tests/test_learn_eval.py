@@ -1,4 +1,4 @@
-"""The evaluation of the learned sub-rating (eos_bridge/learn_eval.py): the split above all.
+"""The evaluation of the learned sub-rating (eos_bridge/learning/evaluate.py): the split above all.
 
 No held-out scene may feed the table: the two sets share no radius, no contact
 position and no seed, a store's held-out episodes are dropped, and check_split refuses
@@ -10,10 +10,10 @@ import json
 
 import pytest
 
-from eos_bridge.learn_eval import (Plan, check_split, draw_scenes, evaluate, learned_weights,
+from eos_bridge.learning.evaluate import (Plan, check_split, draw_scenes, evaluate, learned_weights,
                                    paired, role, split_sets, training_records)
-from eos_bridge.learning import EpisodeRecord, LearnError, write_episodes
-from eos_bridge.scene import positions
+from eos_bridge.learning.credit import EpisodeRecord, LearnError, write_episodes
+from eos_bridge.episode.scene import positions
 
 
 def test_the_sets_share_no_radius_position_or_seed():

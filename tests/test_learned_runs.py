@@ -78,7 +78,7 @@ def test_the_trace_context_is_the_context_the_rating_used(table):
 
 
 def test_the_api_checks_weights_and_table(tmp_path, table):
-    from eos_bridge.scene import ArgumentError
+    from eos_bridge.episode.scene import ArgumentError
 
     with pytest.raises(ArgumentError, match="^learned a table is needed"):
         run_episode(weights=(0.2, 0.6, 0.2))

@@ -1,4 +1,4 @@
-"""The learner of Equation (24)'s third sub-rating (eos_bridge/learning.py, learn_store.py).
+"""The learner of Equation (24)'s third sub-rating (eos_bridge/learning/credit.py, learn_store.py).
 
 Credit assignment is checked on hand-made episodes whose answer is worked by hand
 (docs/learning.md's equations), the table on its round trip through Prolog's reader,
@@ -13,7 +13,7 @@ import zlib
 
 import pytest
 
-from eos_bridge.learning import (Context, EpisodeRecord, LearnError, check_table, credit,
+from eos_bridge.learning.credit import (Context, EpisodeRecord, LearnError, check_table, credit,
                                  goal_cycle, read_episodes, table_text, write_episodes,
                                  write_table)
 
@@ -137,7 +137,7 @@ def test_the_table_reads_back_through_prolog(tmp_path):
 
 
 def test_an_edited_bad_table_names_its_file_and_line(tmp_path):
-    from eos_bridge.scene import ArgumentError
+    from eos_bridge.episode.scene import ArgumentError
 
     path = tmp_path / "t.pl"
     path.write_text(table_text([]) + "learned(wrist, context(info, none, [none], verified), 1).\n")
@@ -230,7 +230,7 @@ def _store(path, rows):
 
 
 def test_episodes_from_a_store_with_traces(tmp_path):
-    from eos_bridge.learning import open_episodes
+    from eos_bridge.learning.credit import open_episodes
 
     rows = [(f"k{i}", "episode", "done", {"max_cycles": 2000, "radius": 22.5}, 1, r.result,
              r.trace) for i, r in enumerate(HAND)]
@@ -245,7 +245,7 @@ def test_episodes_from_a_store_with_traces(tmp_path):
 
 def test_a_store_trace_without_contexts_is_replayed(tmp_path):
     from eos_bridge import run_episode
-    from eos_bridge.learn_store import episodes
+    from eos_bridge.learning.store import episodes
 
     ep = run_episode(max_cycles=40, seed=2, trace=True)
     params = {"shape": "sphere", "radius": 30.0, "finger": 3, "position": "1",
@@ -264,7 +264,7 @@ def test_a_store_trace_without_contexts_is_replayed(tmp_path):
 
 
 def test_not_a_store(tmp_path):
-    from eos_bridge.learn_store import episodes
+    from eos_bridge.learning.store import episodes
 
     path = tmp_path / "x.sqlite"
     db = sqlite3.connect(path)

@@ -5,8 +5,8 @@ import pytest
 from eos_bridge import run_episode
 from eos_bridge.cli import main
 from eos_bridge.foreign import Compound, PrologError, Var
-from eos_bridge.overrides import param_defaults, parse_param, validate_overrides
-from eos_bridge.scene import ArgumentError
+from eos_bridge.episode.overrides import param_defaults, parse_param, validate_overrides
+from eos_bridge.episode.scene import ArgumentError
 
 SHORT = dict(max_cycles=15, trace=True)       # shape description (EP1) is cycles 1-11
 

@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 from eos_bridge import cli
-from eos_bridge.limits import ArgumentError
-from eos_bridge.paths import (Outputs, atomic_open, atomic_write, check_writable_dir,
+from eos_bridge.checks.limits import ArgumentError
+from eos_bridge.checks.paths import (Outputs, atomic_open, atomic_write, check_writable_dir,
                               check_writable_file, write_into)
 
 
@@ -162,13 +162,13 @@ def test_write_into_a_new_folder_leaves_none_on_failure(tmp_path):
 
 def test_eos_run_leaves_no_trace_without_its_figures(tmp_path, monkeypatch, capsys, eng):
     """A figure that fails to write: neither the trace nor any figure is left, one line, 1."""
-    import eos_bridge.plot
+    import eos_bridge.plot.episode
 
     def failing(episode, directory):
         (Path(directory) / "profile.png").write_bytes(b"half")
         raise OSError(errno.ENOSPC, "No space left on device")
 
-    monkeypatch.setattr(eos_bridge.plot, "plot_episode", failing)
+    monkeypatch.setattr(eos_bridge.plot.episode, "plot_episode", failing)
     trace, figs = tmp_path / "t.jsonl", tmp_path / "figs"
     status = cli.main(["run", "--max-cycles", "5", "--trace", str(trace), "--plot", str(figs)])
     out, err = capsys.readouterr()

@@ -1,4 +1,4 @@
-"""The MuJoCo physics check (eos_bridge.physics), calibrated on synthetic grasps.
+"""The MuJoCo physics check (eos_bridge.quality.physics), calibrated on synthetic grasps.
 
 A real simulation every time: MuJoCo is the [physics] extra that make setup installs.
 """
@@ -11,7 +11,7 @@ import sys
 import numpy as np
 import pytest
 
-from eos_bridge import physics as ph
+from eos_bridge.quality import physics as ph
 
 R = 30.0
 SPHERE = ["sphere", [0.0, 0.0, 0.0, R]]
@@ -134,7 +134,7 @@ R15_FINAL = {
 
 
 def test_fragile_cylinder_r15_is_reported_dropping():
-    from eos_bridge import quality
+    from eos_bridge.quality import measures as quality
 
     q = quality.final_quality(R15_FINAL, 0.5)
     assert q["thesis_true"]["active_closure"]  # the thesis's test accepts it ...
@@ -151,7 +151,7 @@ def test_squeeze_presses_with_the_grip_and_balances():
 
 
 def test_quality_section_counts_and_lists_disagreements(tmp_path):
-    from eos_bridge.quality_report import quality_section
+    from eos_bridge.quality.report import quality_section
 
     def record(radius, eps, accepts, held):
         quality = {"epsilon": eps, "li": {"alpha_min_deg": 1.0},
@@ -176,7 +176,7 @@ def test_quality_section_counts_and_lists_disagreements(tmp_path):
 
 
 def test_physics_scope_picks_table8_and_searches_the_grip_at_the_first_seed():
-    from eos_bridge.quality_report import physics_todo
+    from eos_bridge.quality.report import physics_todo
 
     def record(experiment, seed, outcome="tip_grasp"):
         return {"experiment": experiment, "params": {"seed": seed, "radius": 20},
@@ -209,7 +209,8 @@ def test_run_verify_that_fails_writes_nothing(tmp_path, monkeypatch, capsys):
     """`eos run --verify --trace F`: the check runs inside the outputs block, so a check
     that raises (here a MuJoCo error injected into the check itself) leaves no trace file,
     one line on stderr and exit 1; the same run without the failure writes the trace."""
-    from eos_bridge import cli, verify_cli
+    from eos_bridge import cli
+    from eos_bridge.cli import verify as verify_cli
 
     def broken(result, grip, density):
         raise RuntimeError("mjModel: a simulated MuJoCo failure")

@@ -69,7 +69,7 @@ def jaw_record(run) -> dict:
 
 def record(name: str) -> dict:
     if name in JAW:
-        from eos_bridge.jaw import run_jaw
+        from eos_bridge.jaw.gripper import run_jaw
 
         return jaw_record(run_jaw(**JAW[name]))
     from eos_bridge import run_episode

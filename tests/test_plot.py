@@ -1,11 +1,11 @@
-"""eos_bridge.plot on synthetic traces: the data behind each figure, and the files."""
+"""eos_bridge.plot.episode on synthetic traces: the data behind each figure, and the files."""
 
 from types import SimpleNamespace
 
 import pytest
 
-from eos_bridge import plot
-from eos_bridge.plot import PROFILE_ROWS
+from eos_bridge.plot import episode as plot
+from eos_bridge.plot.episode import PROFILE_ROWS
 
 PNG = b"\x89PNG\r\n\x1a\n"
 SPHERE = ["sphere", [150.0, 0.0, -40.0, 30.0]]

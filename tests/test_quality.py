@@ -1,4 +1,4 @@
-"""Grasp quality measures (eos_bridge.quality) against values derived by hand and properties.
+"""Grasp quality measures (eos_bridge.quality.measures) against values derived by hand and properties.
 
 Tolerances: the measures are O(1) (unit normal force, torques over the object's radius) and
 good to about 1e-12 absolute on any machine; analytic values are asserted to 1e-12
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from hypothesis import assume, given, settings, strategies as st
 
-from eos_bridge import quality as q
+from eos_bridge.quality import measures as q
 
 R = 30.0
 SPHERE = ["sphere", [0.0, 0.0, 0.0, R]]

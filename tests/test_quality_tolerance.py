@@ -1,4 +1,4 @@
-"""The quality measures (eos_bridge.quality) against independent computations, within stated
+"""The quality measures (eos_bridge.quality.measures) against independent computations, within stated
 tolerances, and their degenerate grasps decided by an explicit threshold on every machine.
 
 Independent computations: det(G G^T) in exact rational arithmetic (it depends on the contact
@@ -24,7 +24,7 @@ import numpy as np
 import pytest
 from scipy.optimize import linprog
 
-from eos_bridge import quality as q
+from eos_bridge.quality import measures as q
 
 
 def sphere_grasp(rng):
@@ -345,7 +345,7 @@ _CHILD = """
 import json, sys
 sys.path.insert(0, sys.argv[1])
 from numpy._core._multiarray_umath import __cpu_features__
-from eos_bridge import quality as q
+from eos_bridge.quality import measures as q
 from test_quality_tolerance import grasps
 out = {"x86_v3": bool(__cpu_features__.get("X86_V3")), "results": []}
 for pts, obj, mu in grasps(*CROSS):

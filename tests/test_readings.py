@@ -15,8 +15,8 @@ import pytest
 
 from eos_bridge import run_episode
 from eos_bridge.cli import main
-from eos_bridge.overrides import param_defaults, setting_values, validate_overrides
-from eos_bridge.scene import ArgumentError
+from eos_bridge.episode.overrides import param_defaults, setting_values, validate_overrides
+from eos_bridge.episode.scene import ArgumentError
 
 #: The third pass's readings reverted: the second pass's model (docs/fidelity.md).
 SECOND_PASS = {"ep1_set_period": "info", "orientation_push": "estimate",

@@ -5,11 +5,11 @@ findings made up for it; the run itself (the five reverts at seed 0) is
 ``eos reproduce --seeds 1 --ablations readings`` (docs/fidelity-pass2.md).
 """
 
-from eos_bridge import readings
-from eos_bridge import reproduce as rp
+from eos_bridge.experiments import readings
+from eos_bridge.experiments import reproduce as rp
 from eos_bridge.cli import main
-from eos_bridge.overrides import setting_values
-from eos_bridge.report import SECTIONS, Context, section_ablations
+from eos_bridge.episode.overrides import setting_values
+from eos_bridge.experiments.report import SECTIONS, Context, section_ablations
 
 
 def _found(**verdicts):

@@ -6,8 +6,8 @@ every other finding is held out.  The report says which is which, in its finding
 its counts and the details.
 """
 
-from eos_bridge import findings as fd
-from eos_bridge.report import Context, section_details, section_header
+from eos_bridge.experiments import findings as fd
+from eos_bridge.experiments.report import Context, section_details, section_header
 
 
 def test_the_training_set_is_design_8s():

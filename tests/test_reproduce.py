@@ -4,7 +4,7 @@ The reproduction runs its shipped sweep specs into a results store and draws its
 records, findings and report from the store.  Here: the whole reproduction at one
 seed once (a module fixture, which also makes every ``--only`` cheap: the store
 already holds their runs), ``--only table9`` at two seeds with the EP1-noise
-ablation, the signals, and :func:`eos_bridge.reproduce.findings` on small synthetic
+ablation, the signals, and :func:`eos_bridge.experiments.reproduce.findings` on small synthetic
 record lists, one where each claim holds and one where it differs.
 """
 
@@ -19,9 +19,9 @@ from pathlib import Path
 
 import pytest
 
-from eos_bridge import reproduce as rp
-from eos_bridge.api import JSON_KEYS
-from eos_bridge.scene import positions
+from eos_bridge.experiments import reproduce as rp
+from eos_bridge.episode.api import JSON_KEYS
+from eos_bridge.episode.scene import positions
 
 
 def eos(*args, timeout=900):
@@ -108,7 +108,7 @@ def test_report_verdicts_are_findings_of_results_json(table9):
 
 def test_ablation_verdicts_are_findings_of_its_runs(table9, full):
     """The ablation's verdicts recomputed from the store: the same runs with ep1_noise 0."""
-    from eos_bridge.store import Store
+    from eos_bridge.experiments.store import Store
 
     out, _ = table9
     (noise,) = [a for a in json.loads((out / "ablations.json").read_text())
@@ -125,7 +125,7 @@ def test_ablation_verdicts_are_findings_of_its_runs(table9, full):
 
 
 def test_the_centring_ablation_runs_on_its_constant(table9):
-    from eos_bridge.overrides import param_defaults
+    from eos_bridge.episode.overrides import param_defaults
 
     out, _ = table9
     report = (out / "report.md").read_text()
@@ -195,7 +195,7 @@ def test_physics_on_the_episode_workers_loses_and_reorders_nothing(full):
     (quality_report.PhysicsFollowUps): results.json is still one record per run in plan
     order, and a check's verdict is the one computed here from the record (the search
     for the grip too), but for its seconds."""
-    from eos_bridge.physics import verify_final
+    from eos_bridge.quality.physics import verify_final
 
     out, done = full
     records = json.loads((out / "results.json").read_text())
@@ -222,7 +222,7 @@ def _worker_children(pid):
                 cmd = (entry / "cmdline").read_bytes().decode(errors="replace")
             except OSError:
                 continue
-            if int(stat[1]) == pid and stat[0] != "Z" and "eos_bridge.worker" in cmd:
+            if int(stat[1]) == pid and stat[0] != "Z" and "eos_bridge._worker" in cmd:
                 out.append(int(entry.name))
     return out
 
@@ -285,7 +285,7 @@ def _files(folder: Path) -> dict:
 
 def test_a_failed_report_leaves_the_last_whole_set(full, tmp_path):
     """The figures are staged with the report: a section that fails leaves the old set."""
-    from eos_bridge import report
+    from eos_bridge.experiments import report
 
     records = [r for r in json.loads((full[0] / "results.json").read_text())
                if r["experiment"] in ("behaviour", "table8")]
@@ -313,7 +313,7 @@ def test_a_failed_report_leaves_the_last_whole_set(full, tmp_path):
 def test_the_behaviour_figures_drawn_beside_are_the_same(full, tmp_path):
     """jobs=2 draws the behaviour figures in a child process while the sections are
     written: the same report and the same figures, byte for byte, as jobs=1."""
-    from eos_bridge import report
+    from eos_bridge.experiments import report
 
     records = [r for r in json.loads((full[0] / "results.json").read_text())
                if r["experiment"] in ("behaviour", "table8")]
@@ -343,7 +343,7 @@ def test_the_behaviour_figures_drawn_beside_are_the_same(full, tmp_path):
 def test_a_failed_child_is_one_error_and_leaves_nothing(full, tmp_path):
     """The child that draws the behaviour figures fails (a trace it cannot draw): one
     RuntimeError naming what failed, and nothing written, as a failed section."""
-    from eos_bridge import report
+    from eos_bridge.experiments import report
 
     records = [r for r in json.loads((full[0] / "results.json").read_text())
                if r["experiment"] == "behaviour"]
@@ -357,7 +357,7 @@ def test_a_failed_child_is_one_error_and_leaves_nothing(full, tmp_path):
 def test_a_failure_beside_the_report_is_one_error_and_leaves_nothing(full, tmp_path):
     """What runs beside the sections in the child (eos reproduce's JSON files) fails:
     one RuntimeError naming it, and no report, no figure, no staging left."""
-    from eos_bridge import report
+    from eos_bridge.experiments import report
 
     records = [r for r in json.loads((full[0] / "results.json").read_text())
                if r["experiment"] == "table8"]
@@ -594,7 +594,7 @@ def test_findings_ignore_record_order():
 
 
 def _jaw_records(change=None):
-    from eos_bridge.jaw import FACES, THESIS
+    from eos_bridge.jaw.gripper import FACES, THESIS
 
     records = []
     for face in FACES:
@@ -608,7 +608,7 @@ def _jaw_records(change=None):
 
 
 def _verdict(records, fid):
-    from eos_bridge.reproduce import findings
+    from eos_bridge.experiments.reproduce import findings
 
     return {f["id"]: f["verdict"] for f in findings(records)}[fid]
 
@@ -628,7 +628,7 @@ def test_jaw_findings_without_jaw_runs_are_no_data():
 
 
 def test_jaw_is_an_experiment_of_the_plan():
-    from eos_bridge.reproduce import EXPERIMENTS, plan
+    from eos_bridge.experiments.reproduce import EXPERIMENTS, plan
 
     assert "jaw" in EXPERIMENTS
     runs = plan(["jaw"])
@@ -662,7 +662,7 @@ def test_a_finding_is_judged_over_the_seeds():
 
 
 def test_judge_over_seeds_thresholds():
-    from eos_bridge.findings import judge_over_seeds
+    from eos_bridge.experiments.findings import judge_over_seeds
 
     assert judge_over_seeds(["holds"] * 8 + ["differs"] * 2) == ("holds", 8, 10)
     assert judge_over_seeds(["holds"] * 7 + ["differs"] * 3) == ("mixed", 7, 10)
@@ -679,7 +679,7 @@ def test_jaw_findings_are_judged_once_whatever_the_seeds():
 
 
 def test_collapse_gives_medians_and_the_spread(tmp_path):
-    from eos_bridge.report import collapse, section_table9, write_report
+    from eos_bridge.experiments.report import collapse, section_table9, write_report
 
     runs = [rec("table9", ok(400 + 10 * s, 200), seed=s) for s in range(3)] + \
         [rec("table9", fail(), seed=3)]

@@ -10,9 +10,9 @@ import math
 import numpy as np
 import pytest
 
-from eos_bridge import scene as S
+from eos_bridge.episode import scene as S
 from eos_bridge import sim
-from eos_bridge.scene import ArgumentError, initial_scene
+from eos_bridge.episode.scene import ArgumentError, initial_scene
 
 
 

@@ -118,7 +118,7 @@ def test_halt_under_the_python_api_is_cancelled_not_fatal():
 def test_a_scripts_halt_called_later_under_the_api_is_cancelled(tmp_path):
     path = tmp_path / "later.pl"
     path.write_text("later :- halt(9).\n")
-    code = ("from eos_bridge.script import run_script\n"
+    code = ("from eos_bridge.episode.script import run_script\n"
             "from eos_bridge.engine import engine\n"
             f"print(run_script({str(path)!r}, ['true']))\n"
             "print(engine().call('user', 'later'))\n"

@@ -13,7 +13,7 @@ import pytest
 from eos_bridge.calibration import (OPEN_CONSTANTS, load_sensitivity_spec, open_overrides,
                                     run_sensitivity)
 from eos_bridge.cli import main
-from eos_bridge.overrides import param_defaults
+from eos_bridge.episode.overrides import param_defaults
 
 
 def _spec(tmp_path, text):

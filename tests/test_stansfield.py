@@ -41,7 +41,7 @@ def as_set(grasps):
 
 
 def test_example_fig9_is_figure_14():
-    from eos_bridge.stansfield import file_grasp_set
+    from eos_bridge.stansfield.rules import file_grasp_set
 
     result = file_grasp_set(FIG9)
     assert as_set(result["grasps"]) == FIG14
@@ -49,7 +49,7 @@ def test_example_fig9_is_figure_14():
 
 
 def test_json_round_trip_gives_the_same_set(tmp_path):
-    from eos_bridge.stansfield import file_grasp_set
+    from eos_bridge.stansfield.rules import file_grasp_set
 
     first = file_grasp_set(FIG9)
     path = tmp_path / "fig9.json"
@@ -60,7 +60,7 @@ def test_json_round_trip_gives_the_same_set(tmp_path):
 
 
 def test_span_option_narrows_the_set():
-    from eos_bridge.stansfield import file_grasp_set
+    from eos_bridge.stansfield.rules import file_grasp_set
 
     # the body is 81 front/back and 80 left/right: with span 80 only the left/right grip
     # and the wraps... of which the body wrap (81 across front/back) is lost too
@@ -168,7 +168,7 @@ def test_run_without_flag_has_no_stansfield():
 
 
 def test_section_sphere_and_cylinder():
-    from eos_bridge.stansfield import compare_objects, stansfield_section
+    from eos_bridge.stansfield.rules import compare_objects, stansfield_section
 
     records = compare_objects(["sphere-I", "cylinder-I"])
     text = "\n".join(stansfield_section(records))
@@ -186,7 +186,7 @@ def test_section_sphere_and_cylinder():
 
 
 def test_section_without_complex_runs():
-    from eos_bridge.stansfield import stansfield_section
+    from eos_bridge.stansfield.rules import stansfield_section
 
     lines = stansfield_section([{"experiment": "table9", "params": {}, "result": {}}])
     assert "Not run (`--only`)" in "\n".join(lines)

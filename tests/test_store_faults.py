@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 
-from eos_bridge.store import Store
+from eos_bridge.experiments.store import Store
 
 
 def eos(*args, timeout=120, **kw):
@@ -126,7 +126,7 @@ def test_learn_out_refuses_a_pipe_or_a_device(store, tmp_path):
 
 
 def test_a_target_that_becomes_a_pipe_during_the_work_is_not_renamed_over(tmp_path):
-    from eos_bridge.paths import NotReplaceable, Outputs
+    from eos_bridge.checks.paths import NotReplaceable, Outputs
 
     target = tmp_path / "t.json"
     with pytest.raises(NotReplaceable, match="a pipe, not a regular file"):
@@ -138,7 +138,7 @@ def test_a_target_that_becomes_a_pipe_during_the_work_is_not_renamed_over(tmp_pa
 
 
 def test_a_link_to_a_regular_file_is_written_through(tmp_path):
-    from eos_bridge.paths import atomic_write
+    from eos_bridge.checks.paths import atomic_write
 
     real = tmp_path / "real.txt"
     real.write_text("old")
@@ -380,7 +380,7 @@ def test_a_claim_of_a_live_process_holds_and_of_a_dead_one_is_taken_over(tmp_pat
     path = tmp_path / "c.sqlite"
     # another live process claims 'live' through its own Store and holds it until told
     holder = subprocess.Popen(
-        [sys.executable, "-c", "import sys\nfrom eos_bridge.store import Store\n"
+        [sys.executable, "-c", "import sys\nfrom eos_bridge.experiments.store import Store\n"
          f"with Store({str(path)!r}) as st:\n"
          "    assert st.claim('live') is None\n    print('held', flush=True)\n"
          "    sys.stdin.read()\n"],

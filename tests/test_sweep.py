@@ -17,8 +17,8 @@ from pathlib import Path
 
 import pytest
 
-from eos_bridge import sweep as sw
-from eos_bridge.store import Store, episode_key
+from eos_bridge.experiments import sweep as sw
+from eos_bridge.experiments.store import Store, episode_key
 
 
 def eos(*args, timeout=300, **kw):
@@ -222,7 +222,7 @@ def test_extras_are_a_spec_option_that_the_complex_spec_asks_for():
                           model="m")
     assert [t["key"] for t in again] == [t["key"] for t in tasks]  # the name is not the key
     # the reproduction's ablations run the complex objects without them
-    from eos_bridge.reproduce import experiment_spec
+    from eos_bridge.experiments.reproduce import experiment_spec
 
     assert experiment_spec("complex", [0], {"ep1_noise": 0}, "+x").extras == []
 
@@ -349,7 +349,7 @@ def test_sigkill_leaves_a_valid_store_no_orphans_and_a_rerun_finishes(tmp_path):
     store = tmp_path / "k.sqlite"
     proc = start("sweep", str(spec), "--store", str(store), "--jobs", "2", "--quiet")
     got = wait_rows(store, 2, proc)
-    workers = [pid for pid, cmd in children(proc.pid) if "eos_bridge.worker" in cmd]
+    workers = [pid for pid, cmd in children(proc.pid) if "eos_bridge._worker" in cmd]
     assert len(workers) == 2
     proc.kill()  # SIGKILL: no handler runs
     proc.wait(timeout=30)
@@ -374,7 +374,7 @@ def test_sigint_to_the_process_group_stops_cleanly(tmp_path):
     store = tmp_path / "i.sqlite"
     proc = start("sweep", str(spec), "--store", str(store), "--jobs", "2", "--quiet")
     wait_rows(store, 1, proc)
-    workers = [pid for pid, cmd in children(proc.pid) if "eos_bridge.worker" in cmd]
+    workers = [pid for pid, cmd in children(proc.pid) if "eos_bridge._worker" in cmd]
     os.killpg(proc.pid, signal.SIGINT)  # as Ctrl-C: the parent and its workers
     out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130
@@ -477,8 +477,8 @@ def test_dask_local_cluster_with_a_worker_killed_mid_sweep(tmp_path):
 
 
 def _worker_pids() -> list:
-    """This process's live local sweep workers (``python -m eos_bridge.worker``)."""
-    return [pid for pid, cmd in children(os.getpid()) if "eos_bridge.worker" in cmd]
+    """This process's live local sweep workers (``python -m eos_bridge._worker``)."""
+    return [pid for pid, cmd in children(os.getpid()) if "eos_bridge._worker" in cmd]
 
 
 def test_local_worker_killed_holding_a_prefetched_task(tmp_path):
@@ -525,7 +525,7 @@ def test_only_the_task_that_kills_its_worker_is_an_error(tmp_path):
     """A task that kills its worker each time breaks the pool, and every task in flight
     with it: they run again one at a time on a renewed pool, and only the one whose
     worker dies again, alone, gets the error reply; each task replies exactly once."""
-    from eos_bridge import _executor
+    from eos_bridge.experiments import _executor
 
     tasks = [{"key": k} for k in ("a", "b", "bad", "c", "d", "e")]
     replies = []
@@ -552,7 +552,7 @@ def test_follow_ups_run_once_each_on_the_episodes_workers_before_the_queue(tmp_p
     its ``done`` alone (nothing of it in the store), its verdict the one computed here."""
     from test_physics import R15_FINAL
 
-    from eos_bridge import physics
+    from eos_bridge.quality import physics
 
     spec = sw.load_spec(write_spec(tmp_path / "f.toml", seeds=range(3), radii=(25.0, 30.0),
                                    max_cycles=120))

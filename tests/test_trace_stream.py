@@ -4,7 +4,7 @@ file as the cycles run, written atomically; the result needs no trace."""
 import pytest
 
 from eos_bridge import run_episode
-from eos_bridge.api import read_trace
+from eos_bridge.episode.api import read_trace
 from eos_bridge.foreign import PrologError, Var
 
 SHORT = dict(max_cycles=60)

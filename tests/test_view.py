@@ -19,7 +19,7 @@ import pytest
 
 from eos_bridge import run_episode, sim
 from eos_bridge.cli import main
-from eos_bridge.plot import PROFILE_ROWS
+from eos_bridge.plot.episode import PROFILE_ROWS
 from eos_bridge.view import (MAX_BYTES, TraceError, check_entries, hand_document,
                              read_trace_file, write_jaw_view, write_view)
 
@@ -171,7 +171,7 @@ def test_an_episode_without_trace_has_nothing_to_view(tmp_path):
 
 
 def test_the_jaw_page(tmp_path):
-    from eos_bridge.jaw import run_jaw
+    from eos_bridge.jaw.gripper import run_jaw
 
     run = run_jaw("square2")
     write_jaw_view(run, tmp_path / "jaw.html")
@@ -391,7 +391,7 @@ def test_the_page_in_headless_chromium(chromium, page, baseline):
 
 
 def test_the_jaw_page_in_headless_chromium(chromium, tmp_path):
-    from eos_bridge.jaw import run_jaw
+    from eos_bridge.jaw.gripper import run_jaw
 
     run = run_jaw("square2")
     view, problems, remote = _open(chromium, run.view(tmp_path / "jaw.html"))

@@ -11,7 +11,7 @@ default sub-ratings among them.  This room holds what measures and fits them:
   Dask cluster), written as a table and a figure.
 
 * ``eos calibrate SPEC.toml`` (:func:`run_calibration`): an Optuna fit of the open
-  constants a spec names to the training findings (:data:`eos_bridge.findings.TRAINING`)
+  constants a spec names to the training findings (:data:`eos_bridge.experiments.findings.TRAINING`)
   only, never a held-out one, its study on SQLite (an interrupted fit resumes), its
   episodes on the sweep store and its workers; it writes a named calibration;
 * named calibrations (:func:`load_calibration`): a params file of overrides, selected

@@ -11,7 +11,7 @@ lives on SQLite (``optuna.create_study(storage="sqlite:///...", load_if_exists=T
 an interrupted fit resumes, its interrupted trials finished first.
 
 The objective sees the training findings only, by construction: :func:`training_scores`
-keeps the findings whose ``set`` is ``"training"`` (:data:`eos_bridge.findings.TRAINING`)
+keeps the findings whose ``set`` is ``"training"`` (:data:`eos_bridge.experiments.findings.TRAINING`)
 and the baseline's cycles, and :func:`objective` refuses any other name.  Written into
 the output folder together: ``NAME.toml`` (the named calibration: the best trial's
 overrides, for ``--calibration FILE``), ``calibration.json`` (every trial, the spread of
@@ -28,7 +28,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
-from ..sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
+from ..experiments.sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
 from ._morris import _baseline
 from ._named import calibration_text
 from ._open import open_overrides
@@ -129,7 +129,7 @@ def training_scores(found: list, records: list) -> dict:
     over the seeds) and ``F11 gap`` (the median over the seeds of the relative gap
     between the total at the lowest stable Wo and 932).  A held-out finding is dropped
     here, before the objective is computed."""
-    from ..findings import finding_set, findings
+    from ..experiments.findings import finding_set, findings
 
     out = {}
     for f in found:
@@ -166,7 +166,7 @@ def objective(scores: dict) -> float:
     ValueError
         For a score that is not a training target (a held-out finding never enters).
     """
-    from ..findings import TRAINING
+    from ..experiments.findings import TRAINING
 
     loss = 0.0
     for name, value in scores.items():
@@ -197,14 +197,14 @@ def _optuna():
 
 
 def _overrides(spec: CalibrationSpec, values: dict) -> dict:
-    from ..overrides import param_defaults, validate_overrides
+    from ..episode.overrides import param_defaults, validate_overrides
 
     fixed = validate_overrides(spec.params or {})
     return validate_overrides(dict(fixed, **open_overrides(values, param_defaults())))
 
 
 def _tasks(spec: CalibrationSpec, overrides: dict, number: int) -> list:
-    from ..reproduce import experiment_spec
+    from ..experiments.reproduce import experiment_spec
 
     return [(name, spec_tasks(experiment_spec(name, spec.seeds, overrides,
                                               suffix=f"+{spec.name}.t{number}")))
@@ -213,8 +213,8 @@ def _tasks(spec: CalibrationSpec, overrides: dict, number: int) -> list:
 
 def _evaluate(store, runs: list) -> tuple:
     """``(loss, scores)`` of one trial's runs, read back from the store."""
-    from ..findings import findings
-    from ..reproduce import _records
+    from ..experiments.findings import findings
+    from ..experiments.reproduce import _records
 
     records, _ = _records(store, runs)
     for r in records:
@@ -257,7 +257,7 @@ def _study(spec: CalibrationSpec, study_path: Path):
     study = optuna.create_study(study_name=spec.name, storage=storage, direction="minimize",
                                 sampler=sampler, load_if_exists=True)
     if not study.trials:  # trial 0 is today's model: the fit's starting point, measured
-        from ..overrides import param_defaults
+        from ..episode.overrides import param_defaults
 
         defaults = param_defaults()
         values = {c: (defaults[c.partition(".")[0]][c.partition(".")[2]] if "." in c
@@ -282,7 +282,7 @@ def run_calibration(spec: CalibrationSpec, out, *, store=None, study=None,
         evaluated by this call), ``episodes`` and ``episodes_run`` (by this call),
         ``wall_s``, ``paths``.
     """
-    from ..store import Store
+    from ..experiments.store import Store
 
     start = time.perf_counter()
     out = Path(out)
@@ -366,7 +366,7 @@ def _result(spec: CalibrationSpec, study, TrialState) -> dict:
 
 
 def _write(spec: CalibrationSpec, result: dict, out: Path) -> dict:
-    from ..paths import Outputs
+    from ..checks.paths import Outputs
 
     paths = {"json": out / "calibration.json", "table": out / "calibration.md",
              "figure": out / "history.png"}
@@ -397,7 +397,7 @@ def _write(spec: CalibrationSpec, result: dict, out: Path) -> dict:
 
 
 def _table(spec: CalibrationSpec, result: dict) -> list:
-    from ..findings import TITLES
+    from ..experiments.findings import TITLES
 
     lines = [f"# Calibration {spec.name}", "",
              f"Optuna (TPE) over {len(spec.constants)} open constants, "
@@ -437,7 +437,7 @@ def _table(spec: CalibrationSpec, result: dict) -> list:
 
 
 def _figure(spec: CalibrationSpec, result: dict, path: Path) -> None:
-    from ..report import _pyplot
+    from ..experiments.report import _pyplot
 
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(6.0, 3.6))
@@ -493,7 +493,7 @@ def _error(message: str) -> int:
 
 def main_calibrate(args) -> int:
     """``eos calibrate``: check everything (exit 2 with one line if bad), then fit."""
-    from ..limits import ArgumentError
+    from ..checks.limits import ArgumentError
 
     try:
         jobs, scheduler = check_workers(args.jobs, args.scheduler)

@@ -5,7 +5,7 @@ within the range its text allows, :data:`~eos_bridge.calibration.OPEN_CONSTANTS`
 each point the spec's experiments (the reproduction's shipped specs) run at its seeds
 into the results store, on the sweep's workers or a Dask cluster, a rerun resuming from
 the store.  A finding's score at a point is the share of the seeds at which it holds
-(:func:`eos_bridge.findings.findings`), and the elementary effects of each constant on
+(:func:`eos_bridge.experiments.findings.findings`), and the elementary effects of each constant on
 each score give Morris's mu* (the mean absolute effect) and sigma.  Written into the
 output folder together: ``sensitivity.json`` (the sample, the scores, the indices),
 ``sensitivity.md`` (the table, and for each finding the constant that decides it most)
@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 from typing import Optional
 
-from ..sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
+from ..experiments.sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
 from ._open import open_overrides
 from ._spec import SensitivitySpec, check_workers, load_sensitivity_spec
 
@@ -35,7 +35,7 @@ def _salib():
 
 def _points(spec: SensitivitySpec):
     """``(problem, X, [overrides per row])``: SALib's Morris sample of the spec."""
-    from ..overrides import param_defaults, validate_overrides
+    from ..episode.overrides import param_defaults, validate_overrides
 
     morris_sample, _ = _salib()
 
@@ -53,7 +53,7 @@ def _points(spec: SensitivitySpec):
 
 def _tasks(spec: SensitivitySpec, overrides: dict, index: int) -> list:
     """``[(experiment, tasks)]`` of one point (the reproduction's specs with ``overrides``)."""
-    from ..reproduce import experiment_spec
+    from ..experiments.reproduce import experiment_spec
 
     return [(name, spec_tasks(experiment_spec(name, spec.seeds, overrides,
                                               suffix=f"+{spec.name}.{index}")))
@@ -100,10 +100,10 @@ def run_sensitivity(spec: SensitivitySpec, out, *, store=None, jobs: Optional[in
     """
     import numpy as np
 
-    from ..findings import TITLES, finding_set, findings
-    from ..paths import Outputs
-    from ..reproduce import _records
-    from ..store import Store
+    from ..experiments.findings import TITLES, finding_set, findings
+    from ..checks.paths import Outputs
+    from ..experiments.reproduce import _records
+    from ..experiments.store import Store
 
     _, morris_analyze = _salib()
     start = time.perf_counter()
@@ -200,7 +200,7 @@ def _table(result: dict, titles: dict, finding_set) -> list:
 
 
 def _figure(result: dict, titles: dict, path: Path) -> None:
-    from ..report import _pyplot
+    from ..experiments.report import _pyplot
 
     plt = _pyplot()
     names, fids = result["problem"]["names"], list(result["indices"])
@@ -246,7 +246,7 @@ def _error(message: str) -> int:
 
 def main_sensitivity(args) -> int:
     """``eos sensitivity``: check everything (exit 2 with one line if bad), then run."""
-    from ..limits import ArgumentError
+    from ..checks.limits import ArgumentError
 
     try:
         jobs, scheduler = check_workers(args.jobs, args.scheduler)

@@ -17,7 +17,7 @@ import re
 from pathlib import Path
 from typing import Optional
 
-from ..limits import ArgumentError
+from ..checks.limits import ArgumentError
 
 #: Where the named calibrations are shipped (``NAME.toml``).
 NAMED_DIR = Path(__file__).resolve().parent / "named"
@@ -48,13 +48,13 @@ def load_calibration(calibration) -> dict:
 
     Raises
     ------
-    eos_bridge.limits.ArgumentError
+    eos_bridge.checks.limits.ArgumentError
         Naming ``calibration`` and what is wrong (no such name or file, not TOML,
         no ``[params]``, a constant or value ``params.pl`` refuses).
     """
     import tomllib
 
-    from ..overrides import validate_overrides
+    from ..episode.overrides import validate_overrides
 
     if calibration is None:
         return {}

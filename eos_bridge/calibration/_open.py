@@ -46,7 +46,7 @@ OPEN_CONSTANTS = {
 
 def open_overrides(values: Mapping[str, float], defaults: Mapping) -> dict:
     """``{name.key or name: value}`` as ``params=`` overrides: cells merged into their
-    constant's whole dict of pairs (``defaults`` from :func:`eos_bridge.overrides.param_defaults`)."""
+    constant's whole dict of pairs (``defaults`` from :func:`eos_bridge.episode.overrides.param_defaults`)."""
     out: dict = {}
     for name, value in values.items():
         base, _, key = name.partition(".")

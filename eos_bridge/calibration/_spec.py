@@ -6,10 +6,10 @@ import numbers
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..sweep import SpecError
+from ..experiments.sweep import SpecError
 from ._open import OPEN_CONSTANTS
 
-#: The reproduction's seeded experiments (``eos_bridge.reproduce.EXPERIMENTS`` without the
+#: The reproduction's seeded experiments (``eos_bridge.experiments.reproduce.EXPERIMENTS`` without the
 #: seedless jaw and the figures' behaviour run): the default of ``experiments``.
 SEEDED = ("table8", "complex", "table9", "positions", "table12")
 
@@ -52,7 +52,7 @@ def parse_sensitivity_spec(data: dict, source: str = "<spec>") -> SensitivitySpe
 
     Raises
     ------
-    eos_bridge.sweep.SpecError
+    eos_bridge.experiments.sweep.SpecError
         One line naming the first bad key or value.
     """
     unknown = [k for k in data if k not in _KEYS]

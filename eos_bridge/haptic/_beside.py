@@ -31,7 +31,7 @@ __all__ = ["beside_eos", "eos_mu0"]
 def eos_mu0(contacts, obj, edges: int = 8, tolerance: float = 1e-3) -> float:
     """The least μ with LP force closure of the EOS's grasp in space (``inf`` above
     the constant mu_max)."""
-    from .. import quality
+    from ..quality import measures as quality
 
     pts = np.asarray(contacts, dtype=float)
     centre, rho = quality.object_frame(obj)
@@ -87,7 +87,7 @@ def _section(obj, pts: np.ndarray):
 
 def beside_eos(shapes=("sphere", "cylinder"), random_trials: int = 20) -> list:
     """One row per EOS object (see the module's docstring)."""
-    from ..api import run_episode
+    from ..episode.api import run_episode
 
     p = params()
     lam = p["moment_length"]

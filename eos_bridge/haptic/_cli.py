@@ -129,8 +129,8 @@ def _object(text):
 
 
 def _dir(text, flag):
-    from ..limits import ArgumentError
-    from ..paths import check_writable_dir
+    from ..checks.limits import ArgumentError
+    from ..checks.paths import check_writable_dir
 
     if text is None:
         return None
@@ -141,8 +141,8 @@ def _dir(text, flag):
 
 
 def _store_path(text, flag="--store"):
-    from ..limits import ArgumentError
-    from ..paths import check_writable_file
+    from ..checks.limits import ArgumentError
+    from ..checks.paths import check_writable_file
 
     if text is None:
         return None

@@ -12,7 +12,7 @@ import json
 from pathlib import Path
 from typing import Optional
 
-from ..paths import atomic_write
+from ..checks.paths import atomic_write
 from ._api import build_model
 from ._model import Model, equilibrium_clusters, similarity
 from ._objects import FIGURE11, PRISMS

@@ -1,5 +1,5 @@
 """The haptic trials' store: a table of its own (``haptic_trials``) in an SQLite file
-of the results store's kind (``eos_bridge/store.py``: WAL mode, one short
+of the results store's kind (``eos_bridge/experiments/store.py``: WAL mode, one short
 transaction per finished trial, keyed by a digest of what decides the trial and of
 the control basis's source), so it may share a file with ``eos sweep`` 's episodes.
 

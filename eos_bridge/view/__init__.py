@@ -1,7 +1,7 @@
 """The episode viewer: one self-contained HTML page to scrub through a run.
 
 :func:`write_view` writes the page of a hand episode (from an
-:class:`eos_bridge.api.Episode` or a trace's entries, ``eos view TRACE.jsonl``,
+:class:`eos_bridge.episode.api.Episode` or a trace's entries, ``eos view TRACE.jsonl``,
 ``eos run --view``), :func:`write_jaw_view` that of a jaw-gripper run
 (``eos jaw --view``).  The page shows the scene at the current cycle (the
 hand's links, the wrist, the true and the estimated objects, the contacts, the

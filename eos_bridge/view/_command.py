@@ -7,7 +7,7 @@ import importlib.util
 import sys
 from pathlib import Path
 
-from ..limits import ArgumentError, clip
+from ..checks.limits import ArgumentError, clip
 from ._data import TraceError
 
 __all__ = ["view_command", "check_view_option", "available"]
@@ -25,7 +25,7 @@ def _error(message: str, status: int = 2) -> int:
 
 def check_view_option(flag: str, path) -> None:
     """``--view``/``--out``: plotly installed and the path writable, or ArgumentError."""
-    from ..paths import check_writable_file
+    from ..checks.paths import check_writable_file
 
     if not available():
         raise ArgumentError(flag.lstrip("-"), "needs plotly: pip install 'eos-bridge[view]' "

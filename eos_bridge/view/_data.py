@@ -16,7 +16,7 @@ import math
 from typing import Optional
 
 from .. import sim
-from ..plot import PROFILE_ROWS
+from ..plot.episode import PROFILE_ROWS
 
 __all__ = ["TraceError", "check_entries", "hand_document", "DIGITS"]
 
@@ -83,7 +83,7 @@ def _point(p) -> list:
 
 def _object(obj) -> Optional[dict]:
     """A true object term as the page draws it (sphere or finite cylinder)."""
-    from ..plot import _term
+    from ..plot.episode import _term
 
     try:
         s = sim._parse_object(_term(obj))  # the package's own parser, as plot.py draws

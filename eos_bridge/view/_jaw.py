@@ -1,10 +1,10 @@
 """What a viewer page shows of a jaw-gripper run (thesis Chapter 6), in 2D.
 
-:func:`jaw_document` turns a :class:`eos_bridge.jaw.JawRun` into the page's
+:func:`jaw_document` turns a :class:`eos_bridge.jaw.gripper.JawRun` into the page's
 columns: per shown cycle the acting disc, its rotary angle, which of its pins
 touch an edge or the face, and every disc's rating; the face's polygon and each
 disc's pins once.  The pins are placed on the page from their ``[phi, d]`` and
-the rotary angle, as :func:`eos_bridge.jaw._pin_points` places them.
+the rotary angle, as :func:`eos_bridge.jaw.gripper._pin_points` places them.
 """
 
 from __future__ import annotations
@@ -22,8 +22,8 @@ def _pin_index(pins: list, pin) -> int:
 
 
 def jaw_document(run, *, stride: int = 1, title: str = "") -> dict:
-    """The page's data for one jaw EOS run (a :class:`eos_bridge.jaw.JawRun`)."""
-    from ..jaw import _mirror, _radius
+    """The page's data for one jaw EOS run (a :class:`eos_bridge.jaw.gripper.JawRun`)."""
+    from ..jaw.gripper import _mirror, _radius
 
     trace = run.trace
     discs = sorted(run.config["jaw_pins"], key=lambda k: k[-1])

@@ -20,7 +20,7 @@ import re
 from pathlib import Path
 from typing import Callable
 
-from ..paths import atomic_write
+from ..checks.paths import atomic_write
 
 __all__ = ["MAX_BYTES", "ViewerUnavailable", "plotly_js", "render", "write_page"]
 

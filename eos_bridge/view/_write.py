@@ -6,7 +6,7 @@ import json
 import os
 from pathlib import Path
 
-from ..limits import clip
+from ..checks.limits import clip
 from ._data import TraceError, check_entries, hand_document
 from ._jaw import jaw_document
 from ._page import MAX_BYTES, write_page
@@ -68,7 +68,7 @@ def write_view(source, path, *, title=None, max_bytes: int = MAX_BYTES) -> dict:
     Parameters
     ----------
     source : Episode or list of dict
-        An :class:`eos_bridge.api.Episode` with its trace, or trace entries.
+        An :class:`eos_bridge.episode.api.Episode` with its trace, or trace entries.
     path : str or Path
         The HTML file.
     title : str, optional
@@ -97,7 +97,7 @@ def write_view(source, path, *, title=None, max_bytes: int = MAX_BYTES) -> dict:
 
 
 def write_jaw_view(run, path, *, title=None, max_bytes: int = MAX_BYTES) -> dict:
-    """Write the viewer page of a jaw-gripper run (:class:`eos_bridge.jaw.JawRun`)."""
+    """Write the viewer page of a jaw-gripper run (:class:`eos_bridge.jaw.gripper.JawRun`)."""
     if not run.trace:
         raise ValueError("the run kept no trace to view")
     return write_page(path, lambda stride: jaw_document(run, stride=stride, title=title or ""),

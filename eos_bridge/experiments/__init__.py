@@ -1,0 +1,17 @@
+"""Many episodes: sweeps into the results store, and the reproduction of the thesis.
+
+A sweep (:mod:`.sweep`) expands a spec (``specs/*.toml``) into episodes, runs the ones
+the store (:mod:`.store`, SQLite) does not hold yet on local worker processes or a Dask
+cluster (the one executor seam, ``_executor``), and records each result under a key of
+its parameters, seed and model version.  :mod:`.reproduce` runs the thesis's
+experiments that way, :mod:`.findings` judges each of the thesis's findings against
+them, and :mod:`.report` (with the named readings' section, :mod:`.readings`) writes the
+report beside the thesis's tables.
+"""
+
+from .reproduce import main_reproduce
+from .store import Store, StoreError, episode_key, model_version
+from .sweep import Spec, SpecError, load_spec, run_sweep, shipped_specs
+
+__all__ = ["run_sweep", "load_spec", "shipped_specs", "Spec", "SpecError", "Store",
+           "StoreError", "episode_key", "model_version", "main_reproduce"]
