@@ -227,7 +227,7 @@ def test_the_shipped_calibration_is_its_fit_over_todays_defaults():
     import tomllib
 
     from eos_bridge.calibration import named_calibrations, open_overrides
-    from eos_bridge.calibration._named import NAMED_DIR
+    from eos_bridge.episode.calibrations import NAMED_DIR
 
     assert "demo-3seeds" in named_calibrations()
     data = tomllib.loads((NAMED_DIR / "demo-3seeds.toml").read_text())

@@ -156,7 +156,7 @@ def test_closure_in_a_spec_is_an_override_and_thesis_keeps_the_plain_key():
 
 
 def test_the_closure_section_counts_lost_grasps():
-    from eos_bridge.quality.closure import closure_section
+    from eos_bridge.experiments.closure_report import closure_section
 
     def rec(label, outcome, held, grasp):
         params = {"shape": "sphere", "radius": 30.0, "seed": 0}
@@ -180,7 +180,7 @@ def test_the_closure_section_counts_lost_grasps():
 def test_physics_verdicts_are_kept_by_the_grasp_and_read_back(tmp_path):
     import sqlite3
 
-    from eos_bridge.quality.report import verify_results
+    from eos_bridge.experiments.quality_report import verify_results
 
     a = np.radians([0.0, 120.0, 240.0])
     final = {"contacts": [{"finger": i + 1, "link": 3, "tip": True,

@@ -159,7 +159,7 @@ def test_result_with_its_constants_apart_is_the_whole_result(kwargs):
     """run_episode reads eos:result_json/2 (the constants written once per overrides)
     and merges them back: the same object as eos:result_json/1, key order included,
     and the second run under the same overrides reads the kept text."""
-    from eos_bridge.episode.api import _with_constants  # the merge alone: to_json() adds keys of its own
+    from eos_bridge.episode.api import with_constants  # the merge alone: to_json() adds keys of its own
     from eos_bridge.engine import engine
     from eos_bridge.foreign import Var
 
@@ -169,5 +169,5 @@ def test_result_with_its_constants_apart_is_the_whole_result(kwargs):
         (whole,) = eng.once("eos", "result_json", Var())
         text, constants = eng.once("eos", "result_json", Var(), Var())
         assert json.loads(text)["config"].keys() == {"weights", "seed"}
-        merged = _with_constants(json.loads(text), constants)
+        merged = with_constants(json.loads(text), constants)
         assert json.dumps(merged) == json.dumps(json.loads(whole))

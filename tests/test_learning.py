@@ -230,7 +230,7 @@ def _store(path, rows):
 
 
 def test_episodes_from_a_store_with_traces(tmp_path):
-    from eos_bridge.learning.credit import open_episodes
+    from eos_bridge.learning import open_episodes
 
     rows = [(f"k{i}", "episode", "done", {"max_cycles": 2000, "radius": 22.5}, 1, r.result,
              r.trace) for i, r in enumerate(HAND)]

@@ -151,7 +151,7 @@ def test_squeeze_presses_with_the_grip_and_balances():
 
 
 def test_quality_section_counts_and_lists_disagreements(tmp_path):
-    from eos_bridge.quality.report import quality_section
+    from eos_bridge.experiments.quality_report import quality_section
 
     def record(radius, eps, accepts, held):
         quality = {"epsilon": eps, "li": {"alpha_min_deg": 1.0},
@@ -176,7 +176,7 @@ def test_quality_section_counts_and_lists_disagreements(tmp_path):
 
 
 def test_physics_scope_picks_table8_and_searches_the_grip_at_the_first_seed():
-    from eos_bridge.quality.report import physics_todo
+    from eos_bridge.experiments.quality_report import physics_todo
 
     def record(experiment, seed, outcome="tip_grasp"):
         return {"experiment": experiment, "params": {"seed": seed, "radius": 20},

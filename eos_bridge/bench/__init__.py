@@ -5,7 +5,8 @@ instructions of a cycle under callgrind (repeatable where times swing); :mod:`.s
 measures the local pools and a Dask cluster on the same tasks.
 """
 
-from .calls import bench, main_bench
+from .calls import bench, memory
+from .instructions import report as instructions_report
 from .sweep import bench_sweep, main_bench_sweep
 
-__all__ = ["bench", "main_bench", "bench_sweep", "main_bench_sweep"]
+__all__ = ["bench", "memory", "instructions_report", "bench_sweep", "main_bench_sweep"]

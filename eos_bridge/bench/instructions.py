@@ -104,18 +104,18 @@ def _child(cycles: int) -> None:
         out.append({"case": name, "path": path, "cycles": n})
     # where run_episode's baseline goes: the episode, the result read back, its assembly
     # (episode_from_json, which measures the final grasp's quality on the true object)
-    from ..episode.api import _loads, _run, _with_constants, episode_from_json
+    from ..episode.api import episode_from_json, loads_result, run_prepared, with_constants
 
     scene, params, max_cycles = prepare((0.30, 0.70), None, 0)
     setup = setup_terms(scene, params["weights"], params["seed"], max_cycles, trace="none")
     run_scene(scene, params)                                # warm-up
     _control("-i", "on")
-    outcome, wall_s = _run(eng, setup)
+    outcome, wall_s = run_prepared(eng, setup)
     _control("-i", "off")
     _control("-d", "parts:episode")
     _control("-i", "on")
     text, constants = eng.once("eos", "result_json", Var(), Var())
-    result = _with_constants(_loads(text, "result_json"), constants)
+    result = with_constants(loads_result(text, "result_json"), constants)
     _control("-i", "off")
     _control("-d", "parts:result_json")
     _control("-i", "on")

@@ -78,7 +78,7 @@ def bench_sweep(episodes: int = 16, max_cycles: int = 2000) -> dict:
     """Measure the figures above; see the module docstring."""
     from ..episode.api import run_episode
     from ..experiments.store import Store
-    from ..experiments.sweep import _cluster, run_tasks, spec_tasks
+    from ..experiments.sweep import cluster_client, run_tasks, spec_tasks
 
     spec = _spec(episodes, max_cycles)
     tasks = spec_tasks(spec)  # once, outside the timing (the model version is hashed here)
@@ -103,7 +103,7 @@ def bench_sweep(episodes: int = 16, max_cycles: int = 2000) -> dict:
                 pool.shutdown()
         for workers in (1, 2):
             t0 = time.perf_counter()
-            client, cluster = _cluster(f"local:{workers}")  # TLS: run_tasks gets the client
+            client, cluster = cluster_client(f"local:{workers}")  # TLS: run_tasks gets the client
             try:
                 client.wait_for_workers(workers)
                 client.run(_warm)  # each worker's engine, started outside the timing

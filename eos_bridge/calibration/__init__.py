@@ -24,7 +24,7 @@ from ._morris import main_sensitivity, run_sensitivity
 from ._calibrate import (TRAINING_EXPERIMENTS, CalibrationSpec, load_calibration_spec,
                          main_calibrate, objective, parse_calibration_spec, run_calibration,
                          training_scores)
-from ._named import (apply_to_spec, load_calibration, named_calibrations,
+from ..episode.calibrations import (apply_to_spec, load_calibration, named_calibrations,
                      with_calibration)
 
 __all__ = ["OPEN_CONSTANTS", "open_overrides", "SensitivitySpec", "load_sensitivity_spec",

@@ -30,7 +30,7 @@ from typing import Optional
 
 from ..experiments.sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
 from ._morris import _baseline
-from ._named import calibration_text
+from ..episode.calibrations import calibration_text
 from ._open import open_overrides
 from ._spec import check_workers, parse_sensitivity_spec, read_spec_file
 
@@ -214,9 +214,9 @@ def _tasks(spec: CalibrationSpec, overrides: dict, number: int) -> list:
 def _evaluate(store, runs: list) -> tuple:
     """``(loss, scores)`` of one trial's runs, read back from the store."""
     from ..experiments.findings import findings
-    from ..experiments.reproduce import _records
+    from ..experiments.reproduce import stored_records
 
-    records, _ = _records(store, runs)
+    records, _ = stored_records(store, runs)
     for r in records:
         r["experiment"] = r["experiment"].split("+")[0]
     scores = training_scores(findings(records), records)
@@ -437,9 +437,9 @@ def _table(spec: CalibrationSpec, result: dict) -> list:
 
 
 def _figure(spec: CalibrationSpec, result: dict, path: Path) -> None:
-    from ..experiments.report import _pyplot
+    from ..plot import pyplot
 
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.0, 3.6))
     trials = result["trials"]
     if trials:

@@ -102,7 +102,7 @@ def run_sensitivity(spec: SensitivitySpec, out, *, store=None, jobs: Optional[in
 
     from ..experiments.findings import TITLES, finding_set, findings
     from ..checks.paths import Outputs
-    from ..experiments.reproduce import _records
+    from ..experiments.reproduce import stored_records
     from ..experiments.store import Store
 
     _, morris_analyze = _salib()
@@ -118,7 +118,7 @@ def run_sensitivity(spec: SensitivitySpec, out, *, store=None, jobs: Optional[in
                             desc=spec.name, note=note)
         scores = []
         for runs in points:
-            records, _ = _records(st, runs)
+            records, _ = stored_records(st, runs)
             for r in records:
                 r["experiment"] = r["experiment"].split("+")[0]
             scores.append(_scores(findings(records), records))
@@ -200,9 +200,9 @@ def _table(result: dict, titles: dict, finding_set) -> list:
 
 
 def _figure(result: dict, titles: dict, path: Path) -> None:
-    from ..experiments.report import _pyplot
+    from ..plot import pyplot
 
-    plt = _pyplot()
+    plt = pyplot()
     names, fids = result["problem"]["names"], list(result["indices"])
     fig, ax = plt.subplots(figsize=(max(4.0, 0.55 * len(fids) + 3), max(3.0, 0.32 * len(names)
                                                                         + 1.5)))

@@ -42,7 +42,7 @@ import math
 import numbers
 
 __all__ = [
-    "ArgumentError", "clip", "check_int", "check_real",
+    "ArgumentError", "clip", "shown", "check_int", "check_real",
     "SEED_MAX", "MAX_CYCLES_MAX", "RADIUS_MIN", "RADIUS_MAX",
     "LENGTH_MIN", "LENGTH_MAX", "CENTER_MAX", "INT64_MIN", "INT64_MAX", "EPSILON_MAX",
     "MAX_EPISODES",
@@ -82,6 +82,21 @@ class ArgumentError(ValueError):
         super().__init__(f"{argument} {reason}")
         self.argument = argument
         self.reason = reason
+
+
+def shown(value) -> str:
+    """A value for a message: numbers plainly (-3, 2.5), anything else by repr.
+
+    >>> shown(-3), shown(2.5), shown(True), shown("x")
+    ('-3', '2.5', 'True', "'x'")
+    """
+    if isinstance(value, numbers.Integral) and not isinstance(value, bool):
+        return clip(int(value))
+    if isinstance(value, numbers.Real) and not isinstance(value, bool):
+        return f"{float(value):g}"
+    if isinstance(value, str) and len(value) > 60:
+        return f"{value[:60]!r}... ({len(value)} characters)"
+    return clip(repr(value))
 
 
 def clip(text, limit: int = CLIP) -> str:

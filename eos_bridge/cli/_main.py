@@ -404,7 +404,7 @@ def _check_run(args) -> dict:
 
     kwargs = _run_arguments(args)
     if "calibration" in kwargs:  # its overrides beneath --param's, checked with them
-        from ..calibration import with_calibration
+        from ..episode.calibrations import with_calibration
 
         merged = with_calibration(kwargs.pop("calibration"), kwargs.get("params"))
         if merged:
@@ -412,9 +412,9 @@ def _check_run(args) -> dict:
     scene, run_params = validate_run(**{k: v for k, v in kwargs.items()
                                         if k not in ("params", "learned", "context",
                                                      "agents_dir", "closure")})
-    from ..episode.api import _learned_table
+    from ..episode.api import check_learned
 
-    _learned_table(kwargs.get("learned"), run_params["weights"])
+    check_learned(kwargs.get("learned"), run_params["weights"])
     if scene.shape == "sphere":
         for flag, value in (("--axis", args.axis), ("--length", args.length)):
             if value is not None:
@@ -626,7 +626,7 @@ def _main(argv: list[str] | None) -> int:
 
         return main_calibrate(args)
     if args.command == "learn":
-        from ..learning.credit import main_learn
+        from ._learn import main_learn
 
         return main_learn(args)
     if args.command == "stansfield":
@@ -634,7 +634,7 @@ def _main(argv: list[str] | None) -> int:
 
         return stansfield_command(args)
     if args.command == "jaw":
-        from ..jaw.gripper import jaw_command
+        from ._jaw import jaw_command
 
         return jaw_command(args)
     if args.command == "view":
@@ -646,7 +646,7 @@ def _main(argv: list[str] | None) -> int:
 
         return main_haptic(args)
     if args.command == "bench":
-        from ..bench.calls import main_bench
+        from ._bench import main_bench
 
         if args.sweep:
             from ..bench.sweep import main_bench_sweep

@@ -186,7 +186,7 @@ def main_verify(args) -> int:
         return 2
     result["verify"] = verify
     if args.plot and verify is not None:
-        from ..quality.plot import plot_grasp
+        from ..plot.grasp import plot_grasp
 
         plot_grasp(result["final"], verify, args.plot, mu=result["config"]["mu"])
     if args.json:

@@ -10,7 +10,9 @@ Prolog script against the same engine.
 """
 
 from .api import AGENTS, JSON_KEYS, OUTCOMES, Episode, run_episode, validate_run
+from .calibrations import load_calibration, named_calibrations, with_calibration
 from .extensions import agents_dirs, load_agents_dir, load_agents_dirs
+from .learned import Context, check_table
 from .overrides import param_defaults, parse_param, setting_values, validate_overrides
 from .scene import CASES, SHAPES, Scene, initial_scene, object_term, positions
 from .script import interactive, run_script
@@ -19,4 +21,5 @@ __all__ = ["run_episode", "Episode", "validate_run", "OUTCOMES", "AGENTS", "JSON
            "agents_dirs", "load_agents_dir", "load_agents_dirs",
            "param_defaults", "setting_values", "validate_overrides", "parse_param",
            "Scene", "initial_scene", "positions", "object_term", "CASES", "SHAPES",
-           "run_script", "interactive"]
+           "run_script", "interactive", "load_calibration", "named_calibrations",
+           "with_calibration", "Context", "check_table"]

@@ -39,10 +39,12 @@ from typing import Any, Optional
 
 import numpy as np
 
-from ..checks.limits import MAX_CYCLES_MAX, SEED_MAX, check_int
-from .scene import ArgumentError, Scene, _show, initial_scene
+from ..checks.limits import MAX_CYCLES_MAX, SEED_MAX, check_int, shown
+from .scene import ArgumentError, Scene, initial_scene
 
-__all__ = ["run_episode", "Episode", "validate_run", "OUTCOMES", "AGENTS", "JSON_KEYS"]
+__all__ = ["run_episode", "Episode", "validate_run", "check_weights", "check_learned",
+           "episode_from_json", "loads_result", "with_constants", "run_prepared",
+           "OUTCOMES", "AGENTS", "JSON_KEYS"]
 
 #: The three ends of a run (design.md §4, §6).
 OUTCOMES = ("tip_grasp", "ended", "cycle_limit")
@@ -70,9 +72,10 @@ def _engine():
 # ---------------------------------------------------------------------------
 
 
-def _weights(weights) -> list:
+def check_weights(weights) -> list:
+    """``weights`` as two or three floats (wd, wo[, wl]), each >= 0, summing to 1; ArgumentError otherwise."""
     message = (f"must be two numbers (wd, wo) or three (wd, wo, wl), each >= 0, summing to 1, "
-               f"got {_show(weights)}")
+               f"got {shown(weights)}")
     if isinstance(weights, (str, bytes, Mapping, Set)) or not isinstance(weights, Iterable):
         raise ArgumentError("weights", message)  # a dict or set has no order: which is wd?
     items = list(weights)
@@ -86,8 +89,8 @@ def _weights(weights) -> list:
     if not all(math.isfinite(v) and v >= 0 for v in values):
         raise ArgumentError("weights", message)
     if abs(sum(values) - 1.0) > 1e-9:
-        shown = " + ".join(f"{v:g}" for v in values)
-        raise ArgumentError("weights", f"must sum to 1, got {shown} = {sum(values):.12g}")
+        terms = " + ".join(f"{v:g}" for v in values)
+        raise ArgumentError("weights", f"must sum to 1, got {terms} = {sum(values):.12g}")
     return values
 
 
@@ -111,7 +114,7 @@ def validate_run(shape=None, radius=30.0, axis="z", length=None, center=None, ca
     eos_bridge.episode.scene.ArgumentError
         (a ``ValueError``) naming the first bad argument.
     """
-    w = _weights(weights)
+    w = check_weights(weights)
     s = _integer(seed, "seed", 0, SEED_MAX)
     n = _integer(max_cycles, "max_cycles", 1, MAX_CYCLES_MAX)
     scene = initial_scene(shape=shape, radius=radius, axis=axis, length=length, center=center,
@@ -325,7 +328,8 @@ def read_trace(path) -> list:
         return [json.loads(line) for line in lines if line.strip()]
 
 
-def _loads(text: Any, what: str) -> Any:
+def loads_result(text: Any, what: str) -> Any:
+    """The JSON value of a result text that a Prolog call returned; RuntimeError if it is not one."""
     if not isinstance(text, str):
         raise RuntimeError(f"eos:{what}/1 returned {type(text).__name__}, not a JSON string")
     try:
@@ -391,14 +395,14 @@ def episode_from_json(result: dict, trace: list, scene: Scene, params: dict,
     )
 
 
-def _learned_table(learned, weights) -> Optional[str]:
+def check_learned(learned, weights) -> Optional[str]:
     """The checked table file of a run, or None; raise ``ArgumentError("learned", ...)``."""
     if learned is None:
         if len(weights) == 3 and weights[2] > 0:
             raise ArgumentError("learned", "a table is needed when the learned weight wl > 0 "
                                            "(write one with eos learn)")
         return None
-    from ..learning.credit import check_table
+    from .learned import check_table
 
     check_table(learned)
     return str(Path(learned).resolve())
@@ -518,11 +522,11 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     from ..quality.acceptance import merge
 
     if calibration is not None:
-        from ..calibration import with_calibration
+        from .calibrations import with_calibration
 
         params = with_calibration(calibration, params)
     run_params["overrides"] = validate_overrides(merge(params, closure))
-    table = _learned_table(learned, run_params["weights"])
+    table = check_learned(learned, run_params["weights"])
     if table is not None:
         run_params["learned"] = table
     if context:
@@ -551,33 +555,33 @@ def run_scene(scene: Scene, run_params: dict, *, trace=False, trace_file=None,
             setup = setup_terms(scene, run_params["weights"], run_params["seed"],
                                 run_params["max_cycles"], run_params["overrides"], *extra,
                                 trace=temporary, progress=progress, detail=detail)
-            outcome, wall_s = _run(eng, setup)
+            outcome, wall_s = run_prepared(eng, setup)
         entries = read_trace(trace_file) if trace else []
     else:
         setup = setup_terms(scene, run_params["weights"], run_params["seed"],
                             run_params["max_cycles"], run_params["overrides"], *extra,
                             trace="memory" if trace else "none", progress=progress,
                             detail=detail)
-        outcome, wall_s = _run(eng, setup)
+        outcome, wall_s = run_prepared(eng, setup)
         entries = None
     result_text, constants_text = eng.once("eos", "result_json", Var(), Var())
     if entries is None:
         if trace:
             (trace_text,) = eng.once("eos", "trace_json", Var())
-            entries = _loads(trace_text, "trace_json")
+            entries = loads_result(trace_text, "trace_json")
         else:
             entries = []
-    return episode_from_json(_with_constants(_loads(result_text, "result_json"), constants_text),
+    return episode_from_json(with_constants(loads_result(result_text, "result_json"), constants_text),
                              entries, scene, run_params, wall_s, outcome)
 
 
-def _with_constants(result: Any, constants_text: Any) -> Any:
+def with_constants(result: Any, constants_text: Any) -> Any:
     """``result`` of ``eos:result_json/2`` with its ``config`` completed by the
     constants: the keys in standard order, as json_write_dict/3 writes a dict's,
     so that it is ``eos:result_json/1``'s object, key order included (tested)."""
     if not isinstance(result, dict) or not isinstance(result.get("config"), dict):
         return result  # episode_from_json names what is wrong
-    merged = _loads(constants_text, "result_json")  # parsed anew: a result owns its values
+    merged = loads_result(constants_text, "result_json")  # parsed anew: a result owns its values
     if not isinstance(merged, dict):
         raise RuntimeError("eos:result_json/2's constants are not a JSON object")
     merged.update(result["config"])
@@ -592,7 +596,8 @@ def _on_terminal() -> bool:
         return False
 
 
-def _run(eng, setup) -> tuple:
+def run_prepared(eng, setup) -> tuple:
+    """Reset the engine and run one episode of built setup terms: ``(outcome, wall_s)``."""
     from ..foreign import Var
 
     start = time.perf_counter()

@@ -54,7 +54,7 @@ import numpy as np
 
 from .. import sim
 from ..checks.limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, RADIUS_MAX, RADIUS_MIN, ArgumentError,
-                     check_real, clip)
+                     check_real, clip, shown)
 
 __all__ = [
     "ArgumentError",
@@ -144,11 +144,11 @@ def _position(position) -> str:
     """Normalise a position name (``3F`` -> ``"3f"``, ``1`` -> ``"1"``) or raise."""
     known = positions()
     if isinstance(position, bool) or not isinstance(position, (str, numbers.Integral)):
-        raise ArgumentError("position", f"must be one of 1, 2a..5h, got {_show(position)}")
+        raise ArgumentError("position", f"must be one of 1, 2a..5h, got {shown(position)}")
     name = str(position).strip().lower()
     if name not in known:
         raise ArgumentError("position", f"must be one of 1, 2a..5h (rings 2-5, sectors a-h), "
-                                        f"got {_show(position)}")
+                                        f"got {shown(position)}")
     return name
 
 
@@ -254,17 +254,6 @@ def surface_point(shape, radius, position, *, axis="z", length=None) -> tuple:
 # ---------------------------------------------------------------------------
 
 
-def _show(value) -> str:
-    """A value for a message: numbers plainly (-3, 2.5), anything else by repr."""
-    if isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_)):
-        return clip(int(value))
-    if isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_)):
-        return f"{float(value):g}"
-    if isinstance(value, str) and len(value) > 60:
-        return f"{value[:60]!r}... ({len(value)} characters)"
-    return clip(repr(value))
-
-
 def _radius(radius) -> float:
     return check_real(radius, "radius", RADIUS_MIN, RADIUS_MAX)
 
@@ -276,20 +265,20 @@ def _length(length) -> float:
 
 def _shape(shape) -> str:
     if not isinstance(shape, str) or shape not in SHAPES:
-        raise ArgumentError("shape", f"must be sphere or cylinder, got {_show(shape)}")
+        raise ArgumentError("shape", f"must be sphere or cylinder, got {shown(shape)}")
     return shape
 
 
 def _axis(axis) -> str:
     if not isinstance(axis, str) or axis not in ("x", "y", "z"):
-        raise ArgumentError("axis", f"must be x, y or z, got {_show(axis)}")
+        raise ArgumentError("axis", f"must be x, y or z, got {shown(axis)}")
     return axis
 
 
 def _finger(finger) -> int:
     if isinstance(finger, (bool, np.bool_)) or not isinstance(finger, numbers.Integral) \
             or int(finger) not in (1, 2, 3):
-        raise ArgumentError("finger", f"must be 1, 2 or 3, got {_show(finger)}")
+        raise ArgumentError("finger", f"must be 1, 2 or 3, got {shown(finger)}")
     return int(finger)
 
 
@@ -300,7 +289,7 @@ def _case(case) -> Optional[str]:
         for known in CASES:
             if case.strip().lower() == known.lower():
                 return known
-    raise ArgumentError("case", f"must be one of {', '.join(CASES)}, got {_show(case)}")
+    raise ArgumentError("case", f"must be one of {', '.join(CASES)}, got {shown(case)}")
 
 
 def _center(center) -> Optional[np.ndarray]:
@@ -320,7 +309,7 @@ def _center(center) -> Optional[np.ndarray]:
         except ArgumentError:
             raise ArgumentError("center", f"must have each coordinate from {-CENTER_MAX:g} to "
                                           f"{CENTER_MAX:g} (around the origin, where the wrist "
-                                          f"starts), got {axis} = {_show(v)}") from None
+                                          f"starts), got {axis} = {shown(v)}") from None
     return np.array(values, dtype=float)
 
 
@@ -599,11 +588,11 @@ def initial_scene(shape=None, radius=DEFAULT_RADIUS, axis="z", length=None, cent
         case_shape = the_case.split("-")[0]
         kind = case_shape if shape is None else _shape(shape)
         if kind != case_shape:
-            raise ArgumentError("shape", f"{_show(shape)} contradicts case {the_case!r}, whose primary "
+            raise ArgumentError("shape", f"{shown(shape)} contradicts case {the_case!r}, whose primary "
                                          f"object is a {case_shape}")
         if kind == "cylinder" and ax != "z":
             raise ArgumentError("axis", f"must be z for case {the_case!r} (its placements are "
-                                        f"defined for a standing cylinder), got {_show(axis)}")
+                                        f"defined for a standing cylinder), got {shown(axis)}")
     f = (_CASE_FINGER if the_case else _DEFAULT_FINGER) if finger is None else _finger(finger)
     L = _length(length) if kind == "cylinder" else None
 
@@ -627,7 +616,7 @@ def initial_scene(shape=None, radius=DEFAULT_RADIUS, axis="z", length=None, cent
            for part, centre in zip(parts, centres)]
     if not isinstance(allow_other_contacts, (bool, np.bool_)):
         raise ArgumentError("allow_other_contacts", f"must be True or False, got "
-                                                    f"{_show(allow_other_contacts)}")
+                                                    f"{shown(allow_other_contacts)}")
     _check_start(env, wrist, f, touched, r, pos, bool(allow_other_contacts))
     return Scene(
         env=env,

@@ -5,8 +5,9 @@ the store (:mod:`.store`, SQLite) does not hold yet on local worker processes or
 cluster (the one executor seam, ``_executor``), and records each result under a key of
 its parameters, seed and model version.  :mod:`.reproduce` runs the thesis's
 experiments that way, :mod:`.findings` judges each of the thesis's findings against
-them, and :mod:`.report` (with the named readings' section, :mod:`.readings`) writes the
-report beside the thesis's tables.
+them, and :mod:`.report` (with the sections on the named readings, :mod:`.readings`, on
+grasp quality, :mod:`.quality_report`, and on closure acceptance, :mod:`.closure_report`)
+writes the report beside the thesis's tables.
 """
 
 from .reproduce import main_reproduce

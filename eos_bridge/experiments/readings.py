@@ -175,7 +175,7 @@ def _moves(entry: dict, skip) -> list:
     return moved
 
 
-def _every_finding(runs: dict, names: list, TITLES, skip, _md_table) -> list:
+def _every_finding(runs: dict, names: list, TITLES, skip, md_table) -> list:
     """The table of every finding: the default beside each of ``names`` (bold: moved)."""
     first = runs[names[0]]
     rows = []
@@ -189,7 +189,7 @@ def _every_finding(runs: dict, names: list, TITLES, skip, _md_table) -> list:
             row.append(f"**{v}**" if v not in ("no data", f["verdict"]) else v)
         rows.append(row)
     return (["Every finding (bold: moved):", ""]
-            + _md_table(["id", "finding", "default"] + [f"{runs[n]['label']}" for n in names],
+            + md_table(["id", "finding", "default"] + [f"{runs[n]['label']}" for n in names],
                         rows)
             + [""])
 
@@ -203,7 +203,7 @@ def section_readings(ctx) -> list:
     """
     from .findings import TITLES
     from .findings import SEEDLESS_FINDINGS
-    from .report import _md_table
+    from ._markdown import md_table
 
     runs = {a["name"]: a for a in ctx.ablations if a.get("group") == GROUP}
     if not runs:
@@ -233,13 +233,13 @@ def section_readings(ctx) -> list:
                                             for fid, a, b in moved) or "none"])
         summary.append([f"{IDENTICAL['reading']}. {IDENTICAL['change']} ({IDENTICAL['commit']}; "
                         f"seed lines {IDENTICAL['lines']})", "none: " + IDENTICAL["why"]])
-        lines += _md_table(["change",
+        lines += md_table(["change",
                             "findings that move when it is reverted (default → reverted)"],
                            summary)
         lines.append("")
         names = [ab["name"] for ab in READINGS if (issue8.get(ab["name"]) or {}).get("found")]
         if names:
-            lines += _every_finding(issue8, names, TITLES, SEEDLESS_FINDINGS, _md_table)
+            lines += _every_finding(issue8, names, TITLES, SEEDLESS_FINDINGS, md_table)
     pass3 = {n: a for n, a in runs.items() if n in {ab["name"] for ab in PASS3}}
     together = next((a for a in ctx.ablations if a["name"] == PASS3_ALL["name"]), None)
     if together is not None:
@@ -270,11 +270,11 @@ def section_readings(ctx) -> list:
             moved = _moves(entry, SEEDLESS_FINDINGS)
             summary.append([head, "; ".join(f"{fid} {TITLES.get(fid, '')}: {a} → {b}"
                                             for fid, a, b in moved) or "none"])
-        lines += _md_table(["reading", "findings that move when it is reverted "
+        lines += md_table(["reading", "findings that move when it is reverted "
                             "(default → reverted)"], summary)
         lines.append("")
         names = [ab["name"] for ab in PASS3 + (PASS3_ALL,)
                  if (pass3.get(ab["name"]) or {}).get("found")]
         if names:
-            lines += _every_finding(pass3, names, TITLES, SEEDLESS_FINDINGS, _md_table)
+            lines += _every_finding(pass3, names, TITLES, SEEDLESS_FINDINGS, md_table)
     return lines

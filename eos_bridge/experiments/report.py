@@ -22,6 +22,10 @@ from .findings import (_EPS, SEEDLESS_FINDINGS, _SHAPES, DOUBLE_CONTACT, MAX_CYC
                        _TABLE8_SEED, _by, _complex, _cyc, _jaw_runs, _ok, _position_index,
                        _positions, _runs, _stable_by_23, _table8, _weights_runs)
 
+from ..plot import pyplot
+from ._markdown import md_table
+from .readings import section_readings
+
 __all__ = ["write_report", "SECTIONS", "Context"]
 
 # ---------------------------------------------------------------------------
@@ -106,21 +110,12 @@ def _errbar(result, stage: int):
     return mid - min(values), max(values) - mid
 
 
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def _fig_radius(records, out: Path) -> list:
     """Figures 30-32 analogs: info, grasp and total cycles against the radius."""
     t8 = _table8(records)
     if not any(t8[s] for s in _SHAPES):
         return []
-    plt = _pyplot()
+    plt = pyplot()
     paths = []
     for index, (number, stage, label) in enumerate(
             ((30, 0, "info Stage"), (31, 1, "grasp Stage"), (32, 2, "info + grasp"))):
@@ -157,7 +152,7 @@ def _fig_complex(records, out: Path) -> list:
     cx = _complex(records)
     if not cx:
         return []
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), dpi=110, sharey=True)
     try:
         for ax, kind, number in zip(axes, _SHAPES, (34, 37)):
@@ -194,7 +189,7 @@ def _fig_table9(records, out: Path) -> list:
     t9 = _by(records, "table9", "shape", "finger")
     if not t9:
         return []
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 4), dpi=110)
     try:
         labels, xs = [], 0
@@ -245,7 +240,7 @@ def _fig_positions(records, out: Path) -> list:
     data = {f: _positions(records, f) for f in (2, 3)}
     if not any(data.values()):
         return []
-    plt = _pyplot()
+    plt = pyplot()
     infos = [_cyc(r)[0] for d in data.values() for r in d.values() if _ok(r)]
     vmin, vmax = (min(infos), max(infos)) if infos else (0, 1)
     if vmin == vmax:
@@ -299,7 +294,7 @@ def _fig_weights(records, out: Path) -> list:
     rows = _weights_runs(records)
     if not rows:
         return []
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7.2, 4.4), dpi=110)
     try:
         ok = [(wo, res) for wd, wo, res in rows if _ok(res)]
@@ -336,12 +331,6 @@ def _fig_weights(records, out: Path) -> list:
     finally:
         plt.close(fig)
     return [path]
-
-
-def _md_table(header: list, rows: list) -> list:
-    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
-    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
-    return lines
 
 
 def _img(path: Path, out: Path, alt: str) -> str:
@@ -436,7 +425,7 @@ def _table8_section(records, out: Path, figures: list, lines: list) -> None:
             row += [_thesis_table8_cell(shape, r),
                     "—" if res is None else ("Yes " if _ok(res) else "No ") + f"({_fmt(res)})"]
         rows.append(row)
-    lines += _md_table(["radius", "thesis sphere", "ours sphere", "thesis cylinder",
+    lines += md_table(["radius", "thesis sphere", "ours sphere", "thesis cylinder",
                         "ours cylinder"], rows)
     lines.append("")
     lines.append("Figures 30-32: the thesis's plotted points are unreadable in the seed; only "
@@ -473,7 +462,7 @@ def _complex_section(records, out: Path, figures: list, lines: list) -> None:
             continue
         i, g, t = _cyc(res)
         rows.append([c, thesis_text[c], res.get("outcome"), i, g, t])
-    lines += _md_table(["case", "thesis (text)", "ours outcome", "info", "grasp", "total"], rows)
+    lines += md_table(["case", "thesis (text)", "ours outcome", "info", "grasp", "total"], rows)
     lines.append("")
     lines += _figure_lines(figures, out)
 
@@ -492,7 +481,7 @@ def _table9_section(records, out: Path, figures: list, lines: list) -> None:
             res = t9.get((shape, f))
             row += [f"{th['info']}/{th['grasp']}/{th['total']}", _fmt(res)]
         rows.append(row)
-    lines += _md_table(["finger", "thesis sphere", "ours sphere", "thesis cylinder",
+    lines += md_table(["finger", "thesis sphere", "ours sphere", "thesis cylinder",
                         "ours cylinder"], rows)
     lines.append("")
     lines.append("(info/grasp/total cycles)")
@@ -521,7 +510,7 @@ def _positions_section(records, out: Path, figures: list, lines: list) -> None:
     for p in positions():
         r2, r3 = data[2].get(p), data[3].get(p)
         rows.append([p, text2.get(p, "majority (lost)"), _fmt(r2), "471/208/679", _fmt(r3)])
-    lines += _md_table(["position", "thesis finger 2 (Table 10)", "ours finger 2",
+    lines += md_table(["position", "thesis finger 2 (Table 10)", "ours finger 2",
                         "thesis finger 3 (Table 11)", "ours finger 3"], rows)
     lines.append("")
     refused = [(f, p, r.get("reason")) for f, d in data.items() for p, r in d.items()
@@ -551,7 +540,7 @@ def _table12_section(records, out: Path, figures: list, lines: list) -> None:
         tt = "932 (text)" if abs(wo - 0.55) < _EPS else ("optimum" if abs(wo - 0.80) < _EPS else "lost")
         i, g, t = _cyc(res)
         rows.append([f"{wd:.2f}", f"{wo:.2f}", th, tt, res.get("outcome"), i, g, t])
-    lines += _md_table(["Wd", "Wo", "thesis (23)", "thesis total", "ours outcome", "info",
+    lines += md_table(["Wd", "Wo", "thesis (23)", "thesis total", "ours outcome", "info",
                         "grasp", "total"], rows)
     lines.append("")
     lines += _figure_lines(figures, out)
@@ -578,7 +567,7 @@ def _jaw_section(records, lines: list) -> None:
                      f"{_cyc(o)[2]} / {t['cycles']}",
                      f"{','.join(o.get('discs_tried', []))} / {','.join(t['discs_tried'])}",
                      str(o.get("distinct_edges", ""))])
-    lines += _md_table(["Table", "Face", "Success (ours / thesis)", "Cycles (ours / thesis)",
+    lines += md_table(["Table", "Face", "Success (ours / thesis)", "Cycles (ours / thesis)",
                         "Discs tried (ours / thesis)", "Distinct edges (ours)"], rows)
     lines.append("")
 
@@ -708,7 +697,7 @@ def section_header(ctx: Context) -> list:
                                    or "none")
                     for part, c in by_set.items()) + ").",
         "",
-    ] + _md_table(["id", "set", "claim", "thesis", "ours", "verdict", "depends on"],
+    ] + md_table(["id", "set", "claim", "thesis", "ours", "verdict", "depends on"],
                   [[f["id"], _set(f), f["claim"], f["thesis"], f["ours"], _verdict_text(f),
                     ", ".join(_depends(ctx)[f["id"]]) or
                     ("—" if any(a.get("found") for a in ctx.ablations) else "not tested")]
@@ -724,7 +713,7 @@ def section_construction(ctx: Context) -> list:
         if not f.get("construction"):
             continue
         rows.append([f["id"], f["claim"], f["construction"], f["ours"], f["verdict"]])
-    lines += _md_table(["id", "claim", "why by construction", "ours", "verdict"], rows)
+    lines += md_table(["id", "claim", "why by construction", "ours", "verdict"], rows)
     spread = _baseline_spread(ctx.records)
     if spread:
         lines += ["", spread]
@@ -771,7 +760,7 @@ def section_ablations(ctx: Context) -> list:
         lines += [f"Both columns at seed{'s' if len(seeds) > 1 else ''} "
                   f"{', '.join(str(x) for x in seeds)} (the default's verdict there may differ "
                   "from its verdict over all the seeds above).", ""]
-        lines += _md_table(["id", "finding", "default", ab["label"], "depends"], rows)
+        lines += md_table(["id", "finding", "default", ab["label"], "depends"], rows)
         lines.append("")
     return lines
 
@@ -805,16 +794,16 @@ def section_jaw(ctx: Context) -> list:
 
 
 def section_quality(ctx: Context) -> list:
-    """Issue 12's grasp-quality section (:func:`eos_bridge.quality.report.quality_section`)."""
-    from ..quality.report import quality_section
+    """Issue 12's grasp-quality section (:func:`eos_bridge.experiments.quality_report.quality_section`)."""
+    from .quality_report import quality_section
 
     return quality_section(ctx.records, ctx.out)
 
 
 def section_closure(ctx: Context) -> list:
-    """Issue 12's stricter acceptances (:func:`eos_bridge.quality.closure.closure_section`);
+    """Issue 12's stricter acceptances (:func:`eos_bridge.experiments.closure_report.closure_section`);
     nothing unless the closure experiment ran (``eos reproduce --only closure``)."""
-    from ..quality.closure import closure_records, closure_section
+    from .closure_report import closure_records, closure_section
 
     return closure_section(ctx.records, ctx.out) if closure_records(ctx.records) else []
 
@@ -874,7 +863,7 @@ def section_timing(ctx: Context) -> list:
         e[0] += 1
         e[1] += s
         e[2] += (r["result"] or {}).get("outcome") == "cycle_limit"
-    lines += _md_table(["experiment", "runs", "seconds (sum)", "cycle limits"],
+    lines += md_table(["experiment", "runs", "seconds (sum)", "cycle limits"],
                        [[k, v[0], f"{v[1]:.1f}", v[2]] for k, v in sorted(by_exp.items())])
     lines.append("")
     slow = sorted(secs, key=lambda rs: -rs[1])[:6]
@@ -887,7 +876,6 @@ def section_timing(ctx: Context) -> list:
     return lines
 
 
-from .readings import section_readings  # noqa: E402 - issue 8's readings, reverted alone
 
 #: The report's sections, in order: each ``section(ctx) -> list of lines``.  Append a
 #: function here (or pass ``sections=`` to :func:`write_report`) to add a section.
@@ -1099,7 +1087,7 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
 
         background = None
         if jobs > 1 and (ctx.trace or beside is not None):
-            _pyplot()  # imported once, here: the child has it too
+            pyplot()  # imported once, here: the child has it too
             background = _Background(work, step)
         else:
             work()

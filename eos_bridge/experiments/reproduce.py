@@ -50,7 +50,7 @@ from .readings import EXTRA, GROUP, PASS3, READINGS
 from .report import describe, write_report  # noqa: F401
 
 __all__ = ["EXPERIMENTS", "ABLATIONS", "MAX_CYCLES", "plan", "record_key", "findings",
-           "write_report", "reproduce", "main_reproduce", "experiment_spec"]
+           "write_report", "reproduce", "main_reproduce", "experiment_spec", "stored_records"]
 
 #: The experiments, in the order of Chapter 5 (each a shipped spec of that name).
 EXPERIMENTS = ("behaviour", "table8", "complex", "table9", "positions", "table12", "jaw")
@@ -197,7 +197,7 @@ def _record(experiment: str, task: dict, row: Optional[dict]) -> dict:
     return {"experiment": experiment, "params": _task_params(task), "result": result}
 
 
-def _records(store, experiment_tasks: list) -> tuple:
+def stored_records(store, experiment_tasks: list) -> tuple:
     """``(records, [(record, wall_s)])`` of ``[(experiment, tasks)]`` from the store."""
     keys = [t["key"] for _, tasks in experiment_tasks for t in tasks]
     rows = {r["key"]: r for r in store.rows(keys=sorted(set(keys)))}
@@ -222,11 +222,11 @@ def _preload_pyplot():
     its workers, and the import then costs nothing after them.  Returns the thread."""
     import threading
 
-    from .report import _pyplot
+    from ..plot import pyplot
 
     def load() -> None:
         try:
-            _pyplot()
+            pyplot()
         except Exception:  # noqa: BLE001 - the report then meets (and says) it itself
             pass
 
@@ -260,7 +260,7 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
         No progress bar.
     physics : str
         Which grasped runs the MuJoCo check covers
-        (:data:`eos_bridge.quality.report.PHYSICS_SCOPES`; default ``table8``).
+        (:data:`eos_bridge.experiments.quality_report.PHYSICS_SCOPES`; default ``table8``).
     calibration : str, path or dict, optional
         A named calibration, a calibration file or its overrides
         (:func:`eos_bridge.calibration.load_calibration`): beneath every spec's and
@@ -281,7 +281,7 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
     names = [n for n in EXPERIMENTS + OPTIONAL_EXPERIMENTS
              if (n in EXPERIMENTS if only is None else n in set(only))]
     seed_list = list(range(seeds))
-    from ..calibration import apply_to_spec, load_calibration
+    from ..episode.calibrations import apply_to_spec, load_calibration
 
     calibrated = load_calibration(calibration)
 
@@ -305,7 +305,7 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
     all_tasks = [t for _, tasks in main for t in tasks]
     all_tasks += [t for _, ok, _, runs in ablation_runs if ok for _, tasks in runs for t in tasks]
     store_path = Path(store) if store is not None else out / "store.sqlite"
-    from ..quality.report import PhysicsFollowUps, verify_records
+    from .quality_report import PhysicsFollowUps, verify_records
 
     with Store(store_path) as st:
         # issue 12: the physics check, each grasp once (its verdict kept in the store), on
@@ -318,11 +318,11 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
         finally:
             follow.close()
         phases = {"episodes and physics checks": time.perf_counter() - start}
-        records, seconds = _records(st, main)
+        records, seconds = stored_records(st, main)
         # every verdict read back from the store (any check still missing is run here)
         verify_records(records, jobs or os.cpu_count() or 1, cache=store_path, scope=physics)
         if "closure" in names:  # the stricter acceptances' grasps, verdicts only
-            from ..quality.closure import verify_closure_records
+            from .closure_report import verify_closure_records
 
             verify_closure_records(records, jobs or os.cpu_count() or 1, cache=store_path)
         phases["physics read back"] = time.perf_counter() - start - sum(phases.values())
@@ -344,7 +344,7 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
                 entry["reason"] = ab["reason"] + " Not run: no seeded experiment chosen."
                 entry["found"] = None
             else:
-                ab_records, _ = _records(st, runs)
+                ab_records, _ = stored_records(st, runs)
                 for r in ab_records:
                     r["experiment"] = r["experiment"].split("+")[0]
                 # the default at the ablation's own seeds and experiments, beside it
@@ -427,14 +427,14 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
                           f"{GROUP}, {', '.join(known)}, got {ablations[:80]}")
         group = [a["name"] for a in ABLATIONS if a.get("group") == GROUP]
         chosen = list(dict.fromkeys(n for a in chosen for n in (group if a == GROUP else [a])))
-    from ..quality.report import PHYSICS_SCOPES
+    from .quality_report import PHYSICS_SCOPES
 
     scope = "table8" if physics is None else physics.strip()
     if scope not in PHYSICS_SCOPES:
         return _error(f"--physics must be one of {', '.join(PHYSICS_SCOPES)}, "
                       f"got {physics[:80]}")
     if calibration is not None:
-        from ..calibration import load_calibration
+        from ..episode.calibrations import load_calibration
         from ..checks.limits import ArgumentError
 
         try:

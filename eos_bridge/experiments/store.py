@@ -113,7 +113,7 @@ CREATE TABLE IF NOT EXISTS sweeps (
 _TABLES = ("episodes", "traces", "meta")
 
 #: Tables that eos adds to a store besides them (the reproduction's physics verdicts,
-#: :mod:`eos_bridge.quality.report`): a file with only these is a store to create.
+#: :mod:`eos_bridge.experiments.quality_report`): a file with only these is a store to create.
 _OWN = {"claims", "sweeps", "physics"}
 
 #: A row that reads whole: what every row written by :meth:`Store.put` satisfies.

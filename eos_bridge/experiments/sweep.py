@@ -60,7 +60,8 @@ from ._executor import PREFETCH, run_local, stream  # noqa: F401 - PREFETCH: sai
 from ..checks.limits import MAX_EPISODES, SEED_MAX
 
 __all__ = ["Spec", "SpecError", "EXTRAS", "load_spec", "shipped_specs", "spec_tasks", "execute",
-           "run_tasks", "run_sweep", "SweepInterrupted", "main_sweep", "main_results"]
+           "run_tasks", "run_sweep", "SweepInterrupted", "main_sweep", "main_results",
+           "cluster_client"]
 
 #: The options of an episode spec, with the kind of value each takes.
 EPISODE_OPTIONS = {
@@ -368,14 +369,15 @@ def _normal_params(kind: str, point: dict, seed: int) -> tuple:
 
     overrides = dict(sorted(point.get("params", {}).items()))
     if kind == "jaw":
-        from ..jaw.gripper import _face, _max_cycles, _weights
+        from ..episode.api import check_weights
+        from ..jaw.gripper import check_face, check_max_cycles
 
         kwargs = {"face": point.get("face", "square1"),
                   "weights": [float(v) for v in point.get("weights", (0.4, 0.6))],
                   "max_cycles": point.get("max_cycles", 631)}
         try:
-            params = {"face": _face(kwargs["face"]), "weights": _weights(kwargs["weights"]),
-                      "max_cycles": _max_cycles(kwargs["max_cycles"])}
+            params = {"face": check_face(kwargs["face"]), "weights": check_weights(kwargs["weights"]),
+                      "max_cycles": check_max_cycles(kwargs["max_cycles"])}
         except ArgumentError as error:
             return dict(kwargs), kwargs, str(error)
         return params, kwargs, None
@@ -465,8 +467,8 @@ def spec_tasks(spec: Spec, model: Optional[str] = None) -> list:
 #: The kinds of follow-up task (:func:`run_tasks`' ``follow``) that :func:`execute`
 #: runs besides episodes: ``kind -> "module:function"``, the function called with the
 #: task and returning the reply's result (JSON).  ``physics``: the reproduction's
-#: MuJoCo check of a grasped run (:func:`eos_bridge.quality.report.physics_task`).
-FOLLOW_KINDS = {"physics": "eos_bridge.quality.report:physics_task"}
+#: MuJoCo check of a grasped run (:func:`eos_bridge.experiments.quality_report.physics_task`).
+FOLLOW_KINDS = {"physics": "eos_bridge.experiments.quality_report:physics_task"}
 
 
 def execute(task: dict) -> dict:
@@ -554,7 +556,7 @@ def dask_execute(task: dict) -> dict:
     return on_engine_thread(execute, task)
 
 
-def _cluster(scheduler: str):
+def cluster_client(scheduler: str):
     """``(client, cluster or None)`` for ``--scheduler`` (``local:N`` or an address).
 
     ``local:N`` starts :func:`eos_bridge.cluster.local_cluster` (TLS with a
@@ -623,7 +625,7 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
     follow : callable, optional
         ``follow(task, reply) -> [(task, done)]``, called once an episode run now is
         stored: further work for the same local workers (the reproduction's physics
-        checks, :class:`eos_bridge.quality.report.PhysicsFollowUps`), each a task of a
+        checks, :class:`eos_bridge.experiments.quality_report.PhysicsFollowUps`), each a task of a
         kind in :data:`FOLLOW_KINDS` with a key of its own, run before the episodes
         still queued, each key once; ``done(reply)`` gets its reply (an error reply
         too).  Nothing of it is stored here.  On a Dask cluster no follow-up runs (the caller does what
@@ -750,7 +752,7 @@ def _run_unique(unique: dict, store, *, jobs, scheduler, force, quiet, desc, not
              + (f"; {len(refused)} refused" if refused else ""))
     client = cluster = None
     if todo and isinstance(scheduler, str):  # reached before anything is written
-        client, cluster = _cluster(f"local:{workers}" if local else scheduler)
+        client, cluster = cluster_client(f"local:{workers}" if local else scheduler)
     elif todo and scheduler is not None:  # a Client of the caller's
         client = scheduler
     for t in refused:
@@ -937,7 +939,7 @@ def _cli_spec(args) -> Spec:
                             f"{_short(args.seeds)}") from None
     spec = parse_spec(data, source)
     if getattr(args, "calibration", None) is not None:  # beneath the spec's own constants
-        from ..calibration import apply_to_spec
+        from ..episode.calibrations import apply_to_spec
         from ..checks.limits import ArgumentError
 
         try:
@@ -1023,7 +1025,7 @@ def main_sweep(args) -> int:
     client = None
     if scheduler is not None and not scheduler.startswith("local:"):
         try:  # a running cluster is reached before the store is opened or created
-            client = _cluster(scheduler)[0]
+            client = cluster_client(scheduler)[0]
         except ClusterError as error:
             return _error(str(error))
     try:

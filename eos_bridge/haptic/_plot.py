@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Sequence
 
 from ._model import Model
+from ..plot import pyplot
 
 __all__ = ["phase_plane", "phase_planes"]
 
@@ -53,10 +54,7 @@ def phase_plane(model: Model, path, title: str = "") -> Path:
 
 def phase_planes(models: Sequence[Model], path, titles: Sequence[str], columns: int = 2) -> Path:
     """Several models side by side in one PNG."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     path = Path(path)
     count = len(models)

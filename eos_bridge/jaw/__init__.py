@@ -6,7 +6,7 @@ polygon of a user's own from :func:`face_from_vertices`) and returns a :class:`J
 """
 
 from .faces import face_from_vertices, face_shape
-from .gripper import ALL_FACES, FACES, THESIS, DualJawRun, JawRun, jaw_command, run_jaw
+from .gripper import ALL_FACES, FACES, THESIS, DualJawRun, JawRun, run_jaw
 
-__all__ = ["run_jaw", "JawRun", "DualJawRun", "jaw_command", "FACES", "ALL_FACES",
+__all__ = ["run_jaw", "JawRun", "DualJawRun", "FACES", "ALL_FACES",
            "THESIS", "face_from_vertices", "face_shape"]

@@ -31,17 +31,18 @@ from __future__ import annotations
 
 import json
 import math
-import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional
 
-from ..episode.scene import ArgumentError, _show
+from ..checks.limits import ArgumentError, shown
+from ..episode.api import check_weights
+from ..plot import pyplot
 
 __all__ = [
     "FACES", "DUAL_FACES", "ALL_FACES", "THESIS", "JSON_KEYS",
-    "JawRun", "DualJawRun", "run_jaw", "jaw_tables", "jaw_command",
+    "JawRun", "DualJawRun", "run_jaw", "jaw_tables", "check_face", "check_max_cycles", "mirror_edges", "disc_radius",
 ]
 
 #: The nine faces of Section 6.3 (Tables 15-17), in the tables' order.
@@ -87,22 +88,18 @@ def _engine():
 # ---------------------------------------------------------------------------
 
 
-def _face(face) -> str:
+def check_face(face) -> str:
+    """``face`` if it names a face of :data:`ALL_FACES`; ``ArgumentError`` otherwise."""
     if not isinstance(face, str) or face not in ALL_FACES:
-        raise ArgumentError("face", f"must be one of {', '.join(ALL_FACES)}, got {_show(face)}")
+        raise ArgumentError("face", f"must be one of {', '.join(ALL_FACES)}, got {shown(face)}")
     return face
 
 
-def _max_cycles(value) -> int:
+def check_max_cycles(value) -> int:
+    """The jaw EOS's cycle limit, checked."""
     from ..checks.limits import MAX_CYCLES_MAX, check_int
 
     return check_int(value, "max_cycles", 1, MAX_CYCLES_MAX)
-
-
-def _weights(weights) -> list:
-    from ..episode.api import _weights as check
-
-    return check(weights)
 
 
 # ---------------------------------------------------------------------------
@@ -370,12 +367,12 @@ def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
         If the Prolog side raised an exception.
     """
     if vertices is None:
-        face = _face(face)
+        face = check_face(face)
     elif not isinstance(face, str) or not face or face in ALL_FACES:
         raise ArgumentError("face", f"must name the face of the vertices, not one of the "
-                                    f"thesis's faces, got {_show(face)}")
-    w = _weights(weights)
-    n = _max_cycles(max_cycles)
+                                    f"thesis's faces, got {shown(face)}")
+    w = check_weights(weights)
+    n = check_max_cycles(max_cycles)
     from ..foreign import Compound, Var
 
     if vertices is None:
@@ -483,16 +480,8 @@ def tables_markdown(rows: list) -> str:
 # ---------------------------------------------------------------------------
 
 
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
-def _mirror(edges: list) -> list:
+def mirror_edges(edges: list) -> list:
+    """The right disc's edges: the left's mirrored in the jaw's plane of symmetry."""
     return [[[-a[0], a[1]], [-b[0], b[1]]] for a, b in edges]
 
 
@@ -507,13 +496,12 @@ def _pin_points(pins: list, angle: float) -> list:
 def _draw_disc(ax, edges: list, pins: list, angle: float, contacts: dict, title: str,
                note: str, radius: float) -> None:
     """One panel: the face, the disc's rim, its pins (edge, face or no contact)."""
-    import matplotlib.patches as patches
-
+    plt = pyplot()
     xs = [e[0][0] for e in edges] + [edges[0][0][0]]
     ys = [e[0][1] for e in edges] + [edges[0][0][1]]
     ax.fill(xs, ys, color="0.85", zorder=1)
     ax.plot(xs, ys, color="k", lw=1.5, zorder=2)
-    ax.add_patch(patches.Circle((0, 0), radius, fill=False, ls="--", color="0.5", zorder=2))
+    ax.add_patch(plt.Circle((0, 0), radius, fill=False, ls="--", color="0.5", zorder=2))
     edge_pins = {tuple(c["pin"]) for c in contacts["edge"]}
     face_pins = {tuple(c["pin"]) for c in contacts["face"]}
     for pin, (x, y) in zip(pins, _pin_points(pins, angle)):
@@ -534,21 +522,22 @@ def _draw_disc(ax, edges: list, pins: list, angle: float, contacts: dict, title:
     ax.text(0.03, 0.03, note, transform=ax.transAxes, fontsize=9)
 
 
-def _radius(config: dict) -> float:
+def disc_radius(config: dict) -> float:
+    """The disc's drawn radius: its farthest pin, and a margin."""
     return max(d for pins in config["jaw_pins"].values() for _, d in pins) + 0.2
 
 
 def plot_run(run: JawRun, directory) -> Path:
     """``jaw-<face>.png``: each disc tried at its snapshot cycle (Figures 57-65)."""
-    plt = _pyplot()
+    plt = pyplot()
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     n = len(run.discs)
     cols = 1 if n == 1 else 2
     rows = (n + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 4.2 * rows), squeeze=False)
-    radius = _radius(run.config)
-    edges = run.edges if run.side == "left" else _mirror(run.edges)
+    radius = disc_radius(run.config)
+    edges = run.edges if run.side == "left" else mirror_edges(run.edges)
     for ax, disc in zip(axes.flat, run.discs):
         snap = disc["snapshot"]
         note = (f"Cycle #{snap['cycle']}  {snap['rotary_angle']:.1f}°  "
@@ -568,13 +557,13 @@ def plot_run(run: JawRun, directory) -> Path:
 
 def plot_dual(run: DualJawRun, directory) -> Path:
     """``jaw-dual-<face>.png``: the left disc, the right disc, the shortcut (Figure 66)."""
-    plt = _pyplot()
+    plt = pyplot()
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     fig, axes = plt.subplots(1, 3, figsize=(12.6, 4.4), squeeze=False)
-    radius = _radius(run.left.config)
+    radius = disc_radius(run.left.config)
     for ax, side in zip(axes.flat, (run.left, run.right)):
-        edges = side.edges if side.side == "left" else _mirror(side.edges)
+        edges = side.edges if side.side == "left" else mirror_edges(side.edges)
         if side.discs:
             snap = side.discs[-1]["snapshot"]
             disc = side.discs[-1]["disc"]
@@ -587,7 +576,7 @@ def plot_dual(run: DualJawRun, directory) -> Path:
         s = run.shortcut
         note = (f"{s['rotary_angle']:.1f}°  {s['edge_contacts']} edge, {s['face_contacts']} "
                 f"face: goal {'met' if s['goal_met'] else 'not met'}")
-        _draw_disc(ax, _mirror(run.left.edges), run.left.pins(s["disc"]), s["rotary_angle"],
+        _draw_disc(ax, mirror_edges(run.left.edges), run.left.pins(s["disc"]), s["rotary_angle"],
                    s["contacts"], f"right disc, single EOS's -phi: disc {s['disc']}", note, radius)
     else:
         ax.axis("off")
@@ -599,91 +588,3 @@ def plot_dual(run: DualJawRun, directory) -> Path:
     fig.savefig(path, dpi=90)
     plt.close(fig)
     return path
-
-
-# ---------------------------------------------------------------------------
-# The command
-# ---------------------------------------------------------------------------
-
-
-def _summary(run: JawRun) -> str:
-    names = {0: "irregular", 1: "semi-regular", 2: "regular"}
-    lines = [f"face: {run.face} ({names.get(run.shape[0], run.shape[0])}, {run.shape[1]}), "
-             f"{run.side} disc",
-             f"outcome: {run.outcome}" + (" (success)" if run.success else "")
-             + f" after {run.cycles} cycles",
-             f"discs tried: {', '.join(run.discs_tried)}"]
-    if run.thesis:
-        t = run.thesis
-        lines.append(f"thesis (Table {t['table']}): {'yes' if t['success'] else 'no'}, "
-                     f"{t['cycles']} cycles, discs {', '.join(t['discs_tried'])}")
-    if run.disc:
-        lines.append(f"last: disc {run.disc} at {run.rotary_angle:.1f} deg, "
-                     f"{run.edge_contacts} edge contacts on {run.distinct_edges} distinct "
-                     f"edges, {run.face_contacts} face contacts")
-    for disc in run.discs:
-        s = disc["snapshot"]
-        lines.append(f"  disc {disc['disc']}: cycles {disc['first_cycle']}-{disc['last_cycle']}, "
-                     f"{disc['end']}; closest at cycle {s['cycle']} ({s['edge_contacts']} edge, "
-                     f"{s['face_contacts']} face)")
-    lines.append(f"wall: {run.wall_s:.2f} s")
-    return "\n".join(lines)
-
-
-def _dual_summary(run: DualJawRun) -> str:
-    lines = [f"dual EOS on {run.face}: {run.outcome}"
-             + (" (verified)" if run.verified else " (not verified)")
-             + f", edges touched together {run.combined_edges}"]
-    for side in (run.left, run.right):
-        lines.append(f"  {side.side}: {side.outcome}, disc {side.disc} at "
-                     f"{side.rotary_angle:.1f} deg after {side.cycles} cycles "
-                     f"({side.edge_contacts} edge, {side.face_contacts} face)")
-    if run.shortcut:
-        s = run.shortcut
-        lines.append(f"  single EOS's shortcut for the right disc: disc {s['disc']} at "
-                     f"{s['rotary_angle']:.1f} deg: {s['edge_contacts']} edge, "
-                     f"{s['face_contacts']} face, goal {'met' if s['goal_met'] else 'not met'}")
-    return "\n".join(lines)
-
-
-def jaw_command(args) -> int:
-    """``eos jaw``: one face, single or dual EOS; see ``eos jaw --help``."""
-    try:
-        face = _face(args.face)
-        if args.plot is not None:
-            from ..checks.paths import check_writable_dir
-
-            check_writable_dir("--plot", args.plot)
-        view = getattr(args, "view", None)
-        if view is not None:
-            from ..view._command import check_view_option
-
-            if args.dual:
-                raise ArgumentError("view", "shows one EOS run; the dual EOS (--dual) has "
-                                            "two, drawn by --plot")
-            check_view_option("--view", view)
-            if args.plot is not None and Path(args.plot).resolve() == Path(view).resolve():
-                raise ArgumentError("view", f"names the same path as --plot, {view}")
-    except ArgumentError as error:
-        print(f"eos: error: --{error.argument.replace('_', '-')} {error.reason}", file=sys.stderr)
-        return 2
-    from ..foreign import PrologError
-
-    try:
-        run = run_jaw(face, dual=args.dual)
-    except PrologError as error:
-        message = " ".join(str(error).split())
-        print(f"eos: error: the Prolog side failed: {message}", file=sys.stderr)
-        return 1
-    figures = run.plot(args.plot) if args.plot else []
-    if view is not None:
-        run.view(view)
-    if args.json:
-        print(json.dumps(run.to_json()))
-    else:
-        print(_dual_summary(run) if args.dual else _summary(run))
-        for path in figures:
-            print(f"figure: {path}")
-        if view is not None:
-            print(f"view: {view}")
-    return 0

@@ -7,7 +7,9 @@ store; :mod:`.evaluate` compares the learned table with the thesis's weights on 
 held out from the learning.
 """
 
-from .credit import main_learn, read_episodes, write_table
+from .credit import learn_table, read_episodes, write_table
+from .store import episodes_from_store, open_episodes
 from .evaluate import main_evaluate
 
-__all__ = ["read_episodes", "write_table", "main_learn", "main_evaluate"]
+__all__ = ["learn_table", "read_episodes", "write_table", "episodes_from_store",
+           "open_episodes", "main_evaluate"]

@@ -12,8 +12,8 @@ The interface is small: an iterable of :class:`EpisodeRecord` (``params``, ``see
 :class:`Row` s, :func:`write_table` writes them as Prolog facts, :func:`check_table`
 reads a table back through the Prolog reader that runs use.  Episodes come from a
 JSON-lines file (:func:`write_episodes`, :func:`read_episodes`, gzip if the name ends
-in ``.gz``) or from a results store of ``eos sweep`` (:func:`episodes_from_store`);
-:func:`open_episodes` picks by the file's content.
+in ``.gz``); :mod:`eos_bridge.learning.store` reads them from a results store of
+``eos sweep`` and picks by the file's content.
 """
 
 from __future__ import annotations
@@ -21,13 +21,13 @@ from __future__ import annotations
 import gzip
 import json
 import math
-import sqlite3
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Iterator, Optional
 
-from ..checks.paths import atomic_open, atomic_write, check_writable_file
+from ..checks.paths import atomic_open, atomic_write
+from ..episode.learned import SHAPES, STAGES, TOUCHES, Context, LearnError, check_table
 
 __all__ = [
     "Context",
@@ -46,9 +46,6 @@ __all__ = [
     "check_table",
     "read_episodes",
     "write_episodes",
-    "episodes_from_store",
-    "open_episodes",
-    "main_learn",
 ]
 
 #: tau of the squashing ``value = 1 / (1 + exp(-A / tau))``, in cycles.  ``"auto"``: the
@@ -59,58 +56,6 @@ SCALE = "auto"
 #: Rows seen fewer times than this are left out of the table (the run then uses
 #: ``learned_unseen``, 0.5, params.pl).
 MIN_VISITS = 5
-
-#: The values of a context's parts (prolog/learned.pl: context_term/1).
-STAGES = ("info", "grasp")
-SHAPES = ("none", "sphere", "cylinder", "paraboloid", "flat", "hyperboloid")
-TOUCHES = ("none", "link", "tip")
-
-
-class LearnError(ValueError):
-    """Bad learning input: ``where`` (a file, a record) and what is wrong."""
-
-
-@dataclass(frozen=True, order=True)
-class Context:
-    """The small discrete context of the learned sub-rating (prolog/learned.pl).
-
-    Attributes
-    ----------
-    stage : str
-        ``"info"`` or ``"grasp"``.
-    shape : str
-        The best estimated shape's class, ``"none"`` before the first.
-    contacts : tuple of str
-        Fingers 1-3: ``"none"``, ``"link"`` or ``"tip"``.
-    verified : bool
-        The IB's ``shape_verify``.
-    """
-
-    stage: str
-    shape: str
-    contacts: tuple
-    verified: bool
-
-    def __post_init__(self):
-        if self.stage not in STAGES or self.shape not in SHAPES \
-                or not isinstance(self.contacts, tuple) or len(self.contacts) != 3 \
-                or any(c not in TOUCHES for c in self.contacts) \
-                or not isinstance(self.verified, bool):
-            raise LearnError(f"not a context: {self!r}")
-
-    @classmethod
-    def from_json(cls, doc) -> "Context":
-        """The context of a trace entry's ``context`` object."""
-        try:
-            return cls(doc["stage"], doc["shape"], tuple(doc["contacts"]), doc["verified"])
-        except (KeyError, TypeError) as error:
-            raise LearnError(f"not a context: {doc!r}") from error
-
-    def to_prolog(self) -> str:
-        """The Prolog term, e.g. ``context(info, sphere, [tip, none, link], unverified)``."""
-        verified = "verified" if self.verified else "unverified"
-        return f"context({self.stage}, {self.shape}, [{', '.join(self.contacts)}], {verified})"
-
 
 @dataclass
 class EpisodeRecord:
@@ -320,40 +265,6 @@ def write_table(rows: list, path, header: Iterable[str] = ()) -> Path:
     return atomic_write(path, table_text(rows, header))
 
 
-def check_table(path) -> list:
-    """Read a table file through Prolog's reader (``learned:check_table/2``).
-
-    Returns
-    -------
-    list of (str, Context, float)
-
-    Raises
-    ------
-    eos_bridge.episode.scene.ArgumentError
-        ``learned`` with ``FILE:LINE: what is wrong``.
-    """
-    from ..engine import engine
-    from ..foreign import Var
-    from ..episode.scene import ArgumentError
-
-    path = Path(path)
-    if path.is_dir():
-        raise ArgumentError("learned", f"{path}: is a directory, not a table file")
-    if not path.is_file():
-        raise ArgumentError("learned", f"{path}: no such file")
-    (_, status) = engine().once("learned", "check_table", str(path), Var())
-    if status.name == "error":
-        line, reason = status.args
-        raise ArgumentError("learned", f"{path}:{line}: {reason}")
-    entries = []
-    for term in status.args[0]:
-        agent, ctx, value = term.args
-        stage, shape, contacts, verified = ctx.args
-        entries.append((agent, Context(stage, shape, tuple(contacts), verified == "verified"),
-                        float(value)))
-    return entries
-
-
 # ---------------------------------------------------------------------------
 # Where episodes come from
 # ---------------------------------------------------------------------------
@@ -393,29 +304,6 @@ def read_episodes(path) -> Iterator[EpisodeRecord]:
                 raise LearnError(f"{path}:{number}: not an episode record ({error})") from None
 
 
-def episodes_from_store(path) -> Iterator[EpisodeRecord]:
-    """The finished episodes of an ``eos sweep`` results store (SQLite) with traces.
-
-    Reads the episode rows and their traces; an episode without a trace, or whose
-    trace has no contexts, is an error that says how to sweep with them.
-    """
-    from . import store as learn_store
-
-    return learn_store.episodes(Path(path))
-
-
-def open_episodes(path) -> Iterator[EpisodeRecord]:
-    """Episodes from ``path``: a results store (SQLite) or a JSON-lines file."""
-    path = Path(path)
-    if not path.is_file():
-        raise LearnError(f"{path}: no such file")
-    with path.open("rb") as head:
-        magic = head.read(16)
-    if magic.startswith(b"SQLite format 3"):
-        return episodes_from_store(path)
-    return read_episodes(path)
-
-
 # ---------------------------------------------------------------------------
 # eos learn
 # ---------------------------------------------------------------------------
@@ -445,45 +333,3 @@ def learn_table(episodes: Iterable[EpisodeRecord], out, scale=SCALE,
     ]
     write_table(rows, out, header)
     return rows, len(records), tau
-
-
-def main_learn(args) -> int:
-    """``eos learn``: write a table from a store, or ``--evaluate`` (learn_eval)."""
-    import sys
-
-    from ..episode.scene import ArgumentError
-
-    if args.evaluate:
-        from .evaluate import main_evaluate
-
-        return main_evaluate(args)
-    if not args.store:
-        print("eos: error: eos learn needs STORE (or --evaluate)", file=sys.stderr)
-        return 2
-    if not args.out:
-        print("eos: error: --out TABLE.pl is needed", file=sys.stderr)
-        return 2
-    try:  # a new or regular file in a folder that can be written: never a device or pipe
-        out = check_writable_file("--out", args.out)
-    except ArgumentError as error:
-        print(f"eos: error: --out {error.reason}", file=sys.stderr)
-        return 2
-    try:
-        scale = "auto" if args.scale == "auto" else float(args.scale)
-        min_visits = int(args.min_visits)
-        rows, n, tau = learn_table(open_episodes(args.store), out, scale, min_visits,
-                                   source=str(args.store))
-    except (LearnError, sqlite3.Error, OSError) as error:
-        print(f"eos: error: {error}", file=sys.stderr)
-        return 2
-    except ValueError as error:
-        print(f"eos: error: --scale or --min-visits: {error}", file=sys.stderr)
-        return 2
-    try:
-        check_table(out)
-    except ArgumentError as error:  # pragma: no cover - the writer and reader disagree
-        print(f"eos: error: the table written does not read back: {error.reason}",
-              file=sys.stderr)
-        return 1
-    print(f"{out}: {len(rows)} rows from {n} episodes (tau {tau:.4g} cycles)")
-    return 0

@@ -41,9 +41,11 @@ from typing import Optional
 
 from ..experiments._executor import run_local
 from .store import check_source
-from .credit import EpisodeRecord, LearnError, learn_table, open_episodes, write_episodes
+from .credit import EpisodeRecord, LearnError, learn_table, write_episodes
+from .store import open_episodes
 from ..checks.limits import ArgumentError
 from ..checks.paths import atomic_open, atomic_write, check_writable_dir
+from ..plot import pyplot
 
 __all__ = ["Plan", "RADII", "SHAPES", "FINGERS", "split_sets", "role", "draw_scenes",
            "check_split", "paired", "evaluate", "main_evaluate"]
@@ -702,10 +704,7 @@ def _save(fig, path: Path) -> None:
 
 
 def _figures(out: Path, plan: Plan, summary: dict, runs: dict, stability: list) -> dict:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     figs = {}
     names = list(runs)

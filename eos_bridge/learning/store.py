@@ -22,9 +22,9 @@ import zlib
 from pathlib import Path
 from typing import Iterator
 
-from .credit import EpisodeRecord, LearnError, slim_trace
+from .credit import EpisodeRecord, LearnError, read_episodes, slim_trace
 
-__all__ = ["episodes", "store_rows", "check_source"]
+__all__ = ["episodes", "store_rows", "check_source", "episodes_from_store", "open_episodes"]
 
 #: The ``params`` keys of a store row that are keywords of ``run_episode``.
 _RUN_KEYS = ("shape", "radius", "axis", "length", "center", "case", "finger", "position",
@@ -130,3 +130,24 @@ def episodes(path: Path, replay: bool = True) -> Iterator[EpisodeRecord]:
         yield EpisodeRecord(params, seed, {"outcome": result.get("outcome"),
                                            "cycles": result.get("cycles"),
                                            "final": result.get("final")}, trace)
+
+
+def episodes_from_store(path) -> Iterator[EpisodeRecord]:
+    """The finished episodes of an ``eos sweep`` results store (SQLite) with traces.
+
+    Reads the episode rows and their traces; an episode without a trace, or whose
+    trace has no contexts, is an error that says how to sweep with them.
+    """
+    return episodes(Path(path))
+
+
+def open_episodes(path) -> Iterator[EpisodeRecord]:
+    """Episodes from ``path``: a results store (SQLite) or a JSON-lines file."""
+    path = Path(path)
+    if not path.is_file():
+        raise LearnError(f"{path}: no such file")
+    with path.open("rb") as head:
+        magic = head.read(16)
+    if magic.startswith(b"SQLite format 3"):
+        return episodes_from_store(path)
+    return read_episodes(path)

@@ -25,9 +25,10 @@ from typing import NamedTuple, Optional
 import numpy as np
 
 from .. import sim
+from ._pyplot import pyplot
 
 __all__ = [
-    "PROFILE_ROWS",
+    "PROFILE_ROWS", "trace_object_term",
     "SHAPE_DESCRIPTION_AGENTS",
     "ProfileMarks",
     "profile_marks",
@@ -45,15 +46,6 @@ PROFILE_ROWS = ("ep1", "post_shape", "ep1_set", "ep3", "orientation",
 #: The agents of shape description (the ep1 -> post_shape -> ep1_set pattern of
 #: Figure 27); the first other agent of the info stage starts shape matching.
 SHAPE_DESCRIPTION_AGENTS = frozenset({"ep1", "post_shape", "ep1_set"})
-
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 # ---------------------------------------------------------------------------
@@ -208,7 +200,7 @@ def execution_profile(trace, path, title="Agent execution profile", cycles=None,
     """
     marks = profile_marks(trace, cycles, extra_agents)
     names = PROFILE_ROWS + tuple(a for a in extra_agents if a not in PROFILE_ROWS)
-    plt = _pyplot()
+    plt = pyplot()
     path = Path(path)
     fig, ax = plt.subplots(figsize=(10, 4.2), dpi=110)
     try:
@@ -239,7 +231,7 @@ def execution_profile(trace, path, title="Agent execution profile", cycles=None,
 # ---------------------------------------------------------------------------
 
 
-def _term(obj):
+def trace_object_term(obj):
     """An object term from a trace: a list term, or a dict {shape, params[, axis]}."""
     if isinstance(obj, dict):
         shape = obj.get("shape")
@@ -253,7 +245,7 @@ def _term(obj):
 
 def _draw_object(ax, obj) -> np.ndarray:
     """Draw one object's surface; return sample points for the axis limits."""
-    s = sim._parse_object(_term(obj))  # the package's own parser of Section 3.2 terms
+    s = sim._parse_object(trace_object_term(obj))  # the package's own parser of Section 3.2 terms
     u = np.linspace(0.0, 2.0 * math.pi, 36)
     if s.axis < 0:
         v = np.linspace(0.0, math.pi, 18)
@@ -302,7 +294,7 @@ def _draw_hand(ax, entry) -> np.ndarray:
 
 
 def _snapshot(entry, objects, path: Path, why: str) -> Path:
-    plt = _pyplot()
+    plt = pyplot()
     fig = plt.figure(figsize=(6, 5.2), dpi=100)
     try:
         ax = fig.add_subplot(projection="3d")
@@ -411,7 +403,7 @@ def contact_map_figure(path) -> Path:
     """
     from ..episode.scene import RING_POLAR_DEG, SECTOR_CENTRE_DEG, front_offset, positions
 
-    plt = _pyplot()
+    plt = pyplot()
     path = Path(path)
     fig, ax = plt.subplots(figsize=(6.4, 6.4), dpi=120)
     try:

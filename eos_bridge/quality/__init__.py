@@ -4,8 +4,9 @@
 matrix, the Ferrari-Canny epsilon, Li's angle, the thesis's Equation 22 test);
 :mod:`.acceptance` decides with them whether the controller accepts a grasp
 (the ``closure`` setting); :mod:`.physics` drops the grasp into MuJoCo and sees whether
-it holds; :mod:`.report` and :mod:`.closure` are the reproduction report's sections on
-them, and :mod:`.plot` draws one grasp.
+it holds.  The reproduction report's sections on them are
+:mod:`eos_bridge.experiments.quality_report` and
+:mod:`eos_bridge.experiments.closure_report`; :func:`eos_bridge.plot.plot_grasp` draws one.
 """
 
 from .acceptance import closure_label, closure_params, grasp_epsilon, grasp_holds

@@ -83,10 +83,10 @@ def _point(p) -> list:
 
 def _object(obj) -> Optional[dict]:
     """A true object term as the page draws it (sphere or finite cylinder)."""
-    from ..plot.episode import _term
+    from ..plot.episode import trace_object_term
 
     try:
-        s = sim._parse_object(_term(obj))  # the package's own parser, as plot.py draws
+        s = sim._parse_object(trace_object_term(obj))  # the package's own parser, as plot.py draws
     except (TypeError, ValueError):
         return None
     if s.axis < 0:

@@ -23,7 +23,7 @@ def _pin_index(pins: list, pin) -> int:
 
 def jaw_document(run, *, stride: int = 1, title: str = "") -> dict:
     """The page's data for one jaw EOS run (a :class:`eos_bridge.jaw.gripper.JawRun`)."""
-    from ..jaw.gripper import _mirror, _radius
+    from ..jaw.gripper import disc_radius, mirror_edges
 
     trace = run.trace
     discs = sorted(run.config["jaw_pins"], key=lambda k: k[-1])
@@ -56,10 +56,10 @@ def jaw_document(run, *, stride: int = 1, title: str = "") -> dict:
         cols["changed"].append(["rotary_angle"] if entry["action"] == "run" else
                                [f"disc {entry['disc']} dropped"])
         cols["summary"].append(f"{len(edge)} edge, {len(face)} face contacts")
-    edges = run.edges if run.side == "left" else _mirror(run.edges)
+    edges = run.edges if run.side == "left" else mirror_edges(run.edges)
     face_pts = [[_r(e[0][0], 4), _r(e[0][1], 4)] for e in edges] + \
         [[_r(edges[0][0][0], 4), _r(edges[0][0][1], 4)]]
-    radius = _radius(run.config)
+    radius = disc_radius(run.config)
     lim = max(3.0, max(abs(v) for e in edges for p in e for v in p) + 0.3, radius + 0.2)
     verdict = "grasp" if run.success else run.outcome
     return {

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import statistics
 from collections import Counter
-from .acceptance import closure_label
+from ..quality.acceptance import closure_label
 
 __all__ = ["EXPERIMENT", "closure_records", "verify_closure_records", "closure_section"]
 
@@ -38,8 +38,8 @@ def _grasped(record: dict) -> bool:
 
 def verify_closure_records(records: list, jobs: int = 1, cache=None) -> float:
     """Add ``verify`` (the 14-direction verdict only, no grip search) to every grasped
-    closure record (:func:`eos_bridge.quality.report.verify_results`); the seconds."""
-    from .report import verify_results
+    closure record (:func:`eos_bridge.experiments.quality_report.verify_results`); the seconds."""
+    from .quality_report import verify_results
 
     todo = [r for r in closure_records(records) if _grasped(r)
             and (r["result"].get("final") or {}).get("quality")]

@@ -10,8 +10,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import measures as quality
+from ..quality import measures as quality
 from .. import sim
+from ._pyplot import pyplot
 
 __all__ = ["plot_grasp"]
 
@@ -50,10 +51,7 @@ def plot_grasp(final: dict, verify: dict | None, path, *, mu: float | None = Non
     mu : float, optional
         Draw each friction cone's edges (8) at this mu.
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     pts = np.array([c["point"] for c in sorted(final["contacts"], key=lambda c: c["finger"])
                     if c.get("tip")], dtype=float)

@@ -20,7 +20,7 @@ from typing import Optional
 from ..checks.limits import ArgumentError
 
 #: Where the named calibrations are shipped (``NAME.toml``).
-NAMED_DIR = Path(__file__).resolve().parent / "named"
+NAMED_DIR = Path(__file__).resolve().parents[1] / "calibration" / "named"
 
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
@@ -54,7 +54,7 @@ def load_calibration(calibration) -> dict:
     """
     import tomllib
 
-    from ..episode.overrides import validate_overrides
+    from .overrides import validate_overrides
 
     if calibration is None:
         return {}
