@@ -9,6 +9,8 @@ import os
 import signal
 import sys
 
+from .cli._main import main as cli_main
+
 
 def _early_interrupt(signum, frame) -> None:  # pragma: no cover - timing-dependent
     os.write(2, b"eos: interrupted\n")
@@ -20,8 +22,6 @@ signal.signal(signal.SIGINT, _early_interrupt)
 
 def main() -> int:
     """Import the command with the early handler in force, then run it with Python's own."""
-    from .cli._main import main as cli_main
-
     signal.signal(signal.SIGINT, signal.default_int_handler)
     return cli_main()
 

@@ -45,6 +45,7 @@ from __future__ import annotations
 
 from . import foreign, sim
 from .foreign import Compound, PlainData
+from .quality.acceptance import grasp_epsilon, grasp_holds
 
 __all__ = ["PREDICATES", "register_all"]
 
@@ -94,14 +95,10 @@ def _ep1_reading(point, env, seed, roll, noise):
 
 
 def _grasp_epsilon(contacts, centre, radius, mu, axis):
-    from .quality.acceptance import grasp_epsilon
-
     return grasp_epsilon(contacts, centre, radius, mu, axis)
 
 
 def _grasp_holds(contacts, env, mu):
-    from .quality.acceptance import grasp_holds
-
     return "true" if grasp_holds(contacts, env, mu) else "false"
 
 

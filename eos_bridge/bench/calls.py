@@ -22,12 +22,14 @@ from __future__ import annotations
 import platform
 import time
 
+from .. import foreign
+from ..episode.api import run_episode, setup_terms
+from ..episode.scene import initial_scene
+
 __all__ = ["bench", "memory", "RARE_LOOPS"]
 
 
 def _register_probes() -> None:
-    from .. import foreign
-
     if ("bench_noop", 0) not in foreign.registered():
         foreign.register("bench_noop", lambda: None, ())
         foreign.register("bench_list9", lambda xs: xs, ("floats",), ("Ys",))
@@ -102,7 +104,6 @@ def memory(cycles: int = 50000, early: int = 5000) -> dict:
     import os
     import tempfile
 
-    from ..episode.api import run_episode
 
     def peak_kb() -> int:
         with open("/proc/self/status", encoding="ascii") as status:
@@ -125,10 +126,8 @@ def memory(cycles: int = 50000, early: int = 5000) -> dict:
 
 def bench(calls: int = 20000, repeats: int = 5) -> dict:
     """Measure the figures above; see the module docstring."""
-    from ..episode.api import setup_terms
     from ..engine import engine
     from ..foreign import Compound, Var
-    from ..episode.scene import initial_scene
 
     eng = engine()
     _register_probes()

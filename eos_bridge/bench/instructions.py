@@ -37,6 +37,10 @@ import sys
 import tempfile
 from pathlib import Path
 
+from ..episode.api import (episode_from_json, loads_result, run_prepared, run_scene, setup_terms,
+                           validate_run, with_constants)
+from .calls import _loop_us, _rare_goals
+
 __all__ = ["instructions", "extra_objects", "CASES"]
 
 #: (name, path, weights, max_cycles or None for the default, extra objects)
@@ -70,7 +74,6 @@ def _child(cycles: int) -> None:
     """The measured process (under callgrind): prints one JSON object of cycles per case."""
     from dataclasses import replace
 
-    from ..episode.api import run_scene, setup_terms, validate_run
     from ..engine import engine
     from ..foreign import Var
 
@@ -104,7 +107,6 @@ def _child(cycles: int) -> None:
         out.append({"case": name, "path": path, "cycles": n})
     # where run_episode's baseline goes: the episode, the result read back, its assembly
     # (episode_from_json, which measures the final grasp's quality on the true object)
-    from ..episode.api import episode_from_json, loads_result, run_prepared, with_constants
 
     scene, params, max_cycles = prepare((0.30, 0.70), None, 0)
     setup = setup_terms(scene, params["weights"], params["seed"], max_cycles, trace="none")
@@ -124,7 +126,6 @@ def _child(cycles: int) -> None:
     _control("-d", "parts:assembly")
     for part in ("episode", "result_json", "assembly"):
         out.append({"case": part, "path": "parts", "cycles": episode.cycles["total"]})
-    from .calls import _loop_us, _rare_goals
 
     for name, goal in _rare_goals(eng).items():
         _loop_us(eng, goal, 20)                             # warm-up

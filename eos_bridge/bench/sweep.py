@@ -34,30 +34,27 @@ import tempfile
 import time
 from pathlib import Path
 
+from ..episode.api import run_episode
 from ..experiments._executor import local_pool
+from ..experiments.store import Store
+from ..experiments.sweep import cluster_client, dask_execute, parse_spec, run_tasks, spec_tasks
 
 __all__ = ["bench_sweep", "main_bench_sweep"]
 
 
 def _spec(episodes: int, max_cycles: int):
-    from ..experiments.sweep import parse_spec
-
     return parse_spec({"name": "bench", "seeds": list(range(episodes)),
                        "fixed": {"shape": "sphere", "radius": 30.0, "finger": 3,
                                  "max_cycles": max_cycles}}, "bench")
 
 
 def _warm():
-    from ..experiments.sweep import dask_execute
-
     return dask_execute({"key": "warm", "kind": "episode", "kwargs": {"max_cycles": 10}})
 
 
 def _warm_local() -> int:
     """In a local worker: a short episode (the engine is started by then), a pause so
     that each of the pool's workers gets one, and its pid."""
-    from ..episode.api import run_episode
-
     run_episode(max_cycles=10)
     time.sleep(0.3)
     return os.getpid()
@@ -76,10 +73,6 @@ def _started(workers: int):
 
 def bench_sweep(episodes: int = 16, max_cycles: int = 2000) -> dict:
     """Measure the figures above; see the module docstring."""
-    from ..episode.api import run_episode
-    from ..experiments.store import Store
-    from ..experiments.sweep import cluster_client, run_tasks, spec_tasks
-
     spec = _spec(episodes, max_cycles)
     tasks = spec_tasks(spec)  # once, outside the timing (the model version is hashed here)
     out = {"episodes": episodes, "max_cycles": max_cycles}

@@ -18,14 +18,15 @@ default sub-ratings among them.  This room holds what measures and fits them:
   by ``--calibration NAME|FILE`` in ``eos run``, ``eos sweep`` and ``eos reproduce``.
 """
 
-from ._open import OPEN_CONSTANTS, open_overrides
-from ._spec import SensitivitySpec, load_sensitivity_spec
-from ._morris import main_sensitivity, run_sensitivity
+from ..episode.calibrations import (apply_to_spec, load_calibration, named_calibrations,
+                                    with_calibration)
+from . import _calibrate, _morris
 from ._calibrate import (TRAINING_EXPERIMENTS, CalibrationSpec, load_calibration_spec,
                          main_calibrate, objective, parse_calibration_spec, run_calibration,
                          training_scores)
-from ..episode.calibrations import (apply_to_spec, load_calibration, named_calibrations,
-                     with_calibration)
+from ._morris import main_sensitivity, run_sensitivity
+from ._open import OPEN_CONSTANTS, open_overrides
+from ._spec import SensitivitySpec, load_sensitivity_spec
 
 __all__ = ["OPEN_CONSTANTS", "open_overrides", "SensitivitySpec", "load_sensitivity_spec",
            "run_sensitivity", "main_sensitivity", "add_commands", "load_calibration",
@@ -36,7 +37,5 @@ __all__ = ["OPEN_CONSTANTS", "open_overrides", "SensitivitySpec", "load_sensitiv
 
 def add_commands(commands) -> None:
     """Add ``eos sensitivity`` and ``eos calibrate`` to the ``eos`` command's subparsers."""
-    from . import _calibrate, _morris
-
     _morris.add_commands(commands)
     _calibrate.add_commands(commands)

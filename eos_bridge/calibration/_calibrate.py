@@ -28,9 +28,16 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
-from ..experiments.sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
-from ._morris import _baseline
+from ..checks.limits import ArgumentError
+from ..checks.paths import Outputs
 from ..episode.calibrations import calibration_text
+from ..episode.overrides import param_defaults, validate_overrides
+from ..experiments.findings import TITLES, TRAINING, finding_set, findings
+from ..experiments.reproduce import experiment_spec, stored_records
+from ..experiments.store import Store
+from ..experiments.sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
+from ..plot import pyplot
+from ._morris import _baseline
 from ._open import open_overrides
 from ._spec import check_workers, parse_sensitivity_spec, read_spec_file
 
@@ -129,8 +136,6 @@ def training_scores(found: list, records: list) -> dict:
     over the seeds) and ``F11 gap`` (the median over the seeds of the relative gap
     between the total at the lowest stable Wo and 932).  A held-out finding is dropped
     here, before the objective is computed."""
-    from ..experiments.findings import finding_set, findings
-
     out = {}
     for f in found:
         if finding_set(f["id"]) != "training" or f["id"] == "F0":
@@ -166,8 +171,6 @@ def objective(scores: dict) -> float:
     ValueError
         For a score that is not a training target (a held-out finding never enters).
     """
-    from ..experiments.findings import TRAINING
-
     loss = 0.0
     for name, value in scores.items():
         fid = name.split()[0]
@@ -197,15 +200,11 @@ def _optuna():
 
 
 def _overrides(spec: CalibrationSpec, values: dict) -> dict:
-    from ..episode.overrides import param_defaults, validate_overrides
-
     fixed = validate_overrides(spec.params or {})
     return validate_overrides(dict(fixed, **open_overrides(values, param_defaults())))
 
 
 def _tasks(spec: CalibrationSpec, overrides: dict, number: int) -> list:
-    from ..experiments.reproduce import experiment_spec
-
     return [(name, spec_tasks(experiment_spec(name, spec.seeds, overrides,
                                               suffix=f"+{spec.name}.t{number}")))
             for name in spec.experiments]
@@ -213,9 +212,6 @@ def _tasks(spec: CalibrationSpec, overrides: dict, number: int) -> list:
 
 def _evaluate(store, runs: list) -> tuple:
     """``(loss, scores)`` of one trial's runs, read back from the store."""
-    from ..experiments.findings import findings
-    from ..experiments.reproduce import stored_records
-
     records, _ = stored_records(store, runs)
     for r in records:
         r["experiment"] = r["experiment"].split("+")[0]
@@ -257,7 +253,6 @@ def _study(spec: CalibrationSpec, study_path: Path):
     study = optuna.create_study(study_name=spec.name, storage=storage, direction="minimize",
                                 sampler=sampler, load_if_exists=True)
     if not study.trials:  # trial 0 is today's model: the fit's starting point, measured
-        from ..episode.overrides import param_defaults
 
         defaults = param_defaults()
         values = {c: (defaults[c.partition(".")[0]][c.partition(".")[2]] if "." in c
@@ -282,8 +277,6 @@ def run_calibration(spec: CalibrationSpec, out, *, store=None, study=None,
         evaluated by this call), ``episodes`` and ``episodes_run`` (by this call),
         ``wall_s``, ``paths``.
     """
-    from ..experiments.store import Store
-
     start = time.perf_counter()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -366,8 +359,6 @@ def _result(spec: CalibrationSpec, study, TrialState) -> dict:
 
 
 def _write(spec: CalibrationSpec, result: dict, out: Path) -> dict:
-    from ..checks.paths import Outputs
-
     paths = {"json": out / "calibration.json", "table": out / "calibration.md",
              "figure": out / "history.png"}
     if result["best"] is not None:
@@ -397,8 +388,6 @@ def _write(spec: CalibrationSpec, result: dict, out: Path) -> dict:
 
 
 def _table(spec: CalibrationSpec, result: dict) -> list:
-    from ..experiments.findings import TITLES
-
     lines = [f"# Calibration {spec.name}", "",
              f"Optuna (TPE) over {len(spec.constants)} open constants, "
              f"{len(result['trials'])} trials, each the experiments "
@@ -437,8 +426,6 @@ def _table(spec: CalibrationSpec, result: dict) -> list:
 
 
 def _figure(spec: CalibrationSpec, result: dict, path: Path) -> None:
-    from ..plot import pyplot
-
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.0, 3.6))
     trials = result["trials"]
@@ -493,8 +480,6 @@ def _error(message: str) -> int:
 
 def main_calibrate(args) -> int:
     """``eos calibrate``: check everything (exit 2 with one line if bad), then fit."""
-    from ..checks.limits import ArgumentError
-
     try:
         jobs, scheduler = check_workers(args.jobs, args.scheduler)
     except SpecError as error:

@@ -20,7 +20,14 @@ import time
 from pathlib import Path
 from typing import Optional
 
+from ..checks.limits import ArgumentError
+from ..checks.paths import Outputs
+from ..episode.overrides import param_defaults, validate_overrides
+from ..experiments.findings import TITLES, finding_set, findings
+from ..experiments.reproduce import experiment_spec, stored_records
+from ..experiments.store import Store
 from ..experiments.sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
+from ..plot import pyplot
 from ._open import open_overrides
 from ._spec import SensitivitySpec, check_workers, load_sensitivity_spec
 
@@ -35,8 +42,6 @@ def _salib():
 
 def _points(spec: SensitivitySpec):
     """``(problem, X, [overrides per row])``: SALib's Morris sample of the spec."""
-    from ..episode.overrides import param_defaults, validate_overrides
-
     morris_sample, _ = _salib()
 
     problem = {"num_vars": len(spec.constants), "names": list(spec.constants),
@@ -53,8 +58,6 @@ def _points(spec: SensitivitySpec):
 
 def _tasks(spec: SensitivitySpec, overrides: dict, index: int) -> list:
     """``[(experiment, tasks)]`` of one point (the reproduction's specs with ``overrides``)."""
-    from ..experiments.reproduce import experiment_spec
-
     return [(name, spec_tasks(experiment_spec(name, spec.seeds, overrides,
                                               suffix=f"+{spec.name}.{index}")))
             for name in spec.experiments]
@@ -100,10 +103,6 @@ def run_sensitivity(spec: SensitivitySpec, out, *, store=None, jobs: Optional[in
     """
     import numpy as np
 
-    from ..experiments.findings import TITLES, finding_set, findings
-    from ..checks.paths import Outputs
-    from ..experiments.reproduce import stored_records
-    from ..experiments.store import Store
 
     _, morris_analyze = _salib()
     start = time.perf_counter()
@@ -200,8 +199,6 @@ def _table(result: dict, titles: dict, finding_set) -> list:
 
 
 def _figure(result: dict, titles: dict, path: Path) -> None:
-    from ..plot import pyplot
-
     plt = pyplot()
     names, fids = result["problem"]["names"], list(result["indices"])
     fig, ax = plt.subplots(figsize=(max(4.0, 0.55 * len(fids) + 3), max(3.0, 0.32 * len(names)
@@ -246,8 +243,6 @@ def _error(message: str) -> int:
 
 def main_sensitivity(args) -> int:
     """``eos sensitivity``: check everything (exit 2 with one line if bad), then run."""
-    from ..checks.limits import ArgumentError
-
     try:
         jobs, scheduler = check_workers(args.jobs, args.scheduler)
     except SpecError as error:

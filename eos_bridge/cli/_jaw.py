@@ -7,7 +7,9 @@ import sys
 from pathlib import Path
 
 from ..checks.limits import ArgumentError
+from ..checks.paths import check_writable_dir
 from ..jaw.gripper import DualJawRun, JawRun, check_face, run_jaw
+from ..view._command import check_view_option
 
 __all__ = ["jaw_command"]
 
@@ -57,13 +59,9 @@ def jaw_command(args) -> int:
     try:
         face = check_face(args.face)
         if args.plot is not None:
-            from ..checks.paths import check_writable_dir
-
             check_writable_dir("--plot", args.plot)
         view = getattr(args, "view", None)
         if view is not None:
-            from ..view._command import check_view_option
-
             if args.dual:
                 raise ArgumentError("view", "shows one EOS run; the dual EOS (--dual) has "
                                             "two, drawn by --plot")

@@ -14,11 +14,32 @@ import json
 import math
 import sys
 
-from .. import __version__
-from . import verify as verify_cli
+from .. import __version__, foreign
+from ..bench.sweep import main_bench_sweep
+from ..calibration import add_commands as add_calibration_commands
+from ..calibration import main_calibrate, main_sensitivity
+from ..checks.limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, MAX_CYCLES_MAX, RADIUS_MAX,
+                             RADIUS_MIN, SEED_MAX, ArgumentError, clip)
+from ..checks.paths import Outputs, check_writable_dir, check_writable_file
+from ..episode import script
+from ..episode.api import check_learned, run_episode, validate_run
+from ..episode.calibrations import with_calibration
+from ..episode.extensions import load_agents_dirs
+from ..episode.overrides import parse_param, validate_overrides
+from ..experiments.reproduce import main_reproduce
+from ..experiments.sweep import add_commands, main_results, main_sweep
 from ..haptic._cli import add_parser as add_haptic_parser
-from ..checks.limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, MAX_CYCLES_MAX, RADIUS_MAX, RADIUS_MIN,
-                     SEED_MAX, ArgumentError, clip)
+from ..haptic._cli import main_haptic
+from ..plot.episode import plot_episode
+from ..quality.acceptance import merge
+from ..stansfield.rules import (check_overrides, episode_stansfield, stansfield_command,
+                                summary_lines)
+from ..view import write_view
+from ..view._command import check_view_option, view_command
+from . import verify as verify_cli
+from ._bench import main_bench
+from ._jaw import jaw_command
+from ._learn import main_learn
 
 __all__ = ["main"]
 
@@ -112,10 +133,8 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--sweep", action="store_true",
                        help="instead: episodes per second of sweeps at 1 and 2 workers, local "
                             "and on a LocalCluster, and the store's and Dask's overhead")
-    from ..experiments.sweep import add_commands
 
     add_commands(commands)
-    from ..calibration import add_commands as add_calibration_commands
 
     add_calibration_commands(commands)
     reproduce = commands.add_parser("reproduce", help="rerun every Chapter 5 experiment, "
@@ -194,7 +213,6 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _info(as_json: bool) -> int:
-    from .. import foreign
     from ..engine import engine
     from ..foreign import Var
 
@@ -217,8 +235,6 @@ def _info(as_json: bool) -> int:
 
 
 def _prolog(args) -> int:
-    from ..episode import script
-
     if args.file is None:
         if args.goal or args.args:
             print("eos: error: -g and ARGS need a FILE.pl", file=sys.stderr)
@@ -336,8 +352,6 @@ def _run_arguments(args) -> dict:
 
 def _closure(text: str | None, items: list):
     """``--closure`` checked (with ``--param``'s acceptance), or a ``_BadOption``."""
-    from ..quality.acceptance import merge
-
     if text is None:
         return None
     try:
@@ -356,8 +370,6 @@ def _finger(text: str | None):
 
 
 def _params(items: list) -> dict | None:
-    from ..episode.overrides import parse_param
-
     if not items:
         return None
     params = {}
@@ -399,12 +411,8 @@ def _error(message: str, status: int = 2) -> int:
 
 def _check_run(args) -> dict:
     """Every ``eos run`` option checked, in CLI words, before anything runs or is written."""
-    from ..episode.api import validate_run
-    from ..checks.paths import check_writable_dir, check_writable_file
-
     kwargs = _run_arguments(args)
     if "calibration" in kwargs:  # its overrides beneath --param's, checked with them
-        from ..episode.calibrations import with_calibration
 
         merged = with_calibration(kwargs.pop("calibration"), kwargs.get("params"))
         if merged:
@@ -412,7 +420,6 @@ def _check_run(args) -> dict:
     scene, run_params = validate_run(**{k: v for k, v in kwargs.items()
                                         if k not in ("params", "learned", "context",
                                                      "agents_dir", "closure")})
-    from ..episode.api import check_learned
 
     check_learned(kwargs.get("learned"), run_params["weights"])
     if scene.shape == "sphere":
@@ -421,18 +428,12 @@ def _check_run(args) -> dict:
                 what = f"case {scene.case}'s primary object" if scene.case else "the object"
                 raise _BadOption(flag, f"applies to a cylinder only, and {what} is a sphere")
     if "params" in kwargs:
-        from ..episode.overrides import validate_overrides
-
         validate_overrides(kwargs["params"])
-        from ..quality.acceptance import merge
 
         merge(kwargs["params"], None)  # a named acceptance (issue 12)
-        from ..stansfield.rules import check_overrides
 
         check_overrides(kwargs["params"])
     if "agents_dir" in kwargs:
-        from ..episode.extensions import load_agents_dirs
-
         load_agents_dirs(kwargs["agents_dir"])
     if args.trace is not None:
         check_writable_file("--trace", args.trace)
@@ -446,7 +447,6 @@ def _check_run(args) -> dict:
     if args.view is not None:
         from pathlib import Path
 
-        from ..view._command import check_view_option
 
         check_view_option("--view", args.view)
         for flag, other in (("--trace", args.trace), ("--plot", args.plot)):
@@ -478,9 +478,7 @@ def _run(args) -> int:
     except ValueError as error:
         return _error(str(error))
 
-    from ..episode.api import run_episode
     from ..foreign import PrologError
-    from ..checks.paths import Outputs
 
     stansfield = None
     figures = []
@@ -491,21 +489,16 @@ def _run(args) -> int:
             episode = run_episode(**kwargs, trace=bool(args.plot or args.view),
                                   trace_file=trace_file, detail=bool(args.view))
             if args.stansfield:  # read from the engine right after the episode
-                from ..stansfield.rules import episode_stansfield
 
                 try:
                     stansfield = episode_stansfield()
                 except PrologError as error:  # raised out of the block: nothing is committed
                     raise _StansfieldFailed(error) from None
             if args.plot:
-                from ..plot.episode import plot_episode
-
                 stage = out.directory(args.plot)
                 figures = [Path(args.plot) / p.relative_to(stage)
                            for p in plot_episode(episode, stage)]
             if args.view:
-                from ..view import write_view
-
                 write_view(episode, out.file(args.view))
             result = episode.to_json()
             if args.verify:  # inside the block: a check that fails leaves nothing written
@@ -531,8 +524,6 @@ def _run(args) -> int:
         if args.verify:
             print(verify_cli.summary_line(result["verify"]))
         if stansfield is not None:
-            from ..stansfield.rules import summary_lines
-
             print("\n".join(summary_lines(stansfield)))
         if args.trace:
             print(f"trace: {args.trace}")
@@ -577,8 +568,6 @@ def _attach_values(argv: list, flags: set) -> list:
 
 def _check_out(out) -> int | None:
     """``eos reproduce --out``: writable before the work (exit 2 naming --out), or None."""
-    from ..checks.paths import check_writable_dir
-
     try:
         check_writable_dir("--out", out if out is not None else "out/reproduce", parents=True)
     except ArgumentError as error:
@@ -605,8 +594,6 @@ def _main(argv: list[str] | None) -> int:
     if args.command == "prolog":
         return _prolog(args)
     if args.command == "reproduce":
-        from ..experiments.reproduce import main_reproduce
-
         bad = _check_out(args.out)
         if bad is not None:
             return bad
@@ -614,43 +601,23 @@ def _main(argv: list[str] | None) -> int:
                               store=args.store, ablations=args.ablations, quiet=args.quiet,
                               physics=args.physics, calibration=args.calibration)
     if args.command in ("sweep", "results"):
-        from ..experiments.sweep import main_results, main_sweep
-
         return main_sweep(args) if args.command == "sweep" else main_results(args)
     if args.command == "sensitivity":
-        from ..calibration import main_sensitivity
-
         return main_sensitivity(args)
     if args.command == "calibrate":
-        from ..calibration import main_calibrate
-
         return main_calibrate(args)
     if args.command == "learn":
-        from ._learn import main_learn
-
         return main_learn(args)
     if args.command == "stansfield":
-        from ..stansfield.rules import stansfield_command
-
         return stansfield_command(args)
     if args.command == "jaw":
-        from ._jaw import jaw_command
-
         return jaw_command(args)
     if args.command == "view":
-        from ..view._command import view_command
-
         return view_command(args)
     if args.command == "haptic":
-        from ..haptic._cli import main_haptic
-
         return main_haptic(args)
     if args.command == "bench":
-        from ._bench import main_bench
-
         if args.sweep:
-            from ..bench.sweep import main_bench_sweep
-
             return main_bench_sweep(args.json)
         return main_bench(args.json, instructions=args.instructions, long_run=args.memory)
     parser.print_usage(sys.stderr)

@@ -13,6 +13,12 @@ import json
 import math
 import sys
 
+from ..checks.limits import CENTER_MAX, LENGTH_MAX, LENGTH_MIN, RADIUS_MAX, RADIUS_MIN, check_real
+from ..episode.overrides import RANGES
+from ..plot.grasp import plot_grasp
+from ..quality.measures import final_grasp
+from ..quality.physics import DENSITY, GRIP, verify_final
+
 __all__ = ["add_options", "check_options", "check_result", "verify_result", "summary_line",
            "main_verify", "CONTACT_TOLERANCE", "MAX_CONTACTS", "MAX_OBJECTS"]
 
@@ -32,8 +38,6 @@ def add_options(parser, *, with_flag: bool) -> None:
 
 def check_options(args) -> tuple:
     """``(grip, density)`` from the options, or ValueError with the flag's message."""
-    from ..quality.physics import DENSITY, GRIP
-
     out = []
     for flag, text, default in (("--grip", args.grip, GRIP), ("--density", args.density, DENSITY)):
         if text is None:
@@ -57,14 +61,10 @@ CONTACT_TOLERANCE = 1.0
 
 
 def _real(value, where: str, low: float, high: float) -> float:
-    from ..checks.limits import check_real
-
     return check_real(value, where, low, high)
 
 
 def _check_object(obj, where: str) -> None:
-    from ..checks.limits import CENTER_MAX, LENGTH_MAX, LENGTH_MIN, RADIUS_MAX, RADIUS_MIN
-
     if not isinstance(obj, (list, tuple)) or len(obj) not in (2, 3) \
             or obj[0] not in ("sphere", "cyl") or not isinstance(obj[1], (list, tuple)) \
             or len(obj[1]) != (4 if obj[0] == "sphere" else 6) \
@@ -91,10 +91,6 @@ def check_result(result: dict) -> None:
     links 1 to 3, points within the workspace), and that the fingertip contacts lie
     on the grasped object within :data:`CONTACT_TOLERANCE`.
     """
-    from ..checks.limits import CENTER_MAX
-    from ..episode.overrides import RANGES
-    from ..quality.measures import final_grasp
-
     final = result.get("final")
     mu = (result.get("config") or {}).get("mu") if isinstance(result.get("config"), dict) \
         else None
@@ -132,8 +128,6 @@ def verify_result(result: dict, grip: float, density: float) -> dict | None:
 
     The result is checked first (:func:`check_result`); ValueError if it is bad.
     """
-    from ..quality.physics import verify_final
-
     check_result(result)
     return verify_final(result["final"], result["config"]["mu"], grip=grip, density=density)
 
@@ -186,8 +180,6 @@ def main_verify(args) -> int:
         return 2
     result["verify"] = verify
     if args.plot and verify is not None:
-        from ..plot.grasp import plot_grasp
-
         plot_grasp(result["final"], verify, args.plot, mu=result["config"]["mu"])
     if args.json:
         print(json.dumps(result))

@@ -31,15 +31,21 @@ import math
 import numbers
 import sys
 import time
+from collections.abc import Iterable, Mapping, Set
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from collections.abc import Iterable, Mapping, Set
 from typing import Any, Optional
 
 import numpy as np
 
 from ..checks.limits import MAX_CYCLES_MAX, SEED_MAX, check_int, shown
+from ..checks.paths import Outputs, atomic_open, check_writable_file, write_into
+from ..quality.acceptance import merge
+from .calibrations import with_calibration
+from .extensions import agents_dirs, load_agents_dirs
+from .learned import check_table
+from .overrides import override_terms, validate_overrides
 from .scene import ArgumentError, Scene, initial_scene
 
 __all__ = ["run_episode", "Episode", "validate_run", "check_weights", "check_learned",
@@ -148,7 +154,6 @@ def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
     entry (the viewer's sub-ratings and estimated shapes in every trace entry).
     """
     from ..foreign import Compound
-    from .overrides import override_terms
 
     pairs = [
         ("env", scene.env),
@@ -248,8 +253,6 @@ class Episode:
 
     def write_trace(self, path) -> Path:
         """Write the trace as JSON lines, one per cycle, atomically; returns the path."""
-        from ..checks.paths import atomic_open
-
         path = Path(path)
         with atomic_open(path) as out:
             for entry in self.trace:
@@ -273,7 +276,6 @@ class Episode:
             If the episode kept no trace (run it with ``trace=True``): the
             figures are drawn from the trace.
         """
-        from ..checks.paths import write_into
         from ..plot.episode import plot_episode
 
         if not self.trace:
@@ -302,7 +304,6 @@ class Episode:
         eos_bridge.view.ViewerUnavailable
             If plotly (the ``view`` extra) is not installed.
         """
-        from ..checks.paths import check_writable_file
         from ..view import write_view
 
         check_writable_file("path", path)
@@ -316,8 +317,6 @@ def atomic_path(path):
     On an exception the temporary file is removed and ``path`` is left as it was
     (:class:`eos_bridge.checks.paths.Outputs`).
     """
-    from ..checks.paths import Outputs
-
     with Outputs() as out:
         yield str(out.file(path))
 
@@ -402,7 +401,6 @@ def check_learned(learned, weights) -> Optional[str]:
             raise ArgumentError("learned", "a table is needed when the learned weight wl > 0 "
                                            "(write one with eos learn)")
         return None
-    from .learned import check_table
 
     check_table(learned)
     return str(Path(learned).resolve())
@@ -516,14 +514,9 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     scene, run_params = validate_run(shape, radius, axis, length, center, case, finger, position,
                                  weights, seed, max_cycles,
                                  allow_other_contacts=allow_other_contacts)
-    from .extensions import agents_dirs, load_agents_dirs
-    from .overrides import validate_overrides
 
-    from ..quality.acceptance import merge
 
     if calibration is not None:
-        from .calibrations import with_calibration
-
         params = with_calibration(calibration, params)
     run_params["overrides"] = validate_overrides(merge(params, closure))
     table = check_learned(learned, run_params["weights"])

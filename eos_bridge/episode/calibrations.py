@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Optional
 
 from ..checks.limits import ArgumentError
+from .overrides import validate_overrides
 
 #: Where the named calibrations are shipped (``NAME.toml``).
 NAMED_DIR = Path(__file__).resolve().parents[1] / "calibration" / "named"
@@ -54,7 +55,6 @@ def load_calibration(calibration) -> dict:
     """
     import tomllib
 
-    from .overrides import validate_overrides
 
     if calibration is None:
         return {}

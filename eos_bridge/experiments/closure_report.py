@@ -15,7 +15,9 @@ from __future__ import annotations
 
 import statistics
 from collections import Counter
+
 from ..quality.acceptance import closure_label
+from .quality_report import verify_results
 
 __all__ = ["EXPERIMENT", "closure_records", "verify_closure_records", "closure_section"]
 
@@ -39,8 +41,6 @@ def _grasped(record: dict) -> bool:
 def verify_closure_records(records: list, jobs: int = 1, cache=None) -> float:
     """Add ``verify`` (the 14-direction verdict only, no grip search) to every grasped
     closure record (:func:`eos_bridge.experiments.quality_report.verify_results`); the seconds."""
-    from .quality_report import verify_results
-
     todo = [r for r in closure_records(records) if _grasped(r)
             and (r["result"].get("final") or {}).get("quality")]
     return verify_results(todo, jobs, cache, find_grip=False)

@@ -15,6 +15,9 @@ from __future__ import annotations
 
 from collections import Counter
 
+from ..episode.scene import CASES, positions
+from ..jaw.gripper import FACES, THESIS
+
 __all__ = ["findings", "TITLES", "BY_CONSTRUCTION", "TRAINING", "finding_set",
            "judge_over_seeds"]
 
@@ -75,14 +78,10 @@ _EPS = 1e-9
 
 
 def _face_index(face) -> int:
-    from ..jaw.gripper import FACES
-
     return FACES.index(face) if face in FACES else -1
 
 
 def _position_index(position) -> int:
-    from ..episode.scene import positions
-
     names = positions()
     return names.index(position) if position in names else len(names)
 
@@ -655,7 +654,6 @@ def _f19_complex_ranges(records):
     claim = ("sphere-based objects vary within less than 200 cycles, cylinder-based ones are "
              "steadier (§5.5, Figures 34 and 37)")
     thesis = "sphere-based: a range under 200; cylinder-based: hardly any change (case III aside)"
-    from ..episode.scene import CASES
 
     cx = _complex(records)
     tot = {k: [_cyc(cx[c])[2] for c in CASES if c.startswith(k) and _ok(cx.get(c))]
@@ -719,7 +717,6 @@ def _f22_influence(records):
         spreads = [v for v in (spread(g) for g in groups) if v is not None]
         return max(spreads) if spreads else None
 
-    from ..episode.scene import CASES
 
     t8 = _table8(records)
     cx = _complex(records)
@@ -751,8 +748,6 @@ def _jaw_runs(records) -> dict:
 
 
 def _f23_jaw_success(records):
-    from ..jaw.gripper import FACES, THESIS
-
     fid, claim = "F23", "which faces the jaw gripper grasps (Tables 15-17, §6.3)"
     thesis = ", ".join(f"{f} {'yes' if THESIS[f]['success'] else 'no'}" for f in FACES)
     runs = _jaw_runs(records)
@@ -765,8 +760,6 @@ def _f23_jaw_success(records):
 
 
 def _f24_jaw_disc_order(records):
-    from ..jaw.gripper import FACES, THESIS
-
     fid, claim = "F24", "the discs tried and their order follow from the ratings (Tables 15-17)"
     thesis = "; ".join(f"{f} {','.join(THESIS[f]['discs_tried'])}" for f in FACES)
     runs = _jaw_runs(records)
@@ -779,8 +772,6 @@ def _f24_jaw_disc_order(records):
 
 
 def _f25_jaw_cycles(records):
-    from ..jaw.gripper import FACES, THESIS
-
     fid = "F25"
     claim = "the cycles each face takes (Tables 15-17; 631 is the cap)"
     thesis = ", ".join(f"{f} {THESIS[f]['cycles']}" for f in FACES)

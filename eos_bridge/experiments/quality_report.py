@@ -16,6 +16,9 @@ import time
 from pathlib import Path
 from typing import Optional
 
+from ..quality import measures as quality
+from ..quality import physics
+from ..quality.physics import verify_final
 from ._executor import run_local
 
 __all__ = ["PHYSICS_SCOPES", "grasped", "physics_todo", "verify_results", "verify_records",
@@ -32,7 +35,6 @@ def grasped(records: list) -> list:
 
 def _verify_task(task: tuple) -> tuple:
     index, final, mu, kwargs = task
-    from ..quality.physics import verify_final
 
     start = time.perf_counter()
     out = verify_final(final, mu, **kwargs)
@@ -51,8 +53,6 @@ def _cache_key(final: dict, mu, kwargs: dict) -> Optional[str]:
     import hashlib
     import json
 
-    from ..quality import physics
-    from ..quality import measures as quality
 
     grasp = quality.final_grasp(final)
     if grasp is None:
@@ -104,8 +104,6 @@ def _verify_each(todo: list, jobs: int, cache) -> float:
     all in one pool of worker processes (:func:`eos_bridge.experiments._executor.run_local`, no
     engine started in them: the checks are MuJoCo's alone)."""
     try:
-        from ..quality import physics
-
         physics._mujoco()
     except Exception:  # the [physics] extra is missing: no check, said in the report
         return 0.0
@@ -188,8 +186,6 @@ class PhysicsFollowUps:
         self.cache = None
         if self.grip:
             try:
-                from ..quality import physics
-
                 physics._mujoco()
             except Exception:  # no MuJoCo: no check (verify_records says so)
                 self.grip = {}

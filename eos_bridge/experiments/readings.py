@@ -22,6 +22,9 @@ None of these is part of the default reproduction (each is ``optional``).
 
 from __future__ import annotations
 
+from ._markdown import md_table
+from .findings import SEEDLESS_FINDINGS, TITLES
+
 __all__ = ["READINGS", "PASS3", "IDENTICAL", "EXTRA", "GROUP", "PRE_CALIBRATION",
            "section_readings"]
 
@@ -201,10 +204,6 @@ def section_readings(ctx) -> list:
     its other value alone and all together.  ``ctx`` is :class:`eos_bridge.experiments.report.Context`;
     the section is empty unless the reading ablations ran (``--ablations readings``).
     """
-    from .findings import TITLES
-    from .findings import SEEDLESS_FINDINGS
-    from ._markdown import md_table
-
     runs = {a["name"]: a for a in ctx.ablations if a.get("group") == GROUP}
     if not runs:
         return []

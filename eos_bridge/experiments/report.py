@@ -15,15 +15,21 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional
 
-from .findings import _fmt as _fmt1
-from .findings import (_EPS, SEEDLESS_FINDINGS, _SHAPES, DOUBLE_CONTACT, MAX_CYCLES, SPECIAL_3FG, THESIS_GRASPED,
-                       THESIS_LOWEST_STABLE_TOTAL, THESIS_OPTIMUM_WO, THESIS_TABLE9, TITLES,
-                       TRAINING, finding_set,
-                       _TABLE8_SEED, _by, _complex, _cyc, _jaw_runs, _ok, _position_index,
-                       _positions, _runs, _stable_by_23, _table8, _weights_runs)
-
+from ..checks.paths import Outputs
+from ..episode.scene import CASES, RING_POLAR_DEG, front_offset, positions
+from ..jaw.gripper import FACES, THESIS
 from ..plot import pyplot
+from ..plot.episode import SHAPE_DESCRIPTION_AGENTS, execution_profile, plot_episode
+from ..stansfield.rules import stansfield_section
 from ._markdown import md_table
+from .closure_report import closure_records, closure_section
+from .findings import (_EPS, _SHAPES, _TABLE8_SEED, BASELINE, DOUBLE_CONTACT, MAX_CYCLES,
+                       SEEDLESS_FINDINGS, SPECIAL_3FG, THESIS_GRASPED, THESIS_LOWEST_STABLE_TOTAL,
+                       THESIS_OPTIMUM_WO, THESIS_TABLE9, TITLES, TRAINING, _by, _complex, _cyc)
+from .findings import _fmt as _fmt1
+from .findings import (_jaw_runs, _ok, _position_index, _positions, _runs, _stable_by_23, _table8,
+                       _weights_runs, finding_set)
+from .quality_report import quality_section
 from .readings import section_readings
 
 __all__ = ["write_report", "SECTIONS", "Context"]
@@ -235,8 +241,6 @@ def _fig_table9(records, out: Path) -> list:
 
 
 def _fig_positions(records, out: Path) -> list:
-    from ..episode.scene import RING_POLAR_DEG, front_offset, positions
-
     data = {f: _positions(records, f) for f in (2, 3)}
     if not any(data.values()):
         return []
@@ -376,8 +380,6 @@ def _behaviour_section(records, out: Path, lines: list) -> None:
     lines.append("")
     trace_path = out / "behaviour" / "trace.jsonl"
     if trace_path.is_file():
-        from ..plot.episode import SHAPE_DESCRIPTION_AGENTS
-
         trace = [json.loads(line) for line in trace_path.read_text().splitlines() if line.strip()]
         start = next((e["cycle"] for e in trace if e.get("stage", "info") == "info"
                       and e["agent"] not in SHAPE_DESCRIPTION_AGENTS), None)
@@ -454,7 +456,6 @@ def _complex_section(records, out: Path, figures: list, lines: list) -> None:
         "cylinder-V": "sphere found during shape description",
     }
     rows = []
-    from ..episode.scene import CASES
 
     for c in CASES:
         res = cx.get(c)
@@ -490,8 +491,6 @@ def _table9_section(records, out: Path, figures: list, lines: list) -> None:
 
 
 def _positions_section(records, out: Path, figures: list, lines: list) -> None:
-    from ..episode.scene import positions
-
     data = {f: _positions(records, f) for f in (2, 3)}
     if not _heading(lines, "## 5.3.2 Contact location (Tables 10-11, Figure 40)",
                     any(data.values())):
@@ -547,8 +546,6 @@ def _table12_section(records, out: Path, figures: list, lines: list) -> None:
 
 
 def _jaw_section(records, lines: list) -> None:
-    from ..jaw.gripper import FACES, THESIS
-
     runs = _jaw_runs(records)
     if not runs:
         return
@@ -795,23 +792,17 @@ def section_jaw(ctx: Context) -> list:
 
 def section_quality(ctx: Context) -> list:
     """Issue 12's grasp-quality section (:func:`eos_bridge.experiments.quality_report.quality_section`)."""
-    from .quality_report import quality_section
-
     return quality_section(ctx.records, ctx.out)
 
 
 def section_closure(ctx: Context) -> list:
     """Issue 12's stricter acceptances (:func:`eos_bridge.experiments.closure_report.closure_section`);
     nothing unless the closure experiment ran (``eos reproduce --only closure``)."""
-    from .closure_report import closure_records, closure_section
-
     return closure_section(ctx.records, ctx.out) if closure_records(ctx.records) else []
 
 
 def section_stansfield(ctx: Context) -> list:
     """Issue 15's section: Stansfield's rules beside the EOS (:mod:`eos_bridge.stansfield.rules`)."""
-    from ..stansfield.rules import stansfield_section
-
     return stansfield_section(ctx.records, ctx.out)
 
 
@@ -895,8 +886,6 @@ _VARIED = {"table8": ("shape", "radius"), "table9": ("shape", "finger"),
 
 def describe(experiment: str, params: dict) -> str:
     """A short label of a run: what differs from the baseline."""
-    from .findings import BASELINE
-
     if experiment == "jaw":
         return f"jaw face={params['face']}"
     parts = []
@@ -937,7 +926,6 @@ def draw_behaviour(trace: list, objects: list, directory) -> None:
     execution profiles (whole run, each stage, the first 100 cycles) and the snapshots."""
     from types import SimpleNamespace
 
-    from ..plot.episode import execution_profile, plot_episode
 
     directory = Path(directory)
     plot_episode(SimpleNamespace(trace=trace, objects=objects), directory)
@@ -1064,8 +1052,6 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
     and renamed into ``out`` only when every section is done: a failure or a Ctrl-C
     on the way leaves ``out`` as it was, never a part of a figure set.
     """
-    from ..checks.paths import Outputs
-
     out = Path(out)
     if seeds is None:
         seeds = sorted({int((r.get("params") or {}).get("seed") or 0) for r in records

@@ -43,11 +43,20 @@ from collections import Counter
 from pathlib import Path
 from typing import Iterable, Optional
 
-from .findings import (  # noqa: F401 - re-exported: the thesis's numbers and the rules
-    BASELINE, BY_CONSTRUCTION, DOUBLE_CONTACT, MAX_CYCLES, SPECIAL_3FG, THESIS_BASELINE,
-    THESIS_GRASPED, THESIS_TABLE9, TITLES, _face_index, _position_index, findings)
+from ..checks.limits import ArgumentError
+from ..checks.paths import Outputs, atomic_write
+from ..episode.calibrations import apply_to_spec, load_calibration
+from ..plot import pyplot
+from .closure_report import verify_closure_records
+from .findings import (BASELINE,  # noqa: F401 - re-exported: the thesis's numbers and the rules
+                       BY_CONSTRUCTION, DOUBLE_CONTACT, MAX_CYCLES, SPECIAL_3FG, THESIS_BASELINE,
+                       THESIS_GRASPED, THESIS_TABLE9, TITLES, _face_index, _position_index,
+                       findings)
+from .quality_report import PHYSICS_SCOPES, PhysicsFollowUps, verify_records
 from .readings import EXTRA, GROUP, PASS3, READINGS
 from .report import describe, write_report  # noqa: F401
+from .store import Store, StoreError, StoreFull
+from .sweep import SweepInterrupted, load_spec, run_tasks, spec_tasks
 
 __all__ = ["EXPERIMENTS", "ABLATIONS", "MAX_CYCLES", "plan", "record_key", "findings",
            "write_report", "reproduce", "main_reproduce", "experiment_spec", "stored_records"]
@@ -93,8 +102,6 @@ TABLE12_WD = tuple(round(0.05 * k, 2) for k in range(21))
 def experiment_spec(name: str, seeds: Optional[list] = None, params: Optional[dict] = None,
                     suffix: str = ""):
     """The shipped spec of one experiment, at ``seeds`` and with ``params`` added."""
-    from .sweep import load_spec
-
     if name not in EXPERIMENTS + OPTIONAL_EXPERIMENTS:
         raise ValueError(f"unknown experiment {name!r}; expected one of "
                          f"{', '.join(EXPERIMENTS + OPTIONAL_EXPERIMENTS)}")
@@ -130,8 +137,6 @@ def plan(only: Optional[Iterable[str]] = None, seeds: Optional[list] = None) -> 
     seeds : list of int, optional
         Default: the specs' own (seed 0).
     """
-    from .sweep import spec_tasks
-
     names = EXPERIMENTS if only is None else tuple(only)
     for name in names:
         if name not in EXPERIMENTS:
@@ -212,8 +217,6 @@ def stored_records(store, experiment_tasks: list) -> tuple:
 
 
 def _write_json(path: Path, value) -> None:
-    from ..checks.paths import atomic_write
-
     atomic_write(path, json.dumps(value, indent=1) + "\n")
 
 
@@ -222,7 +225,6 @@ def _preload_pyplot():
     its workers, and the import then costs nothing after them.  Returns the thread."""
     import threading
 
-    from ..plot import pyplot
 
     def load() -> None:
         try:
@@ -272,16 +274,12 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
         ``records``, ``findings``, ``ablations``, ``wall_s``, ``summary`` (of the
         sweep) and the paths written.
     """
-    from .store import Store
-    from .sweep import run_tasks, spec_tasks
-
     start = time.perf_counter()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     names = [n for n in EXPERIMENTS + OPTIONAL_EXPERIMENTS
              if (n in EXPERIMENTS if only is None else n in set(only))]
     seed_list = list(range(seeds))
-    from ..episode.calibrations import apply_to_spec, load_calibration
 
     calibrated = load_calibration(calibration)
 
@@ -305,7 +303,6 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
     all_tasks = [t for _, tasks in main for t in tasks]
     all_tasks += [t for _, ok, _, runs in ablation_runs if ok for _, tasks in runs for t in tasks]
     store_path = Path(store) if store is not None else out / "store.sqlite"
-    from .quality_report import PhysicsFollowUps, verify_records
 
     with Store(store_path) as st:
         # issue 12: the physics check, each grasp once (its verdict kept in the store), on
@@ -322,7 +319,6 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
         # every verdict read back from the store (any check still missing is run here)
         verify_records(records, jobs or os.cpu_count() or 1, cache=store_path, scope=physics)
         if "closure" in names:  # the stricter acceptances' grasps, verdicts only
-            from .closure_report import verify_closure_records
 
             verify_closure_records(records, jobs or os.cpu_count() or 1, cache=store_path)
         phases["physics read back"] = time.perf_counter() - start - sum(phases.values())
@@ -362,7 +358,6 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
               "workers": (f"{summary['workers']} worker processes" if summary["workers"]
                           else "no worker (everything was in the store)"),
               "seconds": seconds}
-    from ..checks.paths import Outputs
 
     preload.join()
     with Outputs() as staged:  # the JSON, the figures and the report appear together or not
@@ -427,16 +422,12 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
                           f"{GROUP}, {', '.join(known)}, got {ablations[:80]}")
         group = [a["name"] for a in ABLATIONS if a.get("group") == GROUP]
         chosen = list(dict.fromkeys(n for a in chosen for n in (group if a == GROUP else [a])))
-    from .quality_report import PHYSICS_SCOPES
 
     scope = "table8" if physics is None else physics.strip()
     if scope not in PHYSICS_SCOPES:
         return _error(f"--physics must be one of {', '.join(PHYSICS_SCOPES)}, "
                       f"got {physics[:80]}")
     if calibration is not None:
-        from ..episode.calibrations import load_calibration
-        from ..checks.limits import ArgumentError
-
         try:
             calibration = load_calibration(calibration) or None
         except ArgumentError as error:
@@ -448,8 +439,6 @@ def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
         sp = Path(store)
         if sp.is_dir() or not sp.parent.is_dir():
             return _error(f"--store must name a file in an existing folder, got {store[:80]}")
-    from .store import StoreError, StoreFull
-    from .sweep import SweepInterrupted
 
     try:
         done = reproduce(target, names, n_jobs, seeds=n_seeds, store=store, ablations=chosen,

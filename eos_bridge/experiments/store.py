@@ -52,6 +52,7 @@ import zlib
 from pathlib import Path
 from typing import Iterable, Iterator, Optional
 
+from .. import __version__
 from ..checks.paths import file_kind
 
 __all__ = ["Store", "StoreError", "StoreDamaged", "StoreFull", "episode_key", "model_version",
@@ -205,7 +206,6 @@ def model_version() -> str:
     new keys.
     """
     if not _MODEL:
-        from .. import __version__
         from ..engine import prolog_dir
 
         roots = [("eos_bridge", Path(__file__).resolve().parents[1]), ("prolog", prolog_dir())]

@@ -56,8 +56,17 @@ from importlib import resources
 from pathlib import Path
 from typing import Callable, Optional
 
+from ..checks.limits import MAX_EPISODES, SEED_MAX, ArgumentError, check_int
+from ..checks.paths import Outputs, atomic_write, check_writable_file
+from ..episode.api import check_weights, run_episode, validate_run
+from ..episode.calibrations import apply_to_spec
+from ..episode.overrides import validate_overrides
+from ..jaw.gripper import check_face, check_max_cycles, run_jaw
+from ..quality.acceptance import merge
+from ..stansfield.rules import episode_stansfield
 from ._executor import PREFETCH, run_local, stream  # noqa: F401 - PREFETCH: said here
-from ..checks.limits import MAX_EPISODES, SEED_MAX
+from .store import (Store, StoreError, StoreFull, episode_key, iter_export, model_version,
+                    parse_where, select)
 
 __all__ = ["Spec", "SpecError", "EXTRAS", "load_spec", "shipped_specs", "spec_tasks", "execute",
            "run_tasks", "run_sweep", "SweepInterrupted", "main_sweep", "main_results",
@@ -80,8 +89,6 @@ _TOP_KEYS = ("name", "description", "kind", "seeds", "trace", "extras", "fixed",
 
 
 def _stansfield_extra() -> dict:
-    from ..stansfield.rules import episode_stansfield
-
     return episode_stansfield()
 
 
@@ -365,13 +372,8 @@ def _normal_params(kind: str, point: dict, seed: int) -> tuple:
     ``params`` has every option with its default filled in (so the same episode
     has the same key whatever the spec left out), without the seed.
     """
-    from ..episode.scene import ArgumentError
-
     overrides = dict(sorted(point.get("params", {}).items()))
     if kind == "jaw":
-        from ..episode.api import check_weights
-        from ..jaw.gripper import check_face, check_max_cycles
-
         kwargs = {"face": point.get("face", "square1"),
                   "weights": [float(v) for v in point.get("weights", (0.4, 0.6))],
                   "max_cycles": point.get("max_cycles", 631)}
@@ -381,10 +383,8 @@ def _normal_params(kind: str, point: dict, seed: int) -> tuple:
         except ArgumentError as error:
             return dict(kwargs), kwargs, str(error)
         return params, kwargs, None
-    from ..episode.api import validate_run
 
     if "closure" in point:  # issue 12: the acceptance is a setting of params.pl
-        from ..quality.acceptance import merge
 
         try:
             overrides = dict(sorted((merge(overrides, point["closure"]) or {}).items()))
@@ -412,8 +412,6 @@ def _other_seed(first: tuple, seed: int) -> Optional[tuple]:
     seed); None if the seed itself is bad (the caller then checks it all again)."""
     import copy
 
-    from ..checks.limits import SEED_MAX, check_int
-    from ..episode.scene import ArgumentError
 
     try:
         check_int(seed, "seed", 0, SEED_MAX)
@@ -433,8 +431,6 @@ def spec_tasks(spec: Spec, model: Optional[str] = None) -> list:
     ``refused`` (None, or why the scene does not fit).  The key covers the extras
     (when there are any): the same episode with and without them are two rows.
     """
-    from .store import episode_key, model_version
-
     model = model or model_version()
     names = list(spec.axes)
     seeds = [0] if spec.kind == "jaw" else spec.seeds
@@ -496,12 +492,8 @@ def execute(task: dict) -> dict:
             reply["wall_s"] = time.perf_counter() - start
             return reply
         if task["kind"] == "jaw":
-            from ..jaw.gripper import run_jaw
-
             run = run_jaw(**task["kwargs"])
         else:
-            from ..episode.api import run_episode
-
             run = run_episode(**task["kwargs"], trace=bool(task.get("trace")))
         result = run.to_json()
         for extra in task.get("extras") or ():  # read from the engine right after the episode
@@ -655,8 +647,6 @@ def run_tasks(tasks: list, store, *, jobs: Optional[int] = None, scheduler: Opti
         When the disk is full: its ``stored`` of ``total`` episodes are in the
         store, which is sound (a rerun resumes).
     """
-    from .store import StoreFull
-
     start = time.perf_counter()
     if scheduler is not None:
         follow = None  # local workers only
@@ -811,8 +801,6 @@ def run_sweep(spec, store_path, **options) -> dict:
 
     Keywords as :func:`run_tasks`.  Returns its summary.
     """
-    from .store import Store
-
     if not isinstance(spec, Spec):
         spec = load_spec(spec)
     tasks = spec_tasks(spec)
@@ -939,8 +927,6 @@ def _cli_spec(args) -> Spec:
                             f"{_short(args.seeds)}") from None
     spec = parse_spec(data, source)
     if getattr(args, "calibration", None) is not None:  # beneath the spec's own constants
-        from ..episode.calibrations import apply_to_spec
-        from ..checks.limits import ArgumentError
 
         try:
             apply_to_spec(spec, args.calibration)
@@ -958,8 +944,6 @@ def _check_constants(spec: Spec) -> None:
     axes = [name for name in spec.axes if name.startswith("params.")]
     if not spec.params and not axes:
         return
-    from ..checks.limits import ArgumentError
-    from ..episode.overrides import validate_overrides
 
     try:
         validate_overrides(spec.params)
@@ -1005,7 +989,6 @@ def main_sweep(args) -> int:
         scheduler = sched
     try:
         spec = _cli_spec(args)
-        from .store import Store, StoreError, StoreFull
 
         if spec.size() > MAX_EPISODES and not args.force:  # counted before it is built
             return _error(f"{spec.source}: the grid has {spec.size()} episodes; a sweep runs "
@@ -1091,9 +1074,6 @@ def main_results(args) -> int:
     read-only, checked whole), then the ``--where`` names and values against what
     the store holds.
     """
-    from ..checks.paths import check_writable_file
-    from .store import Store, StoreError, iter_export, model_version, parse_where, select
-
     chosen = [f for f in ("json", "csv", "parquet") if getattr(args, f) is not None]
     if len(chosen) > 1:
         return _error("give one of --json, --csv, --parquet")
@@ -1144,7 +1124,6 @@ def main_results(args) -> int:
             import pyarrow as pa
             import pyarrow.parquet as pq
 
-            from ..checks.paths import Outputs
 
             flat = list(iter_export(rows))
             table = pa.Table.from_pylist(flat) if flat else \
@@ -1187,6 +1166,5 @@ def _write_text(target: str, text: str) -> None:
     if target == "-":
         sys.stdout.write(text)
         return
-    from ..checks.paths import atomic_write
 
     atomic_write(target, text)

@@ -10,6 +10,7 @@ from typing import Iterable, Optional, Sequence
 from . import _core as core
 from ._model import Grid, Model, Recogniser
 from ._objects import shape as named_shape
+from ._store import trial_key
 from ._trial import TrialResult, params, run_trial
 
 __all__ = ["grasp_trial", "build_model", "build_models", "recognise", "figure20_run",
@@ -89,8 +90,6 @@ def build_model(obj, contacts: int, trials: int, *, seed: int = 0, noise: bool =
     With ``store`` (a :class:`~eos_bridge.haptic.HapticStore`) a trial already in it is
     read, not rerun, and every new trial is written.
     """
-    from ._store import trial_key
-
     shape = _shape(obj)
     model = Model(shape.name, contacts, grid=_grid())
     for s in range(seed, seed + trials):

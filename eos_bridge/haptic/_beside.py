@@ -21,6 +21,8 @@ import statistics
 
 import numpy as np
 
+from ..episode.api import run_episode
+from ..quality import measures as quality
 from . import _core as core
 from ._api import grasp_trial
 from ._trial import params, run_trial
@@ -31,8 +33,6 @@ __all__ = ["beside_eos", "eos_mu0"]
 def eos_mu0(contacts, obj, edges: int = 8, tolerance: float = 1e-3) -> float:
     """The least μ with LP force closure of the EOS's grasp in space (``inf`` above
     the constant mu_max)."""
-    from ..quality import measures as quality
-
     pts = np.asarray(contacts, dtype=float)
     centre, rho = quality.object_frame(obj)
     normals = quality.contact_normals(pts, obj)
@@ -87,8 +87,6 @@ def _section(obj, pts: np.ndarray):
 
 def beside_eos(shapes=("sphere", "cylinder"), random_trials: int = 20) -> list:
     """One row per EOS object (see the module's docstring)."""
-    from ..episode.api import run_episode
-
     p = params()
     lam = p["moment_length"]
     rows = []

@@ -11,6 +11,18 @@ import math
 import sys
 from pathlib import Path
 
+from ..checks.limits import ArgumentError
+from ..checks.paths import check_writable_dir, check_writable_file
+from ._api import (build_model, compensation_study, figure20_lines, figure20_run, grasp_trial,
+                   recognise, trials_per_second)
+from ._beside import beside_eos, format_beside
+from ._model import Grid, Model, equilibrium_clusters
+from ._objects import CANDIDATES, OBJECTS, describe, shape
+from ._plot import phase_plane
+from ._reproduce import reproduce
+from ._store import HapticStore
+from ._trial import params
+
 __all__ = ["add_parser", "main_haptic"]
 
 _SEED_MAX = 2**32 - 1
@@ -118,8 +130,6 @@ def _float(text, flag, low, high, default):
 
 
 def _object(text):
-    from ._objects import shape
-
     name = text or "square"
     try:
         shape(name)
@@ -129,9 +139,6 @@ def _object(text):
 
 
 def _dir(text, flag):
-    from ..checks.limits import ArgumentError
-    from ..checks.paths import check_writable_dir
-
     if text is None:
         return None
     try:
@@ -141,9 +148,6 @@ def _dir(text, flag):
 
 
 def _store_path(text, flag="--store"):
-    from ..checks.limits import ArgumentError
-    from ..checks.paths import check_writable_file
-
     if text is None:
         return None
     try:
@@ -213,8 +217,6 @@ def _check(args) -> dict:
         out["mu_task"] = _float(args.mu_task, "--mu-task", 0.0, 10.0, 0.1)
         out["store"] = _store_path(args.store)
     elif c == "recognise":
-        from ._objects import CANDIDATES
-
         out["object"] = _object(args.object or "circle")
         out["contacts"] = _int(args.contacts, "--contacts", 2, 3, 2)
         out["seed"] = _int(args.seed, "--seed", 0, _SEED_MAX, 1000000)
@@ -255,8 +257,6 @@ def main_haptic(args) -> int:
 
 
 def _objects(args, c) -> int:
-    from ._objects import OBJECTS, describe
-
     if args.json:
         print(json.dumps({name: describe(name) for name in OBJECTS}, indent=1))
     else:
@@ -267,16 +267,10 @@ def _objects(args, c) -> int:
 
 
 def _trial(args, c) -> int:
-    from ._api import grasp_trial
-
     result = grasp_trial(c["object"], c["contacts"], c["seed"], noise=not args.noiseless,
                          thetas=c["thetas"])
     figure = None
     if c["plot"] is not None:
-        from ._model import Grid, Model
-        from ._plot import phase_plane
-        from ._trial import params
-
         p = params()
         model = Model(c["object"], c["contacts"],
                       grid=Grid(tuple(p["grid_eps"]), tuple(p["grid_rate"])))
@@ -300,16 +294,10 @@ def _trial(args, c) -> int:
 
 
 def _open_store(path):
-    from ._store import HapticStore
-
     return HapticStore(path) if path is not None else None
 
 
 def _model(args, c) -> int:
-    from ._api import build_model
-    from ._model import equilibrium_clusters
-    from ._plot import phase_plane
-
     store = _open_store(c["store"])
     try:
         model = build_model(c["object"], c["contacts"], c["trials"], store=store)
@@ -337,9 +325,6 @@ def _model(args, c) -> int:
 
 
 def _reproduce(args, c) -> int:
-    from ._reproduce import reproduce
-    from ._store import HapticStore
-
     out = c["out"]
     out.mkdir(parents=True, exist_ok=True)
     store_path = c["store"] or out / "haptic.sqlite"
@@ -355,9 +340,6 @@ def _reproduce(args, c) -> int:
 
 
 def _figure20(args, c) -> int:
-    from ._api import build_model, figure20_lines, figure20_run
-    from ._objects import CANDIDATES
-
     store = _open_store(c["store"])
     try:
         models = {n: {k: build_model(n, k, c["trials"], store=store) for k in (2, 3)}
@@ -392,8 +374,6 @@ def _figure20(args, c) -> int:
 
 
 def _compensate(args, c) -> int:
-    from ._api import compensation_study
-
     store = _open_store(c["store"])
     try:
         result = compensation_study(c["object"], c["contacts"], c["runs"], c["trials"],
@@ -416,8 +396,6 @@ def _compensate(args, c) -> int:
 
 
 def _recognise(args, c) -> int:
-    from ._api import build_model, grasp_trial, recognise
-
     store = _open_store(c["store"])
     try:
         models = {n: {c["contacts"]: build_model(n, c["contacts"], c["trials"], store=store)}
@@ -447,8 +425,6 @@ def _recognise(args, c) -> int:
 
 
 def _eos(args, c) -> int:
-    from ._beside import beside_eos, format_beside
-
     rows = beside_eos(random_trials=c["trials"])
     if args.json:
         print(json.dumps(rows))
@@ -460,7 +436,6 @@ def _eos(args, c) -> int:
 def _bench(args, c) -> int:
     import os
 
-    from ._api import trials_per_second
 
     result = {}
     for obj, k in (("square", 2), ("square", 3), ("circle", 3)):

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Optional
 
 from ..checks.paths import atomic_write
-from ._api import build_model
+from ._api import build_model, grasp_trial
 from ._model import Model, equilibrium_clusters, similarity
 from ._objects import FIGURE11, PRISMS
 from ._plot import phase_planes
@@ -147,8 +147,6 @@ def format_tables(result: dict) -> str:
 def reproduce(out: Path, trials: Optional[int] = None, store=None, progress=None) -> dict:
     """Build the six prism models and Figure 11's, write the tables (``tables.md``,
     ``haptic.json``) and the figures into ``out``; return the result."""
-    from ._api import grasp_trial
-
     p = params()
     trials = int(trials or p["trials_per_model"])
     models = {}

@@ -13,6 +13,7 @@ import random
 from dataclasses import dataclass, field
 from typing import Optional, Sequence
 
+from .. import foreign
 from . import _core as core
 from ._model import Recogniser
 
@@ -29,7 +30,6 @@ def ensure_loaded() -> None:
     supervisor (once per process)."""
     if _LOADED:
         return
-    from .. import foreign
     from ..engine import engine
 
     eng = engine()
@@ -44,8 +44,8 @@ def ensure_loaded() -> None:
 def params() -> dict:
     """The constants of ``prolog/haptic/params.pl`` (read once)."""
     if not _PARAMS:
-        from ..foreign import Var
         from ..engine import engine
+        from ..foreign import Var
 
         ensure_loaded()
         (pairs,) = engine().once("haptic_params", "haptic_constants", Var())

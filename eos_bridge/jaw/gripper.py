@@ -36,9 +36,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional
 
-from ..checks.limits import ArgumentError, shown
+from ..checks.limits import MAX_CYCLES_MAX, ArgumentError, check_int, shown
+from ..checks.paths import check_writable_file, write_into
 from ..episode.api import check_weights
 from ..plot import pyplot
+from .faces import face_from_vertices
 
 __all__ = [
     "FACES", "DUAL_FACES", "ALL_FACES", "THESIS", "JSON_KEYS",
@@ -97,8 +99,6 @@ def check_face(face) -> str:
 
 def check_max_cycles(value) -> int:
     """The jaw EOS's cycle limit, checked."""
-    from ..checks.limits import MAX_CYCLES_MAX, check_int
-
     return check_int(value, "max_cycles", 1, MAX_CYCLES_MAX)
 
 
@@ -236,14 +236,11 @@ class JawRun:
 
         Returns the list of PNG files written (one, ``jaw-<face>.png``).
         """
-        from ..checks.paths import write_into
-
         return write_into(directory, lambda stage: plot_run(self, stage))
 
     def view(self, path) -> Path:
         """Write the run's viewer page (the disc, its pins and the face in 2D at each
         cycle, the disc execution profile, the discs' ratings), atomically."""
-        from ..checks.paths import check_writable_file
         from ..view import write_jaw_view
 
         check_writable_file("path", path)
@@ -317,8 +314,6 @@ class DualJawRun:
 
     def plot(self, directory) -> list:
         """Draw the two discs at their goals and the right disc under the shortcut."""
-        from ..checks.paths import write_into
-
         return write_into(directory, lambda stage: plot_dual(self, stage))
 
 
@@ -378,8 +373,6 @@ def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
     if vertices is None:
         face_keys = [Compound("-", ("face", face))]
     else:
-        from .faces import face_from_vertices
-
         own_edges, own_shape = face_from_vertices(vertices, shape)
         face_keys = [Compound("-", ("name", face)), Compound("-", ("edges", own_edges)),
                      Compound("-", ("shape", own_shape))]

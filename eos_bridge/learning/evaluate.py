@@ -39,13 +39,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
-from ..experiments._executor import run_local
-from .store import check_source
-from .credit import EpisodeRecord, LearnError, learn_table, write_episodes
-from .store import open_episodes
 from ..checks.limits import ArgumentError
 from ..checks.paths import atomic_open, atomic_write, check_writable_dir
+from ..episode.api import run_episode
+from ..episode.scene import positions
+from ..experiments._executor import run_local
 from ..plot import pyplot
+from .credit import (EpisodeRecord, LearnError, Row, credit, learn_table, slim_trace,
+                     write_episodes, write_table)
+from .store import check_source, open_episodes
 
 __all__ = ["Plan", "RADII", "SHAPES", "FINGERS", "split_sets", "role", "draw_scenes",
            "check_split", "paired", "evaluate", "main_evaluate"]
@@ -94,8 +96,6 @@ class Plan:
 
 def split_sets() -> dict:
     """``{"train": {...}, "heldout": {...}}``: each set's radii, positions and seed parity."""
-    from ..episode.scene import positions
-
     names = positions()
     return {
         "train": {"radius": RADII[0::2], "position": tuple(names[1::2]), "seed_parity": 1},
@@ -197,9 +197,7 @@ def check_split(training: list, heldout: list) -> dict:
 
 def _task(task: dict) -> dict:
     """One episode in a worker: ``task`` has ``kwargs`` and ``context``."""
-    from ..episode.api import run_episode
     from ..foreign import PrologError
-    from ..episode.scene import ArgumentError
 
     start = time.perf_counter()
     try:
@@ -213,8 +211,6 @@ def _task(task: dict) -> dict:
                      if k in final},
            "executions": ep.executions, "seconds": time.perf_counter() - start}
     if task.get("context"):
-        from .credit import slim_trace
-
         out["trace"] = slim_trace(ep.trace)
     return out
 
@@ -402,8 +398,6 @@ def shuffle_table(records: list, path: Path, seed: int) -> Path:
     Same rows, same values, no knowledge of which agent helps where: if it helps as
     much as the learned table, the gain is not what was learned.
     """
-    from .credit import Row, credit, write_table
-
     rows = credit(records)
     values = [r.value for r in rows]
     random.Random(f"{seed}-shuffle").shuffle(values)

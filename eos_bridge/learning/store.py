@@ -22,6 +22,8 @@ import zlib
 from pathlib import Path
 from typing import Iterator
 
+from ..episode.api import run_episode
+from ..experiments.store import Store, StoreError
 from .credit import EpisodeRecord, LearnError, read_episodes, slim_trace
 
 __all__ = ["episodes", "store_rows", "check_source", "episodes_from_store", "open_episodes"]
@@ -36,8 +38,6 @@ def check_source(path: Path) -> None:
 
     A file of another kind (JSON lines) is left to its reader.
     """
-    from ..experiments.store import Store, StoreError
-
     with open(path, "rb") as head:
         if not head.read(16).startswith(b"SQLite format 3"):
             return
@@ -55,8 +55,6 @@ def store_rows(path: Path) -> list:
     LearnError
         If the file is not a results store.
     """
-    from ..experiments.store import Store, StoreError
-
     try:  # read-only, and checked whole: a damaged store is said so here, in one line
         store = Store(path, readonly=True)
     except StoreError as error:
@@ -90,8 +88,6 @@ def _trace(blob, key: str, path) -> list:
 
 
 def _replay(key: str, params: dict, seed: int, result: dict, path: Path) -> list:
-    from ..episode.api import run_episode
-
     kwargs = {k: params[k] for k in _RUN_KEYS if params.get(k) is not None}
     if "weights" in kwargs:
         kwargs["weights"] = tuple(kwargs["weights"])

@@ -25,6 +25,7 @@ from typing import NamedTuple, Optional
 import numpy as np
 
 from .. import sim
+from ..episode.scene import RING_POLAR_DEG, SECTOR_CENTRE_DEG, front_offset, positions
 from ._pyplot import pyplot
 
 __all__ = [
@@ -401,8 +402,6 @@ def contact_map_figure(path) -> Path:
     -------
     pathlib.Path
     """
-    from ..episode.scene import RING_POLAR_DEG, SECTOR_CENTRE_DEG, front_offset, positions
-
     plt = pyplot()
     path = Path(path)
     fig, ax = plt.subplots(figsize=(6.4, 6.4), dpi=120)

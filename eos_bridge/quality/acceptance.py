@@ -24,6 +24,8 @@ from typing import Optional
 import numpy as np
 
 from ..checks.limits import EPSILON_MAX, ArgumentError, clip
+from . import measures as quality
+from . import physics
 
 __all__ = ["MODES", "closure_params", "closure_label", "grasp_epsilon", "grasp_holds",
            "estimate_object"]
@@ -133,8 +135,6 @@ def grasp_epsilon(contacts, centre, radius, mu, axis) -> float:
     contacts, with the estimate's inward normals and torques about its centre
     divided by its radius (as ``final.quality`` measures the true object).
     """
-    from . import measures as quality
-
     pts = np.asarray(contacts, dtype=float).reshape(3, 3)
     obj = estimate_object(centre, radius, axis, pts)
     ref, rho = quality.object_frame(obj)
@@ -148,9 +148,6 @@ def grasp_holds(contacts, env, mu) -> bool:
 
     The first dropped direction ends the check (the verdict needs no more).
     """
-    from . import physics
-    from . import measures as quality
-
     pts = np.asarray(contacts, dtype=float).reshape(3, 3)
     _, obj, _ = quality.grasped_object(pts, env)
     model = physics._Sim(obj, pts, quality.contact_normals(pts, obj), quality._mu(mu),

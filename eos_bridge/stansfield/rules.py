@@ -23,6 +23,8 @@ from pathlib import Path
 from typing import Iterable, Optional
 
 from ..checks.limits import clip
+from ..episode.api import run_episode
+from ..episode.scene import ArgumentError
 
 __all__ = [
     "episode_stansfield",
@@ -60,8 +62,6 @@ def check_overrides(params) -> None:
     eos_bridge.episode.scene.ArgumentError
         (``argument`` ``"params"``) naming the constant and its values.
     """
-    from ..episode.scene import ArgumentError
-
     for name, value in (params or {}).items():
         if name in _CHOICES and value not in _CHOICES[name]:
             raise ArgumentError("params", f"{name} must be {' or '.join(_CHOICES[name])}, "
@@ -106,8 +106,6 @@ def run_with_stansfield(**kwargs):
     (Episode, dict)
         The episode and :func:`episode_stansfield`'s dict.
     """
-    from ..episode.api import run_episode
-
     episode = run_episode(**kwargs)
     return episode, episode_stansfield()
 

@@ -8,6 +8,8 @@ import sys
 from pathlib import Path
 
 from ..checks.limits import ArgumentError, clip
+from ..checks.paths import check_writable_file
+from . import read_trace_file, write_view
 from ._data import TraceError
 
 __all__ = ["view_command", "check_view_option", "available"]
@@ -25,8 +27,6 @@ def _error(message: str, status: int = 2) -> int:
 
 def check_view_option(flag: str, path) -> None:
     """``--view``/``--out``: plotly installed and the path writable, or ArgumentError."""
-    from ..checks.paths import check_writable_file
-
     if not available():
         raise ArgumentError(flag.lstrip("-"), "needs plotly: pip install 'eos-bridge[view]' "
                                               "(make setup installs it)")
@@ -35,8 +35,6 @@ def check_view_option(flag: str, path) -> None:
 
 def view_command(args) -> int:
     """``eos view``: read and check TRACE, then write the page; one line and exit 2 on bad input."""
-    from . import read_trace_file, write_view
-
     out = args.out if args.out is not None else str(Path(args.trace).with_suffix(".html"))
     try:
         if Path(out).resolve() == Path(args.trace).resolve():

@@ -16,7 +16,7 @@ import math
 from typing import Optional
 
 from .. import sim
-from ..plot.episode import PROFILE_ROWS
+from ..plot.episode import PROFILE_ROWS, trace_object_term
 
 __all__ = ["TraceError", "check_entries", "hand_document", "DIGITS"]
 
@@ -83,8 +83,6 @@ def _point(p) -> list:
 
 def _object(obj) -> Optional[dict]:
     """A true object term as the page draws it (sphere or finite cylinder)."""
-    from ..plot.episode import trace_object_term
-
     try:
         s = sim._parse_object(trace_object_term(obj))  # the package's own parser, as plot.py draws
     except (TypeError, ValueError):

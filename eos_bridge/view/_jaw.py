@@ -9,7 +9,8 @@ the rotary angle, as :func:`eos_bridge.jaw.gripper._pin_points` places them.
 
 from __future__ import annotations
 
-from ._data import _Table, _r
+from ..jaw.gripper import disc_radius, mirror_edges
+from ._data import _r, _Table
 
 __all__ = ["jaw_document"]
 
@@ -23,8 +24,6 @@ def _pin_index(pins: list, pin) -> int:
 
 def jaw_document(run, *, stride: int = 1, title: str = "") -> dict:
     """The page's data for one jaw EOS run (a :class:`eos_bridge.jaw.gripper.JawRun`)."""
-    from ..jaw.gripper import disc_radius, mirror_edges
-
     trace = run.trace
     discs = sorted(run.config["jaw_pins"], key=lambda k: k[-1])
     agents = [d[len("config"):] for d in discs]
