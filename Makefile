@@ -40,9 +40,9 @@ browser:
 # CPython extension module; without a C compiler or Python's headers the pure-ctypes
 # path is used.  Its PL_* symbols resolve at import against the libswipl that pyswip
 # loaded (RTLD_GLOBAL).
-HELPER := eos_bridge/_eos_terms.so
+HELPER := eos_bridge/bridge/_eos_terms.so
 helper: $(HELPER)
-$(HELPER): eos_bridge/csrc/eos_terms.c $(STAMP)
+$(HELPER): eos_bridge/bridge/_native.c $(STAMP)
 	@inc="$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')"; \
 	[ -f "$$inc/Python.h" ] || ! command -v apt-get >/dev/null 2>&1 || { \
 	    echo "Python's headers not found: installing Debian's python3-dev"; \

@@ -60,7 +60,7 @@ _RESULT_KEYS = ("outcome", "cycles", "executions", "final", "estimated_shapes", 
 
 def _engine():
     """The process's embedded Prolog (started on first use); tests replace this."""
-    from .engine import engine
+    from .bridge import engine
 
     return engine()
 
@@ -144,7 +144,7 @@ def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
     standard error once the run has taken 5 s; ``detail`` adds the ``detail``
     entry (the viewer's sub-ratings and estimated shapes in every trace entry).
     """
-    from .foreign import Compound
+    from .bridge import Compound
     from .overrides import override_terms
 
     pairs = [
@@ -540,7 +540,7 @@ def run_scene(scene: Scene, run_params: dict, *, trace=False, trace_file=None,
     ``run_params`` may hold ``learned`` (a checked table file), ``context`` and
     ``extra_agents``, as :func:`run_episode` sets them.
     """
-    from .foreign import Var
+    from .bridge import Var
 
     progress = _on_terminal()
     extra = (run_params.get("learned"), bool(run_params.get("context")),
@@ -593,7 +593,7 @@ def _on_terminal() -> bool:
 
 
 def _run(eng, setup) -> tuple:
-    from .foreign import Var
+    from .bridge import Var
 
     start = time.perf_counter()
     eng.reset()

@@ -28,7 +28,7 @@ __all__ = ["bench", "main_bench"]
 
 
 def _register_probes() -> None:
-    from . import foreign
+    from .bridge import _foreign as foreign
 
     if ("bench_noop", 0) not in foreign.registered():
         foreign.register("bench_noop", lambda: None, ())
@@ -37,7 +37,7 @@ def _register_probes() -> None:
 
 def _loop_us(eng, goal, calls: int) -> float:
     """Microseconds per call of ``goal`` in a failure-driven loop run by Prolog."""
-    from .foreign import Compound, Var
+    from .bridge import Compound, Var
 
     n = Var()
     loop = Compound(",", (Compound("between", (1, calls, n)), Compound(",", (goal, "fail"))))
@@ -70,7 +70,7 @@ def _rare_goals(eng) -> dict:
     take the kernels' cheaper short-mantissa paths of the exact fused multiply-adds,
     eos_bridge/sim.py, and flatter the figures.)
     """
-    from .foreign import Compound, Var
+    from .bridge import Compound, Var
 
     env = [["sphere", [150.0, 0.0, -40.0, 30.0]]]
     point = [120.4068134667929, 4.923749669795451, -40.0]          # ep1's second probe
@@ -128,8 +128,8 @@ def memory(cycles: int = 50000, early: int = 5000) -> dict:
 def bench(calls: int = 20000, repeats: int = 5) -> dict:
     """Measure the figures above; see the module docstring."""
     from .api import setup_terms
-    from .engine import engine
-    from .foreign import Compound, Var
+    from .bridge import engine
+    from .bridge import Compound, Var
     from .scene import initial_scene
 
     eng = engine()

@@ -193,9 +193,9 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _info(as_json: bool) -> int:
-    from . import foreign
-    from .engine import engine
-    from .foreign import Var
+    from .bridge import _foreign as foreign
+    from .bridge import engine
+    from .bridge import Var
 
     eng = engine()
     (labels,) = eng.once("ib", "ib_labels", Var())
@@ -478,7 +478,7 @@ def _run(args) -> int:
         return _error(str(error))
 
     from .api import run_episode
-    from .foreign import PrologError
+    from .bridge import PrologError
     from .paths import Outputs
 
     stansfield = None

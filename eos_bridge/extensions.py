@@ -58,8 +58,8 @@ def load_agents_dir(directory) -> list:
         errors while loading, no file, no declared agent, an agent missing a clause
         of Listing 1).
     """
-    from .engine import engine
-    from .foreign import PrologError, Var
+    from .bridge import engine
+    from .bridge import PrologError, Var
 
     (path,) = agents_dirs(directory)
     try:

@@ -71,8 +71,8 @@ def _child(cycles: int) -> None:
     from dataclasses import replace
 
     from .api import run_scene, setup_terms, validate_run
-    from .engine import engine
-    from .foreign import Var
+    from .bridge import engine
+    from .bridge import Var
 
     eng = engine()
 

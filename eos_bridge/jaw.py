@@ -77,7 +77,7 @@ _OUTCOMES = ("grasp", "ended", "cycle_limit")
 
 def _engine():
     """The process's embedded Prolog (started on first use)."""
-    from .engine import engine
+    from .bridge import engine
 
     return engine()
 
@@ -326,7 +326,7 @@ class DualJawRun:
 
 
 def _face_data(eng, face: str):
-    from .foreign import Var
+    from .bridge import Var
 
     (_, edges, shape) = eng.once("jaw_faces", "face", face, Var(), Var())
     return edges, shape
@@ -376,7 +376,7 @@ def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
                                     f"thesis's faces, got {_show(face)}")
     w = _weights(weights)
     n = _max_cycles(max_cycles)
-    from .foreign import Compound, Var
+    from .bridge import Compound, Var
 
     if vertices is None:
         face_keys = [Compound("-", ("face", face))]
@@ -417,7 +417,7 @@ def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
 
 
 def _config(eng, weights) -> dict:
-    from .foreign import Compound, Var
+    from .bridge import Compound, Var
 
     name, value = Var(), Var()
     (_, _, pairs) = eng.once("user", "findall", Compound("-", (name, value)),
@@ -667,7 +667,7 @@ def jaw_command(args) -> int:
     except ArgumentError as error:
         print(f"eos: error: --{error.argument.replace('_', '-')} {error.reason}", file=sys.stderr)
         return 2
-    from .foreign import PrologError
+    from .bridge import PrologError
 
     try:
         run = run_jaw(face, dual=args.dual)

@@ -196,7 +196,7 @@ def check_split(training: list, heldout: list) -> dict:
 def _task(task: dict) -> dict:
     """One episode in a worker: ``task`` has ``kwargs`` and ``context``."""
     from .api import run_episode
-    from .foreign import PrologError
+    from .bridge import PrologError
     from .scene import ArgumentError
 
     start = time.perf_counter()

@@ -332,8 +332,8 @@ def check_table(path) -> list:
     eos_bridge.scene.ArgumentError
         ``learned`` with ``FILE:LINE: what is wrong``.
     """
-    from .engine import engine
-    from .foreign import Var
+    from .bridge import engine
+    from .bridge import Var
     from .scene import ArgumentError
 
     path = Path(path)

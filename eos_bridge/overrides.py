@@ -94,8 +94,8 @@ def _in_range(name: str, value) -> None:
 def param_defaults() -> dict:
     """Every constant of ``params.pl`` as ``{name: value}`` (pairs as dicts); starts the engine."""
     if not _DEFAULTS:
-        from .engine import engine
-        from .foreign import Var
+        from .bridge import engine
+        from .bridge import Var
 
         (pairs,) = engine().once("params", "param_defaults", Var())
         for pair in pairs:
@@ -111,8 +111,8 @@ def setting_values() -> dict:
     (``params:setting_values/2``); an override must give one of its values.
     """
     if not _SETTINGS:
-        from .engine import engine
-        from .foreign import Var
+        from .bridge import engine
+        from .bridge import Var
 
         (pairs,) = engine().once("params", "setting_pairs", Var())
         for pair in pairs:
@@ -122,7 +122,7 @@ def setting_values() -> dict:
 
 
 def _is_pair(value) -> bool:
-    from .foreign import Compound
+    from .bridge import Compound
 
     return isinstance(value, Compound) and value.name == "-" and len(value.args) == 2
 
@@ -214,7 +214,7 @@ def validate_overrides(params: Mapping[str, Any] | None) -> dict:
 
 
 def _term(value):
-    from .foreign import Compound
+    from .bridge import Compound
 
     if isinstance(value, dict):
         return [Compound("-", (k, _term(v))) for k, v in value.items()]
@@ -225,7 +225,7 @@ def _term(value):
 
 def override_terms(overrides: Mapping[str, Any]) -> list:
     """The ``params`` value of ``eos:episode/2``'s setup: a list of ``Name-Value``."""
-    from .foreign import Compound
+    from .bridge import Compound
 
     return [Compound("-", (name, _term(value))) for name, value in overrides.items()]
 

@@ -179,7 +179,7 @@ def record_key(record: dict) -> tuple:
 
 def _constant_exists(name: str) -> bool:
     """Whether ``prolog/params.pl`` defines the constant (read as text: no engine here)."""
-    from .engine import prolog_dir
+    from .bridge import prolog_dir
 
     text = (prolog_dir() / "params.pl").read_text(encoding="utf-8")
     return re.search(rf"^constant\(\s*{re.escape(name)}\s*,", text, re.M) is not None

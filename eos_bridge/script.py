@@ -24,7 +24,7 @@ __all__ = ["run_script", "interactive"]
 
 
 def _engine():
-    from .engine import engine
+    from .bridge import engine
 
     return engine()
 
@@ -62,7 +62,7 @@ def run_script(path, goals: Sequence[str] = (), args: Sequence[str] = ()) -> int
     for name, values in (("goal", goals), ("args", args)):
         if isinstance(values, (str, bytes)) or not all(isinstance(v, str) for v in values):
             raise ArgumentError(name, f"must be a list of strings, got {values!r}")
-    from .foreign import PlString, PrologError, Var
+    from .bridge import PlString, PrologError, Var
 
     eng = _engine()
     # Nothing of Python's may stay buffered: a halt that goal expansion cannot

@@ -72,7 +72,7 @@ def check_overrides(params) -> None:
 
 
 def _engine():
-    from .engine import engine
+    from .bridge import engine
 
     return engine()
 
@@ -92,7 +92,7 @@ def episode_stansfield() -> dict:
         string) and ``eos`` (the EOS's own grasp: outcome, preshape, approach,
         oppositions).
     """
-    from .foreign import Var
+    from .bridge import Var
 
     (text,) = _engine().once("stansfield_eos", "eos_stansfield_json", Var())
     return json.loads(text)
@@ -136,7 +136,7 @@ def file_grasp_set(path, support: Optional[str] = None, span: Optional[float] = 
         For a missing file, a bad option, or a file that is not an aspect polyhedron
         (the message is SWI-Prolog's).
     """
-    from .foreign import Compound, Var
+    from .bridge import Compound, Var
 
     path = Path(path)
     if not path.is_file():

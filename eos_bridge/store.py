@@ -153,7 +153,7 @@ def _library_versions() -> dict:
         versions["pyswip"] = metadata.version("pyswip")
     except metadata.PackageNotFoundError:
         versions["pyswip"] = "?"
-    from ._swipl import pyswip_module
+    from .bridge import pyswip_module
 
     core = pyswip_module().core
 
@@ -206,7 +206,7 @@ def model_version() -> str:
     """
     if not _MODEL:
         from . import __version__
-        from .engine import prolog_dir
+        from .bridge import prolog_dir
 
         roots = [("eos_bridge", Path(__file__).resolve().parent), ("prolog", prolog_dir())]
         _MODEL.append(f"{__version__}+{model_digest(roots, _library_versions())}")

@@ -52,7 +52,7 @@ def start(parent_pid: int, engine: bool = True) -> None:
     os.dup2(2, 1)  # stray prints go to stderr
     sys.stdout = sys.stderr
     if engine:
-        from .engine import engine as start_engine
+        from .bridge import engine as start_engine
 
         start_engine()
 

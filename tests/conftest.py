@@ -9,7 +9,7 @@ import pytest
 @pytest.fixture(scope="session")
 def eng():
     """The embedded SWI-Prolog with the whole EOS loaded (one per process)."""
-    from eos_bridge.engine import engine
+    from eos_bridge.bridge import engine
 
     return engine()
 

@@ -12,7 +12,7 @@ import pytest
 
 from eos_bridge import api
 from eos_bridge.api import AGENTS, JSON_KEYS, run_episode
-from eos_bridge.foreign import Compound, PlString, Var
+from eos_bridge.bridge import Compound, PlString, Var
 
 
 def canned_result(outcome="tip_grasp", info=3, grasp=2):

@@ -271,7 +271,7 @@ def test_help_states_the_ranges_and_offers_only_working_axes(capsys):
 ])
 def test_api_raises_value_error_naming_the_argument(kwargs, argument):
     from eos_bridge import run_episode
-    from eos_bridge.foreign import PrologError
+    from eos_bridge.bridge import PrologError
 
     with pytest.raises(ValueError) as info:
         run_episode(**kwargs)
@@ -298,7 +298,7 @@ def test_the_largest_seed_runs_its_ep1(eng):
 
 @pytest.mark.parametrize("value", [2**63, 2**64 + 3, -(2**63) - 1, 10**30, np.uint64(2**63)])
 def test_put_term_refuses_integers_outside_int64(eng, value):
-    from eos_bridge import foreign
+    from eos_bridge.bridge import _foreign as foreign
 
     frame = foreign._open_foreign_frame()
     try:
@@ -315,7 +315,7 @@ def test_put_term_refuses_integers_outside_int64(eng, value):
 
 @pytest.mark.parametrize("value", [2**63 - 1, -(2**63), 0, np.int64(-(2**63))])
 def test_int64_bounds_cross_exactly(eng, value):
-    from eos_bridge.foreign import Var
+    from eos_bridge.bridge import Var
 
     (_, back) = eng.once("user", "=", value, Var())
     assert back == int(value) and type(back) is int
@@ -326,7 +326,7 @@ def test_int64_bounds_cross_exactly(eng, value):
 def test_overflow_reaches_the_caller_not_a_wrapped_run(eng):
     """Past validation (setup built by hand), the conversion still refuses a wrap."""
     from eos_bridge.api import setup_terms
-    from eos_bridge.foreign import Var
+    from eos_bridge.bridge import Var
     from eos_bridge.scene import initial_scene
 
     setup = setup_terms(initial_scene(), (0.3, 0.7), 0, 2**64)  # would have run 0 cycles

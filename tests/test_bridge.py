@@ -10,9 +10,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from eos_bridge import foreign, predicates, sim
-from eos_bridge.engine import engine, prolog_dir
-from eos_bridge.foreign import Compound, PlString, PrologError, Var
+from eos_bridge import sim
+from eos_bridge.bridge import _foreign as foreign, _predicates as predicates
+from eos_bridge.bridge import engine, prolog_dir
+from eos_bridge.bridge import Compound, PlString, PrologError, Var
 
 FIXTURES = Path(__file__).parent / "fixtures"
 
@@ -374,7 +375,7 @@ def test_text_path_falls_back_for_other_terms(eng):
 
 def test_plain_data_path_builds_the_same_term(eng):
     """A PlainData result (the JSON path) unifies with exactly the cell-by-cell term."""
-    from eos_bridge.foreign import PlainData
+    from eos_bridge.bridge._foreign import PlainData
 
     value = [[[0.1, -2.0, 3.5e-7], [[], [["sphere", [1.0, 2.0, 3.0]]]], 1], [["cyl", 0]]]
     foreign.register("t_plain", lambda: PlainData(value), (), ("V",))

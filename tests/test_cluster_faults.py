@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from eos_bridge import store as store_mod
-from eos_bridge.engine import prolog_dir
+from eos_bridge.bridge import prolog_dir
 
 PACKAGE = Path(store_mod.__file__).resolve().parent
 
@@ -106,8 +106,8 @@ def test_the_model_version_names_the_libraries():
     import scipy
 
     from eos_bridge import __version__
-    from eos_bridge.engine import engine
-    from eos_bridge.foreign import Var
+    from eos_bridge.bridge import engine
+    from eos_bridge.bridge import Var
 
     _, swipl = engine().once("user", "current_prolog_flag", "version", Var())
     versions = {"numpy": numpy.__version__, "scipy": scipy.__version__,

@@ -5,8 +5,8 @@ error naming the predicate."""
 
 import pytest
 
-from eos_bridge import foreign, lean
-from eos_bridge.foreign import PrologError, Var
+from eos_bridge.bridge import _foreign as foreign, _lean as lean
+from eos_bridge.bridge import PrologError, Var
 
 
 @pytest.fixture(params=["c", "ctypes"])
@@ -48,7 +48,7 @@ def _sum(p, x, k):
 
 
 def _sum_of_t0(t0):   # the same, as the ctypes entry runs it (rare._of_t0)
-    from eos_bridge import rare
+    from eos_bridge.bridge import _rare as rare
 
     return rare._of_t0(4, b"pfi", b"c(fia)", _sum)(t0)
 
@@ -80,7 +80,7 @@ def test_an_exception_in_the_body_is_a_prolog_error_naming_the_predicate(eng, re
 
 
 def test_the_specs_read_the_arguments_and_unify_the_leaves(eng, registered):
-    from eos_bridge.foreign import Compound
+    from eos_bridge.bridge import Compound
 
     got = eng.once("foreign", "entry_sum", [1, 2.5, 3.0], 0.25, 7, Var())[-1]
     assert got == Compound("sum", (6.75, 7, "yes"))
@@ -153,7 +153,7 @@ def test_a_record_key_is_the_same_exactly_for_the_same_term(eng, a, b, same):
     (b"[]", (), []),
 ])
 def test_lists_of_floats_are_built_as_their_spec_says(eng, entry, spec, leaves, want):
-    from eos_bridge import rare
+    from eos_bridge.bridge import _rare as rare
 
     body = lambda x: leaves   # noqa: E731
     lean.register_varargs("foreign", "entry_lists", 2, body, None,
@@ -162,7 +162,7 @@ def test_lists_of_floats_are_built_as_their_spec_says(eng, entry, spec, leaves, 
 
 
 def test_leaves_that_do_not_match_the_spec_are_an_error(eng, entry):
-    from eos_bridge import rare
+    from eos_bridge.bridge import _rare as rare
 
     for leaves in ((1.0, 2.0), (1.0, 2.0, 3.0, 4.0), (1.0, "x", 3.0)):
         body = lambda x, leaves=leaves: leaves   # noqa: E731

@@ -116,8 +116,8 @@ def test_cli_run_json_trace_and_plot(tmp_path):
 def test_episode_is_deterministic_in_prolog():
     """eos:episode/2 is det: it leaves no choice point (the top level would ask for more)."""
     from eos_bridge.api import setup_terms
-    from eos_bridge.engine import engine
-    from eos_bridge.foreign import Compound, Var
+    from eos_bridge.bridge import engine
+    from eos_bridge.bridge import Compound, Var
     from eos_bridge.scene import initial_scene
 
     eng = engine()
@@ -132,7 +132,7 @@ def test_memoised_simulation_matches_a_fresh_one(baseline):
     """sim.pl recomputes a finger only when its inputs change: the IB it leaves at the end
     equals what the full per-cycle computation (sim.hand_state) gives from the final state."""
     from eos_bridge import sim
-    from eos_bridge.engine import engine
+    from eos_bridge.bridge import engine
 
     eng = engine()
     run_episode()  # the baseline again, so the engine's IB holds its final state
@@ -160,8 +160,8 @@ def test_result_with_its_constants_apart_is_the_whole_result(kwargs):
     and merges them back: the same object as eos:result_json/1, key order included,
     and the second run under the same overrides reads the kept text."""
     from eos_bridge.api import _with_constants  # the merge alone: to_json() adds keys of its own
-    from eos_bridge.engine import engine
-    from eos_bridge.foreign import Var
+    from eos_bridge.bridge import engine
+    from eos_bridge.bridge import Var
 
     eng = engine()
     for _ in range(2):

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from eos_bridge import run_episode
-from eos_bridge.foreign import PrologError
+from eos_bridge.bridge import PrologError
 from eos_bridge.scene import ArgumentError
 
 ROOT = Path(__file__).resolve().parents[1]

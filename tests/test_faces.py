@@ -3,7 +3,7 @@
 import pytest
 
 from eos_bridge.faces import face_from_vertices, face_shape
-from eos_bridge.foreign import Var
+from eos_bridge.bridge import Var
 from eos_bridge.jaw import ALL_FACES, run_jaw
 from eos_bridge.scene import ArgumentError
 

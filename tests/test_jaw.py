@@ -107,7 +107,7 @@ def test_json_fields(eng):
 
 
 def test_faces_agree_with_prolog(eng):
-    from eos_bridge.foreign import Var
+    from eos_bridge.bridge import Var
 
     (names,) = eng.once("jaw_faces", "face_names", Var())
     assert tuple(names) == ALL_FACES

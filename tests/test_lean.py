@@ -6,7 +6,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from eos_bridge.foreign import PrologError, Var
+from eos_bridge.bridge import PrologError, Var
 
 from test_hand_state import angle, coord, objects_strategy
 from test_pinned import FIXTURE
@@ -16,7 +16,7 @@ from test_pinned import FIXTURE
 def path(request, eng):
     """Both paths of the lean and rare predicates: the C helper (if built: its entry and
     its conversions) and pure ctypes (ctypes callbacks and ctypes conversions)."""
-    from eos_bridge import lean
+    from eos_bridge.bridge import _lean as lean
 
     if request.param == "helper" and not lean.use_helper(True):
         pytest.skip("the C helper is not built (make setup builds it when cc is present)")
@@ -102,7 +102,7 @@ def test_cycle_and_public_functions_agree_exactly(eng, path, finger, wrist, angl
        axis=st.sampled_from(["none", "z", "y"]))
 def test_rare_calls_from_prolog_are_the_public_functions(eng, p, axis):
     from eos_bridge import sim
-    from eos_bridge.foreign import Compound
+    from eos_bridge.bridge import Compound
 
     pts = [list(v) for v in p]
     centre = [140.0, 1.0, -30.0]
@@ -138,7 +138,7 @@ def test_both_paths_give_the_pinned_episode(path):
 # conversions refuse what is not of their form.
 
 def _helper_or_skip():
-    from eos_bridge import lean
+    from eos_bridge.bridge import _lean as lean
 
     helper = lean._load_helper()
     if helper is None:
@@ -147,10 +147,10 @@ def _helper_or_skip():
 
 
 def test_an_old_or_partial_helper_build_is_not_used(eng, tmp_path, monkeypatch):
-    from eos_bridge import lean
+    from eos_bridge.bridge import _lean as lean
 
     real = _helper_or_skip()
-    swipl = __import__("eos_bridge.foreign", fromlist=["_core"])._core._path
+    swipl = __import__("eos_bridge.bridge._foreign", fromlist=["_core"])._core._path
     garbage = tmp_path / "_eos_terms.so"
     garbage.write_bytes(b"\x7fELF not a library")
     try:
@@ -174,7 +174,7 @@ def test_an_old_or_partial_helper_build_is_not_used(eng, tmp_path, monkeypatch):
 
 
 def test_the_helper_converts_and_refuses(eng):
-    from eos_bridge import foreign
+    from eos_bridge.bridge import _foreign as foreign
 
     helper = _helper_or_skip()
     t0 = foreign._new_term_refs(4)

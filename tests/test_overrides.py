@@ -4,7 +4,7 @@ import pytest
 
 from eos_bridge import run_episode
 from eos_bridge.cli import main
-from eos_bridge.foreign import Compound, PrologError, Var
+from eos_bridge.bridge import Compound, PrologError, Var
 from eos_bridge.overrides import param_defaults, parse_param, validate_overrides
 from eos_bridge.scene import ArgumentError
 

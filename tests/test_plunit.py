@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from eos_bridge.engine import prolog_dir
+from eos_bridge.bridge import prolog_dir
 
 PLT_FILES = sorted(prolog_dir().rglob("*.plt"))
 UNITS = [

@@ -8,7 +8,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from eos_bridge import sim
-from eos_bridge.foreign import Compound, PrologError, Var
+from eos_bridge.bridge import Compound, PrologError, Var
 
 from test_lean import path  # noqa: F401 - the fixture: the C helper and pure ctypes
 

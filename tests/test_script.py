@@ -104,7 +104,7 @@ def test_the_interactive_top_level_still_halts_as_swipl():
 
 
 def test_halt_under_the_python_api_is_cancelled_not_fatal():
-    code = ("from eos_bridge.engine import engine\n"
+    code = ("from eos_bridge.bridge import engine\n"
             "eng = engine()\n"
             "print(eng.call('user', 'halt', 3))\n"
             "print(eng.call('user', 'succ_or_zero', 1) if False else 'alive')\n")
@@ -119,7 +119,7 @@ def test_a_scripts_halt_called_later_under_the_api_is_cancelled(tmp_path):
     path = tmp_path / "later.pl"
     path.write_text("later :- halt(9).\n")
     code = ("from eos_bridge.script import run_script\n"
-            "from eos_bridge.engine import engine\n"
+            "from eos_bridge.bridge import engine\n"
             f"print(run_script({str(path)!r}, ['true']))\n"
             "print(engine().call('user', 'later'))\n"
             "print('alive')\n")
@@ -133,7 +133,7 @@ def test_a_scripts_halt_called_later_under_the_api_is_cancelled(tmp_path):
 @pytest.mark.parametrize("name", ["load.pl", "script.pl"])
 def test_loading_into_a_plain_swipl_changes_nothing(name):
     """Outside the engine, halt stays SWI-Prolog's own and a reload adds no clause."""
-    from eos_bridge.engine import prolog_dir
+    from eos_bridge.bridge import prolog_dir
 
     swipl = shutil.which("swipl")
     if swipl is None:

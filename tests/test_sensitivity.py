@@ -23,7 +23,7 @@ def _spec(tmp_path, text):
 
 
 def test_every_open_constant_is_assumed_in_params_pl(eng):
-    from eos_bridge.foreign import Var
+    from eos_bridge.bridge import Var
 
     defaults = param_defaults()
     for name, (lo, hi, why) in OPEN_CONSTANTS.items():

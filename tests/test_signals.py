@@ -19,8 +19,8 @@ from pathlib import Path
 
 import pytest
 
-from eos_bridge import foreign
-from eos_bridge.foreign import Compound, PrologError, Var
+from eos_bridge.bridge import _foreign as foreign
+from eos_bridge.bridge import Compound, PrologError, Var
 
 EOS = Path(sys.executable).with_name("eos")
 pytestmark = pytest.mark.skipif(not Path("/proc/self/maps").exists(),

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from eos_bridge.foreign import Compound, Var
+from eos_bridge.bridge import Compound, Var
 
 ROOT = Path(__file__).parents[1]
 FIG9 = ROOT / "examples" / "stansfield_fig9.pl"

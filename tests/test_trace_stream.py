@@ -5,7 +5,7 @@ import pytest
 
 from eos_bridge import run_episode
 from eos_bridge.api import read_trace
-from eos_bridge.foreign import PrologError, Var
+from eos_bridge.bridge import PrologError, Var
 
 SHORT = dict(max_cycles=60)
 

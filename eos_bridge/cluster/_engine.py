@@ -35,13 +35,13 @@ def on_engine_thread(fn, *args):
 
 
 def _attach() -> None:
-    from .._swipl import pyswip_module
+    from ..bridge import pyswip_module
 
     pyswip_module().Prolog._init_prolog_thread()  # an engine of this thread's own
 
 
 def _detach() -> None:
-    from .._swipl import pyswip_module
+    from ..bridge import pyswip_module
 
     destroy = pyswip_module().core._lib.PL_thread_destroy_engine
     destroy.argtypes, destroy.restype = [], ctypes.c_int
@@ -65,7 +65,7 @@ class EngineTeardown(WorkerPlugin):
     name = "eos-engine-teardown"
 
     def setup(self, worker) -> None:
-        from .._swipl import pyswip_module
+        from ..bridge import pyswip_module
 
         pyswip_module()  # SWI-Prolog started in this, the worker's main, thread
 

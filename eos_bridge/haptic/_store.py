@@ -45,7 +45,7 @@ def haptic_version() -> str:
     """A digest of the control basis's source (``eos_bridge/haptic/*.py`` and
     ``prolog/haptic/*.pl``): a change gives new keys."""
     if not _VERSION:
-        from ..engine import prolog_dir
+        from ..bridge import prolog_dir
 
         digest = hashlib.sha256()
         here = Path(__file__).resolve().parent

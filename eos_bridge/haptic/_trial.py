@@ -29,8 +29,8 @@ def ensure_loaded() -> None:
     supervisor (once per process)."""
     if _LOADED:
         return
-    from .. import foreign
-    from ..engine import engine
+    from ..bridge import _foreign as foreign
+    from ..bridge import engine
 
     eng = engine()
     for name, function, inputs, outputs in _PREDICATES:
@@ -44,8 +44,8 @@ def ensure_loaded() -> None:
 def params() -> dict:
     """The constants of ``prolog/haptic/params.pl`` (read once)."""
     if not _PARAMS:
-        from ..foreign import Var
-        from ..engine import engine
+        from ..bridge import Var
+        from ..bridge import engine
 
         ensure_loaded()
         (pairs,) = engine().once("haptic_params", "haptic_constants", Var())
@@ -238,7 +238,7 @@ def _mu_term(mu: float):
 
 
 def _sense(handle):
-    from ..foreign import Compound
+    from ..bridge import Compound
 
     trial = _TRIALS[handle]
     eps, rate = trial.sense()
@@ -265,13 +265,13 @@ def _candidates(handle):
 
 
 def _predicted(handle, contacts):
-    from ..foreign import Compound
+    from ..bridge import Compound
 
     return [Compound("-", (name, _mu_term(mu))) for name, mu in _TRIALS[handle].predicted(contacts)]
 
 
 def _removals(handle):
-    from ..foreign import Compound
+    from ..bridge import Compound
 
     return [Compound("removal", (i, _mu_term(worst), gone))
             for i, worst, gone in _TRIALS[handle].removals()]
@@ -327,8 +327,8 @@ def run_trial(shape: core.Shape, contacts: Sequence, seed: int, *, noise: bool =
     policy : dict, optional
         ``mu_task``, ``allocate``, ``compensate`` (supervisor.pl's options).
     """
-    from ..engine import engine
-    from ..foreign import Compound, Var
+    from ..bridge import engine
+    from ..bridge import Compound, Var
 
     ensure_loaded()
     constants = params()

@@ -53,7 +53,8 @@ import importlib.util
 from pathlib import Path
 from typing import Callable
 
-from . import foreign, sim
+from .. import sim
+from . import _foreign as foreign
 
 __all__ = ["env_id", "env_shapes", "register_lean", "register_varargs", "use_entry", "LEAN_PREDICATES"]
 
@@ -213,7 +214,7 @@ def _load_helper():
         return _LOADED[path]
     module = None
     if path.is_file():
-        name = "eos_bridge._eos_terms"
+        name = "eos_bridge.bridge._eos_terms"
         try:
             loader = importlib.machinery.ExtensionFileLoader(name, str(path))
             spec = importlib.util.spec_from_file_location(name, path, loader=loader)
@@ -227,7 +228,7 @@ def _load_helper():
         if module is not None:
             module.init(foreign._atom_cache, foreign._atom)   # the same atom handles
             module.errors(foreign._raise_in_prolog, foreign._INTERRUPT)   # as _wrap's
-            from . import rare   # noqa: PLC0415 - rare imports this module
+            from . import _rare as rare   # noqa: PLC0415 - rare imports this module
             module.environments(rare._ENVS, rare._parse_env)   # the table rare._shapes keeps
     _LOADED[path] = module
     return module

@@ -13,8 +13,8 @@ import importlib.util
 from pathlib import Path
 from typing import Any
 
-from . import foreign
-from .foreign import Var
+from . import _foreign as foreign
+from ._foreign import Var
 
 __all__ = ["Engine", "engine", "prolog_dir"]
 
@@ -31,7 +31,7 @@ class Engine:
     """The process's embedded Prolog with the whole EOS loaded."""
 
     def __init__(self) -> None:
-        from . import predicates  # registers the numeric core's foreign predicates
+        from . import _predicates as predicates  # registers the numeric core's foreign predicates
 
         predicates.register_all()
         self.prolog_dir = prolog_dir()

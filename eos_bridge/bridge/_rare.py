@@ -31,7 +31,8 @@ The numbers come from the same kernels as :mod:`eos_bridge.sim`'s public functio
 from __future__ import annotations
 
 import ctypes as C
-from . import foreign, lean, sim
+from .. import sim
+from . import _foreign as foreign, _lean as lean
 
 __all__ = ["register_rare", "RARE_NAMES"]
 

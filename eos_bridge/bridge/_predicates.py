@@ -43,8 +43,9 @@ Points and angles are flat lists of numbers; objects are the thesis's terms,
 
 from __future__ import annotations
 
-from . import foreign, sim
-from .foreign import Compound, PlainData
+from .. import sim
+from . import _foreign as foreign
+from ._foreign import Compound, PlainData
 
 __all__ = ["PREDICATES", "register_all"]
 
@@ -94,13 +95,13 @@ def _ep1_reading(point, env, seed, roll, noise):
 
 
 def _grasp_epsilon(contacts, centre, radius, mu, axis):
-    from .acceptance import grasp_epsilon
+    from ..acceptance import grasp_epsilon
 
     return grasp_epsilon(contacts, centre, radius, mu, axis)
 
 
 def _grasp_holds(contacts, env, mu):
-    from .acceptance import grasp_holds
+    from ..acceptance import grasp_holds
 
     return "true" if grasp_holds(contacts, env, mu) else "false"
 
@@ -133,8 +134,8 @@ def register_all() -> None:
     """Register every predicate of :data:`PREDICATES` (once per process)."""
     if _DONE:
         return
-    from .lean import register_lean
-    from .rare import RARE_NAMES, register_rare
+    from ._lean import register_lean
+    from ._rare import RARE_NAMES, register_rare
 
     for name, function, inputs, outputs, semidet in PREDICATES:
         if name not in RARE_NAMES:                  # those: eos_bridge/rare.py
