@@ -1,4 +1,4 @@
-# make setup: bootstrap only (SWI-Prolog, valgrind, chromium if missing, a .venv, an editable install)
+# make setup: bootstrap only (SWI-Prolog, valgrind, chromium, a C compiler if missing, a .venv, an editable install)
 # make test:  bootstrap, then the whole suite (pytest, which also runs the plunit files)
 # make run:   bootstrap, then the thesis's baseline episode
 # make examples: run every example of examples/; each checks what it prints (make test runs it)
@@ -9,9 +9,9 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup swipl valgrind browser helper test test-cpu run examples clean constraints
+.PHONY: setup swipl valgrind browser compiler test test-cpu run examples clean constraints
 
-setup: swipl valgrind browser $(STAMP) helper
+setup: swipl valgrind browser compiler $(STAMP)
 
 swipl:
 	@command -v swipl >/dev/null 2>&1 || { \
@@ -36,28 +36,18 @@ browser:
 	      DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium; } || \
 	    echo "chromium could not be installed: the viewer's browser test will skip"; }
 
-# the optional C helper of eos_bridge/lean.py and rare.py (term conversion only), a
-# CPython extension module; without a C compiler or Python's headers the pure-ctypes
-# path is used.  Its PL_* symbols resolve at import against the libswipl that pyswip
-# loaded (RTLD_GLOBAL).
-HELPER := eos_bridge/bridge/_eos_terms.so
-helper: $(HELPER)
-$(HELPER): eos_bridge/bridge/_native.c $(STAMP)
-	@inc="$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')"; \
-	[ -f "$$inc/Python.h" ] || ! command -v apt-get >/dev/null 2>&1 || { \
-	    echo "Python's headers not found: installing Debian's python3-dev"; \
+# a C compiler and Python's headers: setup.py builds the bridge's C extension
+# (eos_bridge/bridge/_native.c) in the editable install below
+compiler:
+	@inc="$$(python3 -c 'import sysconfig; print(sysconfig.get_paths()["include"])')"; \
+	command -v cc >/dev/null 2>&1 && [ -f "$$inc/Python.h" ] || { \
+	    echo "a C compiler or Python's headers not found: installing Debian's build-essential and python3-dev"; \
 	    $(SUDO) apt-get update -qq && \
-	    DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-dev || true; }
-	@if command -v cc >/dev/null 2>&1; then \
-	    cc -O2 -shared -fPIC -I"$$(swipl --dump-runtime-variables | sed -n 's/^PLBASE="\(.*\)";/\1/p')/include" \
-	        -I"$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')" \
-	        -o $@.tmp $< && mv $@.tmp $@ || { rm -f $@.tmp $@; \
-	        echo "the C helper did not build: the pure-ctypes path is used"; }; \
-	else echo "no C compiler: the lean bridge uses its pure-ctypes path"; fi
+	    DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq build-essential python3-dev; }
 
 # the project and its extras at the versions of constraints.txt (docs/install.md)
 EXTRAS := .[dev,physics,sweep,calibration,view]
-$(STAMP): pyproject.toml constraints.txt
+$(STAMP): pyproject.toml setup.py constraints.txt eos_bridge/bridge/_native.c
 	@[ -x $(PY) ] || python3 -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	@# setuptools' editable install always adds a note ("Editable installation ...
@@ -116,4 +106,4 @@ run: setup
 	$(VENV)/bin/eos run --plot out/baseline --trace out/baseline-trace.jsonl
 
 clean:
-	rm -rf $(VENV) out build *.egg-info $(HELPER)
+	rm -rf $(VENV) out build *.egg-info eos_bridge/bridge/_native*.so

@@ -28,11 +28,11 @@ __all__ = ["bench", "main_bench"]
 
 
 def _register_probes() -> None:
-    from .bridge import _foreign as foreign
+    from .bridge import register, registered
 
-    if ("bench_noop", 0) not in foreign.registered():
-        foreign.register("bench_noop", lambda: None, ())
-        foreign.register("bench_list9", lambda xs: xs, ("floats",), ("Ys",))
+    if ("bench_noop", 0) not in registered():
+        register("bench_noop", (), (), lambda: None)
+        register("bench_list9", ("floats",), ("floats",), lambda xs: xs)
 
 
 def _loop_us(eng, goal, calls: int) -> float:
@@ -128,8 +128,7 @@ def memory(cycles: int = 50000, early: int = 5000) -> dict:
 def bench(calls: int = 20000, repeats: int = 5) -> dict:
     """Measure the figures above; see the module docstring."""
     from .api import setup_terms
-    from .bridge import engine
-    from .bridge import Compound, Var
+    from .bridge import Compound, Var, engine
     from .scene import initial_scene
 
     eng = engine()

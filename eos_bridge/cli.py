@@ -193,9 +193,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _info(as_json: bool) -> int:
-    from .bridge import _foreign as foreign
-    from .bridge import engine
-    from .bridge import Var
+    from .bridge import Var, engine, registered
 
     eng = engine()
     (labels,) = eng.once("ib", "ib_labels", Var())
@@ -204,7 +202,7 @@ def _info(as_json: bool) -> int:
         "eos_bridge": __version__,
         "swi_prolog": f"{version // 10000}.{version // 100 % 100}.{version % 100}",
         "prolog_dir": str(eng.prolog_dir),
-        "foreign_predicates": [f"{name}/{arity}" for name, arity in foreign.registered()],
+        "foreign_predicates": [f"{name}/{arity}" for name, arity in registered()],
         "ib_labels": labels,
     }
     if as_json:

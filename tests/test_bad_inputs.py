@@ -297,20 +297,13 @@ def test_the_largest_seed_runs_its_ep1(eng):
 
 
 @pytest.mark.parametrize("value", [2**63, 2**64 + 3, -(2**63) - 1, 10**30, np.uint64(2**63)])
-def test_put_term_refuses_integers_outside_int64(eng, value):
-    from eos_bridge.bridge import _foreign as foreign
+def test_the_bridge_refuses_integers_outside_int64(eng, value):
+    from eos_bridge.bridge import Var
 
-    frame = foreign._open_foreign_frame()
-    try:
-        t = foreign._new_term_ref()
+    for term in (value, [1.0, value], [1, [value]]):
         with pytest.raises(OverflowError, match="does not fit in 64 bits"):
-            foreign.put_term(t, value)
-        with pytest.raises(OverflowError, match="does not fit in 64 bits"):
-            foreign.put_text_term(t, [1.0, value])
-        with pytest.raises(OverflowError):
-            foreign.put_term(t, [1, [value]])
-    finally:
-        foreign._discard_foreign_frame(frame)
+            eng.call("user", "=", term, Var())
+    assert eng.call("user", "true") == ()   # and the engine goes on
 
 
 @pytest.mark.parametrize("value", [2**63 - 1, -(2**63), 0, np.int64(-(2**63))])

@@ -1,6 +1,8 @@
 """The bridge: term conversion, foreign-predicate errors, the engine's reset.
 
-Each test of a pyswip trap names the trap (see eos_bridge/foreign.py).
+Each test of a pyswip trap names the trap the bridge absorbs: an exception in a
+foreign predicate printed and the call merely failing, a numpy float in an output
+failing silently, a ``str`` becoming a Prolog string.
 """
 
 import re
@@ -11,9 +13,9 @@ import numpy as np
 import pytest
 
 from eos_bridge import sim
-from eos_bridge.bridge import _foreign as foreign, _predicates as predicates
-from eos_bridge.bridge import engine, prolog_dir
-from eos_bridge.bridge import Compound, PlString, PrologError, Var
+from eos_bridge.bridge import (Compound, PlString, PrologError, Var, engine, prolog_dir, register,
+                               registered)
+from eos_bridge.bridge._predicates import PREDICATES
 
 FIXTURES = Path(__file__).parent / "fixtures"
 
@@ -40,12 +42,12 @@ def traps(eng):
     def none_result(x):
         return None
 
-    foreign.register("t_raise", raise_value_error, ("float",), ("Y",))
-    foreign.register("t_numpy_float", numpy_float, ("float",), ("Y",))
-    foreign.register("t_atom", an_atom, (), ("A",))
-    foreign.register("t_string", a_string, (), ("S",))
-    foreign.register("t_list", numpy_list, ("floats",), ("Ys",))
-    foreign.register("t_none", none_result, ("float",), ("Y",), semidet=True)
+    register("t_raise", ("float",), ("term",), raise_value_error)
+    register("t_numpy_float", ("float",), ("term",), numpy_float)
+    register("t_atom", (), ("term",), an_atom)
+    register("t_string", (), ("term",), a_string)
+    register("t_list", ("floats",), ("term",), numpy_list)
+    register("t_none", ("float",), ("term",), none_result, True)
     return eng
 
 
@@ -186,9 +188,9 @@ def test_semidet_none_fails(traps):
 # --- the numeric core's predicates ---------------------------------------------------
 
 
-def test_every_sim_predicate_registered(eng):
-    names = {name for name, _ in foreign.registered()}
-    assert {p[0] for p in predicates.PREDICATES} <= names
+def test_every_predicate_of_the_table_registered(eng):
+    rows = {(row.name, len(row.args) + len(row.results)) for row in PREDICATES}
+    assert len(rows) == len(PREDICATES) and rows <= set(registered())
 
 
 def test_fingertip_through_prolog_matches_python(eng):
@@ -326,61 +328,3 @@ def test_failing_plunit_test_is_reported(eng, tmp_path, capfd):
     eng.consult(plt)
     assert eng.call("plunit", "run_tests", "deliberately_failing") is None
     assert "one_is_two" in capfd.readouterr().err
-
-
-# --- the lean text path gives the same terms as the cell-by-cell path -----------------
-
-from hypothesis import given, settings  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
-
-_leaf = st.one_of(
-    st.floats(allow_nan=False, allow_infinity=False, width=64),
-    st.integers(-(2**62), 2**62),
-    st.sampled_from(["sphere", "cyl", "z", "true", "false", "aB_9"]),
-)
-_data = st.recursive(_leaf, lambda inner: st.lists(inner, max_size=5), max_leaves=30)
-
-
-@settings(max_examples=300, deadline=None)
-@given(value=_data)
-def test_text_path_round_trip_equals_cell_path(eng, value):
-    """put_text_term/read_text_term build and read exactly what put_term/read_term do."""
-    by_cells = eng.once("user", "=", value, Var())[1]
-    frame = foreign._open_foreign_frame()
-    try:
-        t = foreign._new_term_ref()
-        foreign.put_text_term(t, value)
-        assert foreign.read_term(t) == by_cells
-        assert foreign.read_text_term(t) == by_cells
-        u = foreign._new_term_ref()
-        foreign.put_term(u, value)
-        assert foreign._compare(t, u) == 0  # the same Prolog term (== also on float bits)
-    finally:
-        foreign._discard_foreign_frame(frame)
-
-
-def test_text_path_falls_back_for_other_terms(eng):
-    frame = foreign._open_foreign_frame()
-    try:
-        for value in ([1.5, Compound("f", (1,))], ["Quoted atom", 2], [float("inf")], [PlString("s")], [None]):
-            t = foreign._new_term_ref()
-            foreign.put_text_term(t, value)
-            u = foreign._new_term_ref()
-            foreign.put_term(u, value)
-            assert foreign._compare(t, u) == 0, value
-            assert foreign.read_text_term(t) == foreign.read_term(u)
-    finally:
-        foreign._discard_foreign_frame(frame)
-
-
-def test_plain_data_path_builds_the_same_term(eng):
-    """A PlainData result (the JSON path) unifies with exactly the cell-by-cell term."""
-    from eos_bridge.bridge._foreign import PlainData
-
-    value = [[[0.1, -2.0, 3.5e-7], [[], [["sphere", [1.0, 2.0, 3.0]]]], 1], [["cyl", 0]]]
-    foreign.register("t_plain", lambda: PlainData(value), (), ("V",))
-    foreign.register("t_plain_bad", lambda: PlainData([float("nan"), "Not plain", PlString("s")]), (), ("V",))
-    (got,) = eng.once("foreign", "t_plain", Var())
-    assert got == value
-    (bad,) = eng.once("foreign", "t_plain_bad", Var())
-    assert bad[1:] == ["Not plain", "s"] and isinstance(bad[2], PlString)

@@ -19,8 +19,7 @@ from pathlib import Path
 
 import pytest
 
-from eos_bridge.bridge import _foreign as foreign
-from eos_bridge.bridge import Compound, PrologError, Var
+from eos_bridge.bridge import Compound, PrologError, Var, _foreign, register, registered
 
 EOS = Path(sys.executable).with_name("eos")
 pytestmark = pytest.mark.skipif(not Path("/proc/self/maps").exists(),
@@ -92,8 +91,8 @@ def test_sigint_inside_a_foreign_predicate_is_keyboard_interrupt(eng):
         if len(calls) == 3:
             os.kill(os.getpid(), signal.SIGINT)
 
-    if ("t_sigint", 0) not in foreign.registered():
-        foreign.register("t_sigint", ping, ())
+    if ("t_sigint", 0) not in registered():
+        register("t_sigint", (), (), ping)
     loop = Compound(";", (Compound(",", (Compound("between", (1, 100000, Var())),
                                          Compound(",", (Compound(":", ("foreign", "t_sigint")),
                                                         "fail")))), "true"))
@@ -104,6 +103,6 @@ def test_sigint_inside_a_foreign_predicate_is_keyboard_interrupt(eng):
         assert len(calls) <= 5  # stopped at the next foreign call, not after 100000
         assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # restored
         assert eng.call("user", "true") == ()  # the engine is usable again
-        assert not foreign._INTERRUPT
+        assert not _foreign._INTERRUPT  # the flag is down again
     finally:
         signal.signal(signal.SIGINT, previous)

@@ -1,9 +1,10 @@
-"""The numeric core's foreign predicates, registered into Prolog module ``foreign``.
+"""The one table of the foreign predicates, registered into Prolog module ``foreign``.
 
-Each entry of :data:`PREDICATES` names a Prolog predicate, the function of
-:mod:`eos_bridge.sim` behind it and the modes of its arguments (inputs first).  The
-table is the whole interface between the Prolog rules and the numbers; the
-conversion and the error handling are :func:`eos_bridge.foreign.register`'s.
+Each row of :data:`PREDICATES` is a Prolog predicate: its name, its argument spec (what
+each input is read as), its result spec (what each output is made from; semidet: a
+``None`` result fails) and the Python function behind it.  The table is the whole
+interface between the Prolog rules and the numbers; the conversion and the error
+handling are the C entry's (:func:`eos_bridge.bridge.register`).
 
 =====================================================  ==================================
 Prolog                                                 Python (``eos_bridge.sim``)
@@ -23,7 +24,7 @@ Prolog                                                 Python (``eos_bridge.sim`
 +Axis, -Closure)``                                     ``Closure = closure(D, DMax, Angles,
                                                        AnglesOk, OffsetOk, Verdict)``
 ``finger_state(+Finger, +Wrist, +Angles, +Env,        :func:`~eos_bridge.sim.finger_state`
-+Grasp, +MaxOverlap, -State)``                         (the per-cycle call)
++Grasp, +MaxOverlap, -State)``
 ``wrist_touching(+Wrist, +Radius, +Env, -Contacts)``   :func:`~eos_bridge.sim.wrist_touching`
 ``ep1_reading(+Point, +Env, +Seed, +Roll, +Noise,      :func:`~eos_bridge.sim.ep1_reading`
 -Reading)``
@@ -35,23 +36,145 @@ Prolog                                                 Python (``eos_bridge.sim`
 +Axis, -Epsilon)``                                     (beyond the thesis, issue 12)
 ``grasp_holds(+Contacts, +Env, +Mu, -Held)``           :func:`eos_bridge.acceptance.grasp_holds`
                                                        (``true``/``false``; MuJoCo)
+``env_id(+Env, -Id)``                                  :func:`env_id`: the objects, parsed
+                                                       once, as an integer
+``finger_cycle(+N, +Wx, +Wy, +Wz, +T1, +T2, +T3, +Id,  ``finger_state`` on scalars (the
++Grasp, +MaxOverlap, -Joints, -Link1, -Link2, -Link3,  simulation module's per-cycle call;
+-Tip)``                                                Grasp 1 in the grasp stage, else 0)
+``wrist_cycle(+Wx, +Wy, +Wz, +Radius, +Id,             ``wrist_touching`` on scalars
+-Contacts)``
 =====================================================  ==================================
 
-Points and angles are flat lists of numbers; objects are the thesis's terms,
+Points and angles are lists of numbers; objects are the thesis's terms,
 ``[sphere, [Xc, Yc, Zc, R]]`` and ``[cyl, [...]]``.  Angles are degrees.
+
+The functions of the calls a run makes often (the per-cycle ``finger_cycle`` and
+``wrist_cycle``, the rare calls of the agents and sensors) run :mod:`eos_bridge.sim`'s
+kernels on what the C entry read (``point`` and ``env`` arguments are already of their
+form and parsed); what the kernels do not check, they check as the public functions
+do, with the same messages, before calling them.  The others call the public
+functions.
 """
 
 from __future__ import annotations
 
+import math
+from typing import Callable, NamedTuple
+
 from .. import sim
-from . import _foreign as foreign
-from ._foreign import Compound, PlainData
+from ._foreign import Compound, native, register
 
-__all__ = ["PREDICATES", "register_all"]
+__all__ = ["PREDICATES", "Row", "register_all", "env_id", "env_shapes"]
 
 
-def _fingertip(finger, wrist, angles):
-    return sim.fingertip(finger, wrist, angles)
+class Row(NamedTuple):
+    """One foreign predicate: the arguments of :func:`eos_bridge.bridge.register`."""
+
+    name: str
+    args: tuple
+    results: tuple
+    function: Callable
+    semidet: bool = False
+
+
+# ----------------------------------------------------------------------------------
+# Environments, parsed once: the per-cycle calls take their integer id
+
+_ENV_IDS: dict = {}
+_ENV_SHAPES: list = []
+
+
+def env_id(objects) -> int:
+    """The id of the parsed environment ``objects`` (parsed on first sight only).
+
+    Raises ``ValueError`` naming the bad object, as :func:`eos_bridge.sim.finger_state`.
+    """
+    key = sim._freeze(objects)
+    try:
+        known = _ENV_IDS.get(key)
+    except TypeError:  # unhashable: not a plain term; let the parser name the problem
+        known = None
+        key = None
+    if known is not None:
+        return known
+    _ENV_SHAPES.append(sim._shapes(objects))
+    ident = len(_ENV_SHAPES) - 1
+    if key is not None:
+        _ENV_IDS[key] = ident
+    return ident
+
+
+def env_shapes(ident: int) -> tuple:
+    """The parsed environment of :func:`env_id`'s ``ident``."""
+    if not 0 <= ident < len(_ENV_SHAPES):
+        raise ValueError(f"no environment has the id {ident}")
+    return _ENV_SHAPES[ident]
+
+
+# ----------------------------------------------------------------------------------
+# The functions
+
+_INF = math.inf
+
+
+def _finger_cycle(finger, wx, wy, wz, t1, t2, t3, ident, grasp, max_overlap):
+    if finger not in (1, 2, 3):
+        raise ValueError(f"finger must be 1, 2 or 3, got {finger}")
+    joints, (l1, l2, l3), tip = sim._finger_state(finger, wx, wy, wz, (t1, t2, t3),
+                                                  env_shapes(ident), grasp == 1, max_overlap)
+    return joints, l1, l2, l3, tip
+
+
+def _wrist_cycle(wx, wy, wz, radius, ident):
+    if not radius > 0:
+        raise ValueError(f"radius must be > 0, got {radius}")
+    return sim._wrist_touching(wx, wy, wz, radius, env_shapes(ident))
+
+
+def _wrist_touching(wrist, radius, shapes):
+    if not 0.0 < radius < _INF:
+        sim._scalar(radius, "radius", positive=True)
+    return sim._wrist_touching(*wrist, radius, shapes)
+
+
+def _ep1_reading(point, shapes, seed, roll, noise):
+    if seed < 0 or not 0.0 < roll < _INF or not 0.0 <= noise < _INF:
+        sim._seed(seed)
+        sim._scalar(roll, "rolls", positive=True)
+        sim._noise_pair(noise)
+    return sim._ep1_reading(point, shapes, seed, roll, noise, noise, 10.0)
+
+
+def _next_contact(point, shapes, direction, step):
+    if not 0.0 < step < _INF:
+        sim._scalar(step, "step", positive=True)
+    return sim._next_contact(point, shapes, direction, step)
+
+
+def _next_contact_first(point, shapes, direction, step):
+    if not 0.0 < step < _INF:
+        sim._scalar(step, "step", positive=True)
+    return sim._next_contact_first(point, shapes, direction, step)
+
+
+_AXES = {"none": -1, "x": 0, "y": 1, "z": 2}
+
+
+def _active_closure(contacts, centre, radius, mu, axis):
+    if not 0.0 < radius < _INF:
+        sim._scalar(radius, "radius", positive=True)
+    if not 0.0 <= mu < _INF:
+        sim._scalar(mu, "mu", nonneg=True)
+    index = _AXES.get(axis)
+    if index is None:
+        raise ValueError(f"axis must be none, x, y or z, got {axis!r}")
+    result = sim._active_closure(contacts, centre, radius, mu, index)
+    return Compound("closure", (result.plane_offset, result.plane_offset_max, result.angles,
+                                result.angles_ok, result.offset_ok, result.closure))
+
+
+def _classify_curvature(ku, kv, r_max, ratio):
+    return sim.classify_curvature(ku, kv, r_max=r_max, ratio=ratio)
 
 
 def _wrist_contact(wrist, radius, obj):
@@ -62,69 +185,50 @@ def _ep1_probe(point, obj, seed, roll, noise):
     return sim.ep1_probe(point, obj, seed, rolls=roll, noise=noise)
 
 
-def _classify_curvature(ku, kv, r_max, ratio):
-    return sim.classify_curvature(ku, kv, r_max=r_max, ratio=ratio)
-
-
-def _active_closure(contacts, centre, radius, mu, axis):
-    result = sim.active_closure(contacts, centre, radius, mu, axis=None if axis == "none" else axis)
-    return Compound(
-        "closure",
-        (
-            result.plane_offset,
-            result.plane_offset_max,
-            result.angles,
-            result.angles_ok,
-            result.offset_ok,
-            result.closure,
-        ),
-    )
-
-
 def _finger_state(finger, wrist, angles, env, grasp, max_overlap):
-    return PlainData(sim.finger_state(finger, wrist, angles, env, grasp=grasp == "true",
-                                      max_overlap=max_overlap))
-
-
-def _grasp_triangle(p1, p2, p3):
-    return sim.grasp_triangle(p1, p2, p3).tolist()
-
-
-def _ep1_reading(point, env, seed, roll, noise):
-    return sim.ep1_reading(point, env, seed, rolls=roll, noise=noise)
+    return sim.finger_state(finger, wrist, angles, env, grasp=grasp == "true",
+                            max_overlap=max_overlap)
 
 
 def _grasp_epsilon(contacts, centre, radius, mu, axis):
-    from ..acceptance import grasp_epsilon
+    from ..acceptance import grasp_epsilon  # noqa: PLC0415 - quality's scipy, on first use
 
     return grasp_epsilon(contacts, centre, radius, mu, axis)
 
 
 def _grasp_holds(contacts, env, mu):
-    from ..acceptance import grasp_holds
+    from ..acceptance import grasp_holds  # noqa: PLC0415 - MuJoCo, on first use
 
     return "true" if grasp_holds(contacts, env, mu) else "false"
 
 
-#: (name, function, input kinds, output names, semidet)
+_F, _I, _T = "float", "int", "term"
+
+#: Every foreign predicate of the numeric core: (name, argument spec, result spec,
+#: function, semidet).
 PREDICATES = (
-    ("fingertip", _fingertip, ("int", "floats", "floats"), ("Joints",), False),
-    ("inverse_kinematics", sim.inverse_kinematics, ("int", "floats"), ("Angles",), False),
-    ("segment_contact", sim.segment_contact, ("floats", "floats", "term"), ("Point",), True),
-    ("wrist_contact", _wrist_contact, ("floats", "float", "term"), (), True),
-    ("ep1_probe", _ep1_probe, ("floats", "term", "int", "float", "float"), ("Ku", "Kv"), False),
-    ("classify_curvature", _classify_curvature, ("float", "float", "float", "float"), ("Class",), False),
-    ("grasp_triangle", _grasp_triangle, ("floats", "floats", "floats"), ("Angles",), False),
-    ("active_closure", _active_closure, ("term", "floats", "float", "float", "term"), ("Closure",), False),
-    ("finger_state", _finger_state, ("int", "floats", "floats", "data", "term", "float"), ("State",), False),
-    ("wrist_touching", sim.wrist_touching, ("floats", "float", "data"), ("Contacts",), False),
-    ("ep1_reading", _ep1_reading, ("floats", "data", "int", "float", "float"), ("Reading",), False),
-    ("next_contact", sim.next_contact, ("floats", "data", "floats", "float"), ("Point",), True),
-    ("next_contact_first", sim.next_contact_first, ("floats", "data", "floats", "float"),
-     ("Point",), True),
+    Row("fingertip", (_I, "floats", "floats"), (_T,), sim.fingertip),
+    Row("inverse_kinematics", (_I, "floats"), (_T,), sim.inverse_kinematics),
+    Row("segment_contact", ("floats", "floats", _T), (_T,), sim.segment_contact, True),
+    Row("wrist_contact", ("floats", _F, _T), (), _wrist_contact, True),
+    Row("ep1_probe", ("floats", _T, _I, _F, _F), (_F, _F), _ep1_probe),
+    Row("classify_curvature", (_F, _F, _F, _F), ("atom",), _classify_curvature),
+    Row("grasp_triangle", ("point", "point", "point"), ("floats",), sim._grasp_triangle),
+    Row("active_closure", ("points", "point", _F, _F, "atom"), (_T,), _active_closure),
+    Row("finger_state", (_I, "floats", "floats", _T, "atom", _F), (_T,), _finger_state),
+    Row("wrist_touching", ("point", _F, "env"), (_T,), _wrist_touching),
+    Row("ep1_reading", ("point", "env", _I, _F, _F), (_T,), _ep1_reading),
+    Row("next_contact", ("point", "env", "point", _F), ("floats",), _next_contact, True),
+    Row("next_contact_first", ("point", "env", "point", _F), ("floats",), _next_contact_first,
+        True),
     # beyond the thesis (issue 12): the stricter acceptances of prolog/acceptance.pl, trial.pl
-    ("grasp_epsilon", _grasp_epsilon, ("term", "floats", "float", "float", "term"), ("Epsilon",), False),
-    ("grasp_holds", _grasp_holds, ("term", "term", "float"), ("Held",), False),
+    Row("grasp_epsilon", (_T, "floats", _F, _F, _T), (_F,), _grasp_epsilon),
+    Row("grasp_holds", (_T, _T, _F), ("atom",), _grasp_holds),
+    # the simulation modules' per-cycle calls (prolog/sim.pl)
+    Row("env_id", (_T,), (_I,), env_id),
+    Row("finger_cycle", (_I, _F, _F, _F, _F, _F, _F, _I, _I, _F), (_T, _T, _T, _T, _I),
+        _finger_cycle),
+    Row("wrist_cycle", (_F, _F, _F, _F, _I), (_T,), _wrist_cycle),
 )
 
 _DONE: list[bool] = []
@@ -134,12 +238,7 @@ def register_all() -> None:
     """Register every predicate of :data:`PREDICATES` (once per process)."""
     if _DONE:
         return
-    from ._lean import register_lean
-    from ._rare import RARE_NAMES, register_rare
-
-    for name, function, inputs, outputs, semidet in PREDICATES:
-        if name not in RARE_NAMES:                  # those: eos_bridge/rare.py
-            foreign.register(name, function, inputs, outputs, semidet=semidet)
-    register_lean()
-    register_rare(PREDICATES)
+    native().environments(sim._shapes)   # how an "env" argument is parsed
+    for row in PREDICATES:
+        register(*row)
     _DONE.append(True)

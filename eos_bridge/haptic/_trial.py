@@ -29,12 +29,11 @@ def ensure_loaded() -> None:
     supervisor (once per process)."""
     if _LOADED:
         return
-    from ..bridge import _foreign as foreign
-    from ..bridge import engine
+    from ..bridge import engine, register
 
     eng = engine()
-    for name, function, inputs, outputs in _PREDICATES:
-        foreign.register(name, function, inputs, outputs)
+    for row in _PREDICATES:
+        register(*row)
     folder = eng.prolog_dir / "haptic"
     eng.call("user", "use_module", str(folder / "params.pl"))
     eng.call("user", "use_module", str(folder / "supervisor.pl"))
@@ -286,15 +285,15 @@ def _remove(handle, index):
 
 
 _PREDICATES = (
-    ("haptic_sense", _sense, ("int",), ("State",)),
-    ("haptic_phi1", _phi1, ("int",), ()),
-    ("haptic_random", _random, ("int",), ()),
-    ("haptic_mu0", _mu0, ("int",), ("Mu",)),
-    ("haptic_candidates", _candidates, ("int",), ("Names",)),
-    ("haptic_predicted", _predicted, ("int", "int"), ("Pairs",)),
-    ("haptic_removals", _removals, ("int",), ("Options",)),
-    ("haptic_add", _add, ("int",), ("Theta",)),
-    ("haptic_remove", _remove, ("int", "int"), ()),
+    ("haptic_sense", ("int",), ("term",), _sense),
+    ("haptic_phi1", ("int",), (), _phi1),
+    ("haptic_random", ("int",), (), _random),
+    ("haptic_mu0", ("int",), ("term",), _mu0),
+    ("haptic_candidates", ("int",), ("term",), _candidates),
+    ("haptic_predicted", ("int", "int"), ("term",), _predicted),
+    ("haptic_removals", ("int",), ("term",), _removals),
+    ("haptic_add", ("int",), ("term",), _add),
+    ("haptic_remove", ("int", "int"), (), _remove),
 )
 
 
