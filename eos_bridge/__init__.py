@@ -3,8 +3,8 @@
 The agents, their pre-conditions and the controller are SWI-Prolog rules on an
 information board (``prolog/``); the numbers (kinematics, contact, EP1, active
 closure) are Python (:mod:`eos_bridge.sim`), reached from Prolog through foreign
-predicates (:mod:`eos_bridge.foreign`, :mod:`eos_bridge.predicates`).
-:func:`eos_bridge.engine.engine` starts the embedded Prolog; :func:`run_episode`
+predicates (:mod:`eos_bridge.bridge`).
+:func:`eos_bridge.bridge.engine` starts the embedded Prolog; :func:`run_episode`
 runs one episode (:mod:`eos_bridge.api`) from the initial condition of
 :func:`initial_scene` (:mod:`eos_bridge.scene`).
 """

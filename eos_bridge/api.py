@@ -506,7 +506,7 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     ------
     ValueError
         (an :class:`eos_bridge.scene.ArgumentError`) naming the bad argument.
-    eos_bridge.foreign.PrologError
+    eos_bridge.bridge.PrologError
         If the Prolog side raised an exception.
     """
     scene, run_params = validate_run(shape, radius, axis, length, center, case, finger, position,

@@ -11,7 +11,7 @@ A benchmark, not a test: it measures, it asserts nothing.  Reported (besides
   nothing, measured from Prolog in a loop of ``calls`` calls (the loop's own cost
   subtracted);
 * ``foreign_list9_us``: the same for a foreign predicate that takes a list of 9
-  floats and returns one, through the project's conversion (:mod:`eos_bridge.foreign`);
+  floats and returns one, through the project's conversion (:mod:`eos_bridge.bridge`);
 * ``rare_calls_us`` and ``rare_calls_median_us``: each rare foreign call
   (:func:`_rare_goals`, with arguments of the baseline episode), from Prolog, the best and
   the median of :data:`RARE_LOOPS` loops (the loop's own cost subtracted).

@@ -366,7 +366,7 @@ def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
     ------
     ValueError
         (an :class:`eos_bridge.scene.ArgumentError`) naming the bad argument.
-    eos_bridge.foreign.PrologError
+    eos_bridge.bridge.PrologError
         If the Prolog side raised an exception.
     """
     if vertices is None:

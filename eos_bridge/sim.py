@@ -4,7 +4,7 @@ This module holds the geometry that the thesis (A. Ordean, 1997, *Enhanced
 Opportunistic System for Grasping*) computes for its simulated three-fingered hand,
 as pure functions with no mutable module state (the parsed environment is memoised,
 a pure function of its term).  The Prolog side (``prolog/``) owns control; it reaches
-these functions through the foreign predicates of ``eos_bridge/predicates.py``.
+these functions through the foreign predicates of ``eos_bridge/bridge/_predicates.py``.
 
 Each formula is written once, on plain floats (3-vectors as tuples or lists): the
 kernel that the per-cycle path calls.  The public functions validate their arguments,

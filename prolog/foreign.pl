@@ -6,7 +6,7 @@
 
 /** <module> The foreign predicates of the numeric core
 
-The predicates of this module are defined in Python: `eos_bridge/predicates.py`
+The predicates of this module are defined in Python: `eos_bridge/bridge/_predicates.py`
 registers `eos_bridge/sim.py`'s functions into it, so they exist only inside
 a process that started the engine from Python (`eos prolog` is one).  They
 are pure and deterministic: the same arguments give the same answer.

@@ -11,7 +11,7 @@ The simulation modules of Listings 19 and 20 run at the end of every cycle
 state, `env`, and write what the hand perceives of it: joint and fingertip
 coordinates, the contacts of each link, the joint locks, the fingertip
 status and the wrist contact.  The geometry of a finger is one foreign call,
-`foreign:finger_cycle/15` (finger_state/7 on scalars, eos_bridge/lean.py),
+`foreign:finger_cycle/15` (finger_state/7 on scalars, eos_bridge/bridge/_predicates.py),
 made only for a finger whose inputs (wrist, angles, objects, stage) changed
 since the last cycle; the wrist contact likewise (`foreign:wrist_cycle/6`).
 The objects cross once, as an integer handle (`foreign:env_id/2`).  The results are pure functions of

@@ -47,7 +47,7 @@ class Engine:
         self.call("user", "consult", str(path))
 
     def call(self, module: str, name: str, *args: Any) -> tuple | None:
-        """Call ``module:name(args...)`` once; see :func:`eos_bridge.foreign.call`."""
+        """Call ``module:name(args...)`` once; see :func:`eos_bridge.bridge._foreign.call`."""
         return foreign.call(module, name, *args)
 
     def once(self, module: str, name: str, *args: Any) -> tuple:

@@ -745,12 +745,11 @@ call_row(const row *r, term_t t0)
 /* every foreign predicate: the row of the predicate called, under the GIL */
 static foreign_t
 entry(term_t t0, int arity, control_t context)
-{ const row *r = row_of(PL_foreign_context_predicate(context));
+{ predicate_t p = PL_foreign_context_predicate(context);
+  PyGILState_STATE gil = PyGILState_Ensure();    /* the rows are read under the GIL */
+  const row *r = row_of(p);
+  foreign_t rc = r ? call_row(r, t0) : PL_warning("eos_bridge: a foreign predicate has no row");
   (void)arity;
-  if ( !r )
-    return PL_warning("eos_bridge: a foreign predicate has no row");
-  PyGILState_STATE gil = PyGILState_Ensure();
-  foreign_t rc = call_row(r, t0);
   PyGILState_Release(gil);
   return rc;
 }
