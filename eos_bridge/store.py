@@ -127,9 +127,9 @@ _SCHEMA_VERSION = "1"
 
 #: The files of the package that can decide a result, by how their names end: the
 #: Python (the numeric core, the bridge and what an episode or its extras import),
-#: the Prolog rules, the shipped specs and the C helper's source.  Left out: the
-#: plunit files (``.plt``, loaded by the tests alone), the built helper (``.so``,
-#: made from ``csrc/*.c``, which is covered) and the byte code.
+#: the Prolog rules, the shipped specs and the bridge's C source.  Left out: the
+#: plunit files (``.plt``, loaded by the tests alone), the built extension (``.so``,
+#: made from ``bridge/_native.c``, which is covered) and the byte code.
 _MODEL_SUFFIXES = (".py", ".pl", ".toml", ".c", ".h")
 
 _MODEL: list = []
