@@ -748,7 +748,8 @@ entry(term_t t0, int arity, control_t context)
 { predicate_t p = PL_foreign_context_predicate(context);
   PyGILState_STATE gil = PyGILState_Ensure();    /* the rows are read under the GIL */
   const row *r = row_of(p);
-  foreign_t rc = r ? call_row(r, t0) : PL_warning("eos_bridge: a foreign predicate has no row");
+  foreign_t rc = r ? call_row(r, t0)
+                   : (foreign_t)PL_warning("eos_bridge: a foreign predicate has no row");
   (void)arity;
   PyGILState_Release(gil);
   return rc;
