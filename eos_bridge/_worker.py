@@ -26,6 +26,8 @@ if __name__ == "__main__":  # first: a Ctrl-C while the worker starts is the par
 import os  # noqa: E402
 import sys  # noqa: E402
 
+from .bridge import engine as start_engine
+
 __all__ = ["die_with_parent", "start"]
 
 _PR_SET_PDEATHSIG = 1
@@ -52,8 +54,6 @@ def start(parent_pid: int, engine: bool = True) -> None:
     os.dup2(2, 1)  # stray prints go to stderr
     sys.stdout = sys.stderr
     if engine:
-        from .engine import engine as start_engine
-
         start_engine()
 
 

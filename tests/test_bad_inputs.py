@@ -271,7 +271,7 @@ def test_help_states_the_ranges_and_offers_only_working_axes(capsys):
 ])
 def test_api_raises_value_error_naming_the_argument(kwargs, argument):
     from eos_bridge import run_episode
-    from eos_bridge.foreign import PrologError
+    from eos_bridge.bridge import PrologError
 
     with pytest.raises(ValueError) as info:
         run_episode(**kwargs)
@@ -297,25 +297,18 @@ def test_the_largest_seed_runs_its_ep1(eng):
 
 
 @pytest.mark.parametrize("value", [2**63, 2**64 + 3, -(2**63) - 1, 10**30, np.uint64(2**63)])
-def test_put_term_refuses_integers_outside_int64(eng, value):
-    from eos_bridge import foreign
+def test_the_bridge_refuses_integers_outside_int64(eng, value):
+    from eos_bridge.bridge import Var
 
-    frame = foreign._open_foreign_frame()
-    try:
-        t = foreign._new_term_ref()
+    for term in (value, [1.0, value], [1, [value]]):
         with pytest.raises(OverflowError, match="does not fit in 64 bits"):
-            foreign.put_term(t, value)
-        with pytest.raises(OverflowError, match="does not fit in 64 bits"):
-            foreign.put_text_term(t, [1.0, value])
-        with pytest.raises(OverflowError):
-            foreign.put_term(t, [1, [value]])
-    finally:
-        foreign._discard_foreign_frame(frame)
+            eng.call("user", "=", term, Var())
+    assert eng.call("user", "true") == ()   # and the engine goes on
 
 
 @pytest.mark.parametrize("value", [2**63 - 1, -(2**63), 0, np.int64(-(2**63))])
 def test_int64_bounds_cross_exactly(eng, value):
-    from eos_bridge.foreign import Var
+    from eos_bridge.bridge import Var
 
     (_, back) = eng.once("user", "=", value, Var())
     assert back == int(value) and type(back) is int
@@ -326,7 +319,7 @@ def test_int64_bounds_cross_exactly(eng, value):
 def test_overflow_reaches_the_caller_not_a_wrapped_run(eng):
     """Past validation (setup built by hand), the conversion still refuses a wrap."""
     from eos_bridge.episode.api import setup_terms
-    from eos_bridge.foreign import Var
+    from eos_bridge.bridge import Var
     from eos_bridge.episode.scene import initial_scene
 
     setup = setup_terms(initial_scene(), (0.3, 0.7), 0, 2**64)  # would have run 0 cycles

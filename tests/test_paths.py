@@ -162,13 +162,13 @@ def test_write_into_a_new_folder_leaves_none_on_failure(tmp_path):
 
 def test_eos_run_leaves_no_trace_without_its_figures(tmp_path, monkeypatch, capsys, eng):
     """A figure that fails to write: neither the trace nor any figure is left, one line, 1."""
-    import eos_bridge.plot.episode
+    import eos_bridge.cli._main
 
     def failing(episode, directory):
         (Path(directory) / "profile.png").write_bytes(b"half")
         raise OSError(errno.ENOSPC, "No space left on device")
 
-    monkeypatch.setattr(eos_bridge.plot.episode, "plot_episode", failing)
+    monkeypatch.setattr(eos_bridge.cli._main, "plot_episode", failing)  # where eos run calls it
     trace, figs = tmp_path / "t.jsonl", tmp_path / "figs"
     status = cli.main(["run", "--max-cycles", "5", "--trace", str(trace), "--plot", str(figs)])
     out, err = capsys.readouterr()

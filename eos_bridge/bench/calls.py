@@ -11,7 +11,7 @@ A benchmark, not a test: it measures, it asserts nothing.  Reported (besides
   nothing, measured from Prolog in a loop of ``calls`` calls (the loop's own cost
   subtracted);
 * ``foreign_list9_us``: the same for a foreign predicate that takes a list of 9
-  floats and returns one, through the project's conversion (:mod:`eos_bridge.foreign`);
+  floats and returns one, through the project's conversion (:mod:`eos_bridge.bridge`);
 * ``rare_calls_us`` and ``rare_calls_median_us``: each rare foreign call
   (:func:`_rare_goals`, with arguments of the baseline episode), from Prolog, the best and
   the median of :data:`RARE_LOOPS` loops (the loop's own cost subtracted).
@@ -22,7 +22,7 @@ from __future__ import annotations
 import platform
 import time
 
-from .. import foreign
+from ..bridge import Compound, Var, engine, register, registered
 from ..episode.api import run_episode, setup_terms
 from ..episode.scene import initial_scene
 
@@ -30,15 +30,13 @@ __all__ = ["bench", "memory", "RARE_LOOPS"]
 
 
 def _register_probes() -> None:
-    if ("bench_noop", 0) not in foreign.registered():
-        foreign.register("bench_noop", lambda: None, ())
-        foreign.register("bench_list9", lambda xs: xs, ("floats",), ("Ys",))
+    if ("bench_noop", 0) not in registered():
+        register("bench_noop", (), (), lambda: None)
+        register("bench_list9", ("floats",), ("floats",), lambda xs: xs)
 
 
 def _loop_us(eng, goal, calls: int) -> float:
     """Microseconds per call of ``goal`` in a failure-driven loop run by Prolog."""
-    from ..foreign import Compound, Var
-
     n = Var()
     loop = Compound(",", (Compound("between", (1, calls, n)), Compound(",", (goal, "fail"))))
     timed = Compound(";", (loop, "true"))
@@ -70,8 +68,6 @@ def _rare_goals(eng) -> dict:
     take the kernels' cheaper short-mantissa paths of the exact fused multiply-adds,
     eos_bridge/sim.py, and flatter the figures.)
     """
-    from ..foreign import Compound, Var
-
     env = [["sphere", [150.0, 0.0, -40.0, 30.0]]]
     point = [120.4068134667929, 4.923749669795451, -40.0]          # ep1's second probe
     triangle = ([200.30757792209195, -1.381308985318615, 12.44678273361663],
@@ -126,9 +122,6 @@ def memory(cycles: int = 50000, early: int = 5000) -> dict:
 
 def bench(calls: int = 20000, repeats: int = 5) -> dict:
     """Measure the figures above; see the module docstring."""
-    from ..engine import engine
-    from ..foreign import Compound, Var
-
     eng = engine()
     _register_probes()
     empty = _loop_us(eng, "true", calls)

@@ -37,6 +37,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+from ..bridge import Var, engine
 from ..episode.api import (episode_from_json, loads_result, run_prepared, run_scene, setup_terms,
                            validate_run, with_constants)
 from .calls import _loop_us, _rare_goals
@@ -74,8 +75,6 @@ def _child(cycles: int) -> None:
     """The measured process (under callgrind): prints one JSON object of cycles per case."""
     from dataclasses import replace
 
-    from ..engine import engine
-    from ..foreign import Var
 
     eng = engine()
 

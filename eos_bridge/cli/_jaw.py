@@ -6,6 +6,7 @@ import json
 import sys
 from pathlib import Path
 
+from ..bridge import PrologError
 from ..checks.limits import ArgumentError
 from ..checks.paths import check_writable_dir
 from ..jaw.gripper import DualJawRun, JawRun, check_face, run_jaw
@@ -71,7 +72,6 @@ def jaw_command(args) -> int:
     except ArgumentError as error:
         print(f"eos: error: --{error.argument.replace('_', '-')} {error.reason}", file=sys.stderr)
         return 2
-    from ..foreign import PrologError
 
     try:
         run = run_jaw(face, dual=args.dual)

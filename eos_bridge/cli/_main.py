@@ -14,8 +14,9 @@ import json
 import math
 import sys
 
-from .. import __version__, foreign
+from .. import __version__
 from ..bench.sweep import main_bench_sweep
+from ..bridge import PrologError, Var, engine, registered
 from ..calibration import add_commands as add_calibration_commands
 from ..calibration import main_calibrate, main_sensitivity
 from ..checks.limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, MAX_CYCLES_MAX, RADIUS_MAX,
@@ -213,9 +214,6 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _info(as_json: bool) -> int:
-    from ..engine import engine
-    from ..foreign import Var
-
     eng = engine()
     (labels,) = eng.once("ib", "ib_labels", Var())
     (_, version) = eng.once("user", "current_prolog_flag", "version", Var())
@@ -223,7 +221,7 @@ def _info(as_json: bool) -> int:
         "eos_bridge": __version__,
         "swi_prolog": f"{version // 10000}.{version // 100 % 100}.{version % 100}",
         "prolog_dir": str(eng.prolog_dir),
-        "foreign_predicates": [f"{name}/{arity}" for name, arity in foreign.registered()],
+        "foreign_predicates": [f"{name}/{arity}" for name, arity in registered()],
         "ib_labels": labels,
     }
     if as_json:
@@ -478,7 +476,6 @@ def _run(args) -> int:
     except ValueError as error:
         return _error(str(error))
 
-    from ..foreign import PrologError
 
     stansfield = None
     figures = []

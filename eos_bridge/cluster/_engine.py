@@ -21,6 +21,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 from distributed.diagnostics.plugin import WorkerPlugin
 
+from ..bridge import pyswip_module
+
 __all__ = ["EngineTeardown", "on_engine_thread", "stop_engine_thread"]
 
 _THREAD: list = []
@@ -35,14 +37,10 @@ def on_engine_thread(fn, *args):
 
 
 def _attach() -> None:
-    from .._swipl import pyswip_module
-
     pyswip_module().Prolog._init_prolog_thread()  # an engine of this thread's own
 
 
 def _detach() -> None:
-    from .._swipl import pyswip_module
-
     destroy = pyswip_module().core._lib.PL_thread_destroy_engine
     destroy.argtypes, destroy.restype = [], ctypes.c_int
     destroy()  # FALSE when this thread has no engine: nothing to do
@@ -65,8 +63,6 @@ class EngineTeardown(WorkerPlugin):
     name = "eos-engine-teardown"
 
     def setup(self, worker) -> None:
-        from .._swipl import pyswip_module
-
         pyswip_module()  # SWI-Prolog started in this, the worker's main, thread
 
     def teardown(self, worker) -> None:

@@ -39,6 +39,7 @@ from typing import Any, Optional
 
 import numpy as np
 
+from ..bridge import Compound, Var, engine
 from ..checks.limits import MAX_CYCLES_MAX, SEED_MAX, check_int, shown
 from ..checks.paths import Outputs, atomic_open, check_writable_file, write_into
 from ..quality.acceptance import merge
@@ -68,8 +69,6 @@ _RESULT_KEYS = ("outcome", "cycles", "executions", "final", "estimated_shapes", 
 
 def _engine():
     """The process's embedded Prolog (started on first use); tests replace this."""
-    from ..engine import engine
-
     return engine()
 
 
@@ -153,8 +152,6 @@ def setup_terms(scene: Scene, weights, seed: int, max_cycles: int,
     standard error once the run has taken 5 s; ``detail`` adds the ``detail``
     entry (the viewer's sub-ratings and estimated shapes in every trace entry).
     """
-    from ..foreign import Compound
-
     pairs = [
         ("env", scene.env),
         ("wrist", list(scene.wrist)),
@@ -508,7 +505,7 @@ def run_episode(shape=None, radius=30.0, axis="z", length=None, center=None, cas
     ------
     ValueError
         (an :class:`eos_bridge.episode.scene.ArgumentError`) naming the bad argument.
-    eos_bridge.foreign.PrologError
+    eos_bridge.bridge.PrologError
         If the Prolog side raised an exception.
     """
     scene, run_params = validate_run(shape, radius, axis, length, center, case, finger, position,
@@ -537,8 +534,6 @@ def run_scene(scene: Scene, run_params: dict, *, trace=False, trace_file=None,
     ``run_params`` may hold ``learned`` (a checked table file), ``context`` and
     ``extra_agents``, as :func:`run_episode` sets them.
     """
-    from ..foreign import Var
-
     progress = _on_terminal()
     extra = (run_params.get("learned"), bool(run_params.get("context")),
              run_params.get("extra_agents") or ())
@@ -591,8 +586,6 @@ def _on_terminal() -> bool:
 
 def run_prepared(eng, setup) -> tuple:
     """Reset the engine and run one episode of built setup terms: ``(outcome, wall_s)``."""
-    from ..foreign import Var
-
     start = time.perf_counter()
     eng.reset()
     (_, outcome) = eng.once("eos", "episode", setup, Var())

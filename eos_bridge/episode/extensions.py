@@ -15,6 +15,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from ..bridge import PrologError, Var, engine
 from .scene import ArgumentError
 
 __all__ = ["agents_dirs", "load_agents_dir", "load_agents_dirs"]
@@ -58,9 +59,6 @@ def load_agents_dir(directory) -> list:
         errors while loading, no file, no declared agent, an agent missing a clause
         of Listing 1).
     """
-    from ..engine import engine
-    from ..foreign import PrologError, Var
-
     (path,) = agents_dirs(directory)
     try:
         (_, agents) = engine().once("extensions", "load_agent_dir", str(path), Var())

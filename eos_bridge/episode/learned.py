@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..bridge import Var, engine
 from .scene import ArgumentError
 
 __all__ = ["STAGES", "SHAPES", "TOUCHES", "Context", "LearnError", "check_table"]
@@ -81,9 +82,6 @@ def check_table(path) -> list:
     eos_bridge.episode.scene.ArgumentError
         ``learned`` with ``FILE:LINE: what is wrong``.
     """
-    from ..engine import engine
-    from ..foreign import Var
-
     path = Path(path)
     if path.is_dir():
         raise ArgumentError("learned", f"{path}: is a directory, not a table file")

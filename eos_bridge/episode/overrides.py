@@ -19,6 +19,7 @@ import math
 import numbers
 from typing import Any, Mapping
 
+from ..bridge import Compound, Var, engine
 from ..checks.limits import INT64_MAX, INT64_MIN, ArgumentError
 
 __all__ = ["param_defaults", "setting_values", "validate_overrides", "override_terms",
@@ -94,9 +95,6 @@ def _in_range(name: str, value) -> None:
 def param_defaults() -> dict:
     """Every constant of ``params.pl`` as ``{name: value}`` (pairs as dicts); starts the engine."""
     if not _DEFAULTS:
-        from ..engine import engine
-        from ..foreign import Var
-
         (pairs,) = engine().once("params", "param_defaults", Var())
         for pair in pairs:
             name, value = pair.args
@@ -111,9 +109,6 @@ def setting_values() -> dict:
     (``params:setting_values/2``); an override must give one of its values.
     """
     if not _SETTINGS:
-        from ..engine import engine
-        from ..foreign import Var
-
         (pairs,) = engine().once("params", "setting_pairs", Var())
         for pair in pairs:
             name, values = pair.args
@@ -122,8 +117,6 @@ def setting_values() -> dict:
 
 
 def _is_pair(value) -> bool:
-    from ..foreign import Compound
-
     return isinstance(value, Compound) and value.name == "-" and len(value.args) == 2
 
 
@@ -214,8 +207,6 @@ def validate_overrides(params: Mapping[str, Any] | None) -> dict:
 
 
 def _term(value):
-    from ..foreign import Compound
-
     if isinstance(value, dict):
         return [Compound("-", (k, _term(v))) for k, v in value.items()]
     if isinstance(value, list):
@@ -225,8 +216,6 @@ def _term(value):
 
 def override_terms(overrides: Mapping[str, Any]) -> list:
     """The ``params`` value of ``eos:episode/2``'s setup: a list of ``Name-Value``."""
-    from ..foreign import Compound
-
     return [Compound("-", (name, _term(value))) for name, value in overrides.items()]
 
 

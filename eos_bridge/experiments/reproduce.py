@@ -43,13 +43,14 @@ from collections import Counter
 from pathlib import Path
 from typing import Iterable, Optional
 
+from ..bridge import prolog_dir
 from ..checks.limits import ArgumentError
 from ..checks.paths import Outputs, atomic_write
 from ..episode.calibrations import apply_to_spec, load_calibration
 from ..plot import pyplot
 from .closure_report import verify_closure_records
-from .findings import (BASELINE,  # noqa: F401 - re-exported: the thesis's numbers and the rules
-                       BY_CONSTRUCTION, DOUBLE_CONTACT, MAX_CYCLES, SPECIAL_3FG, THESIS_BASELINE,
+from .findings import BASELINE  # noqa: F401 - re-exported: the thesis's numbers and the rules
+from .findings import (BY_CONSTRUCTION, DOUBLE_CONTACT, MAX_CYCLES, SPECIAL_3FG, THESIS_BASELINE,
                        THESIS_GRASPED, THESIS_TABLE9, TITLES, _face_index, _position_index,
                        findings)
 from .quality_report import PHYSICS_SCOPES, PhysicsFollowUps, verify_records
@@ -184,8 +185,6 @@ def record_key(record: dict) -> tuple:
 
 def _constant_exists(name: str) -> bool:
     """Whether ``prolog/params.pl`` defines the constant (read as text: no engine here)."""
-    from ..engine import prolog_dir
-
     text = (prolog_dir() / "params.pl").read_text(encoding="utf-8")
     return re.search(rf"^constant\(\s*{re.escape(name)}\s*,", text, re.M) is not None
 

@@ -53,6 +53,7 @@ from pathlib import Path
 from typing import Iterable, Iterator, Optional
 
 from .. import __version__
+from ..bridge import prolog_dir, pyswip_module
 from ..checks.paths import file_kind
 
 __all__ = ["Store", "StoreError", "StoreDamaged", "StoreFull", "episode_key", "model_version",
@@ -128,9 +129,9 @@ _SCHEMA_VERSION = "1"
 
 #: The files of the package that can decide a result, by how their names end: the
 #: Python (the numeric core, the bridge and what an episode or its extras import),
-#: the Prolog rules, the shipped specs and the C helper's source.  Left out: the
-#: plunit files (``.plt``, loaded by the tests alone), the built helper (``.so``,
-#: made from ``csrc/*.c``, which is covered) and the byte code.
+#: the Prolog rules, the shipped specs and the bridge's C source.  Left out: the
+#: plunit files (``.plt``, loaded by the tests alone), the built extension (``.so``,
+#: made from ``bridge/_native.c``, which is covered) and the byte code.
 _MODEL_SUFFIXES = (".py", ".pl", ".toml", ".c", ".h")
 
 _MODEL: list = []
@@ -154,7 +155,6 @@ def _library_versions() -> dict:
         versions["pyswip"] = metadata.version("pyswip")
     except metadata.PackageNotFoundError:
         versions["pyswip"] = "?"
-    from .._swipl import pyswip_module
 
     core = pyswip_module().core
 
@@ -206,8 +206,6 @@ def model_version() -> str:
     new keys.
     """
     if not _MODEL:
-        from ..engine import prolog_dir
-
         roots = [("eos_bridge", Path(__file__).resolve().parents[1]), ("prolog", prolog_dir())]
         _MODEL.append(f"{__version__}+{model_digest(roots, _library_versions())}")
     return _MODEL[0]

@@ -18,6 +18,8 @@ import time
 from pathlib import Path
 from typing import Optional
 
+from ..bridge import prolog_dir
+
 __all__ = ["HapticStore", "trial_key", "haptic_version"]
 
 _SCHEMA = """
@@ -45,8 +47,6 @@ def haptic_version() -> str:
     """A digest of the control basis's source (``eos_bridge/haptic/*.py`` and
     ``prolog/haptic/*.pl``): a change gives new keys."""
     if not _VERSION:
-        from ..engine import prolog_dir
-
         digest = hashlib.sha256()
         here = Path(__file__).resolve().parent
         files = sorted(here.glob("*.py")) + sorted((prolog_dir() / "haptic").glob("*.pl"))

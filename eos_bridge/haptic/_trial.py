@@ -13,7 +13,7 @@ import random
 from dataclasses import dataclass, field
 from typing import Optional, Sequence
 
-from .. import foreign
+from ..bridge import Compound, Var, engine, register
 from . import _core as core
 from ._model import Recogniser
 
@@ -30,11 +30,10 @@ def ensure_loaded() -> None:
     supervisor (once per process)."""
     if _LOADED:
         return
-    from ..engine import engine
 
     eng = engine()
-    for name, function, inputs, outputs in _PREDICATES:
-        foreign.register(name, function, inputs, outputs)
+    for row in _PREDICATES:
+        register(*row)
     folder = eng.prolog_dir / "haptic"
     eng.call("user", "use_module", str(folder / "params.pl"))
     eng.call("user", "use_module", str(folder / "supervisor.pl"))
@@ -44,9 +43,6 @@ def ensure_loaded() -> None:
 def params() -> dict:
     """The constants of ``prolog/haptic/params.pl`` (read once)."""
     if not _PARAMS:
-        from ..engine import engine
-        from ..foreign import Var
-
         ensure_loaded()
         (pairs,) = engine().once("haptic_params", "haptic_constants", Var())
         for pair in pairs:
@@ -238,8 +234,6 @@ def _mu_term(mu: float):
 
 
 def _sense(handle):
-    from ..foreign import Compound
-
     trial = _TRIALS[handle]
     eps, rate = trial.sense()
     return Compound("state", (trial.t, len(trial.contacts), eps, rate, trial.last_step))
@@ -265,14 +259,10 @@ def _candidates(handle):
 
 
 def _predicted(handle, contacts):
-    from ..foreign import Compound
-
     return [Compound("-", (name, _mu_term(mu))) for name, mu in _TRIALS[handle].predicted(contacts)]
 
 
 def _removals(handle):
-    from ..foreign import Compound
-
     return [Compound("removal", (i, _mu_term(worst), gone))
             for i, worst, gone in _TRIALS[handle].removals()]
 
@@ -286,15 +276,15 @@ def _remove(handle, index):
 
 
 _PREDICATES = (
-    ("haptic_sense", _sense, ("int",), ("State",)),
-    ("haptic_phi1", _phi1, ("int",), ()),
-    ("haptic_random", _random, ("int",), ()),
-    ("haptic_mu0", _mu0, ("int",), ("Mu",)),
-    ("haptic_candidates", _candidates, ("int",), ("Names",)),
-    ("haptic_predicted", _predicted, ("int", "int"), ("Pairs",)),
-    ("haptic_removals", _removals, ("int",), ("Options",)),
-    ("haptic_add", _add, ("int",), ("Theta",)),
-    ("haptic_remove", _remove, ("int", "int"), ()),
+    ("haptic_sense", ("int",), ("term",), _sense),
+    ("haptic_phi1", ("int",), (), _phi1),
+    ("haptic_random", ("int",), (), _random),
+    ("haptic_mu0", ("int",), ("term",), _mu0),
+    ("haptic_candidates", ("int",), ("term",), _candidates),
+    ("haptic_predicted", ("int", "int"), ("term",), _predicted),
+    ("haptic_removals", ("int",), ("term",), _removals),
+    ("haptic_add", ("int",), ("term",), _add),
+    ("haptic_remove", ("int", "int"), (), _remove),
 )
 
 
@@ -327,9 +317,6 @@ def run_trial(shape: core.Shape, contacts: Sequence, seed: int, *, noise: bool =
     policy : dict, optional
         ``mu_task``, ``allocate``, ``compensate`` (supervisor.pl's options).
     """
-    from ..engine import engine
-    from ..foreign import Compound, Var
-
     ensure_loaded()
     constants = params()
     handle = _NEXT[0]

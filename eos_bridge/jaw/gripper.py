@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional
 
+from ..bridge import Compound, Var, engine
 from ..checks.limits import MAX_CYCLES_MAX, ArgumentError, check_int, shown
 from ..checks.paths import check_writable_file, write_into
 from ..episode.api import check_weights
@@ -80,8 +81,6 @@ _OUTCOMES = ("grasp", "ended", "cycle_limit")
 
 def _engine():
     """The process's embedded Prolog (started on first use)."""
-    from ..engine import engine
-
     return engine()
 
 
@@ -318,8 +317,6 @@ class DualJawRun:
 
 
 def _face_data(eng, face: str):
-    from ..foreign import Var
-
     (_, edges, shape) = eng.once("jaw_faces", "face", face, Var(), Var())
     return edges, shape
 
@@ -358,7 +355,7 @@ def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
     ------
     ValueError
         (an :class:`eos_bridge.episode.scene.ArgumentError`) naming the bad argument.
-    eos_bridge.foreign.PrologError
+    eos_bridge.bridge.PrologError
         If the Prolog side raised an exception.
     """
     if vertices is None:
@@ -368,7 +365,6 @@ def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
                                     f"thesis's faces, got {shown(face)}")
     w = check_weights(weights)
     n = check_max_cycles(max_cycles)
-    from ..foreign import Compound, Var
 
     if vertices is None:
         face_keys = [Compound("-", ("face", face))]
@@ -407,8 +403,6 @@ def run_jaw(face: str = "square1", dual: bool = False, weights=(0.4, 0.6),
 
 
 def _config(eng, weights) -> dict:
-    from ..foreign import Compound, Var
-
     name, value = Var(), Var()
     (_, _, pairs) = eng.once("user", "findall", Compound("-", (name, value)),
                              Compound(":", ("params", Compound("param", (name, value)))), Var())

@@ -39,6 +39,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
+from ..bridge import PrologError
 from ..checks.limits import ArgumentError
 from ..checks.paths import atomic_open, atomic_write, check_writable_dir
 from ..episode.api import run_episode
@@ -197,8 +198,6 @@ def check_split(training: list, heldout: list) -> dict:
 
 def _task(task: dict) -> dict:
     """One episode in a worker: ``task`` has ``kwargs`` and ``context``."""
-    from ..foreign import PrologError
-
     start = time.perf_counter()
     try:
         ep = run_episode(**task["kwargs"])

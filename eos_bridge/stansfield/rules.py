@@ -22,6 +22,7 @@ import math
 from pathlib import Path
 from typing import Iterable, Optional
 
+from ..bridge import Compound, Var, engine
 from ..checks.limits import clip
 from ..episode.api import run_episode
 from ..episode.scene import ArgumentError
@@ -72,8 +73,6 @@ def check_overrides(params) -> None:
 
 
 def _engine():
-    from ..engine import engine
-
     return engine()
 
 
@@ -92,8 +91,6 @@ def episode_stansfield() -> dict:
         string) and ``eos`` (the EOS's own grasp: outcome, preshape, approach,
         oppositions).
     """
-    from ..foreign import Var
-
     (text,) = _engine().once("stansfield_eos", "eos_stansfield_json", Var())
     return json.loads(text)
 
@@ -134,8 +131,6 @@ def file_grasp_set(path, support: Optional[str] = None, span: Optional[float] = 
         For a missing file, a bad option, or a file that is not an aspect polyhedron
         (the message is SWI-Prolog's).
     """
-    from ..foreign import Compound, Var
-
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"no such file: {path}")

@@ -13,8 +13,8 @@ import importlib.util
 from pathlib import Path
 from typing import Any
 
-from . import foreign
-from .foreign import Var
+from . import _foreign as foreign
+from ._foreign import Var
 
 __all__ = ["Engine", "engine", "prolog_dir"]
 
@@ -31,7 +31,7 @@ class Engine:
     """The process's embedded Prolog with the whole EOS loaded."""
 
     def __init__(self) -> None:
-        from . import predicates  # registers the numeric core's foreign predicates
+        from . import _predicates as predicates  # registers the numeric core's foreign predicates
 
         predicates.register_all()
         self.prolog_dir = prolog_dir()
@@ -47,7 +47,7 @@ class Engine:
         self.call("user", "consult", str(path))
 
     def call(self, module: str, name: str, *args: Any) -> tuple | None:
-        """Call ``module:name(args...)`` once; see :func:`eos_bridge.foreign.call`."""
+        """Call ``module:name(args...)`` once; see :func:`eos_bridge.bridge._foreign.call`."""
         return foreign.call(module, name, *args)
 
     def once(self, module: str, name: str, *args: Any) -> tuple:
