@@ -43,6 +43,7 @@ from ..bridge import Compound, Var, engine
 from ..checks.limits import MAX_CYCLES_MAX, SEED_MAX, check_int, shown
 from ..checks.paths import Outputs, atomic_open, check_writable_file, write_into
 from ..quality.acceptance import merge
+from ..quality.measures import final_quality
 from .calibrations import with_calibration
 from .extensions import agents_dirs, load_agents_dirs
 from .learned import check_table
@@ -273,7 +274,7 @@ class Episode:
             If the episode kept no trace (run it with ``trace=True``): the
             figures are drawn from the trace.
         """
-        from ..plot.episode import plot_episode
+        from ..plot import plot_episode
 
         if not self.trace:
             raise ValueError("the episode kept no trace to plot: run it with trace=True")
@@ -373,9 +374,7 @@ def episode_from_json(result: dict, trace: list, scene: Scene, params: dict,
     config.update(params)
     final = dict(result["final"])
     if "objects" in final and "mu" in config:
-        from ..quality.measures import final_quality  # design.md §9: measured on the true object
-
-        final["quality"] = final_quality(final, config["mu"])
+        final["quality"] = final_quality(final, config["mu"])  # design.md §9: on the true object
     return Episode(
         outcome=result["outcome"],
         cycles=dict(result["cycles"]),
