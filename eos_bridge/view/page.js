@@ -2,12 +2,14 @@
 // Written for eos_bridge.view; the numbers (joints, triangle angles) come computed.
 "use strict";
 (async function () {
+  performance.mark("eos:script");                   // plotly.js parsed and run
   const el = (id) => document.getElementById(id);
   const raw = el("eos-data");
   const bytes = Uint8Array.from(atob(raw.textContent.trim()), (c) => c.charCodeAt(0));
   const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("gzip"));
   const D = JSON.parse(await new Response(stream).text());
   const F = D.frames, T = D.tables;
+  performance.mark("eos:data");
   const n = F.cycle.length;
   const fmt = (v, d) => (v === null || v === undefined) ? "\u2013" : Number(v).toFixed(d);
   let index = 0, playing = null, drawing = false, pending = null;
@@ -246,6 +248,7 @@
   }
 
   await Plotly.newPlot("profile", [marks], profileLayout, { displaylogo: false, responsive: false });
+  performance.mark("eos:profile");
   el("profile").on("plotly_click", (ev) => {
     if (ev && ev.points && ev.points.length) draw(frameOf(ev.points[0].x));
   });
@@ -270,6 +273,7 @@
     el("changes").previousElementSibling.hidden = true; el("changes").hidden = true;
   }
   await draw(0);
+  performance.mark("eos:ready");
   document.body.dataset.readyMs = String(Math.round(performance.now()));  // since navigation
   document.body.dataset.ready = "true";
 })().catch((err) => { console.error("viewer: " + (err && err.stack || err)); });
