@@ -1,4 +1,5 @@
-# make setup: bootstrap only (SWI-Prolog, valgrind, chromium if missing, a .venv, an editable install)
+# make setup: bootstrap only (SWI-Prolog, valgrind, chromium if missing, a .venv, an editable install,
+#             the viewer's plotly.js bundle)
 # make test:  bootstrap, then the whole suite (pytest, which also runs the plunit files)
 # make run:   bootstrap, then the thesis's baseline episode
 # make examples: run every example of examples/; each checks what it prints (make test runs it)
@@ -9,9 +10,9 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup swipl valgrind browser helper test test-cpu run examples clean constraints
+.PHONY: setup swipl valgrind browser viewer-js helper test test-cpu run examples clean constraints
 
-setup: swipl valgrind browser $(STAMP) helper
+setup: swipl valgrind browser $(STAMP) helper viewer-js
 
 swipl:
 	@command -v swipl >/dev/null 2>&1 || { \
@@ -35,6 +36,27 @@ browser:
 	    { $(SUDO) apt-get update -qq && \
 	      DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium; } || \
 	    echo "chromium could not be installed: the viewer's browser test will skip"; }
+
+# plotly.js's gl3d partial bundle (scatter, scatter3d, surface and five more trace types), which
+# the viewer's page inlines instead of the plotly package's full bundle: 1.75 MB against 4.82,
+# it opens in half the time.  eos_bridge/view/package.json pins its version and
+# package-lock.json its sha512, which npm ci checks.  Without npm the page inlines the full
+# bundle and says so.
+VIEWJS := eos_bridge/view/plotly-gl3d.min.js
+VIEWNPM := build/viewer-js
+viewer-js: $(VIEWJS)
+$(VIEWJS): eos_bridge/view/package.json eos_bridge/view/package-lock.json
+	@command -v npm >/dev/null 2>&1 || { \
+	    echo "npm not found: installing Debian's npm"; \
+	    { $(SUDO) apt-get update -qq && \
+	      DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq npm; } || true; }
+	@if command -v npm >/dev/null 2>&1; then \
+	    rm -rf $(VIEWNPM) && mkdir -p $(VIEWNPM) && \
+	    cp eos_bridge/view/package.json eos_bridge/view/package-lock.json $(VIEWNPM)/ && \
+	    npm ci --prefix $(VIEWNPM) --ignore-scripts --no-audit --no-fund --loglevel=error && \
+	    cp $(VIEWNPM)/node_modules/plotly.js-gl3d-dist-min/plotly-gl3d.min.js $@.tmp && \
+	    mv $@.tmp $@ && rm -rf $(VIEWNPM); \
+	else echo "npm could not be installed: the viewer's pages inline plotly's full bundle"; fi
 
 # the optional C helper of eos_bridge/lean.py and rare.py (term conversion only), a
 # CPython extension module; without a C compiler or Python's headers the pure-ctypes
@@ -116,4 +138,4 @@ run: setup
 	$(VENV)/bin/eos run --plot out/baseline --trace out/baseline-trace.jsonl
 
 clean:
-	rm -rf $(VENV) out build *.egg-info $(HELPER)
+	rm -rf $(VENV) out build *.egg-info $(HELPER) $(VIEWJS)

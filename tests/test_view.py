@@ -22,6 +22,7 @@ from eos_bridge.cli import main
 from eos_bridge.plot import PROFILE_ROWS
 from eos_bridge.view import (MAX_BYTES, TraceError, check_entries, hand_document,
                              read_trace_file, write_jaw_view, write_view)
+from eos_bridge.view import _page
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 
@@ -143,6 +144,52 @@ def test_the_baseline_page_is_one_file_under_5_mb(page, baseline):
     assert "<script src" not in text and "http://" not in text.split("<script>")[0]
     assert _document(path)["frames_shown"] == total
     assert f"every one of its {total} cycles is a frame" in text
+
+
+def _gl3d_bundle() -> str:
+    """The gl3d partial bundle's text (make viewer-js), or a skip (a failure under CI)."""
+    if not _page._BUNDLE.is_file():
+        reason = "plotly.js's gl3d bundle is not installed (make viewer-js: it needs npm)"
+        if os.environ.get("CI"):
+            pytest.fail(f"the viewer's bundle test cannot run under CI: {reason}")
+        pytest.skip(f"the viewer's bundle test is skipped: {reason}")
+    return _page._BUNDLE.read_text(encoding="utf-8")
+
+
+def test_the_page_inlines_the_gl3d_bundle_with_every_trace_type_it_draws(page):
+    bundle = _gl3d_bundle()
+    path, _ = page
+    text = path.read_text(encoding="utf-8")
+    assert bundle.startswith("/**\n* plotly.js (gl3d - minified) v") and bundle in text
+    # the full bundle alone is 4.82 MB; the gl3d one 1.75 MB and the baseline's data 0.05
+    assert path.stat().st_size < 2_500_000
+    script = _page._SCRIPT.read_text(encoding="utf-8")
+    drawn = set(re.findall(r'type: "(\w+)"', script)) - {"line"}   # "line": a layout shape
+    assert drawn == {"scatter3d", "surface", "scatter"}
+    for kind in drawn:                               # each registered in the bundle
+        assert f'moduleType:"trace",name:"{kind}"' in bundle, kind
+    assert 'name:"scattergl"' not in bundle         # hence the full bundle for a long profile
+
+
+def test_a_profile_drawn_with_scattergl_takes_the_full_bundle():
+    script = _page._SCRIPT.read_text(encoding="utf-8")
+    # page.js draws a profile of more than GL_PROFILE marks with scattergl
+    assert re.search(r'P\.cycle\.length > (\d+) \? "scattergl" : "scatter"',
+                     script).group(1) == str(_page.GL_PROFILE)
+    js, bundle = _page.plotly_js(_page.GL_PROFILE + 1)
+    assert bundle == "full" and 'moduleType:"trace",name:"scattergl"' in js
+    _gl3d_bundle()
+    assert _page.plotly_js(_page.GL_PROFILE)[1] == "gl3d"
+
+
+def test_without_the_gl3d_bundle_the_page_inlines_the_full_one_and_says_so(
+        baseline, tmp_path, monkeypatch):
+    monkeypatch.setattr(_page, "_BUNDLE", tmp_path / "absent.js")
+    written = write_view(baseline, tmp_path / "full.html")
+    text = (tmp_path / "full.html").read_text(encoding="utf-8")
+    assert written["plotly"] == "full" and written["bytes"] > 4_000_000
+    assert 'moduleType:"trace",name:"scattergl"' in text
+    assert "full bundle, as the gl3d one is not installed (make setup)" in text
 
 
 def test_a_long_run_stays_under_the_limit_compressed(tmp_path):

@@ -8,9 +8,11 @@ hand's links, the wrist, the true and the estimated objects, the contacts, the
 grasp triangle; or the disc, its pins and the face), a cycle slider with
 play/pause, steps and the arrow keys, the execution profile of Figure 26 with
 a cursor (a click on a mark jumps to its cycle), and every agent's ratings at
-that cycle.  plotly.js is inlined from the plotly package (the ``view``
-extra), so the page opens offline; the data is stored compressed, and a run
-whose page would pass :data:`MAX_BYTES` is sampled, as the page says.
+that cycle.  plotly.js is inlined, so the page opens offline: its gl3d
+partial bundle, which ``make setup`` installs from the npm registry, or else
+the full bundle of the plotly package (the ``view`` extra); the data is stored
+compressed, and a run whose page would pass :data:`MAX_BYTES` is sampled, as
+the page says.
 """
 
 from ._data import TraceError, check_entries, hand_document

@@ -145,6 +145,7 @@
 
   // ---- the execution profile (thesis Figure 26's form) ---------------------
   const P = D.profile, rows = D.agents.length;
+  // past 5000 marks (_page.py's GL_PROFILE, which then inlines the full bundle) WebGL draws them
   const marks = { type: P.cycle.length > 5000 ? "scattergl" : "scatter", mode: "markers", name: "executed",
                   x: P.cycle, y: P.row, hovertemplate: "cycle %{x}<extra>%{text}</extra>",
                   text: P.row.map((r) => D.agents[r] || "none"),
