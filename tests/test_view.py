@@ -460,3 +460,18 @@ def test_without_plotly_view_is_refused_before_the_run(tmp_path, capsys, monkeyp
     assert main(["run", "--view", str(tmp_path / "v.html")]) == 2
     assert "--view needs plotly: pip install 'eos-bridge[view]'" in _one_error(capsys)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_opening_timer_reports_each_step_from_the_one_before(tmp_path, capsys):
+    from eos_bridge.view import _timing
+
+    runs = [{"plotly": 100, "script": 1100, "data": 1150, "profile": 1450, "ready": 2450,
+             "cpu": 3000},
+            {"plotly": 120, "script": 1320, "data": 1360, "profile": 1760, "ready": 2960,
+             "cpu": 3400}]
+    summary = _timing._summary(runs)
+    assert summary["script"]["runs"] == [1000, 1200]           # plotly.js parsed and run
+    assert summary["ready"]["runs"] == [1000, 1200]            # the first scene
+    assert summary["opens"] == {"median": 2705, "min": 2450, "max": 2960, "runs": [2450, 2960]}
+    assert _timing.main([str(tmp_path / "absent.html")]) == 2
+    assert "is not a file" in capsys.readouterr().err
