@@ -10,7 +10,7 @@ from ..bridge import PrologError
 from ..checks.limits import ArgumentError
 from ..checks.paths import check_writable_dir
 from ..jaw.gripper import DualJawRun, JawRun, check_face, run_jaw
-from ..view._command import check_view_option
+from ._view import check_view_option
 
 __all__ = ["jaw_command"]
 

@@ -36,11 +36,11 @@ from ..quality.acceptance import merge
 from ..stansfield.rules import (check_overrides, episode_stansfield, stansfield_command,
                                 summary_lines)
 from ..view import write_view
-from ..view._command import check_view_option, view_command
 from . import verify as verify_cli
 from ._bench import main_bench
 from ._jaw import jaw_command
 from ._learn import main_learn
+from ._view import check_view_option, view_command
 
 __all__ = ["main"]
 

@@ -1,5 +1,5 @@
-"""``eos view TRACE.jsonl [--out PAGE.html]``: a trace's viewer page (the parser is cli.py's;
-this module is imported only to run it, or to check a ``--view`` option)."""
+"""``eos view TRACE.jsonl [--out PAGE.html]``: a trace's viewer page, and the check of the
+``--view`` option of ``eos run`` and ``eos jaw`` (the parser is ``_main.py``'s)."""
 
 from __future__ import annotations
 
@@ -9,8 +9,7 @@ from pathlib import Path
 
 from ..checks.limits import ArgumentError, clip
 from ..checks.paths import check_writable_file
-from . import read_trace_file, write_view
-from ._data import TraceError
+from ..view import TraceError, read_trace_file, write_view
 
 __all__ = ["view_command", "check_view_option", "available"]
 
