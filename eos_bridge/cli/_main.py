@@ -29,8 +29,6 @@ from ..episode.extensions import load_agents_dirs
 from ..episode.overrides import parse_param, validate_overrides
 from ..experiments.reproduce import main_reproduce
 from ..experiments.sweep import add_commands, main_results, main_sweep
-from ..haptic._cli import add_parser as add_haptic_parser
-from ..haptic._cli import main_haptic
 from ..plot.episode import plot_episode
 from ..quality.acceptance import merge
 from ..stansfield.rules import (check_overrides, episode_stansfield, stansfield_command,
@@ -38,6 +36,8 @@ from ..stansfield.rules import (check_overrides, episode_stansfield, stansfield_
 from ..view import write_view
 from . import verify as verify_cli
 from ._bench import main_bench
+from ._haptic import add_parser as add_haptic_parser
+from ._haptic import main_haptic
 from ._jaw import jaw_command
 from ._learn import main_learn
 from ._view import check_view_option, view_command

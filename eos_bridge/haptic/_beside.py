@@ -137,26 +137,3 @@ def _final_contacts(result, circle):
     """The trial's final contacts on ``circle`` (from their true points' angles)."""
     return [core.contact_at_angle(circle, math.atan2(p[1], p[0]), (0.0, 0.0))
             for p in result.final_points]
-
-
-def format_beside(rows) -> str:
-    lines = []
-    for row in rows:
-        q = row["eos_quality"]
-        lines += [
-            f"{row['object']}: EOS {row['eos_outcome']}, final.quality epsilon "
-            f"{q['epsilon']:.4f} at mu {q['mu']:g} (LP force closure {q['force_closure_lp']}); "
-            f"mu0 in space {row['eos_mu0_space']:.3f}",
-            f"  cross-section: a circle of radius {row['section_radius']:.2f}; the EOS's contacts at "
-            + ", ".join(f"{a:.0f}" for a in row["eos_contact_angles_deg"])
-            + f" deg need mu0 {row['eos_mu0_section']:.3f}",
-            f"  control basis: Phi1 from the EOS's contacts ends at "
-            + ", ".join(f"{a:.0f}" for a in row["phi1_from_eos_angles_deg"])
-            + f" deg ({row['phi1_from_eos_probes']} probes): mu0 {row['phi1_from_eos_mu0_section']:.3f}"
-            f" in the section, {row['phi1_from_eos_mu0_space']:.3f} in space; from "
-            f"{row['phi1_random_trials']} random starts median mu0 in space "
-            f"{row['phi1_random_median_mu0_space']:.3f} (max {row['phi1_random_max_mu0_space']:.3f})",
-            f"  less friction (mu0 in space, Phi1 from the EOS's contacts against the EOS): "
-            f"{row['less_friction']}",
-        ]
-    return "\n".join(lines)

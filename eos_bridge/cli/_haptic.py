@@ -13,15 +13,10 @@ from pathlib import Path
 
 from ..checks.limits import ArgumentError
 from ..checks.paths import check_writable_dir, check_writable_file
-from ._api import (build_model, compensation_study, figure20_lines, figure20_run, grasp_trial,
-                   recognise, trials_per_second)
-from ._beside import beside_eos, format_beside
-from ._model import Grid, Model, equilibrium_clusters
-from ._objects import CANDIDATES, OBJECTS, describe, shape
-from ._plot import phase_plane
-from ._reproduce import reproduce
-from ._store import HapticStore
-from ._trial import params
+from ..haptic import (CANDIDATES, OBJECTS, Grid, HapticStore, Model, beside_eos, build_model,
+                      compensation_study, describe, equilibrium_clusters, figure20_lines,
+                      figure20_run, grasp_trial, params, phase_plane, recognise, reproduce,
+                      shape, trials_per_second)
 
 __all__ = ["add_parser", "main_haptic"]
 
@@ -429,8 +424,32 @@ def _eos(args, c) -> int:
     if args.json:
         print(json.dumps(rows))
     else:
-        print(format_beside(rows))
+        print(_format_beside(rows))
     return 0
+
+
+def _format_beside(rows) -> str:
+    """``eos haptic eos``: the rows of :func:`eos_bridge.haptic.beside_eos` in words."""
+    lines = []
+    for row in rows:
+        q = row["eos_quality"]
+        lines += [
+            f"{row['object']}: EOS {row['eos_outcome']}, final.quality epsilon "
+            f"{q['epsilon']:.4f} at mu {q['mu']:g} (LP force closure {q['force_closure_lp']}); "
+            f"mu0 in space {row['eos_mu0_space']:.3f}",
+            f"  cross-section: a circle of radius {row['section_radius']:.2f}; the EOS's contacts at "
+            + ", ".join(f"{a:.0f}" for a in row["eos_contact_angles_deg"])
+            + f" deg need mu0 {row['eos_mu0_section']:.3f}",
+            f"  control basis: Phi1 from the EOS's contacts ends at "
+            + ", ".join(f"{a:.0f}" for a in row["phi1_from_eos_angles_deg"])
+            + f" deg ({row['phi1_from_eos_probes']} probes): mu0 {row['phi1_from_eos_mu0_section']:.3f}"
+            f" in the section, {row['phi1_from_eos_mu0_space']:.3f} in space; from "
+            f"{row['phi1_random_trials']} random starts median mu0 in space "
+            f"{row['phi1_random_median_mu0_space']:.3f} (max {row['phi1_random_max_mu0_space']:.3f})",
+            f"  less friction (mu0 in space, Phi1 from the EOS's contacts against the EOS): "
+            f"{row['less_friction']}",
+        ]
+    return "\n".join(lines)
 
 
 def _bench(args, c) -> int:
