@@ -31,8 +31,7 @@ from ..experiments.reproduce import main_reproduce
 from ..experiments.sweep import add_commands, main_results, main_sweep
 from ..plot.episode import plot_episode
 from ..quality.acceptance import merge
-from ..stansfield.rules import (check_overrides, episode_stansfield, stansfield_command,
-                                summary_lines)
+from ..stansfield import check_overrides, episode_stansfield, summary_lines
 from ..view import write_view
 from . import verify as verify_cli
 from ._bench import main_bench
@@ -40,6 +39,7 @@ from ._haptic import add_parser as add_haptic_parser
 from ._haptic import main_haptic
 from ._jaw import jaw_command
 from ._learn import main_learn
+from ._stansfield import stansfield_command
 from ._view import check_view_option, view_command
 
 __all__ = ["main"]

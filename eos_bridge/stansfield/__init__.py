@@ -5,8 +5,8 @@ objects the EOS grasps (:func:`episode_stansfield`), on a user's file
 (:func:`file_grasp_set`), and writes the report's section comparing the two.
 """
 
-from .rules import (episode_stansfield, file_grasp_set, format_grasps, run_with_stansfield,
-                    stansfield_command, stansfield_section)
+from .rules import (check_overrides, episode_stansfield, file_grasp_set, format_grasps,
+                    run_with_stansfield, stansfield_section, summary_lines)
 
 __all__ = ["episode_stansfield", "run_with_stansfield", "file_grasp_set", "format_grasps",
-           "stansfield_section", "stansfield_command"]
+           "stansfield_section", "summary_lines", "check_overrides"]

@@ -33,7 +33,6 @@ __all__ = [
     "file_grasp_set",
     "format_grasps",
     "stansfield_section",
-    "stansfield_command",
     "summary_lines",
     "check_overrides",
     "SECTION_OBJECTS",
@@ -179,30 +178,6 @@ def format_grasps(grasps: Iterable[dict]) -> str:
             f"Opposition 2: {_words(g['oppositions'][1])}",
         ]))
     return "\n\n".join(blocks) if blocks else "(no grasp)"
-
-
-def stansfield_command(args) -> int:
-    """``eos stansfield FILE [--support table|none] [--span S] [--json]``."""
-    import sys
-
-    span = None
-    if args.span is not None:
-        try:
-            span = float(args.span)
-        except ValueError:
-            print(f"eos: error: --span must be a finite number > 0, got {args.span}",
-                  file=sys.stderr)
-            return 2
-    try:
-        result = file_grasp_set(args.file, support=args.support, span=span)
-    except ValueError as error:
-        print(f"eos: error: {error}", file=sys.stderr)
-        return 2
-    if args.json:
-        print(json.dumps(result))
-    else:
-        print(format_grasps(result["grasps"]))
-    return 0
 
 
 def summary_lines(st: dict) -> list:
