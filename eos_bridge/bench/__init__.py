@@ -7,6 +7,6 @@ measures the local pools and a Dask cluster on the same tasks.
 
 from .calls import bench, memory
 from .instructions import report as instructions_report
-from .sweep import bench_sweep, main_bench_sweep
+from .sweep import bench_sweep
 
-__all__ = ["bench", "memory", "instructions_report", "bench_sweep", "main_bench_sweep"]
+__all__ = ["bench", "memory", "instructions_report", "bench_sweep"]

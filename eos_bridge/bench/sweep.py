@@ -27,7 +27,6 @@ the speed-up falls short of 2 with busy workers; idle workers are the pool's doi
 
 from __future__ import annotations
 
-import json
 import os
 import platform
 import tempfile
@@ -39,7 +38,7 @@ from ..experiments._executor import local_pool
 from ..experiments.store import Store
 from ..experiments.sweep import cluster_client, dask_execute, parse_spec, run_tasks, spec_tasks
 
-__all__ = ["bench_sweep", "main_bench_sweep"]
+__all__ = ["bench_sweep"]
 
 
 def _spec(episodes: int, max_cycles: int):
@@ -136,29 +135,3 @@ def bench_sweep(episodes: int = 16, max_cycles: int = 2000) -> dict:
         "load_average": [round(x, 2) for x in os.getloadavg()],
     }
     return result
-
-
-def main_bench_sweep(as_json: bool) -> int:
-    """The ``eos bench --sweep`` command."""
-    r = bench_sweep()
-    if as_json:
-        print(json.dumps(r))
-        return 0
-    eps, spe = r["episodes_per_s"], r["s_per_episode"]
-    print(f"{r['episodes']} baseline episodes (max {r['max_cycles']} cycles) on {r['machine']}, "
-          f"load average {r['load_average']}:")
-    for key, label in (("bare", "bare loop, one process"), ("local_1", "eos sweep, 1 worker"),
-                       ("local_2", "eos sweep, 2 workers"), ("dask_1", "LocalCluster, 1 worker"),
-                       ("dask_2", "LocalCluster, 2 workers")):
-        print(f"  {label:<26} {eps[key]:7.2f} episodes/s  ({spe[key]:.3f} s each)")
-    print(f"speed-up 2 workers / 1: local {r['speedup_local_2_over_1']}x, "
-          f"Dask {r['speedup_dask_2_over_1']}x (goal >= 1.8x)")
-    o, share = r["overhead_ms_per_episode"], r["overhead_share"]
-    print(f"overhead per episode against the bare loop: store + local worker "
-          f"{o['store_and_local_worker']} ms ({share['store_and_local_worker']:.1%}), Dask "
-          f"{o['dask']} ms ({share['dask']:.1%}) (goal < 5%)")
-    print(f"start-up, 1 / 2 workers: local pool {r['local_startup_s'][1]} s / "
-          f"{r['local_startup_s'][2]} s, LocalCluster {r['dask_startup_s'][1]} s / "
-          f"{r['dask_startup_s'][2]} s; local speed-up with start-up "
-          f"{r['speedup_local_2_over_1_with_startup']}x")
-    return 0

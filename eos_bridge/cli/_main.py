@@ -15,7 +15,6 @@ import math
 import sys
 
 from .. import __version__
-from ..bench.sweep import main_bench_sweep
 from ..bridge import PrologError, Var, engine, registered
 from ..calibration import add_commands as add_calibration_commands
 from ..calibration import main_calibrate, main_sensitivity
@@ -34,7 +33,7 @@ from ..quality.acceptance import merge
 from ..stansfield import check_overrides, episode_stansfield, summary_lines
 from ..view import write_view
 from . import verify as verify_cli
-from ._bench import main_bench
+from ._bench import main_bench, main_bench_sweep
 from ._haptic import add_parser as add_haptic_parser
 from ._haptic import main_haptic
 from ._jaw import jaw_command
