@@ -26,7 +26,6 @@ from ..episode.api import check_learned, run_episode, validate_run
 from ..episode.calibrations import with_calibration
 from ..episode.extensions import load_agents_dirs
 from ..episode.overrides import parse_param, validate_overrides
-from ..experiments.reproduce import main_reproduce
 from ..experiments.sweep import add_commands, main_results, main_sweep
 from ..plot.episode import plot_episode
 from ..quality.acceptance import merge
@@ -38,6 +37,7 @@ from ._haptic import add_parser as add_haptic_parser
 from ._haptic import main_haptic
 from ._jaw import jaw_command
 from ._learn import main_learn
+from ._reproduce import main_reproduce
 from ._stansfield import stansfield_command
 from ._view import check_view_option, view_command
 
@@ -562,15 +562,6 @@ def _attach_values(argv: list, flags: set) -> list:
     return out
 
 
-def _check_out(out) -> int | None:
-    """``eos reproduce --out``: writable before the work (exit 2 naming --out), or None."""
-    try:
-        check_writable_dir("--out", out if out is not None else "out/reproduce", parents=True)
-    except ArgumentError as error:
-        return _error(f"--out {error.reason}")
-    return None
-
-
 def _main(argv: list[str] | None) -> int:
     parser = _parser()
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -590,12 +581,7 @@ def _main(argv: list[str] | None) -> int:
     if args.command == "prolog":
         return _prolog(args)
     if args.command == "reproduce":
-        bad = _check_out(args.out)
-        if bad is not None:
-            return bad
-        return main_reproduce(args.out, args.only, args.jobs, seeds=args.seeds,
-                              store=args.store, ablations=args.ablations, quiet=args.quiet,
-                              physics=args.physics, calibration=args.calibration)
+        return main_reproduce(args)
     if args.command in ("sweep", "results"):
         return main_sweep(args) if args.command == "sweep" else main_results(args)
     if args.command == "sensitivity":

@@ -10,9 +10,12 @@ grasp quality, :mod:`.quality_report`, and on closure acceptance, :mod:`.closure
 writes the report beside the thesis's tables.
 """
 
-from .reproduce import main_reproduce
-from .store import Store, StoreError, episode_key, model_version
-from .sweep import Spec, SpecError, load_spec, run_sweep, shipped_specs
+from .quality_report import PHYSICS_SCOPES
+from .reproduce import ABLATIONS, DEFAULT_SEEDS, EXPERIMENTS, OPTIONAL_EXPERIMENTS
+from .store import Store, StoreError, StoreFull, episode_key, model_version
+from .sweep import Spec, SpecError, SweepInterrupted, load_spec, run_sweep, shipped_specs
 
-__all__ = ["run_sweep", "load_spec", "shipped_specs", "Spec", "SpecError", "Store",
-           "StoreError", "episode_key", "model_version", "main_reproduce"]
+__all__ = ["run_sweep", "load_spec", "shipped_specs", "Spec", "SpecError", "SweepInterrupted",
+           "Store", "StoreError", "StoreFull", "episode_key", "model_version",
+           "EXPERIMENTS", "OPTIONAL_EXPERIMENTS", "ABLATIONS", "DEFAULT_SEEDS",
+           "PHYSICS_SCOPES"]

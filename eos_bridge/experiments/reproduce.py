@@ -37,14 +37,11 @@ from __future__ import annotations
 import json
 import os
 import re
-import sys
 import time
-from collections import Counter
 from pathlib import Path
 from typing import Iterable, Optional
 
 from ..bridge import prolog_dir
-from ..checks.limits import ArgumentError
 from ..checks.paths import Outputs, atomic_write
 from ..episode.calibrations import apply_to_spec, load_calibration
 from ..plot import pyplot
@@ -53,14 +50,14 @@ from .findings import BASELINE  # noqa: F401 - re-exported: the thesis's numbers
 from .findings import (BY_CONSTRUCTION, DOUBLE_CONTACT, MAX_CYCLES, SPECIAL_3FG, THESIS_BASELINE,
                        THESIS_GRASPED, THESIS_TABLE9, TITLES, _face_index, _position_index,
                        findings)
-from .quality_report import PHYSICS_SCOPES, PhysicsFollowUps, verify_records
-from .readings import EXTRA, GROUP, PASS3, READINGS
+from .quality_report import PhysicsFollowUps, verify_records
+from .readings import EXTRA, PASS3, READINGS
 from .report import describe, write_report  # noqa: F401
-from .store import Store, StoreError, StoreFull
-from .sweep import SweepInterrupted, load_spec, run_tasks, spec_tasks
+from .store import Store
+from .sweep import load_spec, run_tasks, spec_tasks
 
 __all__ = ["EXPERIMENTS", "ABLATIONS", "MAX_CYCLES", "plan", "record_key", "findings",
-           "write_report", "reproduce", "main_reproduce", "experiment_spec", "stored_records"]
+           "write_report", "reproduce", "experiment_spec", "stored_records"]
 
 #: The experiments, in the order of Chapter 5 (each a shipped spec of that name).
 EXPERIMENTS = ("behaviour", "table8", "complex", "table9", "positions", "table12", "jaw")
@@ -374,98 +371,3 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
             "wall_s": time.perf_counter() - start, "summary": summary,
             "results": out / "results.json", "findings_path": out / "findings.json",
             "report": report_path, "store": store_path}
-
-
-def _error(message: str) -> int:
-    print(f"eos: error: {message}", file=sys.stderr)
-    return 2
-
-
-def main_reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
-                   seeds: Optional[str] = None, store: Optional[str] = None,
-                   ablations: Optional[str] = None, quiet: bool = False,
-                   physics: Optional[str] = None, calibration: Optional[str] = None) -> int:
-    """``eos reproduce``: check the options (one line and exit 2 if bad), then run."""
-    names = None
-    if only is not None:
-        names = [n.strip() for n in only.split(",") if n.strip()]
-        unknown = [n for n in names if n not in EXPERIMENTS + OPTIONAL_EXPERIMENTS]
-        if not names or unknown:
-            return _error(f"--only must be a comma-separated list of "
-                          f"{', '.join(EXPERIMENTS + OPTIONAL_EXPERIMENTS)}, got {only[:80]}")
-        names = list(dict.fromkeys(names))
-    n_jobs = None
-    if jobs is not None:
-        try:
-            n_jobs = int(str(jobs).strip())
-        except ValueError:
-            n_jobs = 0
-        if n_jobs < 1:
-            return _error(f"--jobs must be an integer >= 1, got {jobs[:80]}")
-    n_seeds = DEFAULT_SEEDS
-    if seeds is not None:
-        try:
-            n_seeds = int(str(seeds).strip())
-        except ValueError:
-            n_seeds = 0
-        if not 1 <= n_seeds <= 1000:
-            return _error(f"--seeds must be an integer in [1, 1000], got {seeds[:80]}")
-    chosen = None
-    if ablations is not None:
-        known = [a["name"] for a in ABLATIONS]
-        chosen = [] if ablations.strip() == "none" else \
-            [a.strip() for a in ablations.split(",") if a.strip()]
-        if ablations.strip() != "none" and (not chosen or any(a not in known + [GROUP]
-                                                              for a in chosen)):
-            return _error(f"--ablations must be none or a comma-separated list of "
-                          f"{GROUP}, {', '.join(known)}, got {ablations[:80]}")
-        group = [a["name"] for a in ABLATIONS if a.get("group") == GROUP]
-        chosen = list(dict.fromkeys(n for a in chosen for n in (group if a == GROUP else [a])))
-
-    scope = "table8" if physics is None else physics.strip()
-    if scope not in PHYSICS_SCOPES:
-        return _error(f"--physics must be one of {', '.join(PHYSICS_SCOPES)}, "
-                      f"got {physics[:80]}")
-    if calibration is not None:
-        try:
-            calibration = load_calibration(calibration) or None
-        except ArgumentError as error:
-            return _error(f"--calibration {error.reason}")
-    target = Path(out or "out/reproduce")
-    if target.exists() and not target.is_dir():
-        return _error(f"--out must name a directory, got the file {target}")
-    if store is not None:
-        sp = Path(store)
-        if sp.is_dir() or not sp.parent.is_dir():
-            return _error(f"--store must name a file in an existing folder, got {store[:80]}")
-
-    try:
-        done = reproduce(target, names, n_jobs, seeds=n_seeds, store=store, ablations=chosen,
-                         quiet=quiet, physics=scope, calibration=calibration,
-                         note=None if quiet else
-                         (lambda line: print(line, file=sys.stderr)))
-    except SweepInterrupted as stop:
-        print(f"eos: interrupted: {stop.done} of {stop.total} done (in the store; rerun to "
-              "finish the rest)", file=sys.stderr)
-        return 130
-    except KeyboardInterrupt:
-        print("eos: interrupted", file=sys.stderr)
-        return 130
-    except StoreFull as full:  # a fault, not bad input: exit 1 as eos run's write failures
-        print(f"eos: error: {full}; the store is sound: free some space and rerun to finish",
-              file=sys.stderr)
-        return 1
-    except StoreError as error:
-        return _error(f"--store {error}")
-    verdicts = Counter(f["verdict"] for f in done["findings"] if not f.get("construction"))
-    by_construction = sum(1 for f in done["findings"] if f.get("construction"))
-    s = done["summary"]
-    workers = f"on {s['workers']} worker processes" if s["workers"] else "from the store"
-    capped = f" (--jobs {s['capped']} capped at the runs to do)" if s.get("capped") else ""
-    print(f"{len(done['records'])} runs at {n_seeds} seed{'s' if n_seeds > 1 else ''} "
-          f"({s['ran']} run now {workers}{capped}) in {done['wall_s']:.1f} s; findings: "
-          + ", ".join(f"{v} {k}" for k, v in sorted(verdicts.items()))
-          + f"; {by_construction} agree by construction")
-    for key in ("results", "findings_path", "report", "store"):
-        print(f"wrote {done[key]}")
-    return 0
