@@ -26,7 +26,6 @@ from ..episode.api import check_learned, run_episode, validate_run
 from ..episode.calibrations import with_calibration
 from ..episode.extensions import load_agents_dirs
 from ..episode.overrides import parse_param, validate_overrides
-from ..experiments.sweep import add_commands, main_results, main_sweep
 from ..plot.episode import plot_episode
 from ..quality.acceptance import merge
 from ..stansfield import check_overrides, episode_stansfield, summary_lines
@@ -39,6 +38,7 @@ from ._jaw import jaw_command
 from ._learn import main_learn
 from ._reproduce import main_reproduce
 from ._stansfield import stansfield_command
+from ._sweep import add_commands, main_results, main_sweep
 from ._view import check_view_option, view_command
 
 __all__ = ["main"]

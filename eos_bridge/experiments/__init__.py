@@ -12,10 +12,15 @@ writes the report beside the thesis's tables.
 
 from .quality_report import PHYSICS_SCOPES
 from .reproduce import ABLATIONS, DEFAULT_SEEDS, EXPERIMENTS, OPTIONAL_EXPERIMENTS
-from .store import Store, StoreError, StoreFull, episode_key, model_version
-from .sweep import Spec, SpecError, SweepInterrupted, load_spec, run_sweep, shipped_specs
+from .store import (Store, StoreError, StoreFull, episode_key, iter_export, model_version,
+                    parse_where, select)
+from .sweep import (Spec, SpecError, SweepInterrupted, cluster_client, load_spec,
+                    load_spec_table, parse_spec, run_sweep, run_tasks, shipped_specs,
+                    spec_tasks)
 
-__all__ = ["run_sweep", "load_spec", "shipped_specs", "Spec", "SpecError", "SweepInterrupted",
-           "Store", "StoreError", "StoreFull", "episode_key", "model_version",
+__all__ = ["run_sweep", "run_tasks", "load_spec", "load_spec_table", "parse_spec",
+           "shipped_specs", "spec_tasks", "cluster_client", "Spec", "SpecError",
+           "SweepInterrupted", "Store", "StoreError", "StoreFull", "episode_key",
+           "model_version", "parse_where", "select", "iter_export",
            "EXPERIMENTS", "OPTIONAL_EXPERIMENTS", "ABLATIONS", "DEFAULT_SEEDS",
            "PHYSICS_SCOPES"]

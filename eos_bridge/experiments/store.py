@@ -57,7 +57,7 @@ from ..bridge import prolog_dir, pyswip_module
 from ..checks.paths import file_kind
 
 __all__ = ["Store", "StoreError", "StoreDamaged", "StoreFull", "episode_key", "model_version",
-           "model_digest", "parse_where", "select", "COLUMNS", "STATUSES"]
+           "model_digest", "parse_where", "select", "iter_export", "COLUMNS", "STATUSES"]
 
 #: The statuses of a row.
 STATUSES = ("done", "error")
