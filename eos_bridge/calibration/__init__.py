@@ -20,22 +20,16 @@ default sub-ratings among them.  This room holds what measures and fits them:
 
 from ..episode.calibrations import (apply_to_spec, load_calibration, named_calibrations,
                                     with_calibration)
-from . import _calibrate, _morris
-from ._calibrate import (TRAINING_EXPERIMENTS, CalibrationSpec, load_calibration_spec,
-                         main_calibrate, objective, parse_calibration_spec, run_calibration,
-                         training_scores)
-from ._morris import main_sensitivity, run_sensitivity
+from ._calibrate import (TRAINING_EXPERIMENTS, CalibrationSpec, StudyMismatch,
+                         check_calibration, check_study, load_calibration_spec, objective,
+                         parse_calibration_spec, run_calibration, training_scores)
+from ._morris import check_sensitivity, run_sensitivity
 from ._open import OPEN_CONSTANTS, open_overrides
-from ._spec import SensitivitySpec, load_sensitivity_spec
+from ._spec import SensitivitySpec, check_workers, load_sensitivity_spec
 
 __all__ = ["OPEN_CONSTANTS", "open_overrides", "SensitivitySpec", "load_sensitivity_spec",
-           "run_sensitivity", "main_sensitivity", "add_commands", "load_calibration",
+           "run_sensitivity", "check_sensitivity", "check_workers", "load_calibration",
            "with_calibration", "apply_to_spec", "named_calibrations", "CalibrationSpec",
            "TRAINING_EXPERIMENTS", "load_calibration_spec", "parse_calibration_spec",
-           "training_scores", "objective", "run_calibration", "main_calibrate"]
-
-
-def add_commands(commands) -> None:
-    """Add ``eos sensitivity`` and ``eos calibrate`` to the ``eos`` command's subparsers."""
-    _morris.add_commands(commands)
-    _calibrate.add_commands(commands)
+           "training_scores", "objective", "run_calibration", "check_calibration",
+           "check_study", "StudyMismatch"]

@@ -15,21 +15,19 @@ and ``sensitivity.png`` (mu* of every constant on every finding).
 from __future__ import annotations
 
 import json
-import sys
 import time
 from pathlib import Path
 from typing import Optional
 
-from ..checks.limits import ArgumentError
 from ..checks.paths import Outputs
 from ..episode.overrides import param_defaults, validate_overrides
 from ..experiments.findings import TITLES, finding_set, findings
 from ..experiments.reproduce import experiment_spec, stored_records
 from ..experiments.store import Store
-from ..experiments.sweep import SpecError, SweepInterrupted, run_tasks, spec_tasks
+from ..experiments.sweep import run_tasks, spec_tasks
 from ..plot import pyplot
 from ._open import open_overrides
-from ._spec import SensitivitySpec, check_workers, load_sensitivity_spec
+from ._spec import SensitivitySpec
 
 
 def _salib():
@@ -219,57 +217,11 @@ def _figure(result: dict, titles: dict, path: Path) -> None:
     plt.close(fig)
 
 
-def add_commands(commands) -> None:
-    """Add ``eos sensitivity`` to the ``eos`` command's subparsers."""
-    sens = commands.add_parser("sensitivity", help="Morris screening of the open constants "
-                                                   "against every finding (a TOML spec)")
-    sens.add_argument("spec", metavar="SPEC", help="a sensitivity spec (TOML): constants, "
-                                                   "ranges, experiments, seeds, trajectories")
-    sens.add_argument("--out", metavar="DIR", default="out/sensitivity",
-                      help="where to write sensitivity.json, .md and .png "
-                           "(default out/sensitivity)")
-    sens.add_argument("--store", metavar="FILE", help="the results store (default "
-                                                      "DIR/store.sqlite); a rerun resumes")
-    sens.add_argument("--jobs", metavar="N", help="local worker processes (default: the cores)")
-    sens.add_argument("--scheduler", metavar="local:N|ADDRESS",
-                      help="run on a Dask cluster instead of local workers")
-    sens.add_argument("--quiet", action="store_true", help="no progress bar, no notes")
+def check_sensitivity(spec: SensitivitySpec) -> None:
+    """What ``eos sensitivity`` checks before anything runs: SALib is installed
+    (ImportError) and every point's overrides are constants of ``params.pl`` in their
+    ranges (ArgumentError)."""
+    _points(spec)
 
 
-def _error(message: str) -> int:
-    print(f"eos: error: {message}", file=sys.stderr)
-    return 2
-
-
-def main_sensitivity(args) -> int:
-    """``eos sensitivity``: check everything (exit 2 with one line if bad), then run."""
-    try:
-        jobs, scheduler = check_workers(args.jobs, args.scheduler)
-    except SpecError as error:
-        return _error(str(error))
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        return _error(f"--out {args.out} is a file, not a folder")
-    try:
-        spec = load_sensitivity_spec(args.spec)
-        _points(spec)  # the overrides checked before anything runs
-    except ImportError:
-        return _error("eos sensitivity needs SALib: pip install 'eos-bridge[calibration]'")
-    except (SpecError, ArgumentError) as error:
-        return _error(str(error))
-    try:
-        result = run_sensitivity(spec, out, store=args.store, jobs=jobs,
-                                 scheduler=scheduler, quiet=args.quiet,
-                                 note=None if args.quiet else
-                                 (lambda line: print(line, file=sys.stderr)))
-    except SweepInterrupted as stop:
-        print(f"eos: interrupted: {stop.done} of {stop.total} done (rerun to finish the rest)",
-              file=sys.stderr)
-        return 130
-    print(f"{spec.name}: {len(result['samples'])} points, {result['runs']} episodes "
-          f"({result['ran']} run now), {len(result['indices'])} findings moved; "
-          f"{result['wall_s']:.1f} s; {out / 'sensitivity.md'}")
-    return 0
-
-
-__all__ = ["run_sensitivity", "main_sensitivity", "add_commands"]
+__all__ = ["run_sensitivity", "check_sensitivity"]

@@ -16,8 +16,6 @@ import sys
 
 from .. import __version__
 from ..bridge import PrologError, Var, engine, registered
-from ..calibration import add_commands as add_calibration_commands
-from ..calibration import main_calibrate, main_sensitivity
 from ..checks.limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, MAX_CYCLES_MAX, RADIUS_MAX,
                              RADIUS_MIN, SEED_MAX, ArgumentError, clip)
 from ..checks.paths import Outputs, check_writable_dir, check_writable_file
@@ -32,11 +30,15 @@ from ..stansfield import check_overrides, episode_stansfield, summary_lines
 from ..view import write_view
 from . import verify as verify_cli
 from ._bench import main_bench, main_bench_sweep
+from ._calibrate import add_parser as add_calibrate_parser
+from ._calibrate import main_calibrate
 from ._haptic import add_parser as add_haptic_parser
 from ._haptic import main_haptic
 from ._jaw import jaw_command
 from ._learn import main_learn
 from ._reproduce import main_reproduce
+from ._sensitivity import add_parser as add_sensitivity_parser
+from ._sensitivity import main_sensitivity
 from ._stansfield import stansfield_command
 from ._sweep import add_commands, main_results, main_sweep
 from ._view import check_view_option, view_command
@@ -136,7 +138,8 @@ def _parser() -> argparse.ArgumentParser:
 
     add_commands(commands)
 
-    add_calibration_commands(commands)
+    add_sensitivity_parser(commands)
+    add_calibrate_parser(commands)
     reproduce = commands.add_parser("reproduce", help="rerun every Chapter 5 experiment, "
                                                       "compared with the thesis")
     reproduce.add_argument("--out", metavar="DIR", default="out/reproduce",
