@@ -7,9 +7,9 @@ store; :mod:`.evaluate` compares the learned table with the thesis's weights on 
 held out from the learning.
 """
 
-from .credit import learn_table, read_episodes, write_table
-from .store import episodes_from_store, open_episodes
-from .evaluate import main_evaluate
+from .credit import LearnError, learn_table, read_episodes, write_table
+from .store import check_source, episodes_from_store, open_episodes
+from .evaluate import Plan, verdict
 
-__all__ = ["learn_table", "read_episodes", "write_table", "episodes_from_store",
-           "open_episodes", "main_evaluate"]
+__all__ = ["learn_table", "read_episodes", "write_table", "LearnError", "episodes_from_store",
+           "open_episodes", "check_source", "Plan", "verdict"]

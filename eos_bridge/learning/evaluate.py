@@ -41,17 +41,17 @@ from typing import Optional
 
 from ..bridge import PrologError
 from ..checks.limits import ArgumentError
-from ..checks.paths import atomic_open, atomic_write, check_writable_dir
+from ..checks.paths import atomic_open, atomic_write
 from ..episode.api import run_episode
 from ..episode.scene import positions
 from ..experiments._executor import run_local
 from ..plot import pyplot
 from .credit import (EpisodeRecord, LearnError, Row, credit, learn_table, slim_trace,
                      write_episodes, write_table)
-from .store import check_source, open_episodes
+from .store import open_episodes
 
 __all__ = ["Plan", "RADII", "SHAPES", "FINGERS", "split_sets", "role", "draw_scenes",
-           "check_split", "paired", "evaluate", "main_evaluate"]
+           "check_split", "paired", "evaluate", "verdict"]
 
 #: The radii of the split (graspable spheres and cylinders, Table 8 here).
 RADII = (22.5, 25.0, 27.5, 30.0, 32.5)
@@ -772,56 +772,3 @@ def _figures(out: Path, plan: Plan, summary: dict, runs: dict, stability: list) 
     _save(fig, figs["stability"])
     plt.close(fig)
     return figs
-
-
-# ---------------------------------------------------------------------------
-# eos learn --evaluate
-# ---------------------------------------------------------------------------
-
-
-def _positive_int(text, flag: str) -> int:
-    try:
-        value = int(str(text).strip())
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise LearnError(f"{flag} must be an integer >= 1, got {text}")
-    return value
-
-
-def main_evaluate(args) -> int:
-    """``eos learn [STORE] --evaluate [--out DIR] [--train N] [--heldout N] [--wl ...]``."""
-    try:
-        plan = Plan.quick() if args.quick else Plan()
-        if args.train:
-            plan.train = _positive_int(args.train, "--train")
-            plan.curve = tuple(n for n in plan.curve if n < plan.train)
-        if args.heldout:
-            plan.heldout = _positive_int(args.heldout, "--heldout")
-        if args.jobs:
-            plan.jobs = _positive_int(args.jobs, "--jobs")
-        if args.wl:
-            try:
-                wl = tuple(float(w) for w in args.wl.split(","))
-            except ValueError:
-                wl = ()
-            if not wl or not all(0 < w < 1 for w in wl):
-                raise LearnError(f"--wl must be numbers in (0, 1), got {args.wl}")
-            plan.wl = wl
-        try:  # made (with its parents) if missing: the default works in a fresh clone
-            out = check_writable_dir("--out", args.out or "out/learn", parents=True)
-        except ArgumentError as error:
-            raise LearnError(f"--out {error.reason}") from None
-        store = Path(args.store) if args.store else None
-        if store is not None and not store.is_file():
-            raise LearnError(f"STORE {store}: no such file")
-        if store is not None:
-            check_source(store)  # a damaged or foreign store: said before anything runs
-        summary = evaluate(plan, out, store)
-    except LearnError as error:
-        print(f"eos: error: {error}", file=sys.stderr)
-        return 2
-    for line in verdict(summary, plan):
-        print(line)
-    print(f"report: {out / 'report.md'}")
-    return 0
