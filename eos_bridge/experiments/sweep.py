@@ -41,6 +41,10 @@ N one-thread worker processes on the loopback interface that admits no one else,
 :mod:`eos_bridge.cluster`).
 Local workers are capped at the episodes to run and at the cores.  Either way the parent process is the
 store's one writer and commits each episode as it finishes (:mod:`eos_bridge.experiments.store`).
+
+The command line (``--set``, ``--vary``, ``--seeds``, ``--jobs``, ``--scheduler``, the
+summary, ``eos results``) is the cli room's, ``eos_bridge/cli/_sweep.py``; this module
+is the work, callable from Python (:func:`run_sweep`).
 """
 
 from __future__ import annotations
