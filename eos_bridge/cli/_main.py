@@ -15,10 +15,7 @@ import math
 import sys
 
 from .. import __version__
-from ..bench.sweep import main_bench_sweep
 from ..bridge import PrologError, Var, engine, registered
-from ..calibration import add_commands as add_calibration_commands
-from ..calibration import main_calibrate, main_sensitivity
 from ..checks.limits import (CENTER_MAX, LENGTH_MAX, LENGTH_MIN, MAX_CYCLES_MAX, RADIUS_MAX,
                              RADIUS_MIN, SEED_MAX, ArgumentError, clip)
 from ..checks.paths import Outputs, check_writable_dir, check_writable_file
@@ -27,20 +24,24 @@ from ..episode.api import check_learned, run_episode, validate_run
 from ..episode.calibrations import with_calibration
 from ..episode.extensions import load_agents_dirs
 from ..episode.overrides import parse_param, validate_overrides
-from ..experiments.reproduce import main_reproduce
-from ..experiments.sweep import add_commands, main_results, main_sweep
-from ..haptic._cli import add_parser as add_haptic_parser
-from ..haptic._cli import main_haptic
 from ..plot.episode import plot_episode
 from ..quality.acceptance import merge
-from ..stansfield.rules import (check_overrides, episode_stansfield, stansfield_command,
-                                summary_lines)
+from ..stansfield import check_overrides, episode_stansfield, summary_lines
 from ..view import write_view
-from ..view._command import check_view_option, view_command
 from . import verify as verify_cli
-from ._bench import main_bench
+from ._bench import main_bench, main_bench_sweep
+from ._calibrate import add_parser as add_calibrate_parser
+from ._calibrate import main_calibrate
+from ._haptic import add_parser as add_haptic_parser
+from ._haptic import main_haptic
 from ._jaw import jaw_command
 from ._learn import main_learn
+from ._reproduce import main_reproduce
+from ._sensitivity import add_parser as add_sensitivity_parser
+from ._sensitivity import main_sensitivity
+from ._stansfield import stansfield_command
+from ._sweep import add_commands, main_results, main_sweep
+from ._view import check_view_option, view_command
 
 __all__ = ["main"]
 
@@ -137,7 +138,8 @@ def _parser() -> argparse.ArgumentParser:
 
     add_commands(commands)
 
-    add_calibration_commands(commands)
+    add_sensitivity_parser(commands)
+    add_calibrate_parser(commands)
     reproduce = commands.add_parser("reproduce", help="rerun every Chapter 5 experiment, "
                                                       "compared with the thesis")
     reproduce.add_argument("--out", metavar="DIR", default="out/reproduce",
@@ -563,15 +565,6 @@ def _attach_values(argv: list, flags: set) -> list:
     return out
 
 
-def _check_out(out) -> int | None:
-    """``eos reproduce --out``: writable before the work (exit 2 naming --out), or None."""
-    try:
-        check_writable_dir("--out", out if out is not None else "out/reproduce", parents=True)
-    except ArgumentError as error:
-        return _error(f"--out {error.reason}")
-    return None
-
-
 def _main(argv: list[str] | None) -> int:
     parser = _parser()
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -591,12 +584,7 @@ def _main(argv: list[str] | None) -> int:
     if args.command == "prolog":
         return _prolog(args)
     if args.command == "reproduce":
-        bad = _check_out(args.out)
-        if bad is not None:
-            return bad
-        return main_reproduce(args.out, args.only, args.jobs, seeds=args.seeds,
-                              store=args.store, ablations=args.ablations, quiet=args.quiet,
-                              physics=args.physics, calibration=args.calibration)
+        return main_reproduce(args)
     if args.command in ("sweep", "results"):
         return main_sweep(args) if args.command == "sweep" else main_results(args)
     if args.command == "sensitivity":
