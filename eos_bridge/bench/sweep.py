@@ -34,7 +34,7 @@ import time
 from pathlib import Path
 
 from ..episode.api import run_episode
-from ..experiments._executor import local_pool
+from ..experiments import local_pool
 from ..experiments.store import Store
 from ..experiments.sweep import cluster_client, dask_execute, parse_spec, run_tasks, spec_tasks
 

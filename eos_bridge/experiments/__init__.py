@@ -10,6 +10,7 @@ grasp quality, :mod:`.quality_report`, and on closure acceptance, :mod:`.closure
 writes the report beside the thesis's tables.
 """
 
+from ._executor import local_pool, run_local
 from .quality_report import PHYSICS_SCOPES
 from .reproduce import ABLATIONS, DEFAULT_SEEDS, EXPERIMENTS, OPTIONAL_EXPERIMENTS
 from .store import (Store, StoreError, StoreFull, episode_key, iter_export, model_version,
@@ -23,4 +24,4 @@ __all__ = ["run_sweep", "run_tasks", "load_spec", "load_spec_table", "parse_spec
            "SweepInterrupted", "Store", "StoreError", "StoreFull", "episode_key",
            "model_version", "parse_where", "select", "iter_export",
            "EXPERIMENTS", "OPTIONAL_EXPERIMENTS", "ABLATIONS", "DEFAULT_SEEDS",
-           "PHYSICS_SCOPES"]
+           "PHYSICS_SCOPES", "local_pool", "run_local"]

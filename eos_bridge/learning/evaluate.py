@@ -44,7 +44,7 @@ from ..checks.limits import ArgumentError
 from ..checks.paths import atomic_open, atomic_write
 from ..episode.api import run_episode
 from ..episode.scene import positions
-from ..experiments._executor import run_local
+from ..experiments import run_local
 from ..plot import pyplot
 from .credit import (EpisodeRecord, LearnError, Row, credit, learn_table, slim_trace,
                      write_episodes, write_table)
