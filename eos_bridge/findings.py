@@ -16,7 +16,7 @@ from __future__ import annotations
 from collections import Counter
 
 __all__ = ["findings", "TITLES", "BY_CONSTRUCTION", "TRAINING", "finding_set",
-           "judge_over_seeds"]
+           "judge_over_seeds", "MECHANISMS", "CATEGORIES"]
 
 #: The cycle limit of every Chapter 5 run: far above any grasp seen (the thesis's
 #: largest total is about 930), so a run that reaches it is one that never ends.
@@ -837,6 +837,80 @@ TRAINING = {
     "F10": "Table 12's optimum at Wo 0.80",
     "F11": "Table 12's 932 cycles at the lowest stable Wo",
     "F12": "Table 12's fall to Wo 0.75",
+}
+
+
+#: The kinds of mechanism a finding that differs from the thesis can have.
+CATEGORIES = ("reading", "open constant", "lost scene", "irreducible", "not traced")
+
+#: Why a finding differs where it does: ``(category, mechanism, thesis seed lines)``,
+#: from the traces (docs/fidelity-pass3.md, docs/sensitivity.md); the report prints it
+#: under every finding that differs or is mixed.  "not traced": no trace found it.
+MECHANISMS = {
+    "F0": ("open constant", "the grasp stage is 58 short (500 + 150): the readings took EP1's "
+           "error out of it and nothing was refitted; wrist_step alone does not mend the split "
+           "(0.75: 526 + 151), Table 7's lost defaults and the grasp steps decide it",
+           "2714-2728, 1642"),
+    "F1": ("not traced", "not traced: holds under every reading and ablation tried",
+           "3117-3118"),
+    "F2": ("not traced", "not traced: holds under every reading and ablation tried",
+           "3119-3121, 3640-3645"),
+    "F3": ("open constant", "spheres r 35, 37.5 end as too big: 2R_est >= 76 on four EP1 "
+           "readings whose curvature error is absolute (ep1_noise; 0.0001 grasps r 37.5); "
+           "cylinders r 10-17.5 end as Equation (22) fails, contacts 29-37 deg before the "
+           "poles (mu, max_overlap)", "2988-3008, 3573-3609"),
+    "F4": ("open constant", "wrist_decay moves it most (sensitivity.md); reverting M1 (the "
+           "stray ep1_set slide of shape matching) loses it; its one differing seed is not "
+           "traced", "3313-3323, 836-837"),
+    "F5": ("open constant", "wrist_decay moves it (sensitivity.md); no reading moved it",
+           "2714-2728, 3118-3119"),
+    "F6": ("irreducible", "4f, 5f, 4g, 5g fit (finger 1 touches at the start, 3 info "
+           "cycles fewer); no map of 45 deg sectors also puts 2a and 3a on finger 1's side",
+           "3404-3411, 3338-3341"),
+    "F7": ("irreducible", "3f and 3g are a double contact, 3 info cycles fewer, not markedly "
+           "faster: the thesis leaves the cause of their big variation open", "3459-3476"),
+    "F8": ("not traced", "not traced: some positions take one cycle more, with EP1's noise and "
+           "without it (ep1_noise_0); before the third pass the estimated centre's error "
+           "crossed Table 4's centring tolerance", "3375-3391"),
+    "F9": ("reading", "R1 (ep3's 0.20 at shape matching) and R2 (decrease as a step) make "
+           "it; reverting either, or lowering the wrist's default, loses it",
+           "3497-3522, 1253, 2375, 1124, 1160"),
+    "F10": ("open constant", "the fewest cycles sit next to the boundary (Wo 0.55-0.65): the "
+            "wrist makes about 85 forward moves at every weight and turns more with Wd; "
+            "Table 7's lost defaults set the slope", "3546-3549, 1642"),
+    "F11": ("open constant", "602 at the lowest stable Wo against 932, for the slope of F10: "
+            "Table 7's lost defaults", "3542-3543, 1642"),
+    "F12": ("open constant", "the total is flat from Wo 0.55 and rises at 0.70, no fall: "
+            "Table 7's lost defaults (the slope of F10)", "3542-3545, 1642"),
+    "F13": ("reading", "M1 and M3 together keep the probe off the cylinder; reverting M1, or "
+            "M3 without M1, meets it", "3206-3208, 3209-3212"),
+    "F14": ("reading", "reverting M1 or R2 makes it mixed; the demo fit (demo-3seeds) loses "
+            "it, not traced further", "3256-3262, 3596-3600"),
+    "F15": ("not traced", "not traced: the shapes' grasp stages are close, so one radius "
+            "decides a seed (holds at 8 of 10)", "2982-3121"),
+    "F16": ("lost scene", "positions outside the thesis's list take a double contact (3 "
+            "info cycles fewer) or one cycle more: the lost map (Figure 39) and EP1's first "
+            "slide direction (Listing 9 leaves its sign open) decide which", "3338-3351, "
+            "1339-1340, 3404-3411"),
+    "F17": ("lost scene", "the wrap passes 5.05 units short of the sphere behind, so case II "
+            "is case I; the sphere's placement (Figure 36) is lost (20 units lower: touched, "
+            "862 cycles)", "3215-3220, 3255-3257"),
+    "F18": ("reading", "M1 and M3 together keep the probe off the sphere on top; M3 without "
+            "M1 meets it", "3263-3264, 3209-3212"),
+    "F19": ("lost scene", "sphere case IV's cylinder is met early and grasped in 337, 313 "
+            "under case I; case II's never met: the placements of Figure 33 are lost",
+            "3130-3212, 3650-3652"),
+    "F20": ("open constant", "the demo fit (Table 7's wrist and ep3, wrist_decay, "
+            "grasp_wrist_step) makes the grasp stage range 114-374 over the stable Wo",
+            "3544-3545"),
+    "F21": ("not traced", "not traced: sphere r 17.5 takes 1,235; reverting M2 (the push on "
+            "EP1's estimate) brings it near 900 at 1 of 3 seeds", "3640-3645"),
+    "F22": ("irreducible", "the contact position varies the total least (4 cycles), as 3f "
+            "and 3g are not markedly faster (F7); the secondary feature by 318 (F19)",
+            "3640-3652"),
+    "F25": ("lost scene", "square 1 meets disc A's goal at cycle 6 against 33: the faces' "
+            "sizes and turns are lost, chosen to fit who succeeds; the cycles were not tuned",
+            "4301-4310"),
 }
 
 

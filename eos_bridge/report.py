@@ -826,11 +826,39 @@ def section_stansfield(ctx: Context) -> list:
     return stansfield_section(ctx.records, ctx.out)
 
 
+def _why(f: dict) -> Optional[str]:
+    """The one line on why a finding that differs or is mixed does so
+    (:data:`eos_bridge.findings.MECHANISMS`), else None."""
+    from .findings import MECHANISMS
+
+    if f["verdict"] not in ("differs", "mixed"):
+        return None
+    category, mechanism, seed_lines = MECHANISMS.get(f["id"], ("not traced", "not traced", "-"))
+    said = mechanism if mechanism.startswith(category) else f"{category}: {mechanism}"
+    return f"{said} (seed lines {seed_lines})"
+
+
+def section_mechanisms(ctx: Context) -> list:
+    """One line per finding that differs or is mixed: its category and mechanism."""
+    rows = [[f["id"], TITLES.get(f["id"], ""), _verdict_text(f), _why(f)]
+            for f in ctx.found if _why(f)]
+    if not rows:
+        return []
+    return (["## Why each finding differs", "",
+             "Each finding that differs or is mixed, with its mechanism as traced and its "
+             "category: a reading, an open constant, a lost scene, irreducible, or not traced "
+             "(`eos_bridge.findings.MECHANISMS`).", ""]
+            + _md_table(["id", "finding", "verdict", "category: mechanism (thesis)"], rows)
+            + [""])
+
+
 def section_details(ctx: Context) -> list:
     lines = ["## The findings in detail", ""]
     for f in ctx.found:
         lines.append(f"**{f['id']} {TITLES.get(f['id'], '')}** — verdict: {f['verdict']}")
         lines.append("")
+        if _why(f):
+            lines.append(f"- why it differs: {_why(f)}")
         lines.append(f"- claim: {f['claim']}")
         lines.append("- set: " + (f"training ({TRAINING[f['id']]}; design.md §8)"
                                   if _set(f) == "training" else
@@ -891,7 +919,8 @@ from .readings import section_readings  # noqa: E402 - issue 8's readings, rever
 
 #: The report's sections, in order: each ``section(ctx) -> list of lines``.  Append a
 #: function here (or pass ``sections=`` to :func:`write_report`) to add a section.
-SECTIONS = [section_header, section_construction, section_ablations, section_readings,
+SECTIONS = [section_header, section_mechanisms, section_construction, section_ablations,
+            section_readings,
             section_behaviour,
             section_table8, section_complex, section_table9, section_positions,
             section_table12, section_jaw, section_quality, section_closure, section_stansfield,
