@@ -873,7 +873,8 @@ MECHANISMS = {
            "without it (ep1_noise_0); before the third pass the estimated centre's error "
            "crossed Table 4's centring tolerance", "3375-3391"),
     "F9": ("reading", "R1 (ep3's 0.20 at shape matching) and R2 (decrease as a step) make "
-           "it; reverting either, or lowering the wrist's default, loses it",
+           "it; reverting either loses it, and so does a wrist default under ep3's (both fits: "
+           "training-3seeds is stable at Wd 0 and 0.70-0.75)",
            "3497-3522, 1253, 2375, 1124, 1160"),
     "F10": ("open constant", "the fewest cycles sit next to the boundary (Wo 0.55-0.65): the "
             "wrist makes about 85 forward moves at every weight and turns more with Wd; "
@@ -884,8 +885,9 @@ MECHANISMS = {
             "Table 7's lost defaults (the slope of F10)", "3542-3545, 1642"),
     "F13": ("reading", "M1 and M3 together keep the probe off the cylinder; reverting M1, or "
             "M3 without M1, meets it", "3206-3208, 3209-3212"),
-    "F14": ("reading", "reverting M1 or R2 makes it mixed; the demo fit (demo-3seeds) loses "
-            "it, not traced further", "3256-3262, 3596-3600"),
+    "F14": ("reading", "reverting M1 or R2 makes it mixed; both fits lose it (under "
+            "training-3seeds the hand grasps case III, 480 cycles), not traced further",
+            "3256-3262, 3596-3600"),
     "F15": ("not traced", "not traced: the shapes' grasp stages are close, so one radius "
             "decides a seed (holds at 8 of 10)", "2982-3121"),
     "F16": ("lost scene", "positions outside the thesis's list take a double contact (3 "

@@ -220,19 +220,20 @@ def test_a_bad_calibration_is_one_line_and_exit_2(tmp_path, capsys, argv, calibr
     assert not (tmp_path / "s.sqlite").exists() and not (tmp_path / "r").exists()
 
 
-def test_the_shipped_calibration_is_its_fit_over_todays_defaults():
-    """demo-3seeds' [params] are its fitted cells over today's params.pl: a Table 7 cell is
-    shipped as the whole default_sub_rating, so a change of another cell in params.pl makes
-    this calibration stale (refit it), and this test says so."""
+@pytest.mark.parametrize("name", ["demo-3seeds", "training-3seeds"])
+def test_the_shipped_calibration_is_its_fit_over_todays_defaults(name):
+    """A shipped calibration's [params] are its fitted cells over today's params.pl: a Table 7
+    cell is shipped as the whole default_sub_rating, so a change of another cell in params.pl
+    makes this calibration stale (refit it), and this test says so."""
     import tomllib
 
     from eos_bridge.calibration import named_calibrations, open_overrides
     from eos_bridge.calibration._named import NAMED_DIR
 
-    assert "demo-3seeds" in named_calibrations()
-    data = tomllib.loads((NAMED_DIR / "demo-3seeds.toml").read_text())
-    assert load_calibration("demo-3seeds") == open_overrides(data["fitted"], param_defaults())
-    ep = run_episode(calibration="demo-3seeds", max_cycles=5)
+    assert name in named_calibrations()
+    data = tomllib.loads((NAMED_DIR / f"{name}.toml").read_text())
+    assert load_calibration(name) == open_overrides(data["fitted"], param_defaults())
+    ep = run_episode(calibration=name, max_cycles=5)
     assert ep.config["default_sub_rating"]["wrist"] == data["fitted"]["default_sub_rating.wrist"]
 
 
