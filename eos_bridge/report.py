@@ -845,7 +845,8 @@ def section_mechanisms(ctx: Context) -> list:
     if not rows:
         return []
     return (["## Why each finding differs", "",
-             "Each finding that differs or is mixed, with its mechanism as traced and its "
+             "Each finding that differs or is mixed, with its mechanism as traced on the "
+             "default (uncalibrated) model and its "
              "category: a reading, an open constant, a lost scene, irreducible, or not traced "
              "(`eos_bridge.findings.MECHANISMS`).", ""]
             + _md_table(["id", "finding", "verdict", "category: mechanism (thesis)"], rows)
