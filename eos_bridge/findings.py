@@ -887,7 +887,7 @@ MECHANISMS = {
             "M3 without M1, meets it", "3206-3208, 3209-3212"),
     "F14": ("reading", "reverting M1 or R2 makes it mixed; both fits lose it (under "
             "training-3seeds the hand grasps case III, 480 cycles), not traced further",
-            "3256-3262, 3596-3600"),
+            "3257-3264, 3596-3600"),
     "F15": ("not traced", "not traced: the shapes' grasp stages are close, so one radius "
             "decides a seed (holds at 8 of 10)", "2982-3121"),
     "F16": ("lost scene", "positions outside the thesis's list take a double contact (3 "
@@ -898,7 +898,7 @@ MECHANISMS = {
             "is case I; the sphere's placement (Figure 36) is lost (20 units lower: touched, "
             "862 cycles)", "3215-3220, 3255-3257"),
     "F18": ("reading", "M1 and M3 together keep the probe off the sphere on top; M3 without "
-            "M1 meets it", "3263-3264, 3209-3212"),
+            "M1 meets it", "3266-3267, 3209-3212"),
     "F19": ("lost scene", "sphere case IV's cylinder is met early and grasped in 337, 313 "
             "under case I; case II's never met: the placements of Figure 33 are lost",
             "3130-3212, 3650-3652"),
