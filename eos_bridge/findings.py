@@ -873,8 +873,8 @@ MECHANISMS = {
            "without it (ep1_noise_0); before the third pass the estimated centre's error "
            "crossed Table 4's centring tolerance", "3375-3391"),
     "F9": ("reading", "R1 (ep3's 0.20 at shape matching) and R2 (decrease as a step) make "
-           "it; reverting either loses it, and so does a wrist default under ep3's (both fits: "
-           "training-3seeds is stable at Wd 0 and 0.70-0.75)",
+           "it; reverting either loses it, and so does a wrist default under ep3's (both fits "
+           "stay stable at some Wd >= Wo)",
            "3497-3522, 1253, 2375, 1124, 1160"),
     "F10": ("open constant", "the fewest cycles sit next to the boundary (Wo 0.55-0.65): the "
             "wrist makes about 85 forward moves at every weight and turns more with Wd; "
@@ -885,8 +885,8 @@ MECHANISMS = {
             "Table 7's lost defaults (the slope of F10)", "3542-3545, 1642"),
     "F13": ("reading", "M1 and M3 together keep the probe off the cylinder; reverting M1, or "
             "M3 without M1, meets it", "3206-3208, 3209-3212"),
-    "F14": ("reading", "reverting M1 or R2 makes it mixed; both fits lose it (under "
-            "training-3seeds the hand grasps case III, 480 cycles), not traced further",
+    "F14": ("reading", "reverting M1 or R2 makes it mixed; the demo fit and the training "
+            "fit at 140 trials lose it (case III grasped, 480 cycles), not traced further",
             "3257-3264, 3596-3600"),
     "F15": ("not traced", "not traced: the shapes' grasp stages are close, so one radius "
             "decides a seed (holds at 8 of 10)", "2982-3121"),
@@ -902,8 +902,9 @@ MECHANISMS = {
     "F19": ("lost scene", "sphere case IV's cylinder is met early and grasped in 337, 313 "
             "under case I; case II's never met: the placements of Figure 33 are lost",
             "3130-3212, 3650-3652"),
-    "F20": ("open constant", "the demo fit (Table 7's wrist and ep3, wrist_decay, "
-            "grasp_wrist_step) makes the grasp stage range 114-374 over the stable Wo",
+    "F20": ("open constant", "both fits (Table 7's wrist and ep3 defaults, the wrist's "
+            "decay and steps) widen the grasp stage over the stable Wo (demo 114-374, "
+            "training-3seeds 146-226)",
             "3544-3545"),
     "F21": ("not traced", "not traced: sphere r 17.5 takes 1,235; reverting M2 (the push on "
             "EP1's estimate) brings it near 900 at 1 of 3 seeds", "3640-3645"),
