@@ -24,8 +24,9 @@ from ..stansfield.rules import stansfield_section
 from ._markdown import md_table
 from .closure_report import closure_records, closure_section
 from .findings import (_EPS, _SHAPES, _TABLE8_SEED, BASELINE, DOUBLE_CONTACT, MAX_CYCLES,
-                       SEEDLESS_FINDINGS, SPECIAL_3FG, THESIS_GRASPED, THESIS_LOWEST_STABLE_TOTAL,
-                       THESIS_OPTIMUM_WO, THESIS_TABLE9, TITLES, TRAINING, _by, _complex, _cyc)
+                       MECHANISMS, SEEDLESS_FINDINGS, SPECIAL_3FG, THESIS_GRASPED,
+                       THESIS_LOWEST_STABLE_TOTAL, THESIS_OPTIMUM_WO, THESIS_TABLE9, TITLES,
+                       TRAINING, _by, _complex, _cyc)
 from .findings import _fmt as _fmt1
 from .findings import (_jaw_runs, _ok, _position_index, _positions, _runs, _stable_by_23, _table8,
                        _weights_runs, finding_set)
@@ -806,11 +807,38 @@ def section_stansfield(ctx: Context) -> list:
     return stansfield_section(ctx.records, ctx.out)
 
 
+def _why(f: dict) -> Optional[str]:
+    """The one line on why a finding that differs or is mixed does so
+    (:data:`eos_bridge.experiments.findings.MECHANISMS`), else None."""
+    if f["verdict"] not in ("differs", "mixed"):
+        return None
+    category, mechanism, seed_lines = MECHANISMS.get(f["id"], ("not traced", "not traced", "-"))
+    said = mechanism if mechanism.startswith(category) else f"{category}: {mechanism}"
+    return f"{said} (seed lines {seed_lines})"
+
+
+def section_mechanisms(ctx: Context) -> list:
+    """One line per finding that differs or is mixed: its category and mechanism."""
+    rows = [[f["id"], TITLES.get(f["id"], ""), _verdict_text(f), _why(f)]
+            for f in ctx.found if _why(f)]
+    if not rows:
+        return []
+    return (["## Why each finding differs", "",
+             "Each finding that differs or is mixed, with its mechanism as traced on the "
+             "default (uncalibrated) model and its "
+             "category: a reading, an open constant, a lost scene, irreducible, or not traced "
+             "(`eos_bridge.experiments.findings.MECHANISMS`).", ""]
+            + md_table(["id", "finding", "verdict", "category: mechanism (thesis)"], rows)
+            + [""])
+
+
 def section_details(ctx: Context) -> list:
     lines = ["## The findings in detail", ""]
     for f in ctx.found:
         lines.append(f"**{f['id']} {TITLES.get(f['id'], '')}** — verdict: {f['verdict']}")
         lines.append("")
+        if _why(f):
+            lines.append(f"- why it differs: {_why(f)}")
         lines.append(f"- claim: {f['claim']}")
         lines.append("- set: " + (f"training ({TRAINING[f['id']]}; design.md §8)"
                                   if _set(f) == "training" else
@@ -870,7 +898,8 @@ def section_timing(ctx: Context) -> list:
 
 #: The report's sections, in order: each ``section(ctx) -> list of lines``.  Append a
 #: function here (or pass ``sections=`` to :func:`write_report`) to add a section.
-SECTIONS = [section_header, section_construction, section_ablations, section_readings,
+SECTIONS = [section_header, section_mechanisms, section_construction, section_ablations,
+            section_readings,
             section_behaviour,
             section_table8, section_complex, section_table9, section_positions,
             section_table12, section_jaw, section_quality, section_closure, section_stansfield,
