@@ -6,7 +6,9 @@ closure) are Python (:mod:`eos_bridge.sim`), reached from Prolog through foreign
 predicates (:mod:`eos_bridge.bridge`).
 :func:`eos_bridge.bridge.engine` starts the embedded Prolog; :func:`run_episode`
 runs one episode (:mod:`eos_bridge.episode.api`) from the initial condition of
-:func:`initial_scene` (:mod:`eos_bridge.episode.scene`).
+:func:`initial_scene` (:mod:`eos_bridge.episode.scene`).  Each subpackage is a room
+with one concern (episode, experiments, quality, plot, view, cli, ...); each imports only
+the rooms below it (docs/architecture.md draws them; tests/test_layout.py checks it).
 """
 
 __version__ = "0.1.0"
