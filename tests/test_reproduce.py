@@ -371,6 +371,42 @@ def test_a_failure_beside_the_report_is_one_error_and_leaves_nothing(full, tmp_p
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_ctrl_c_during_the_fork_stops_the_child_before_the_staging_goes(full, tmp_path,
+                                                                          monkeypatch):
+    """A Ctrl-C whose handler runs just as the report's child is forked (Python runs a
+    signal's handler at its next check, which may come inside os.fork): the child is
+    stopped before the staged folder is removed, so it cannot draw into the folder
+    after that and leave it behind (as eos reproduce did now and then)."""
+    from eos_bridge.experiments import report
+
+    records = [r for r in json.loads((full[0] / "results.json").read_text())
+               if r["experiment"] == "table8"]
+    parent, real_fork, forks = os.getpid(), os.fork, []
+
+    def fork():
+        pid = real_fork()
+        if pid != 0:
+            forks.append(pid)
+            signal.getsignal(signal.SIGINT)(signal.SIGINT, None)  # the handler runs here
+        return pid
+
+    def beside():  # in the child: keeps writing into the staged folder for a while
+        for _ in range(40):
+            time.sleep(0.05)
+            folder = next(tmp_path.glob(".rep.*.tmp"), tmp_path / "gone")
+            folder.mkdir(parents=True, exist_ok=True)
+            (folder / "late.json").write_text("{}")
+
+    monkeypatch.setattr(os, "fork", fork)
+    with pytest.raises(KeyboardInterrupt):
+        report.write_report(tmp_path / "rep", records, rp.findings(records), jobs=2,
+                            beside=beside)
+    monkeypatch.undo()
+    assert len(forks) == 1 and os.getpid() == parent
+    time.sleep(2.5)  # longer than the child would have gone on writing
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_sigint_while_the_figures_are_drawn_leaves_none(full, tmp_path):
     """Ctrl-C during the figures (every run already in the store): exit 130, no partial set."""
     out = tmp_path / "out"

@@ -982,43 +982,61 @@ class _Background:
     session with SIGINT ignored (blocked from before the fork until then), so that a
     Ctrl-C reaches this process alone, which then stops it (:meth:`stop`).
     :meth:`wait` raises ``RuntimeError`` naming the step (``what[0]``, which ``work``
-    updates) and the child's error if it failed."""
+    updates) and the child's error if it failed.  The new child is appended to
+    ``started`` before a Ctrl-C that came during its start is raised, so that the
+    caller's cleanup stops it first: a child left running would draw into the staged
+    folder after its removal."""
 
-    def __init__(self, work, what: list):
+    def __init__(self, work, what: list, started: list):
         import os
         import signal
+        import threading
 
         self.what, self.done = what, False  # what: [the step], updated by work()
-        read, write = os.pipe()
-        blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        # A Ctrl-C from here until the child is in ``started`` is held back: Python raises
+        # KeyboardInterrupt at its next check, which may come after the fork, and a child
+        # the caller does not know of would go on drawing into the staged folder after
+        # the caller removed it.  (One already pending is raised here, before any fork.)
+        held = []
+        main = threading.current_thread() is threading.main_thread()
+        previous = signal.signal(signal.SIGINT, lambda *_: held.append(True)) if main else None
         try:
-            pid = os.fork()
-        except BaseException:
-            signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
-            os.close(read)
-            os.close(write)
-            raise
-        if pid == 0:  # pragma: no cover - the child (its work is tested through wait)
-            code = 1
+            read, write = os.pipe()
+            blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
             try:
-                os.close(read)
-                signal.signal(signal.SIGINT, signal.SIG_IGN)
-                os.setsid()
+                pid = os.fork()
+            except BaseException:
                 signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
-                work()
-                code = 0
-            except BaseException as error:  # noqa: BLE001 - said to the parent
+                os.close(read)
+                os.close(write)
+                raise
+            if pid == 0:  # pragma: no cover - the child (its work is tested through wait)
+                code = 1
                 try:
-                    message = " ".join(f"{what[0]} failed: {type(error).__name__}: "
-                                       f"{error}".split())
-                    os.write(write, message.encode(errors="replace")[:4000])
-                except BaseException:  # noqa: BLE001
-                    pass
-            finally:
-                os._exit(code)
-        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
-        os.close(write)
-        self.pid, self.pipe = pid, read
+                    os.close(read)
+                    signal.signal(signal.SIGINT, signal.SIG_IGN)
+                    os.setsid()
+                    signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+                    work()
+                    code = 0
+                except BaseException as error:  # noqa: BLE001 - said to the parent
+                    try:
+                        message = " ".join(f"{what[0]} failed: {type(error).__name__}: "
+                                           f"{error}".split())
+                        os.write(write, message.encode(errors="replace")[:4000])
+                    except BaseException:  # noqa: BLE001
+                        pass
+                finally:
+                    os._exit(code)
+            self.pid, self.pipe = pid, read
+            started.append(self)
+            os.close(write)
+            signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+        finally:
+            if main:
+                signal.signal(signal.SIGINT, previous)
+        if held:
+            raise KeyboardInterrupt
 
     def _reap(self) -> int:
         import os
@@ -1100,13 +1118,14 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
             step[0] = "drawing the behaviour figures"
             _behaviour_figures(ctx)
 
-        background = None
-        if jobs > 1 and (ctx.trace or beside is not None):
-            pyplot()  # imported once, here: the child has it too
-            background = _Background(work, step)
-        else:
-            work()
+        started = []  # the background child, once forked
         try:
+            if jobs > 1 and (ctx.trace or beside is not None):
+                pyplot()  # imported once, here: the child has it too
+                _Background(work, step, started)
+            else:
+                work()
+            background = started[0] if started else None
             # the behaviour section lists the behaviour figures: it comes once they are drawn
             parts = {i: section(ctx) for i, section in enumerate(chosen)
                      if background is None or section is not section_behaviour}
@@ -1115,8 +1134,8 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
                 parts.update((i, section(ctx)) for i, section in enumerate(chosen)
                              if section is section_behaviour)
         finally:
-            if background is not None:
-                background.stop()
+            for child in started:  # before the staged folder goes (Outputs' exit)
+                child.stop()
         lines = [line for i in range(len(chosen)) for line in parts[i]]
         (stage / "report.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
     return out / "report.md"
