@@ -74,6 +74,9 @@ Degenerate grasps and accuracy
   hold the module to values derived by hand (``tests/test_quality.py``) and to
   independent computations within these tolerances
   (``tests/test_quality_tolerance.py``), never to one machine's bits.
+
+scipy is imported by the four functions that call it, on first use: at the top it would
+add half a second to the start of every ``eos`` command, which imports this room.
 """
 
 from __future__ import annotations
@@ -82,8 +85,6 @@ import math
 from typing import NamedTuple, Optional
 
 import numpy as np
-from scipy.optimize import brentq, linprog
-from scipy.spatial import ConvexHull, QhullError
 
 from .. import sim
 
@@ -315,6 +316,8 @@ def ferrari_canny(wrenches) -> float:
     tolerance :data:`RANK_TOL`, e.g. mu = 0 or collinear contacts) or if the
     origin is not inside it by more than :data:`EPSILON_FLOOR`.
     """
+    from scipy.spatial import ConvexHull, QhullError  # on first use (docstring)
+
     w = np.asarray(wrenches, dtype=float)
     if w.ndim != 2 or w.shape[1] != 6:
         raise ValueError(f"wrenches must have shape (N, 6), got {w.shape}")
@@ -339,6 +342,8 @@ def lp_closure(wrenches) -> bool:
     (``scipy.optimize.linprog``, HiGHS).  One LP gives the same verdict as the
     12 LPs ``W^T lam = +-e_k, lam >= 0`` (a test checks it).
     """
+    from scipy.optimize import linprog  # on first use (docstring)
+
     w = np.asarray(wrenches, dtype=float)
     if w.ndim != 2 or w.shape[1] != 6:
         raise ValueError(f"wrenches must have shape (N, 6), got {w.shape}")
@@ -353,6 +358,8 @@ def _hull_margin(points) -> float:
     """The origin's signed distance from the boundary of the convex hull of
     ``points`` (N, d): positive inside; 0 if the points span no full-dimensional
     hull (nothing is inside it; the limit of a hull that flattens)."""
+    from scipy.spatial import ConvexHull, QhullError  # on first use (docstring)
+
     try:
         hull = ConvexHull(np.asarray(points, dtype=float))
     except QhullError:
@@ -388,6 +395,8 @@ def li_angle(contacts, normals, mu) -> dict:
     (``scipy.optimize.brentq``), and at most ``min phi_i`` (that, if closure holds
     to within 1e-9 of it).
     """
+    from scipy.optimize import brentq  # on first use (docstring)
+
     pts = _points(contacts)
     mu = _mu(mu)
     nrm = _unit_rows(normals)
