@@ -60,5 +60,8 @@ def start(parent_pid: int, engine: bool = True) -> None:
 if __name__ == "__main__":
     from multiprocessing import spawn
 
-    spawn.freeze_support()  # runs the worker's multiprocessing side, then exits
+    try:
+        spawn.freeze_support()  # runs the worker's multiprocessing side, then exits
+    except (EOFError, BrokenPipeError):  # the parent went (a Ctrl-C) before handing over
+        os._exit(1)  # its work: nothing to say, the parent says how far it got
     sys.exit("eos_bridge._worker is started by eos's local pool, not by hand")

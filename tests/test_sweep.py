@@ -614,3 +614,14 @@ def test_spec_tasks_checks_a_point_once_for_all_its_seeds():
                         (params, kwargs, refused, seed)
                     assert t["key"] == episode_key("episode", params, seed, "m")
                     i += 1
+
+
+def test_a_worker_whose_parent_goes_before_handing_over_says_nothing():
+    """A Ctrl-C while the pool starts: the parent goes before it sends a worker its
+    preparation data, and the worker (reading EOF) ends with no traceback of its own
+    beside the parent's one line."""
+    done = subprocess.run([sys.executable, "-m", "eos_bridge._worker", "--multiprocessing-fork",
+                           "pipe_handle=0"], input="", capture_output=True, text=True,
+                          timeout=60)
+    assert done.returncode == 1
+    assert done.stderr == "" and done.stdout == ""
