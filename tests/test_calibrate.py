@@ -79,6 +79,46 @@ def test_the_objective_is_zero_at_the_thesis_and_refuses_a_held_out_name():
         objective({"F13": 1.0})
 
 
+def _run(experiment, seed, outcome="tip_grasp", total=600, **params):
+    return {"experiment": experiment, "params": dict(params, seed=seed),
+            "result": {"outcome": outcome, "cycles": {"info": total - 200, "grasp": 200,
+                                                      "total": total}}}
+
+
+def _table12(seed, totals: dict) -> list:
+    """Table 12's 21 weights; ``totals`` {Wd: total} for the stable ones, the rest loop."""
+    runs = []
+    for i in range(21):
+        wd = round(i * 0.05, 2)
+        total = totals.get(wd)
+        runs.append(_run("table12", seed, "tip_grasp" if total else "cycle_limit",
+                         total or 2000, weights=[wd, round(1 - wd, 2)]))
+    return runs
+
+
+def test_the_companions_count_one_radius_and_one_weight():
+    thesis = {0.05: 700, 0.10: 690, 0.15: 680, 0.20: 600, 0.25: 650, 0.30: 660, 0.35: 700,
+              0.40: 800, 0.45: 932}
+    grasped = {r: 17.5 <= r <= 37.5 for r in (10.0, 20.0, 30.0, 40.0)}
+    # seed 0 is the thesis's; at seed 1 sphere r 30 ends, Wd 0.50 is stable (1000
+    # cycles: one weight against (23), which F11 and F12 do not read) and the fall from
+    # 932 rises once (Wo 0.70: 640, then 0.75: 650)
+    records = [_run("table8", s, "tip_grasp" if ok and not (s == 1 and r == 30.0) else "ended",
+                    shape="sphere", radius=r) for s in (0, 1) for r, ok in grasped.items()]
+    records += _table12(0, thesis) + _table12(1, {**thesis, 0.50: 1000, 0.30: 640})
+    scores = training_scores([], records)
+    assert scores["F3 radii"] == pytest.approx((1 + 3 / 4) / 2)
+    assert scores["F9 points"] == pytest.approx((1 + 20 / 21) / 2)
+    assert scores["F10 gap"] == pytest.approx(0.0)          # the fewest at Wo 0.80 both
+    assert scores["F11 gap"] == pytest.approx(0.0)
+    assert scores["F12 steps"] == pytest.approx((1 + 3 / 4) / 2)   # one step of four rises
+    loss = objective(scores)
+    assert loss == pytest.approx((1 - 1.75 / 2) + (1 - (1 + 20 / 21) / 2) + (1 - 1.75 / 2))
+    # the fewest cycles at Wo 0.95: 0.15 from 0.80, over 0.45
+    moved = _table12(0, {**thesis, 0.05: 500})
+    assert training_scores([], moved)["F10 gap"] == pytest.approx(0.15 / 0.45)
+
+
 # ---------------------------------------------------------------------------
 # A real fit: it resumes on SQLite
 # ---------------------------------------------------------------------------
@@ -112,6 +152,16 @@ def test_a_fit_resumes_its_trial_count_and_its_interrupted_trial(tmp_path):
     assert again["best"] == dict(data["best"])
 
 
+def test_a_start_calibration_is_the_first_trial_after_todays(tmp_path):
+    text = TINY.replace("trials = 1", 'trials = 2\nstarts = ["training-3seeds"]')
+    spec = load_calibration_spec(_file(tmp_path, "tiny.toml", text))
+    fitted = load_calibration("training-3seeds")["wrist_step"]
+    assert spec.starts == [{"wrist_step": fitted}]
+    result = run_calibration(spec, tmp_path / "out", jobs=2)
+    values = [t["values"]["wrist_step"] for t in result["trials"]]
+    assert values == [param_defaults()["wrist_step"], fitted]
+
+
 def test_a_study_of_another_spec_is_refused(tmp_path, capsys):
     out = tmp_path / "out"
     spec = load_calibration_spec(_file(tmp_path, "tiny.toml", TINY))
@@ -119,7 +169,7 @@ def test_a_study_of_another_spec_is_refused(tmp_path, capsys):
     other = _file(tmp_path, "other.toml", TINY.replace("[0, 1, 2]", "[0, 1, 3]"))
     assert main(["calibrate", str(other), "--out", str(out), "--quiet"]) == 2
     err = capsys.readouterr().err
-    assert "was made by another spec" in err and err.count("\n") == 1
+    assert "was made by another spec or objective" in err and err.count("\n") == 1
 
 
 # ---------------------------------------------------------------------------
@@ -192,6 +242,9 @@ def test_eos_sweep_calibration_reaches_the_stored_rows(tmp_path):
     (TINY.replace('["table9"]', '["positions"]'), "the training findings' experiments"),
     (TINY + "trajectories = 4\n", "a sensitivity spec's key"),
     (TINY.replace("trials = 1", "trials = 0"), "trials must be an integer >= 1"),
+    (TINY + 'starts = ["nosuchname"]\n', "starts: 'nosuchname' is neither a calibration"),
+    (TINY + 'starts = ["training-3seeds"]\n[ranges]\nwrist_step = [0.7, 1.6]\n',
+     "starts: training-3seeds's wrist_step = 0.68"),
 ])
 def test_a_bad_spec_is_one_line_and_exit_2(tmp_path, capsys, text, message):
     out = tmp_path / "out"

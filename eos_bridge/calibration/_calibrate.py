@@ -28,9 +28,11 @@ from pathlib import Path
 from typing import Optional
 
 from ..checks.paths import Outputs
-from ..episode.calibrations import calibration_text
+from ..checks.limits import ArgumentError
+from ..episode.calibrations import calibration_text, load_calibration
 from ..episode.overrides import param_defaults, validate_overrides
-from ..experiments.findings import TITLES, TRAINING, finding_set, findings
+from ..experiments.findings import (THESIS_OPTIMUM_WO, TITLES, TRAINING, finding_set,
+                                    findings)
 from ..experiments.reproduce import experiment_spec, stored_records
 from ..experiments.store import Store
 from ..experiments.sweep import SpecError, run_tasks, spec_tasks
@@ -50,7 +52,11 @@ BASELINE_TARGET = {"info": 471, "grasp": 208}
 #: At least this many seeds: a fit judged on one draw fits that draw.
 MIN_SEEDS = 3
 
-_OWN = ("trials", "batch", "top")
+#: Bumped when the objective changes: a study made under another objective is refused.
+OBJECTIVE_VERSION = 2
+
+
+_OWN = ("trials", "batch", "top", "starts")
 
 
 @dataclass
@@ -70,13 +76,14 @@ class CalibrationSpec:
     top: float = 0.2
     params: dict = None
     description: str = ""
+    starts: list = None
 
     def fingerprint(self) -> dict:
         """What makes two specs the same fit (a study resumes only under its own)."""
         return {"constants": list(self.constants),
                 "ranges": {c: list(r) for c, r in self.ranges.items()},
                 "experiments": list(self.experiments), "seeds": list(self.seeds),
-                "params": self.params or {}}
+                "params": self.params or {}, "objective": OBJECTIVE_VERSION}
 
 
 def parse_calibration_spec(data: dict, source: str = "<spec>") -> CalibrationSpec:
@@ -107,10 +114,43 @@ def parse_calibration_spec(data: dict, source: str = "<spec>") -> CalibrationSpe
     top = data.get("top", 0.2)
     if isinstance(top, bool) or not isinstance(top, (int, float)) or not 0 < top <= 1:
         raise SpecError(f"{source}: top must be a share in (0, 1], got {top!r}")
-    return CalibrationSpec(name=base.name, constants=base.constants, ranges=base.ranges,
+    spec = CalibrationSpec(name=base.name, constants=base.constants, ranges=base.ranges,
                            experiments=list(experiments), seeds=base.seeds,
                            trials=values["trials"], batch=values["batch"], seed=base.seed,
                            top=float(top), params=base.params, description=base.description)
+    starts = data.get("starts", [])
+    if not isinstance(starts, list) or not all(isinstance(x, str) for x in starts):
+        raise SpecError(f"{source}: starts must be a list of calibrations (names or files), "
+                        f"got {starts!r}")
+    spec.starts = [_start_values(spec, start, source) for start in starts]
+    return spec
+
+
+def _today(constant: str):
+    base, _, key = constant.partition(".")
+    value = param_defaults()[base]
+    return value[key] if key else value
+
+
+def _start_values(spec: CalibrationSpec, start: str, source: str) -> dict:
+    """``{constant: value}`` of a start calibration (today's value where it is silent)."""
+    try:
+        overrides = load_calibration(start)
+    except ArgumentError as error:
+        raise SpecError(f"{source}: starts: {error.reason}") from None
+    values = {}
+    for constant in spec.constants:
+        base, _, key = constant.partition(".")
+        value = overrides.get(base, _today(constant))
+        if key:
+            value = value.get(key, _today(constant)) if isinstance(value, dict) else \
+                _today(constant)
+        low, high = spec.ranges[constant]
+        if not low <= float(value) <= high:
+            raise SpecError(f"{source}: starts: {start}'s {constant} = {value} is outside "
+                            f"the range fitted, {low}-{high}")
+        values[constant] = float(value)
+    return values
 
 
 def load_calibration_spec(path) -> CalibrationSpec:
@@ -128,12 +168,61 @@ def load_calibration_spec(path) -> CalibrationSpec:
 # ---------------------------------------------------------------------------
 
 
+#: The smooth companions of the training findings, each read at every seed from the
+#: finding's own evidence and averaged (the F11 gap: the median): a finding's verdict
+#: moves by whole seeds, so a trial that mends one radius of Table 8 or one weight of
+#: Table 12 would otherwise cost what a trial that mends none costs.  A share is lost as
+#: ``1 - share``, a gap as itself.
+COMPANIONS = {
+    "F3 radii": "the share of Table 8's runs grasped or not as the thesis says",
+    "F9 points": "the share of Table 12's weights stable or not as Equation (23) says",
+    "F10 gap": "the distance of the fewest cycles' Wo from 0.80, over 0.45 (at most 1)",
+    "F11 gap": "the relative gap of the total at the lowest stable Wo to 932 (at most 1)",
+    "F12 steps": "the share of the steps from the lowest stable Wo to 0.75 that do not rise",
+}
+
+def _seed_of(record) -> int:
+    return int(record["params"].get("seed") or 0)
+
+
+def _companions(records: list) -> dict:
+    """:data:`COMPANIONS` from the Table 8 and Table 12 runs, each finding judged at one
+    seed at a time."""
+    out: dict = {}
+    for experiment, names in (("table8", ("F3",)), ("table12", ("F9", "F10", "F11", "F12"))):
+        runs = [r for r in records if r["experiment"] == experiment]
+        per_seed = []
+        for seed in sorted({_seed_of(r) for r in runs}):
+            one = [r for r in runs if _seed_of(r) == seed]
+            per_seed.append((len(one), {f["id"]: f.get("evidence") or {}
+                                        for f in findings(one) if f["id"] in names}))
+        if not per_seed:
+            continue
+        if experiment == "table8":
+            out["F3 radii"] = statistics.fmean(
+                1.0 - len(ev["F3"].get("mismatches", [])) / n if "mismatches" in ev["F3"]
+                else 0.0 for n, ev in per_seed)
+            continue
+        points, gaps10, gaps11, steps = [], [], [], []
+        for _, ev in per_seed:
+            f9 = ev.get("F9", {})
+            points.append(1.0 - f9["disagreements"] / f9["runs"] if f9.get("runs") else 0.0)
+            best = ev.get("F10", {}).get("best_wo") or []
+            gaps10.append(min([1.0] + [abs(w - THESIS_OPTIMUM_WO) / 0.45 for w in best]))
+            gap = ev.get("F11", {}).get("relative_difference")
+            gaps11.append(1.0 if gap is None else min(1.0, abs(gap)))  # none stable: the worst
+            st = ev.get("F12", {}).get("steps")
+            steps.append(sum(1 for x in st if x <= 0) / len(st) if st else 0.0)
+        out.update({"F9 points": statistics.fmean(points), "F10 gap": statistics.fmean(gaps10),
+                    "F11 gap": statistics.median(gaps11), "F12 steps": statistics.fmean(steps)})
+    return out
+
+
 def training_scores(found: list, records: list) -> dict:
     """The scores the fit may see: ``{training finding: share of the seeds holding}``
     (those with data), ``F0 info`` and ``F0 grasp`` (the baseline's cycles, the median
-    over the seeds) and ``F11 gap`` (the median over the seeds of the relative gap
-    between the total at the lowest stable Wo and 932).  A held-out finding is dropped
-    here, before the objective is computed."""
+    over the seeds) and the :data:`COMPANIONS` of the training findings whose experiment
+    ran.  A held-out finding is dropped here, before the objective is computed."""
     out = {}
     for f in found:
         if finding_set(f["id"]) != "training" or f["id"] == "F0":
@@ -145,24 +234,17 @@ def training_scores(found: list, records: list) -> dict:
         value = _baseline(records, stage)
         if value is not None:
             out[f"F0 {stage}"] = value
-    if any(r["experiment"] == "table12" for r in records):
-        gaps = []
-        for seed in sorted({int(r["params"].get("seed") or 0) for r in records}):
-            one = [r for r in records if r["experiment"] == "table12"
-                   and int(r["params"].get("seed") or 0) == seed]
-            f11 = next(f for f in findings(one) if f["id"] == "F11")
-            gap = (f11.get("evidence") or {}).get("relative_difference")
-            gaps.append(1.0 if gap is None else min(1.0, abs(gap)))  # none stable: the worst
-        out["F11 gap"] = statistics.median(gaps)
+    out.update(_companions(records))
     return out
 
 
 def objective(scores: dict) -> float:
     """The loss of a trial (lower is better) from :func:`training_scores` alone.
 
-    The sum of ``1 - share`` over the training findings, ``|cycles / target - 1|`` of the
-    baseline's info (471) and grasp (208) stages and the F11 gap: a finding that holds at
-    every seed costs 0, the thesis's baseline split costs 0.
+    The sum of ``1 - share`` over the training findings and the companions' shares,
+    ``|cycles / target - 1|`` of the baseline's info (471) and grasp (208) stages and the
+    companions' gaps: a finding that holds at every seed costs 0, the thesis's baseline
+    split costs 0.
 
     Raises
     ------
@@ -177,9 +259,9 @@ def objective(scores: dict) -> float:
         if name in ("F0 info", "F0 grasp"):
             target = BASELINE_TARGET[name.split()[1]]
             loss += abs(value / target - 1.0)
-        elif name == "F11 gap":
+        elif name.endswith(" gap"):
             loss += value
-        else:
+        else:                     # a finding's share of the seeds, or a companion's share
             loss += 1.0 - value
     return loss
 
@@ -236,8 +318,9 @@ def check_study(spec: CalibrationSpec, study_path: Path) -> int:
     stored = existing.user_attrs.get("spec")
     if stored is not None and stored != spec.fingerprint():
         raise StudyMismatch(f"--study {study_path}: its study {spec.name!r} was made by "
-                            "another spec (constants, ranges, experiments, seeds or "
-                            "params differ); use another --study or name")
+                            "another spec or objective (constants, ranges, experiments, "
+                            "seeds, params or the objective's version differ); use another "
+                            "--study or name")
     return len(existing.trials)
 
 
@@ -251,12 +334,11 @@ def _study(spec: CalibrationSpec, study_path: Path):
     study = optuna.create_study(study_name=spec.name, storage=storage, direction="minimize",
                                 sampler=sampler, load_if_exists=True)
     if not study.trials:  # trial 0 is today's model: the fit's starting point, measured
-
-        defaults = param_defaults()
-        values = {c: (defaults[c.partition(".")[0]][c.partition(".")[2]] if "." in c
-                      else defaults[c]) for c in spec.constants}
+        values = {c: _today(c) for c in spec.constants}
         if all(spec.ranges[c][0] <= v <= spec.ranges[c][1] for c, v in values.items()):
             study.enqueue_trial({c: float(v) for c, v in values.items()})
+        for start in spec.starts or []:   # then the spec's starts, in their order
+            study.enqueue_trial(start)
     study.set_user_attr("spec", spec.fingerprint())
     return optuna, study
 
