@@ -299,3 +299,6 @@ def test_eos_reproduce_runs_under_a_calibration(tmp_path):
     records = json.loads((out / "results.json").read_text())
     assert len(records) == 6
     assert all(r["params"]["params"] == {"ep1_noise": 0.0, "wrist_step": 1.2} for r in records)
+    opening = (out / "report.md").read_text()
+    assert f"Every run is under the calibration `{cal}`" in opening
+    assert "calibrated on the baseline's total only" not in opening

@@ -95,7 +95,7 @@ def _reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
                       f"got {physics[:80]}")
     if calibration is not None:
         try:
-            calibration = load_calibration(calibration) or None
+            load_calibration(calibration)   # checked here; reproduce names it in the report
         except ArgumentError as error:
             return _error(f"--calibration {error.reason}")
     target = Path(out or "out/reproduce")

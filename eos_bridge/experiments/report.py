@@ -602,6 +602,8 @@ class Context:
         ``seconds`` (``[(record, wall_s)]`` from the store).
     trace : list or None
         The behaviour run's trace (seed 0), from the store.
+    calibration : str or None
+        The calibration every run was under (its name or file), None for params.pl's.
     """
 
     out: Path
@@ -613,6 +615,7 @@ class Context:
     timing: Optional[dict] = None
     trace: Optional[list] = None
     figures: dict = field(default_factory=dict)
+    calibration: Optional[str] = None
 
 
 def _lines(function, *args) -> list:
@@ -668,8 +671,13 @@ def section_header(ctx: Context) -> list:
         f"Written by `eos reproduce`: {len(ctx.records)} runs ({', '.join(ran)}) at {seed_text}, "
         "each the baseline (sphere r 30, finger 3 at position 1, weights 0.30/0.70) but for what "
         f"its experiment varies, with a cycle limit of {MAX_CYCLES} (a run that never ends shows "
-        f"as `cycle_limit`; {limited} did). The model's constants are calibrated on the "
-        "baseline's total only (design.md §8); every other number is as it came out. "
+        f"as `cycle_limit`; {limited} did). "
+        + (f"Every run is under the calibration `{ctx.calibration}` (`eos calibrate`, "
+           "fitted to the training set only; its overrides beneath each experiment's own). "
+           if ctx.calibration else
+           "The model's constants are `prolog/params.pl`'s, calibrated on the baseline's "
+           "total only (design.md §8). ")
+        + "Every other number is as it came out. "
         "Each finding is marked *training* or *held out*: a calibration may fit the declared "
         "training set only (design.md §8: "
         + ", ".join(f"{fid} {what}" for fid, what in TRAINING.items())
@@ -1073,7 +1081,8 @@ class _Background:
 
 
 def write_report(out, records: list, found: list, *, seeds=None, ablations=None, timing=None,
-                 trace=None, sections=None, jobs: int = 1, beside=None) -> Path:
+                 trace=None, sections=None, jobs: int = 1, beside=None,
+                 calibration: Optional[str] = None) -> Path:
     """Write ``report.md`` and its figures into ``out``; returns the report's path.
 
     Parameters
@@ -1083,7 +1092,7 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
         The records and their findings.
     seeds : list of int, optional
         Default: the seeds in the records.
-    ablations, timing, trace : optional
+    ablations, timing, trace, calibration : optional
         See :class:`Context`.
     sections : list of callables, optional
         Default :data:`SECTIONS`.
@@ -1108,7 +1117,7 @@ def write_report(out, records: list, found: list, *, seeds=None, ablations=None,
         stage = staged.directory(out)  # the sections draw here, as if it were out
         ctx = Context(out=stage, records=records, cells=collapse(records), found=found,
                       seeds=list(seeds), ablations=list(ablations or []), timing=timing,
-                      trace=trace)
+                      trace=trace, calibration=calibration)
 
         step = ["writing beside the report"]
 

@@ -233,6 +233,13 @@ def _preload_pyplot():
     return thread
 
 
+def _label(calibration) -> str:
+    """How the report names a calibration: its name or file, else its overrides' names."""
+    if isinstance(calibration, dict):
+        return "overrides of " + ", ".join(sorted(calibration))
+    return str(calibration)
+
+
 def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
               ablations=None, quiet: bool = True, note=None, physics: str = "table8",
               calibration=None) -> dict:
@@ -365,7 +372,8 @@ def reproduce(out, only=None, jobs=None, seeds: int = DEFAULT_SEEDS, store=None,
             _write_json(stage / "ablations.json", ab_out)
 
         write_report(stage, records, found, seeds=seed_list, ablations=ab_out, timing=timing,
-                     trace=trace, jobs=jobs or os.cpu_count() or 1, beside=json_files)
+                     trace=trace, jobs=jobs or os.cpu_count() or 1, beside=json_files,
+                     calibration=_label(calibration) if calibrated else None)
     report_path = out / "report.md"
     return {"records": records, "findings": found, "ablations": ab_out,
             "wall_s": time.perf_counter() - start, "summary": summary,
