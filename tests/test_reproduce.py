@@ -20,6 +20,7 @@ from pathlib import Path
 import pytest
 
 from eos_bridge.experiments import reproduce as rp
+from eos_bridge.experiments.report import collapse, same_at_every_seed
 from eos_bridge.episode.api import JSON_KEYS
 from eos_bridge.episode.scene import positions
 
@@ -727,3 +728,18 @@ def test_collapse_gives_medians_and_the_spread(tmp_path):
     assert "| finger 3 | 471/208/679 | 410/200/610 (median; 3/4 grasped, total 600-620) |" \
         in report  # the report's cell (BASELINE's sphere, finger 3) gives the spread
     assert collapse(runs[:1]) == runs[:1]  # one seed: the record itself
+
+
+def test_the_report_counts_the_settings_the_seeds_do_not_move():
+    def run(seed, radius, info, outcome="tip_grasp"):
+        return {"experiment": "table8", "params": {"shape": "sphere", "radius": radius,
+                                                   "seed": seed},
+                "result": {"outcome": outcome, "cycles": {"info": info, "grasp": 200,
+                                                          "total": info + 200}}}
+    # r 20: the same at both seeds; r 30: one more info cycle at seed 1; r 40: an outcome
+    records = [run(0, 20.0, 500), run(1, 20.0, 500), run(0, 30.0, 470), run(1, 30.0, 471),
+               run(0, 40.0, 400), run(1, 40.0, 400, "ended")]
+    assert same_at_every_seed(collapse(records)) == (1, 3)
+    assert same_at_every_seed(collapse(records[:2] + [run(0, 30.0, 470), run(1, 30.0, 470)])) \
+        == (2, 2)
+    assert same_at_every_seed(collapse(records[:1])) == (0, 0)     # one seed: nothing to say

@@ -653,6 +653,28 @@ def _verdict_text(f: dict) -> str:
     return f"**{f['verdict']}**"
 
 
+def same_at_every_seed(cells: list) -> tuple:
+    """``(same, of)``: of the run settings run at several seeds, how many took the same
+    outcome and the same cycles of each stage at every seed."""
+    several = [c["result"]["spread"] for c in cells
+               if (c.get("result") or {}).get("spread", {}).get("n", 1) > 1]
+    same = sum(1 for sp in several if len(sp["outcomes"]) == 1
+               and all(len(set(sp[stage])) <= 1 for stage in ("info", "grasp", "total")))
+    return same, len(several)
+
+
+def _seed_independence(cells: list) -> str:
+    same, of = same_at_every_seed(cells)
+    if not of:
+        return ""
+    text = (f"{same} of the {of} run settings took the same outcome and cycles at every "
+            "seed (the seeds draw EP1's noise only)")
+    if same * 5 >= of * 4:
+        text += ("; so the seeds are hardly independent evidence here, and a finding's "
+                 "robustness is better judged across the positions, radii and scenes it reads")
+    return text + ". "
+
+
 def section_header(ctx: Context) -> list:
     from collections import Counter
 
@@ -688,7 +710,7 @@ def section_header(ctx: Context) -> list:
         "its seed; the store holds the same rows), the verdicts in `findings.json`. "
         + ("With several seeds a table cell is the median over the seeds, with how many "
            "grasped and the range of the total; the figures' bars and bands are that range. "
-           if len(seeds) > 1 else ""),
+           + _seed_independence(ctx.cells) if len(seeds) > 1 else ""),
         "",
         "## Findings",
         "",
