@@ -15,7 +15,8 @@ import pytest
 
 from eos_bridge.episode.api import run_episode
 from eos_bridge.calibration import (apply_to_spec, load_calibration, load_calibration_spec,
-                                    objective, run_calibration, training_scores)
+                                    objective, run_calibration, shipped_specs,
+                                    training_scores)
 from eos_bridge.cli import main
 from eos_bridge.experiments.findings import TRAINING
 from eos_bridge.episode.overrides import param_defaults
@@ -302,3 +303,13 @@ def test_eos_reproduce_runs_under_a_calibration(tmp_path):
     opening = (out / "report.md").read_text()
     assert f"Every run is under the calibration `{cal}`" in opening
     assert "calibrated on the baseline's total only" not in opening
+
+
+@pytest.mark.parametrize("name", shipped_specs())
+def test_every_shipped_spec_loads_and_eos_calibrate_names_it(name, capsys):
+    spec = load_calibration_spec(name)
+    assert spec.name == name and len(spec.seeds) >= 3
+    assert set(spec.experiments) <= {"table8", "table9", "table12"}
+    with pytest.raises(SystemExit):
+        main(["calibrate", "--help"])
+    assert name in capsys.readouterr().out

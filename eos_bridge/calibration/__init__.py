@@ -22,7 +22,8 @@ from ..episode.calibrations import (apply_to_spec, load_calibration, named_calib
                                     with_calibration)
 from ._calibrate import (TRAINING_EXPERIMENTS, CalibrationSpec, StudyMismatch,
                          check_calibration, check_study, load_calibration_spec, objective,
-                         parse_calibration_spec, run_calibration, training_scores)
+                         parse_calibration_spec, run_calibration, shipped_specs,
+                         training_scores)
 from ._morris import check_sensitivity, run_sensitivity
 from ._open import OPEN_CONSTANTS, open_overrides
 from ._spec import SensitivitySpec, check_workers, load_sensitivity_spec
@@ -31,5 +32,5 @@ __all__ = ["OPEN_CONSTANTS", "open_overrides", "SensitivitySpec", "load_sensitiv
            "run_sensitivity", "check_sensitivity", "check_workers", "load_calibration",
            "with_calibration", "apply_to_spec", "named_calibrations", "CalibrationSpec",
            "TRAINING_EXPERIMENTS", "load_calibration_spec", "parse_calibration_spec",
-           "training_scores", "objective", "run_calibration", "check_calibration",
+           "shipped_specs", "training_scores", "objective", "run_calibration", "check_calibration",
            "check_study", "StudyMismatch"]

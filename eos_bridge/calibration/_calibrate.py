@@ -153,6 +153,11 @@ def _start_values(spec: CalibrationSpec, start: str, source: str) -> dict:
     return values
 
 
+def shipped_specs() -> list:
+    """The names of the calibration specs shipped in ``eos_bridge/calibration/specs/``."""
+    return sorted(p.stem for p in (Path(__file__).resolve().parent / "specs").glob("*.toml"))
+
+
 def load_calibration_spec(path) -> CalibrationSpec:
     """Read and check a calibration spec: a TOML file, or the name of a shipped one
     (``eos_bridge/calibration/specs/NAME.toml``)."""

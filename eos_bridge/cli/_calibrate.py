@@ -10,7 +10,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..calibration import check_calibration, check_workers, load_calibration_spec, run_calibration
+from ..calibration import (check_calibration, check_workers, load_calibration_spec,
+                           run_calibration, shipped_specs)
 from ..checks.limits import ArgumentError
 from ..experiments import SpecError, SweepInterrupted
 
@@ -22,7 +23,7 @@ def add_parser(commands) -> None:
     cal = commands.add_parser("calibrate", help="fit the open constants to the training "
                                                 "findings (Optuna; a TOML spec)")
     cal.add_argument("spec", metavar="SPEC", help="a calibration spec (TOML) or a shipped "
-                                                  "one's name (demo)")
+                                                  f"one's name ({', '.join(shipped_specs())})")
     cal.add_argument("--store", metavar="FILE", help="the results store (default "
                                                      "DIR/store.sqlite)")
     cal.add_argument("--trials", metavar="N", help="finish the fit at N trials in all "
