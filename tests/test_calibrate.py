@@ -137,6 +137,8 @@ def test_a_fit_resumes_its_trial_count_and_its_interrupted_trial(tmp_path):
     written = (out / "tiny.toml").read_text()
     assert load_calibration(out / "tiny.toml") == {"wrist_step": today}
     assert "[params]" in written and (out / "history.png").read_bytes()[:4] == b"\x89PNG"
+    table = (out / "calibration.md").read_text()
+    assert "objective version 2" in table and "F3 radii, the share of Table 8's" in table
     # an interrupted fit: a trial asked, its point drawn, never told
     study = optuna.load_study(study_name="tiny", storage=f"sqlite:///{out / 'study.sqlite'}")
     asked = study.ask()

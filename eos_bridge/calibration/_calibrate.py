@@ -480,7 +480,9 @@ def _table(spec: CalibrationSpec, result: dict) -> list:
              "the objective is the training findings' only (design.md §8): the sum of "
              "1 - share of the seeds holding over F3, F9, F10, F11, F12 (those with data), "
              "|cycles / target - 1| of the baseline's info (471) and grasp (208) stages, "
-             "and the gap of the total at the lowest stable Wo to 932.", ""]
+             "and the findings' smooth companions, each per seed and averaged (objective "
+             f"version {OBJECTIVE_VERSION}): "
+             + "; ".join(f"{name}, {what}" for name, what in COMPANIONS.items()) + ".", ""]
     best = result["best"]
     if best is None:
         return lines + ["No trial finished."]
