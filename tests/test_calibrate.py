@@ -276,7 +276,7 @@ def test_a_bad_calibration_is_one_line_and_exit_2(tmp_path, capsys, argv, calibr
     assert not (tmp_path / "s.sqlite").exists() and not (tmp_path / "r").exists()
 
 
-@pytest.mark.parametrize("name", ["demo-3seeds", "training-3seeds"])
+@pytest.mark.parametrize("name", ["demo-3seeds", "training-3seeds", "training-wide-3seeds"])
 def test_the_shipped_calibration_is_its_fit_over_todays_defaults(name):
     """A shipped calibration's [params] are its fitted cells over today's params.pl: a Table 7
     cell is shipped as the whole default_sub_rating, so a change of another cell in params.pl

@@ -849,7 +849,9 @@ MECHANISMS = {
     "F3": ("open constant", "spheres r 35, 37.5 end as too big: 2R_est >= 76 on four EP1 "
            "readings whose curvature error is absolute (ep1_noise; 0.0001 grasps r 37.5); "
            "cylinders r 10-17.5 end as Equation (22) fails, contacts 29-37 deg before the "
-           "poles (mu, max_overlap)", "2988-3008, 3573-3609"),
+           "poles (mu, max_overlap); the training fits pin ep1_noise at 0.0003-0.0009, where "
+           "sphere r 37.5 still ends (training-wide-3seeds: r 37.5 and cylinders r 10, 37.5)",
+           "2988-3008, 3573-3609"),
     "F4": ("open constant", "wrist_decay moves it most (sensitivity.md); reverting M1 (the "
            "stray ep1_set slide of shape matching) loses it; its one differing seed is not "
            "traced", "3313-3323, 836-837"),
@@ -862,18 +864,22 @@ MECHANISMS = {
            "faster: the thesis leaves the cause of their big variation open", "3459-3476"),
     "F8": ("not traced", "not traced: some positions take one cycle more, with EP1's noise and "
            "without it (ep1_noise_0); before the third pass the estimated centre's error "
-           "crossed Table 4's centring tolerance", "3375-3391"),
+           "crossed Table 4's centring tolerance; holds at 8 of 10 under "
+           "training-wide-3seeds (ep1_noise 0.0005)", "3375-3391"),
     "F9": ("reading", "R1 (ep3's 0.20 at shape matching) and R2 (decrease as a step) make "
            "it; reverting either loses it, and so does a wrist default under ep3's (both fits "
            "stay stable at some Wd >= Wo)",
            "3497-3522, 1253, 2375, 1124, 1160"),
     "F10": ("open constant", "the fewest cycles sit next to the boundary (Wo 0.55-0.65): the "
             "wrist makes about 85 forward moves at every weight and turns more with Wd; "
-            "Table 7's lost defaults set the slope", "3546-3549, 1642"),
+            "Table 7's lost defaults set the slope (training-wide-3seeds holds it at 10 of "
+            "10: fingers 2 and 3 over finger 1's 0.60, the wrist under ep3)",
+            "3546-3549, 1642"),
     "F11": ("open constant", "602 at the lowest stable Wo against 932, for the slope of F10: "
-            "Table 7's lost defaults", "3542-3543, 1642"),
+            "Table 7's lost defaults (training-wide-3seeds: 930)", "3542-3543, 1642"),
     "F12": ("open constant", "the total is flat from Wo 0.55 and rises at 0.70, no fall: "
-            "Table 7's lost defaults (the slope of F10)", "3542-3545, 1642"),
+            "Table 7's lost defaults, the slope of F10 (training-wide-3seeds falls "
+            "930 -> 667)", "3542-3545, 1642"),
     "F13": ("reading", "M1 and M3 together keep the probe off the cylinder; reverting M1, or "
             "M3 without M1, meets it", "3206-3208, 3209-3212"),
     "F14": ("reading", "reverting M1 or R2 makes it mixed; the demo fit and the training "
@@ -893,10 +899,11 @@ MECHANISMS = {
     "F19": ("lost scene", "sphere case IV's cylinder is met early and grasped in 337, 313 "
             "under case I; case II's never met: the placements of Figure 33 are lost",
             "3130-3212, 3650-3652"),
-    "F20": ("open constant", "both fits (Table 7's wrist and ep3 defaults, the wrist's "
-            "decay and steps) widen the grasp stage over the stable Wo (demo 114-374, "
-            "training-3seeds 146-226)",
-            "3544-3545"),
+    "F20": ("open constant", "holds by default; every fit (Table 7's wrist and ep3 defaults, "
+            "the wrist's decay and steps) widens the grasp stage over the stable Wo (demo "
+            "114-374, training-3seeds 146-226, training-wide-3seeds 160-331: finger 2's fitted "
+            "0.85 keeps the fingers moving in the grasp stage at high Wd, 290 finger moves "
+            "at Wo 0.55 against 130 at 0.80)", "3544-3545"),
     "F21": ("not traced", "not traced: sphere r 17.5 takes 1,235; reverting M2 (the push on "
             "EP1's estimate) brings it near 900 at 1 of 3 seeds", "3640-3645"),
     "F22": ("irreducible", "the contact position varies the total least (4 cycles), as 3f "
