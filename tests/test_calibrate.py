@@ -276,11 +276,14 @@ def test_a_bad_calibration_is_one_line_and_exit_2(tmp_path, capsys, argv, calibr
     assert not (tmp_path / "s.sqlite").exists() and not (tmp_path / "r").exists()
 
 
-@pytest.mark.parametrize("name", ["demo-3seeds", "training-3seeds", "training-wide-3seeds"])
-def test_the_shipped_calibration_is_its_fit_over_todays_defaults(name):
-    """A shipped calibration's [params] are its fitted cells over today's params.pl: a Table 7
-    cell is shipped as the whole default_sub_rating, so a change of another cell in params.pl
-    makes this calibration stale (refit it), and this test says so."""
+@pytest.mark.parametrize("name,spec", [("demo-3seeds", "demo"), ("training-3seeds", "training"),
+                                       ("training-wide-3seeds", "training-wide"),
+                                       ("training-wide-f3-3seeds", "training-wide-f3")])
+def test_the_shipped_calibration_is_its_fit_over_todays_defaults(name, spec):
+    """A shipped calibration's [params] are its shipped spec's fixed params and its fitted
+    cells over today's params.pl: a Table 7 cell is shipped as the whole
+    default_sub_rating, so a change of another cell in params.pl makes this calibration
+    stale (refit it), and this test says so."""
     import tomllib
 
     from eos_bridge.calibration import named_calibrations, open_overrides
@@ -288,9 +291,12 @@ def test_the_shipped_calibration_is_its_fit_over_todays_defaults(name):
 
     assert name in named_calibrations()
     data = tomllib.loads((NAMED_DIR / f"{name}.toml").read_text())
-    assert load_calibration(name) == open_overrides(data["fitted"], param_defaults())
+    fixed = load_calibration_spec(spec).params or {}
+    expected = {**fixed, **open_overrides(data["fitted"], {**param_defaults(), **fixed})}
+    assert load_calibration(name) == expected
     ep = run_episode(calibration=name, max_cycles=5)
-    assert ep.config["default_sub_rating"]["wrist"] == data["fitted"]["default_sub_rating.wrist"]
+    assert ep.config["default_sub_rating"] == expected.get("default_sub_rating",
+                                                            param_defaults()["default_sub_rating"])
 
 
 def test_eos_reproduce_runs_under_a_calibration(tmp_path):

@@ -850,7 +850,8 @@ MECHANISMS = {
            "readings whose curvature error is absolute (ep1_noise; 0.0001 grasps r 37.5); "
            "cylinders r 10-17.5 end as Equation (22) fails, contacts 29-37 deg before the "
            "poles (mu, max_overlap); the training fits pin ep1_noise at 0.0003-0.0009, where "
-           "sphere r 37.5 still ends (training-wide-3seeds: r 37.5 and cylinders r 10, 37.5)",
+           "sphere r 37.5 still ends; training-wide-f3-3seeds holds it (ep1_noise 9e-6, mu "
+           "0.99, max_overlap 11.9)",
            "2988-3008, 3573-3609"),
     "F4": ("open constant", "wrist_decay moves it most (sensitivity.md); reverting M1 (the "
            "stray ep1_set slide of shape matching) loses it; its one differing seed is not "
@@ -865,7 +866,8 @@ MECHANISMS = {
     "F8": ("not traced", "not traced: some positions take one cycle more, with EP1's noise and "
            "without it (ep1_noise_0); before the third pass the estimated centre's error "
            "crossed Table 4's centring tolerance; holds at 8 of 10 under "
-           "training-wide-3seeds (ep1_noise 0.0005)", "3375-3391"),
+           "training-wide-3seeds (ep1_noise 0.0005), at every position under "
+           "training-wide-f3-3seeds (9e-6)", "3375-3391"),
     "F9": ("reading", "R1 (ep3's 0.20 at shape matching) and R2 (decrease as a step) make "
            "it; reverting either loses it, and so does a wrist default under ep3's (both fits "
            "stay stable at some Wd >= Wo)",
@@ -883,7 +885,10 @@ MECHANISMS = {
     "F13": ("reading", "M1 and M3 together keep the probe off the cylinder; reverting M1, or "
             "M3 without M1, meets it", "3206-3208, 3209-3212"),
     "F14": ("reading", "reverting M1 or R2 makes it mixed; the demo fit and the training "
-            "fit at 140 trials lose it (case III grasped, 480 cycles), not traced further",
+            "fit at 140 trials lose it (case III grasped, 480 cycles), not traced further; "
+            "training-wide-f3-3seeds loses it by max_overlap 11.9 (fitted for Table 8's small "
+            "cylinders): a link-3 contact that far from the tip counts as a fingertip and "
+            "case III is grasped in 433 (at 10 it ends, 437)",
             "3257-3264, 3596-3600"),
     "F15": ("not traced", "not traced: the shapes' grasp stages are close, so one radius "
             "decides a seed (holds at 8 of 10)", "2982-3121"),
