@@ -165,6 +165,16 @@ def test_a_start_calibration_is_the_first_trial_after_todays(tmp_path):
     assert values == [param_defaults()["wrist_step"], fitted]
 
 
+def test_fixed_from_fixes_a_calibrations_other_constants_beneath_params(tmp_path):
+    text = TINY + 'fixed_from = "training-wide-3seeds"\n[params]\nmu = 0.7\n'
+    spec = load_calibration_spec(_file(tmp_path, "tiny.toml", text))
+    wide = load_calibration("training-wide-3seeds")
+    assert "wrist_step" not in spec.params                   # the one fitted is not fixed
+    assert spec.params["mu"] == 0.7                           # [params] wins
+    assert spec.params["default_sub_rating"] == wide["default_sub_rating"]
+    assert set(spec.params) == set(wide) - {"wrist_step"}
+
+
 def test_a_study_of_another_spec_is_refused(tmp_path, capsys):
     out = tmp_path / "out"
     spec = load_calibration_spec(_file(tmp_path, "tiny.toml", TINY))
@@ -246,6 +256,8 @@ def test_eos_sweep_calibration_reaches_the_stored_rows(tmp_path):
     (TINY + "trajectories = 4\n", "a sensitivity spec's key"),
     (TINY.replace("trials = 1", "trials = 0"), "trials must be an integer >= 1"),
     (TINY + 'starts = ["nosuchname"]\n', "starts: 'nosuchname' is neither a calibration"),
+    (TINY + 'fixed_from = "nosuchname"\n', "fixed_from: 'nosuchname' is neither a calibration"),
+    (TINY + 'fixed_from = 3\n', "fixed_from must name a calibration"),
     (TINY + 'starts = ["training-3seeds"]\n[ranges]\nwrist_step = [0.7, 1.6]\n',
      "starts: training-3seeds's wrist_step = 0.68"),
 ])

@@ -56,7 +56,7 @@ MIN_SEEDS = 3
 OBJECTIVE_VERSION = 2
 
 
-_OWN = ("trials", "batch", "top", "starts")
+_OWN = ("trials", "batch", "top", "starts", "fixed_from")
 
 
 @dataclass
@@ -123,7 +123,24 @@ def parse_calibration_spec(data: dict, source: str = "<spec>") -> CalibrationSpe
         raise SpecError(f"{source}: starts must be a list of calibrations (names or files), "
                         f"got {starts!r}")
     spec.starts = [_start_values(spec, start, source) for start in starts]
+    fixed_from = data.get("fixed_from")
+    if fixed_from is not None:
+        spec.params = {**_fixed_from(spec, fixed_from, source), **(spec.params or {})}
     return spec
+
+
+def _fixed_from(spec: CalibrationSpec, calibration, source: str) -> dict:
+    """A calibration's overrides but those of the constants fitted (a fitted Table 7
+    cell's whole table too, as ``[params]`` may not fix it): fixed in every trial."""
+    if not isinstance(calibration, str) or not calibration.strip():
+        raise SpecError(f"{source}: fixed_from must name a calibration (a name or a file), "
+                        f"got {calibration!r}")
+    try:
+        overrides = load_calibration(calibration)
+    except ArgumentError as error:
+        raise SpecError(f"{source}: fixed_from: {error.reason}") from None
+    fitted = {c.partition(".")[0] for c in spec.constants}
+    return {name: value for name, value in overrides.items() if name not in fitted}
 
 
 def _today(constant: str):
@@ -185,6 +202,7 @@ COMPANIONS = {
     "F11 gap": "the relative gap of the total at the lowest stable Wo to 932 (at most 1)",
     "F12 steps": "the share of the steps from the lowest stable Wo to 0.75 that do not rise",
 }
+
 
 def _seed_of(record) -> int:
     return int(record["params"].get("seed") or 0)
