@@ -27,7 +27,8 @@ def test_the_categories_are_the_four_or_not_traced():
         assert (category == "not traced") == mechanism.startswith("not traced"), fid
         assert re.fullmatch(r"\d{3,4}(-\d{3,4})?(, \d{3,4}(-\d{3,4})?)*", seed_lines), fid
     # today's differing findings (docs/results.md) are traced to a cause, not "not traced"
-    for fid in ("F0", "F3", "F6", "F7", "F10", "F11", "F12", "F16", "F17", "F19", "F22", "F25"):
+    for fid in ("F0", "F3", "F6", "F7", "F8", "F10", "F11", "F12", "F16", "F17", "F19", "F21",
+                "F22", "F25"):
         assert fd.MECHANISMS[fid][0] != "not traced", fid
     assert fd.MECHANISMS["F3"][0] == "open constant" and "ep1_noise" in fd.MECHANISMS["F3"][1]
     assert fd.MECHANISMS["F7"][0] == "irreducible" and fd.MECHANISMS["F17"][0] == "lost scene"

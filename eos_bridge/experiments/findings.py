@@ -863,11 +863,12 @@ MECHANISMS = {
            "3404-3411, 3338-3341"),
     "F7": ("irreducible", "3f and 3g are a double contact, 3 info cycles fewer, not markedly "
            "faster: the thesis leaves the cause of their big variation open", "3459-3476"),
-    "F8": ("not traced", "not traced: some positions take one cycle more, with EP1's noise and "
-           "without it (ep1_noise_0); before the third pass the estimated centre's error "
-           "crossed Table 4's centring tolerance; holds at 8 of 10 under "
-           "training-wide-3seeds (ep1_noise 0.0005), at every position under "
-           "training-wide-f3-3seeds (9e-6)", "3375-3391"),
+    "F8": ("open constant", "EP1's noise: its readings' error, met at each position's own "
+           "contacts, moves the estimate, and some positions' grasp stage takes one cycle "
+           "more (seed 0: 500/150 at 18 positions, 500/151 at 15) at half the seeds; "
+           "with ep1_noise 0 (the ablation) all 33 positions give one episode (498/151/649), "
+           "and the fits that lower it hold it (training-wide-3seeds, 0.0005: 8 of 10; "
+           "training-wide-f3-3seeds, 9e-6: 10 of 10)", "3375-3391, 2234"),
     "F9": ("reading", "R1 (ep3's 0.20 at shape matching) and R2 (decrease as a step) make "
            "it; reverting either loses it, and so does a wrist default under ep3's (both fits "
            "stay stable at some Wd >= Wo)",
@@ -909,8 +910,10 @@ MECHANISMS = {
             "114-374, training-3seeds 146-226, training-wide-3seeds 160-331: finger 2's fitted "
             "0.85 keeps the fingers moving in the grasp stage at high Wd, 290 finger moves "
             "at Wo 0.55 against 130 at 0.80)", "3544-3545"),
-    "F21": ("not traced", "not traced: sphere r 17.5 takes 1,235; reverting M2 (the push on "
-            "EP1's estimate) brings it near 900 at 1 of 3 seeds", "3640-3645"),
+    "F21": ("open constant", "the fingers' closing on a small sphere: at r 17.5 they move "
+            "1,021 times against 507 at r 30 (joint_step's 5 deg a move), 1,235 cycles; "
+            "joint_step, calibrated on the baseline and in no fit, moves it unevenly (7 deg: "
+            "985; 9 deg: the cycle limit), and so do the fits (1,169-1,173)", "3640-3645"),
     "F22": ("irreducible", "the contact position varies the total least (4 cycles), as 3f "
             "and 3g are not markedly faster (F7); the secondary feature by 318 (F19)",
             "3640-3652"),
