@@ -4,6 +4,7 @@ and every error (a bad argument, an exception of the function, a result that doe
 fit, a flagged Ctrl-C) a Prolog error naming the predicate."""
 
 import math
+import signal
 import subprocess
 import sys
 
@@ -164,12 +165,16 @@ def test_a_flagged_ctrl_c_is_raised_by_the_next_foreign_call(eng):
 
     calls = []
     register("t_probe", ("int",), ("int",), lambda k: calls.append(k) or k)
+    # the flag is the bridge's only under Python's own handler (a console script's main
+    # thread); say so here rather than inherit whatever an earlier test left in force
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     _foreign._INTERRUPT.append(True)
     try:
         with pytest.raises(KeyboardInterrupt) as info:
             eng.once("foreign", "t_probe", 5, Var())
     finally:
         _foreign._INTERRUPT.clear()
+        signal.signal(signal.SIGINT, previous)
     assert isinstance(info.value.__context__, PrologError)
     assert str(info.value.__context__) == ("Python KeyboardInterrupt in foreign predicate "
                                            "t_probe/2: interrupted")
