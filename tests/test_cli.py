@@ -44,3 +44,13 @@ def test_prolog_top_level_has_the_system_loaded():
     assert done.returncode == 0, done.stderr
     assert "S = info" in done.stdout
     assert "X = 20.0" in done.stdout and "Z = 60.0" in done.stdout
+
+
+def test_an_error_is_one_line_cut_at_its_bound_with_its_commands_prefix(capsys):
+    from eos_bridge.cli._common import MAX_ERROR, error_line
+
+    assert error_line("bad\nvalue  here", status=1) == 1
+    assert capsys.readouterr().err == "eos: error: bad value here\n"
+    assert error_line("x" * (MAX_ERROR + 50), command="eos haptic") == 2
+    err = capsys.readouterr().err
+    assert err == f"eos haptic: error: {'x' * MAX_ERROR}...\n"

@@ -14,6 +14,7 @@ from ..calibration import (check_calibration, check_workers, load_calibration_sp
                            run_calibration, shipped_specs)
 from ..checks.limits import ArgumentError
 from ..experiments import SpecError, SweepInterrupted
+from ._common import add_worker_options, error_line
 
 __all__ = ["add_parser", "main_calibrate"]
 
@@ -33,15 +34,7 @@ def add_parser(commands) -> None:
                           "(default out/calibrate)")
     cal.add_argument("--study", metavar="FILE", help="Optuna's SQLite storage (default "
                                                      "DIR/study.sqlite)")
-    cal.add_argument("--jobs", metavar="N", help="local worker processes (default: the cores)")
-    cal.add_argument("--scheduler", metavar="local:N|ADDRESS",
-                     help="run on a Dask cluster instead of local workers")
-    cal.add_argument("--quiet", action="store_true", help="no progress bar, no notes")
-
-
-def _error(message: str) -> int:
-    print(f"eos: error: {message}", file=sys.stderr)
-    return 2
+    add_worker_options(cal)
 
 
 def main_calibrate(args) -> int:
@@ -49,26 +42,26 @@ def main_calibrate(args) -> int:
     try:
         jobs, scheduler = check_workers(args.jobs, args.scheduler)
     except SpecError as error:
-        return _error(str(error))
+        return error_line(str(error))
     trials = None
     if args.trials is not None:
         text = str(args.trials).strip()
         trials = int(text) if text.isdigit() else 0
         if trials < 1:
-            return _error(f"--trials must be an integer >= 1, got {args.trials[:40]!r}")
+            return error_line(f"--trials must be an integer >= 1, got {args.trials[:40]!r}")
     out = Path(args.out)
     if out.exists() and not out.is_dir():
-        return _error(f"--out {args.out} is a file, not a folder")
+        return error_line(f"--out {args.out} is a file, not a folder")
     for flag, value in (("--store", args.store), ("--study", args.study)):
         if value is not None and (Path(value).is_dir() or not Path(value).parent.is_dir()):
-            return _error(f"{flag} must name a file in an existing folder, got {value[:80]}")
+            return error_line(f"{flag} must name a file in an existing folder, got {value[:80]}")
     try:
         spec = load_calibration_spec(args.spec)
         check_calibration(spec, Path(args.study) if args.study else out / "study.sqlite")
     except ImportError:
-        return _error("eos calibrate needs Optuna: pip install 'eos-bridge[calibration]'")
+        return error_line("eos calibrate needs Optuna: pip install 'eos-bridge[calibration]'")
     except (SpecError, ArgumentError) as error:
-        return _error(str(error))
+        return error_line(str(error))
     try:
         result = run_calibration(spec, out, store=args.store, study=args.study, trials=trials,
                                  jobs=jobs, scheduler=scheduler, quiet=args.quiet,

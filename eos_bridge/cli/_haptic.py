@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import json
 import math
-import sys
 from pathlib import Path
 
 from ..checks.limits import ArgumentError
@@ -17,6 +16,7 @@ from ..haptic import (CANDIDATES, OBJECTS, Grid, HapticStore, Model, beside_eos,
                       compensation_study, describe, equilibrium_clusters, figure20_lines,
                       figure20_run, grasp_trial, params, phase_plane, recognise, reproduce,
                       shape, trials_per_second)
+from ._common import error_line
 
 __all__ = ["add_parser", "main_haptic"]
 
@@ -234,20 +234,16 @@ def _check(args) -> dict:
     return out
 
 
-def _error(message: str) -> int:
-    print(f"eos haptic: error: {message}", file=sys.stderr)
-    return 2
-
-
 def main_haptic(args) -> int:
     """Run ``eos haptic COMMAND``; returns the exit status."""
     if args.haptic_command is None:
-        return _error("a command is needed: objects, trial, model, reproduce, figure20, "
-                      "compensate, recognise, eos or bench (eos haptic --help)")
+        return error_line("a command is needed: objects, trial, model, reproduce, figure20, "
+                          "compensate, recognise, eos or bench (eos haptic --help)",
+                          command="eos haptic")
     try:
         checked = _check(args)
     except _Bad as bad:
-        return _error(str(bad))
+        return error_line(str(bad), command="eos haptic")
     return _COMMANDS[args.haptic_command](args, checked)
 
 

@@ -32,6 +32,7 @@ from . import verify as verify_cli
 from ._bench import main_bench, main_bench_sweep
 from ._calibrate import add_parser as add_calibrate_parser
 from ._calibrate import main_calibrate
+from ._common import error_line
 from ._haptic import add_parser as add_haptic_parser
 from ._haptic import main_haptic
 from ._jaw import jaw_command
@@ -400,15 +401,6 @@ def _summary(episode) -> str:
     return "\n".join(lines)
 
 
-def _error(message: str, status: int = 2) -> int:
-    """Print one line ``eos: error: ...`` on standard error; return ``status``."""
-    text = " ".join(str(message).split())
-    if len(text) > 400:
-        text = text[:400] + "..."
-    print(f"eos: error: {text}", file=sys.stderr)
-    return status
-
-
 def _check_run(args) -> dict:
     """Every ``eos run`` option checked, in CLI words, before anything runs or is written."""
     kwargs = _run_arguments(args)
@@ -470,13 +462,13 @@ def _run(args) -> int:
         kwargs = _check_run(args)
     except ArgumentError as error:
         flag = "--param" if error.argument == "params" else _flag(error.argument)
-        return _error(f"{flag} {error.reason}")
+        return error_line(f"{flag} {error.reason}")
     except _BadOption as error:
-        return _error(str(error))
+        return error_line(str(error))
     try:
         grip, density = verify_cli.check_options(args)
     except ValueError as error:
-        return _error(str(error))
+        return error_line(str(error))
 
 
     stansfield = None
@@ -506,13 +498,13 @@ def _run(args) -> int:
                 except Exception as error:  # MuJoCo's own errors have no common base
                     raise _VerifyFailed(error) from None
     except _StansfieldFailed as failed:
-        return _error(f"Stansfield's rules failed: {failed.args[0]}; nothing was written", 1)
+        return error_line(f"Stansfield's rules failed: {failed.args[0]}; nothing was written", 1)
     except _VerifyFailed as failed:
-        return _error(f"the physics check failed: {failed.args[0]}; nothing was written", 1)
+        return error_line(f"the physics check failed: {failed.args[0]}; nothing was written", 1)
     except PrologError as error:
-        return _error(f"the Prolog side failed: {error}", 1)
+        return error_line(f"the Prolog side failed: {error}", 1)
     except OSError as error:
-        return _error(f"could not write the outputs ({error.strerror or error}); "
+        return error_line(f"could not write the outputs ({error.strerror or error}); "
                       f"nothing was written", 1)
     if stansfield is not None:
         result["stansfield"] = stansfield

@@ -18,13 +18,9 @@ from ..experiments import (ABLATIONS, DEFAULT_SEEDS, EXPERIMENTS, OPTIONAL_EXPER
                            PHYSICS_SCOPES, StoreError, StoreFull, SweepInterrupted)
 from ..experiments import reproduce as reproduction  # its reproduce(), looked up when called
 from ..experiments.readings import GROUP
+from ._common import error_line
 
 __all__ = ["main_reproduce"]
-
-
-def _error(message: str) -> int:
-    print(f"eos: error: {message}", file=sys.stderr)
-    return 2
 
 
 def _check_out(out) -> int | None:
@@ -35,7 +31,7 @@ def _check_out(out) -> int | None:
         text = " ".join(f"--out {error.reason}".split())  # one line, as eos run's errors
         if len(text) > 400:
             text = text[:400] + "..."
-        return _error(text)
+        return error_line(text)
     return None
 
 
@@ -58,7 +54,7 @@ def _reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
         names = [n.strip() for n in only.split(",") if n.strip()]
         unknown = [n for n in names if n not in EXPERIMENTS + OPTIONAL_EXPERIMENTS]
         if not names or unknown:
-            return _error(f"--only must be a comma-separated list of "
+            return error_line(f"--only must be a comma-separated list of "
                           f"{', '.join(EXPERIMENTS + OPTIONAL_EXPERIMENTS)}, got {only[:80]}")
         names = list(dict.fromkeys(names))
     n_jobs = None
@@ -68,7 +64,7 @@ def _reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
         except ValueError:
             n_jobs = 0
         if n_jobs < 1:
-            return _error(f"--jobs must be an integer >= 1, got {jobs[:80]}")
+            return error_line(f"--jobs must be an integer >= 1, got {jobs[:80]}")
     n_seeds = DEFAULT_SEEDS
     if seeds is not None:
         try:
@@ -76,7 +72,7 @@ def _reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
         except ValueError:
             n_seeds = 0
         if not 1 <= n_seeds <= 1000:
-            return _error(f"--seeds must be an integer in [1, 1000], got {seeds[:80]}")
+            return error_line(f"--seeds must be an integer in [1, 1000], got {seeds[:80]}")
     chosen = None
     if ablations is not None:
         known = [a["name"] for a in ABLATIONS]
@@ -84,27 +80,27 @@ def _reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
             [a.strip() for a in ablations.split(",") if a.strip()]
         if ablations.strip() != "none" and (not chosen or any(a not in known + [GROUP]
                                                               for a in chosen)):
-            return _error(f"--ablations must be none or a comma-separated list of "
+            return error_line(f"--ablations must be none or a comma-separated list of "
                           f"{GROUP}, {', '.join(known)}, got {ablations[:80]}")
         group = [a["name"] for a in ABLATIONS if a.get("group") == GROUP]
         chosen = list(dict.fromkeys(n for a in chosen for n in (group if a == GROUP else [a])))
 
     scope = "table8" if physics is None else physics.strip()
     if scope not in PHYSICS_SCOPES:
-        return _error(f"--physics must be one of {', '.join(PHYSICS_SCOPES)}, "
+        return error_line(f"--physics must be one of {', '.join(PHYSICS_SCOPES)}, "
                       f"got {physics[:80]}")
     if calibration is not None:
         try:
             load_calibration(calibration)   # checked here; reproduce names it in the report
         except ArgumentError as error:
-            return _error(f"--calibration {error.reason}")
+            return error_line(f"--calibration {error.reason}")
     target = Path(out or "out/reproduce")
     if target.exists() and not target.is_dir():
-        return _error(f"--out must name a directory, got the file {target}")
+        return error_line(f"--out must name a directory, got the file {target}")
     if store is not None:
         sp = Path(store)
         if sp.is_dir() or not sp.parent.is_dir():
-            return _error(f"--store must name a file in an existing folder, got {store[:80]}")
+            return error_line(f"--store must name a file in an existing folder, got {store[:80]}")
 
     try:
         done = reproduction.reproduce(target, names, n_jobs, seeds=n_seeds, store=store,
@@ -123,7 +119,7 @@ def _reproduce(out: Optional[str], only: Optional[str], jobs: Optional[str],
               file=sys.stderr)
         return 1
     except StoreError as error:
-        return _error(f"--store {error}")
+        return error_line(f"--store {error}")
     verdicts = Counter(f["verdict"] for f in done["findings"] if not f.get("construction"))
     by_construction = sum(1 for f in done["findings"] if f.get("construction"))
     s = done["summary"]

@@ -12,6 +12,7 @@ from pathlib import Path
 from ..calibration import check_sensitivity, check_workers, load_sensitivity_spec, run_sensitivity
 from ..checks.limits import ArgumentError
 from ..experiments import SpecError, SweepInterrupted
+from ._common import add_worker_options, error_line
 
 __all__ = ["add_parser", "main_sensitivity"]
 
@@ -27,15 +28,7 @@ def add_parser(commands) -> None:
                            "(default out/sensitivity)")
     sens.add_argument("--store", metavar="FILE", help="the results store (default "
                                                       "DIR/store.sqlite); a rerun resumes")
-    sens.add_argument("--jobs", metavar="N", help="local worker processes (default: the cores)")
-    sens.add_argument("--scheduler", metavar="local:N|ADDRESS",
-                      help="run on a Dask cluster instead of local workers")
-    sens.add_argument("--quiet", action="store_true", help="no progress bar, no notes")
-
-
-def _error(message: str) -> int:
-    print(f"eos: error: {message}", file=sys.stderr)
-    return 2
+    add_worker_options(sens)
 
 
 def main_sensitivity(args) -> int:
@@ -43,17 +36,17 @@ def main_sensitivity(args) -> int:
     try:
         jobs, scheduler = check_workers(args.jobs, args.scheduler)
     except SpecError as error:
-        return _error(str(error))
+        return error_line(str(error))
     out = Path(args.out)
     if out.exists() and not out.is_dir():
-        return _error(f"--out {args.out} is a file, not a folder")
+        return error_line(f"--out {args.out} is a file, not a folder")
     try:
         spec = load_sensitivity_spec(args.spec)
         check_sensitivity(spec)  # SALib and the overrides checked before anything runs
     except ImportError:
-        return _error("eos sensitivity needs SALib: pip install 'eos-bridge[calibration]'")
+        return error_line("eos sensitivity needs SALib: pip install 'eos-bridge[calibration]'")
     except (SpecError, ArgumentError) as error:
-        return _error(str(error))
+        return error_line(str(error))
     try:
         result = run_sensitivity(spec, out, store=args.store, jobs=jobs,
                                  scheduler=scheduler, quiet=args.quiet,

@@ -20,6 +20,7 @@ from ..experiments import (Spec, SpecError, Store, StoreError, StoreFull, SweepI
                            cluster_client, iter_export, load_spec, load_spec_table,
                            model_version, parse_spec, parse_where, run_tasks, select,
                            shipped_specs, spec_tasks)
+from ._common import add_worker_options, error_line
 
 __all__ = ["add_commands", "main_sweep", "main_results"]
 
@@ -38,14 +39,10 @@ def add_commands(commands) -> None:
     sweep.add_argument("--list", action="store_true", help="list the shipped specs")
     sweep.add_argument("--store", metavar="FILE", default="out/eos.sqlite",
                        help="the SQLite results store (default out/eos.sqlite)")
-    sweep.add_argument("--jobs", metavar="N", help="local worker processes (default: the cores)")
-    sweep.add_argument("--scheduler", metavar="local:N|ADDRESS",
-                       help="run on a Dask cluster: local:N starts a LocalCluster of N "
-                            "workers on 127.0.0.1; else a scheduler's address")
+    add_worker_options(sweep)
     sweep.add_argument("--force", action="store_true",
                        help="rerun episodes already done, and run a grid above "
                             f"{MAX_EPISODES} episodes")
-    sweep.add_argument("--quiet", action="store_true", help="no progress bar, no notes")
     sweep.add_argument("--seeds", metavar="LIST", help="replace the spec's seeds: 0,1,2 or 0-9")
     sweep.add_argument("--set", metavar="NAME=VALUE", action="append", default=[],
                        help="fix an option (VALUE as JSON or a word; params.NAME for a "
@@ -67,11 +64,6 @@ def add_commands(commands) -> None:
     results.add_argument("--csv", metavar="FILE", nargs="?", const="-",
                          help="one CSV row per episode (default: on stdout)")
     results.add_argument("--parquet", metavar="FILE", help="a Parquet file (through pyarrow)")
-
-
-def _error(message: str, status: int = 2) -> int:
-    print(f"eos: error: {message}", file=sys.stderr)
-    return status
 
 
 def _parse_value(text: str, flag: str = "a value"):
@@ -178,9 +170,9 @@ def main_sweep(args) -> int:
             print(f"{name:<22} {spec.size():>5} episodes  {spec.description}")
         return 0
     if args.spec is None:
-        return _error("sweep needs a SPEC file (or --list)")
+        return error_line("sweep needs a SPEC file (or --list)")
     if args.jobs is not None and args.scheduler is not None:
-        return _error("--jobs and --scheduler exclude each other")
+        return error_line("--jobs and --scheduler exclude each other")
     jobs, scheduler = None, None
     if args.jobs is not None:
         try:
@@ -188,36 +180,36 @@ def main_sweep(args) -> int:
         except ValueError:
             jobs = 0
         if jobs < 1:
-            return _error(f"--jobs must be an integer >= 1, got {_short(args.jobs)}")
+            return error_line(f"--jobs must be an integer >= 1, got {_short(args.jobs)}")
     if args.scheduler is not None:
         sched = args.scheduler.strip()
         if sched.startswith("local:"):
             n = sched[6:]
             if not n.isdigit() or int(n) < 1:
-                return _error(f"--scheduler local:N needs N >= 1, got {_short(args.scheduler)}")
+                return error_line(f"--scheduler local:N needs N >= 1, got {_short(args.scheduler)}")
         else:
             from ..cluster import ClusterError, check_address
 
             try:
                 sched = check_address(sched)
             except ClusterError as error:
-                return _error(str(error))
+                return error_line(str(error))
         scheduler = sched
     try:
         spec = _cli_spec(args)
 
         if spec.size() > MAX_EPISODES and not args.force:  # counted before it is built
-            return _error(f"{spec.source}: the grid has {spec.size()} episodes; a sweep runs "
+            return error_line(f"{spec.source}: the grid has {spec.size()} episodes; a sweep runs "
                           f"at most {MAX_EPISODES} without --force")
         _check_constants(spec)
         tasks = spec_tasks(spec)
         if all(t["refused"] for t in tasks):
-            return _error(f"{spec.source}: every episode is refused; the first: "
+            return error_line(f"{spec.source}: every episode is refused; the first: "
                           f"{tasks[0]['refused']}")
     except SpecError as error:
-        return _error(str(error))
+        return error_line(str(error))
     except MemoryError:
-        return _error("the grid does not fit in memory; make it smaller")
+        return error_line("the grid does not fit in memory; make it smaller")
     store_path = Path(args.store)
     from ..cluster import ClusterError
 
@@ -226,28 +218,28 @@ def main_sweep(args) -> int:
         try:  # a running cluster is reached before the store is opened or created
             client = cluster_client(scheduler)[0]
         except ClusterError as error:
-            return _error(str(error))
+            return error_line(str(error))
     try:
         store = Store(store_path)
     except StoreFull as full:
-        return _error(f"--store {store_path}: {full}; nothing was run", 1)
+        return error_line(f"--store {store_path}: {full}; nothing was run", 1)
     except StoreError as error:
         if client is not None:
             client.close()
-        return _error(f"--store {error}")
+        return error_line(f"--store {error}")
     try:
         summary = run_tasks(tasks, store, jobs=jobs, scheduler=client or scheduler,
                             force=args.force, quiet=args.quiet, desc=spec.name,
                             note=None if args.quiet else (lambda line: print(line,
                                                                               file=sys.stderr)))
     except StoreFull as full:  # a fault, not bad input: exit 1 as eos run's write failures
-        return _error(f"{full}; the store is sound: free some space and rerun to finish", 1)
+        return error_line(f"{full}; the store is sound: free some space and rerun to finish", 1)
     except SweepInterrupted as stop:
         print(f"eos: interrupted: {stop.done} of {stop.total} done (in {store_path}; rerun to "
               "finish the rest)", file=sys.stderr)
         return 130
     except ClusterError as error:
-        return _error(str(error))
+        return error_line(str(error))
     finally:
         store.close()
         if client is not None:
@@ -292,32 +284,32 @@ def main_results(args) -> int:
     """
     chosen = [f for f in ("json", "csv", "parquet") if getattr(args, f) is not None]
     if len(chosen) > 1:
-        return _error("give one of --json, --csv, --parquet")
+        return error_line("give one of --json, --csv, --parquet")
     try:
         where = _where(args.where)
     except SpecError as error:
-        return _error(str(error))
+        return error_line(str(error))
     for flag in chosen:
         target = getattr(args, flag)
         if target == "-":
             if flag == "parquet":
-                return _error("--parquet needs a FILE")
+                return error_line("--parquet needs a FILE")
             continue
         try:
             check_writable_file(f"--{flag}", target)
         except ValueError as error:
             hint = "" if flag == "parquet" else "; for standard output give -"
-            return _error(f"--{flag} {getattr(error, 'reason', error)}{hint}")
+            return error_line(f"--{flag} {getattr(error, 'reason', error)}{hint}")
     path = Path(args.store)
     try:
         with Store(path, readonly=True) as store:
             rows = store.rows()
     except StoreError as error:
-        return _error(f"STORE {error}")
+        return error_line(f"STORE {error}")
     try:
         typed = parse_where(rows, where)
     except ValueError as error:
-        return _error(f"--where {error}")
+        return error_line(f"--where {error}")
     rows = select(rows, typed)
     fmt = chosen[0] if chosen else None
     target = getattr(args, fmt) if fmt else None
@@ -353,10 +345,10 @@ def main_results(args) -> int:
                 current = None
             _summary(path, rows, args.where if where else None, current)
     except OSError as error:
-        return _error(f"could not write --{fmt} {_short(target)} "
+        return error_line(f"could not write --{fmt} {_short(target)} "
                       f"({error.strerror or error}); nothing was written", 1)
     except ValueError as error:  # the target changed into a device or a pipe meanwhile
-        return _error(f"--{fmt} {getattr(error, 'reason', error)}")
+        return error_line(f"--{fmt} {getattr(error, 'reason', error)}")
     return 0
 
 

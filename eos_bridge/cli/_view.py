@@ -4,12 +4,12 @@
 from __future__ import annotations
 
 import importlib.util
-import sys
 from pathlib import Path
 
 from ..checks.limits import ArgumentError, clip
 from ..checks.paths import check_writable_file
 from ..view import TraceError, read_trace_file, write_view
+from ._common import error_line
 
 __all__ = ["view_command", "check_view_option", "available"]
 
@@ -17,11 +17,6 @@ __all__ = ["view_command", "check_view_option", "available"]
 def available() -> bool:
     """Whether plotly (the ``view`` extra) is installed, without importing it."""
     return importlib.util.find_spec("plotly") is not None
-
-
-def _error(message: str, status: int = 2) -> int:
-    print(f"eos: error: {' '.join(str(message).split())}", file=sys.stderr)
-    return status
 
 
 def check_view_option(flag: str, path) -> None:
@@ -41,14 +36,14 @@ def view_command(args) -> int:
         check_view_option("--out", out)
         entries = read_trace_file(args.trace)
     except ArgumentError as error:
-        return _error(f"--{error.argument} {error.reason}")
+        return error_line(f"--{error.argument} {error.reason}")
     except TraceError as error:
-        return _error(str(error))
+        return error_line(str(error))
     try:
         written = write_view(entries, out, title=f"EOS trace {Path(args.trace).name}: "
                                                  f"{len(entries)} cycles")
     except OSError as error:
-        return _error(f"could not write {clip(out)} ({error.strerror or error}); nothing was "
+        return error_line(f"could not write {clip(out)} ({error.strerror or error}); nothing was "
                       f"written", 1)
     print(f"view: {written['path']} ({written['bytes'] / 1e6:.1f} MB, {written['frames']} of "
           f"{written['cycles']} cycles as frames)")
